@@ -1,0 +1,50 @@
+# vservo — visual servoing controller firmware plus host tracker (see docs/architecture.md).
+cmake_minimum_required(VERSION 3.25)
+project(vservo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# Host parts (OpenCV tracker, simulation, Catch2 tests, benchmarks) are built unless this is a
+# cross build of the firmware image, which must not depend on anything of the host.
+if(CMAKE_CROSSCOMPILING)
+  set(vservo_host_default OFF)
+else()
+  set(vservo_host_default ON)
+endif()
+option(VSERVO_BUILD_HOST "Build host tools, simulation, tests and benchmarks" ${vservo_host_default})
+option(VSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Strict warnings, as errors, on every project target. Firmware-side code (common/, firmware/)
+# also refuses silent float→double promotion, which costs a software call on a single-precision FPU.
+function(vservo_warnings target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wold-style-cast
+    -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference -Wcast-align -Werror)
+endfunction()
+function(vservo_firmware_warnings target)
+  vservo_warnings(${target})
+  target_compile_options(${target} PRIVATE -Wdouble-promotion -fno-exceptions -fno-rtti)
+endfunction()
+
+if(VSERVO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(common)
+add_subdirectory(firmware)
+
+if(VSERVO_BUILD_HOST)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+  add_subdirectory(host)
+  add_subdirectory(sim)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,116 @@
+// Forward-mode automatic differentiation: a value together with its derivatives with respect to N
+// parameters, propagated exactly by the chain rule through every arithmetic operation.
+//
+// vservo uses it with N = 6, the camera velocity: seeding each raw moment with its interaction
+// row L_mij (Chaumette 2004) and evaluating a feature f(m) on Jets yields f and
+// L_f = Σ ∂f/∂m_ij · L_mij in one pass, with no hand-derived (and error-prone) partial derivatives.
+// Fixed size, no heap: safe in the firmware.
+#pragma once
+
+#include <cmath>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+namespace vservo {
+
+template <typename S, int N>
+struct Jet {
+  using Gradient = Eigen::Matrix<S, N, 1>;
+  S a;         // value
+  Gradient v;  // ∂value/∂parameter_k
+
+  Jet() : a(S(0)), v(Gradient::Zero()) {}
+  template <typename A, typename = std::enable_if_t<std::is_arithmetic_v<A>>>
+  explicit Jet(A value) : a(static_cast<S>(value)), v(Gradient::Zero()) {}
+  Jet(S value, const Gradient& gradient) : a(value), v(gradient) {}
+
+  EIGEN_MAKE_ALIGNED_OPERATOR_NEW
+};
+
+template <typename T>
+struct IsJet : std::false_type {};
+template <typename S, int N>
+struct IsJet<Jet<S, N>> : std::true_type {};
+
+// The value part, whatever the type: lets generic code branch on values (α disambiguation) without
+// the branch itself being differentiated.
+template <typename S, typename = std::enable_if_t<std::is_arithmetic_v<S>>>
+constexpr S value_of(S x) { return x; }
+template <typename S, int N>
+S value_of(const Jet<S, N>& x) { return x.a; }
+
+template <typename S, int N>
+Jet<S, N> operator-(const Jet<S, N>& x) { return {-x.a, -x.v}; }
+template <typename S, int N>
+Jet<S, N> operator+(const Jet<S, N>& x, const Jet<S, N>& y) { return {x.a + y.a, x.v + y.v}; }
+template <typename S, int N>
+Jet<S, N> operator-(const Jet<S, N>& x, const Jet<S, N>& y) { return {x.a - y.a, x.v - y.v}; }
+template <typename S, int N>
+Jet<S, N> operator*(const Jet<S, N>& x, const Jet<S, N>& y) { return {x.a * y.a, y.a * x.v + x.a * y.v}; }
+template <typename S, int N>
+Jet<S, N> operator/(const Jet<S, N>& x, const Jet<S, N>& y) {
+  const S q = x.a / y.a;
+  return {q, (x.v - q * y.v) / y.a};
+}
+
+template <typename S, int N>
+Jet<S, N> operator+(const Jet<S, N>& x, S y) { return {x.a + y, x.v}; }
+template <typename S, int N>
+Jet<S, N> operator+(S x, const Jet<S, N>& y) { return {x + y.a, y.v}; }
+template <typename S, int N>
+Jet<S, N> operator-(const Jet<S, N>& x, S y) { return {x.a - y, x.v}; }
+template <typename S, int N>
+Jet<S, N> operator-(S x, const Jet<S, N>& y) { return {x - y.a, -y.v}; }
+template <typename S, int N>
+Jet<S, N> operator*(const Jet<S, N>& x, S y) { return {x.a * y, x.v * y}; }
+template <typename S, int N>
+Jet<S, N> operator*(S x, const Jet<S, N>& y) { return {x * y.a, x * y.v}; }
+template <typename S, int N>
+Jet<S, N> operator/(const Jet<S, N>& x, S y) { return {x.a / y, x.v / y}; }
+template <typename S, int N>
+Jet<S, N> operator/(S x, const Jet<S, N>& y) {
+  const S q = x / y.a;
+  return {q, (-q / y.a) * y.v};
+}
+
+template <typename S, int N>
+Jet<S, N>& operator+=(Jet<S, N>& x, const Jet<S, N>& y) { return x = x + y; }
+template <typename S, int N>
+Jet<S, N>& operator-=(Jet<S, N>& x, const Jet<S, N>& y) { return x = x - y; }
+template <typename S, int N>
+Jet<S, N>& operator*=(Jet<S, N>& x, const Jet<S, N>& y) { return x = x * y; }
+
+template <typename S, int N>
+bool operator<(const Jet<S, N>& x, const Jet<S, N>& y) { return x.a < y.a; }
+template <typename S, int N>
+bool operator>(const Jet<S, N>& x, const Jet<S, N>& y) { return x.a > y.a; }
+
+// d sqrt(x) = dx / (2 sqrt(x)); undefined at 0, like the feature it would belong to.
+template <typename S, int N>
+Jet<S, N> sqrt(const Jet<S, N>& x) {
+  using std::sqrt;
+  const S r = sqrt(x.a);
+  return {r, x.v / (S(2) * r)};
+}
+template <typename S, int N>
+Jet<S, N> sin(const Jet<S, N>& x) {
+  using std::cos;
+  using std::sin;
+  return {sin(x.a), cos(x.a) * x.v};
+}
+template <typename S, int N>
+Jet<S, N> cos(const Jet<S, N>& x) {
+  using std::cos;
+  using std::sin;
+  return {cos(x.a), -sin(x.a) * x.v};
+}
+// d atan2(y, x) = (x dy − y dx) / (x² + y²)
+template <typename S, int N>
+Jet<S, N> atan2(const Jet<S, N>& y, const Jet<S, N>& x) {
+  using std::atan2;
+  const S r2 = x.a * x.a + y.a * y.a;
+  return {atan2(y.a, x.a), (x.a * y.v - y.a * x.v) / r2};
+}
+
+}  // namespace vservo

@@ -1,0 +1,87 @@
+// The control law of paper eq. 1: v = −λ L̂⁺ (s − s*), then saturated (velocity_saturation.hpp).
+// L̂ is refused when it is rank-deficient or worse conditioned than the configured bound: a
+// visual servo that inverts a near-singular matrix commands velocities no arm should follow.
+// Every failure gives a zero velocity with the reason.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "vservo/core/adaptive_gain.hpp"
+#include "vservo/core/feature_set.hpp"
+#include "vservo/core/pseudo_inverse.hpp"
+#include "vservo/core/velocity_saturation.hpp"
+
+namespace vservo {
+
+enum class ControlStatus : std::uint8_t {
+  ok,
+  invalid_config,     // gain or limits out of range
+  non_finite_input,   // NaN or infinity in the error or in L̂
+  rank_deficient,     // rank(L̂) < 6
+  ill_conditioned,    // cond(L̂) above the bound
+  svd_not_converged,  // Jacobi sweeps exhausted (never seen for finite 6×6 input)
+};
+
+constexpr const char* to_string(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::ok: return "ok";
+    case ControlStatus::invalid_config: return "invalid gain or limits";
+    case ControlStatus::non_finite_input: return "non-finite error or interaction matrix";
+    case ControlStatus::rank_deficient: return "interaction matrix rank-deficient";
+    case ControlStatus::ill_conditioned: return "interaction matrix ill-conditioned";
+    case ControlStatus::svd_not_converged: return "SVD did not converge";
+  }
+  return "unknown";
+}
+
+template <typename S>
+struct ControlLawConfig {
+  AdaptiveGain<S> gain = AdaptiveGain<S>::constant(S(0.5));
+  VelocityLimits<S> limits{};
+  S max_condition_number = S(1e3);
+};
+
+template <typename S>
+struct ControlCommand {
+  ControlStatus status = ControlStatus::ok;
+  Twist<S> velocity = Twist<S>::Zero();  // camera twist (v, ω) in the camera frame, m/s and rad/s
+  S gain = S(0);
+  S condition_number = S(0);
+  int rank = 0;
+  S saturation_scale = S(1);
+};
+
+template <typename S>
+ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
+                                   const ControlLawConfig<S>& config) {
+  ControlCommand<S> out;
+  if (!config.gain.valid() || !config.limits.valid() || !(config.max_condition_number >= S(1))) {
+    out.status = ControlStatus::invalid_config;
+    return out;
+  }
+  if (!error.allFinite() || !interaction.allFinite()) {
+    out.status = ControlStatus::non_finite_input;
+    return out;
+  }
+  const PseudoInverse<S, kFeatureCount, 6> inverse = pseudo_inverse(interaction);
+  out.condition_number = inverse.condition_number;
+  out.rank = inverse.rank;
+  if (!inverse.converged) {
+    out.status = ControlStatus::svd_not_converged;
+  } else if (inverse.rank < 6) {
+    out.status = ControlStatus::rank_deficient;
+  } else if (!(inverse.condition_number <= config.max_condition_number)) {
+    out.status = ControlStatus::ill_conditioned;
+  }
+  if (out.status != ControlStatus::ok) return out;
+
+  out.gain = config.gain.value(error.cwiseAbs().maxCoeff());
+  const Twist<S> raw = -out.gain * (inverse.matrix * error);
+  const SaturatedTwist<S> limited = saturate_velocity(raw, config.limits);
+  out.velocity = limited.velocity;
+  out.saturation_scale = limited.scale;
+  return out;
+}
+
+}  // namespace vservo

@@ -1,0 +1,90 @@
+// Singular value decomposition A = U diag(σ) Vᵀ of a fixed-size matrix (rows >= cols) by one-sided
+// Jacobi rotations (Hestenes 1958; Demmel & Veselić, "Jacobi's method is more accurate than QR",
+// SIAM J. Matrix Anal. Appl. 13(4), 1992). Chosen for the firmware because it needs no heap, runs a
+// bounded number of sweeps whatever the input, is accurate for small singular values, and
+// works for any scalar type with +, ×, /, sqrt.
+//
+// Each rotation makes two columns of W = A V orthogonal; when a whole sweep finds every pair
+// orthogonal to working precision, the column norms of W are the singular values.
+#pragma once
+
+#include <cmath>
+#include <utility>
+
+#include <Eigen/Core>
+
+namespace vservo {
+
+template <typename S, int Rows, int Cols>
+struct SvdResult {
+  Eigen::Matrix<S, Rows, Cols> u;    // left singular vectors (columns), zero for σ = 0
+  Eigen::Matrix<S, Cols, 1> sigma;   // singular values, descending
+  Eigen::Matrix<S, Cols, Cols> v;    // right singular vectors (columns)
+  int sweeps = 0;
+  bool converged = false;
+};
+
+inline constexpr int kMaxJacobiSweeps = 30;
+
+template <typename S, int Rows, int Cols>
+SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
+  static_assert(Rows >= Cols, "one-sided Jacobi orthogonalises columns: needs rows >= cols");
+  using std::abs;
+  using std::sqrt;
+  const S eps = Eigen::NumTraits<S>::epsilon();
+  Eigen::Matrix<S, Rows, Cols> w = a;
+  Eigen::Matrix<S, Cols, Cols> v = Eigen::Matrix<S, Cols, Cols>::Identity();
+
+  SvdResult<S, Rows, Cols> out;
+  for (int sweep = 0; sweep < kMaxJacobiSweeps && !out.converged; ++sweep) {
+    bool rotated = false;
+    for (int p = 0; p < Cols - 1; ++p) {
+      for (int q = p + 1; q < Cols; ++q) {
+        const S alpha = w.col(p).squaredNorm();
+        const S beta = w.col(q).squaredNorm();
+        const S gamma = w.col(p).dot(w.col(q));
+        if (!(abs(gamma) > eps * sqrt(alpha * beta))) continue;
+        rotated = true;
+        const S zeta = (beta - alpha) / (S(2) * gamma);
+        const S t = (zeta >= S(0) ? S(1) : S(-1)) / (abs(zeta) + sqrt(S(1) + zeta * zeta));
+        const S c = S(1) / sqrt(S(1) + t * t);
+        const S s = c * t;
+        for (int r = 0; r < Rows; ++r) {
+          const S wp = w(r, p), wq = w(r, q);
+          w(r, p) = c * wp - s * wq;
+          w(r, q) = s * wp + c * wq;
+        }
+        for (int r = 0; r < Cols; ++r) {
+          const S vp = v(r, p), vq = v(r, q);
+          v(r, p) = c * vp - s * vq;
+          v(r, q) = s * vp + c * vq;
+        }
+      }
+    }
+    out.sweeps = sweep + 1;
+    out.converged = !rotated;
+  }
+
+  // Column norms are the singular values; order them by selection sort (Cols is tiny).
+  Eigen::Matrix<S, Cols, 1> sigma;
+  for (int k = 0; k < Cols; ++k) sigma(k) = w.col(k).norm();
+  for (int k = 0; k < Cols; ++k) {
+    int largest = k;
+    for (int j = k + 1; j < Cols; ++j) {
+      if (sigma(j) > sigma(largest)) largest = j;
+    }
+    if (largest != k) {
+      std::swap(sigma(k), sigma(largest));
+      w.col(k).swap(w.col(largest));
+      v.col(k).swap(v.col(largest));
+    }
+  }
+  out.sigma = sigma;
+  out.v = v;
+  for (int k = 0; k < Cols; ++k) {
+    out.u.col(k) = sigma(k) > S(0) ? Eigen::Matrix<S, Rows, 1>(w.col(k) / sigma(k)) : Eigen::Matrix<S, Rows, 1>::Zero();
+  }
+  return out;
+}
+
+}  // namespace vservo

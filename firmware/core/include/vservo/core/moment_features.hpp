@@ -1,0 +1,149 @@
+// Computing the decoupled feature vector s = (xn, yn, an, r1, r2, α) from a moment set
+// (feature_set.hpp has the definitions and the choices).
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "vservo/common/centred_moments.hpp"
+#include "vservo/common/jet.hpp"
+#include "vservo/common/moment_set.hpp"
+#include "vservo/core/feature_set.hpp"
+
+namespace vservo {
+
+template <typename S>
+bool all_finite(const MomentSet<S>& moments) {
+  using std::isfinite;
+  for (const S& v : moments.m) {
+    if (!isfinite(v)) return false;
+  }
+  return true;
+}
+
+// The checks every moment set passes before any feature is computed from it.
+template <typename S>
+FeatureStatus validate_moments(const MomentSet<S>& moments) {
+  if (!all_finite(moments)) return FeatureStatus::non_finite_input;
+  if (!(moments.m[0] > S(0))) return FeatureStatus::empty_region;
+  return FeatureStatus::ok;
+}
+
+template <typename T>
+auto values_of(const MomentArray<T>& a) {
+  using S = decltype(value_of(a[0]));
+  MomentArray<S> v{};
+  for (std::size_t k = 0; k < a.size(); ++k) v[k] = value_of(a[k]);
+  return v;
+}
+
+// Core of the feature computation, generic in T (scalar or Jet) so that the interaction matrix
+// comes from the very code that computes the features. Precondition: validate_moments passed.
+template <typename T, typename S>
+FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const FeatureConfig& config,
+                                const FeatureReference<S>& reference, std::array<T, kFeatureCount>& s) {
+  using std::isfinite;
+  using std::sqrt;
+  const T& m00 = m[0];
+  const MomentArray<T> mu_all = centred_moments(m, kMaxInteractionOrder);
+  const T spread = mu(mu_all, 2, 0) + mu(mu_all, 0, 2);
+  if (!(value_of(spread) > S(0))) return FeatureStatus::degenerate_spread;
+
+  // Normalised area and centre of gravity (Tahri & Chaumette 2005, eq. 34–36).
+  const T a = kind == MomentKind::dense ? m00 : spread;
+  const T an = reference.desired_depth * sqrt(reference.desired_area / a);
+  s[kXn] = an * (m[moment_index(1, 0)] / m00);
+  s[kYn] = an * (m[moment_index(0, 1)] / m00);
+  s[kAn] = an;
+
+  const Invariant chosen[2] = {config.first, config.second};
+  for (int k = 0; k < 2; ++k) {
+    const Ratio<T> r = invariant_ratio(chosen[k], mu_all, m00);
+    if (value_of(r.denominator) == S(0)) return FeatureStatus::vanishing_invariant;
+    s[static_cast<std::size_t>(kR1 + k)] = r.numerator / r.denominator;
+  }
+
+  const Ratio<T> anisotropy = invariant_ratio(Invariant::px, mu_all, m00);  // |μ20 − μ02 + 2iμ11|² / spread²
+  if (!(value_of(anisotropy.numerator) >
+        kMinAnisotropy<S> * kMinAnisotropy<S> * value_of(anisotropy.denominator))) {
+    return FeatureStatus::undefined_orientation;
+  }
+  T alpha = principal_axis_angle(mu_all);
+  if (config.alpha == AlphaMode::oriented) {
+    const OrientationSignature<S> signature = orientation_signature(values_of(mu_all), value_of(m00), value_of(alpha));
+    if (signature_dot(signature, reference.signature) < S(0)) alpha = alpha + kPi<S>;
+  }
+  s[kAlpha] = alpha;
+
+  for (const T& f : s) {
+    if (!isfinite(value_of(f))) return FeatureStatus::non_finite_features;
+  }
+  return FeatureStatus::ok;
+}
+
+template <typename S>
+struct FeatureEvaluation {
+  FeatureStatus status = FeatureStatus::ok;
+  FeatureVector<S> s = FeatureVector<S>::Zero();
+};
+
+// The features alone (no interaction matrix).
+template <typename S>
+FeatureEvaluation<S> compute_features(const MomentSet<S>& moments, const FeatureConfig& config,
+                                      const FeatureReference<S>& reference) {
+  FeatureEvaluation<S> out;
+  out.status = validate_moments(moments);
+  if (out.status != FeatureStatus::ok) return out;
+  std::array<S, kFeatureCount> s{};
+  out.status = evaluate_features(moments.m, moments.kind, config, reference, s);
+  if (out.status == FeatureStatus::ok) out.s = Eigen::Map<const FeatureVector<S>>(s.data());
+  return out;
+}
+
+template <typename S>
+struct ReferenceResult {
+  FeatureStatus status = FeatureStatus::ok;
+  FeatureReference<S> reference;
+};
+
+// The desired-pose constants from the desired moments and the desired depth Z* (the true one, or
+// the estimate the controller is given). For oriented α the desired signature is flipped so that its
+// largest component is positive: that fixes α* among α*, α* + π once and for all.
+template <typename S>
+ReferenceResult<S> make_feature_reference(const MomentSet<S>& desired, S desired_depth, const FeatureConfig& config) {
+  using std::abs;
+  using std::isfinite;
+  ReferenceResult<S> out;
+  out.status = validate_moments(desired);
+  if (out.status != FeatureStatus::ok) return out;
+  if (!isfinite(desired_depth) || !(desired_depth > S(0))) {
+    out.status = FeatureStatus::non_finite_input;
+    return out;
+  }
+  const MomentArray<S> mu_all = centred_moments(desired.m, kMaxInteractionOrder);
+  const S spread = mu(mu_all, 2, 0) + mu(mu_all, 0, 2);
+  if (!(spread > S(0))) {
+    out.status = FeatureStatus::degenerate_spread;
+    return out;
+  }
+  out.reference.desired_depth = desired_depth;
+  out.reference.desired_area = desired.kind == MomentKind::dense ? desired.m[0] : spread;
+  if (config.alpha == AlphaMode::oriented) {
+    OrientationSignature<S> signature = orientation_signature(mu_all, desired.m[0], principal_axis_angle(mu_all));
+    if (!(signature_norm(signature) > kMinSignature<S>)) {
+      out.status = FeatureStatus::ambiguous_orientation;
+      return out;
+    }
+    std::size_t largest = 0;
+    for (std::size_t k = 1; k < signature.size(); ++k) {
+      if (abs(signature[k]) > abs(signature[largest])) largest = k;
+    }
+    if (signature[largest] < S(0)) {
+      for (S& v : signature) v = -v;
+    }
+    out.reference.signature = signature;
+  }
+  return out;
+}
+
+}  // namespace vservo

@@ -1,0 +1,43 @@
+// Moore–Penrose pseudo-inverse A⁺ = V diag(1/σ_k) Uᵀ, keeping the singular values above a
+// relative tolerance (the others count as zero: the rank). Reports the condition number
+// σ_max/σ_min of A over all its singular values, which the supervisor uses to refuse a
+// near-singular interaction matrix rather than command huge velocities.
+#pragma once
+
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "vservo/core/jacobi_svd.hpp"
+
+namespace vservo {
+
+template <typename S, int Rows, int Cols>
+struct PseudoInverse {
+  Eigen::Matrix<S, Cols, Rows> matrix = Eigen::Matrix<S, Cols, Rows>::Zero();
+  int rank = 0;
+  S condition_number = std::numeric_limits<S>::infinity();
+  bool converged = false;
+};
+
+// Default tolerance: singular values below max(rows, cols) · ε · σ_max are zero (as in LAPACK's
+// and NumPy's pinv).
+template <typename S, int Rows, int Cols>
+PseudoInverse<S, Rows, Cols> pseudo_inverse(const Eigen::Matrix<S, Rows, Cols>& a,
+                                            S relative_tolerance = S(Rows > Cols ? Rows : Cols) *
+                                                                   Eigen::NumTraits<S>::epsilon()) {
+  const SvdResult<S, Rows, Cols> svd = jacobi_svd(a);
+  PseudoInverse<S, Rows, Cols> out;
+  out.converged = svd.converged;
+  const S largest = svd.sigma(0);
+  const S smallest = svd.sigma(Cols - 1);
+  if (smallest > S(0)) out.condition_number = largest / smallest;
+  for (int k = 0; k < Cols; ++k) {
+    if (!(svd.sigma(k) > relative_tolerance * largest)) break;  // descending: the rest are smaller
+    out.matrix += (svd.v.col(k) / svd.sigma(k)) * svd.u.col(k).transpose();
+    ++out.rank;
+  }
+  return out;
+}
+
+}  // namespace vservo

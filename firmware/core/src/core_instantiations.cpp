@@ -1,0 +1,34 @@
+// Explicit instantiations of the core for the scalar types the firmware ships with: every template
+// is compiled here under the firmware's flags (-Wdouble-promotion, -fno-exceptions, -fno-rtti), so
+// a float build that silently computes in double, or code that needs exceptions, fails the build.
+#include "vservo/core/control_law.hpp"
+#include "vservo/core/feature_error.hpp"
+#include "vservo/core/feature_interaction.hpp"
+#include "vservo/core/interaction_model.hpp"
+#include "vservo/core/moment_features.hpp"
+#include "vservo/common/point_moments.hpp"
+#include "vservo/common/polygon_moments.hpp"
+
+namespace vservo {
+
+#define VSERVO_INSTANTIATE_CORE(S)                                                                        \
+  template FeatureSample<S> compute_features_and_interaction<S>(const MomentSet<S>&, const Plane<S>&,     \
+                                                                const FeatureConfig&,                      \
+                                                                const FeatureReference<S>&);               \
+  template FeatureEvaluation<S> compute_features<S>(const MomentSet<S>&, const FeatureConfig&,            \
+                                                    const FeatureReference<S>&);                           \
+  template ReferenceResult<S> make_feature_reference<S>(const MomentSet<S>&, S, const FeatureConfig&);    \
+  template ControlCommand<S> compute_velocity<S>(const FeatureVector<S>&, const InteractionMatrix<S>&,    \
+                                                 const ControlLawConfig<S>&);                              \
+  template FeatureVector<S> feature_error<S>(const FeatureVector<S>&, const FeatureVector<S>&, AlphaMode); \
+  template InteractionMatrix<S> select_interaction<S>(InteractionModel, const InteractionMatrix<S>&,       \
+                                                      const InteractionMatrix<S>&);                        \
+  template MomentSet<S> point_moments<S>(const S*, const S*, std::size_t);                                \
+  template MomentSet<S> polygon_moments<S>(const S*, const S*, std::size_t);
+
+VSERVO_INSTANTIATE_CORE(double)
+VSERVO_INSTANTIATE_CORE(float)
+
+#undef VSERVO_INSTANTIATE_CORE
+
+}  // namespace vservo

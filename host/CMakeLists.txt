@@ -1,0 +1,9 @@
+# host/: the tracker side (OpenCV allowed): image moments, camera models, tools.
+add_library(vservo_host STATIC
+  src/camera_intrinsics.cpp)
+add_library(vservo::host ALIAS vservo_host)
+target_include_directories(vservo_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vservo_host PUBLIC vservo::core opencv_core opencv_imgproc opencv_imgcodecs)
+vservo_warnings(vservo_host)
+
+add_subdirectory(tools)

@@ -1,0 +1,91 @@
+#include "vservo/host/camera_intrinsics.hpp"
+
+#include <cmath>
+
+#include <opencv2/core/persistence.hpp>
+
+namespace vservo {
+
+bool CameraIntrinsics::has_distortion() const {
+  for (double k : distortion) {
+    if (k != 0.0) return true;
+  }
+  return false;
+}
+
+cv::Matx33d CameraIntrinsics::camera_matrix() const { return {px, 0.0, u0, 0.0, py, v0, 0.0, 0.0, 1.0}; }
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw CameraFileError(path + ": " + what);
+}
+
+int read_positive_int(const cv::FileStorage& fs, const std::string& path, const char* key) {
+  const cv::FileNode node = fs[key];
+  if (node.empty()) fail(path, std::string("missing field '") + key + "'");
+  if (!node.isInt()) fail(path, std::string("field '") + key + "' must be an integer");
+  const int value = static_cast<int>(node);
+  if (value <= 0) fail(path, std::string("field '") + key + "' must be positive");
+  return value;
+}
+
+cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const char* key) {
+  const cv::FileNode node = fs[key];
+  if (node.empty()) fail(path, std::string("missing field '") + key + "'");
+  cv::Mat m;
+  try {
+    node >> m;
+  } catch (const cv::Exception&) {
+    fail(path, std::string("field '") + key + "' is not an opencv-matrix");
+  }
+  if (m.empty()) fail(path, std::string("field '") + key + "' is not an opencv-matrix");
+  m.convertTo(m, CV_64F);
+  for (auto it = m.begin<double>(); it != m.end<double>(); ++it) {
+    if (!std::isfinite(*it)) fail(path, std::string("field '") + key + "' has a non-finite entry");
+  }
+  return m;
+}
+
+}  // namespace
+
+CameraIntrinsics load_camera_intrinsics(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(path, cv::FileStorage::READ)) fail(path, "cannot open camera file");
+  } catch (const cv::Exception& e) {
+    fail(path, "not a valid OpenCV YAML/XML file (" + std::string(e.err) + ")");
+  }
+  CameraIntrinsics camera;
+  camera.width = read_positive_int(fs, path, "image_width");
+  camera.height = read_positive_int(fs, path, "image_height");
+
+  const cv::Mat k = read_matrix(fs, path, "camera_matrix");
+  if (k.rows != 3 || k.cols != 3) fail(path, "field 'camera_matrix' must be 3x3");
+  camera.px = k.at<double>(0, 0);
+  camera.py = k.at<double>(1, 1);
+  camera.u0 = k.at<double>(0, 2);
+  camera.v0 = k.at<double>(1, 2);
+  if (!(camera.px > 0.0) || !(camera.py > 0.0)) fail(path, "field 'camera_matrix' must have positive focal lengths");
+  if (k.at<double>(0, 1) != 0.0) fail(path, "field 'camera_matrix' has a skew term, which vservo does not model");
+
+  const cv::Mat d = read_matrix(fs, path, "distortion_coefficients");
+  const int count = static_cast<int>(d.total());
+  if (count != 4 && count != 5 && count != 8) {
+    fail(path, "field 'distortion_coefficients' must have 4, 5 or 8 entries");
+  }
+  camera.distortion.assign(d.begin<double>(), d.end<double>());
+  return camera;
+}
+
+void save_camera_intrinsics(const CameraIntrinsics& camera, const std::string& path) {
+  cv::FileStorage fs(path, cv::FileStorage::WRITE);
+  if (!fs.isOpened()) throw CameraFileError(path + ": cannot write camera file");
+  fs << "image_width" << camera.width << "image_height" << camera.height;
+  fs << "camera_matrix" << cv::Mat(camera.camera_matrix());
+  std::vector<double> d = camera.distortion;
+  if (d.empty()) d.assign(5, 0.0);
+  fs << "distortion_coefficients" << cv::Mat(d).reshape(1, 1);
+}
+
+}  // namespace vservo

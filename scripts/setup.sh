@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package vservo needs to build, run and test.
+# Idempotent and non-interactive; run as root (or through sudo) on a fresh machine.
+set -euo pipefail
+
+packages=(
+  # build
+  build-essential cmake ninja-build pkg-config git
+  # libraries: Eigen (fixed-size, everywhere), OpenCV (host and sim only), Catch2 v2 (tests)
+  libeigen3-dev libopencv-dev catch2
+  # tools used by tests and docs
+  python3 python3-matplotlib
+)
+
+if [ "$(id -u)" -ne 0 ]; then
+  exec sudo --preserve-env=DEBIAN_FRONTEND "$0" "$@"
+fi
+
+export DEBIAN_FRONTEND=noninteractive
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,23 @@
+# tests/: one Catch2 executable per test file, each test case registered with CTest under its name
+# and labelled (unit: fast, in-process; later labels: sil, hil, target).
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(vservo_catch_main OBJECT support/catch_main.cpp)
+target_link_libraries(vservo_catch_main PUBLIC Catch2::Catch2)
+
+add_library(vservo_test_support INTERFACE)
+target_include_directories(vservo_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(vservo_test_support INTERFACE vservo::core Catch2::Catch2)
+
+# vservo_add_test(NAME source.cpp LABEL label [LIBS lib...])
+function(vservo_add_test name source)
+  cmake_parse_arguments(arg "" "LABEL" "LIBS" ${ARGN})
+  add_executable(${name} ${source} $<TARGET_OBJECTS:vservo_catch_main>)
+  target_link_libraries(${name} PRIVATE vservo_test_support Catch2::Catch2 ${arg_LIBS})
+  vservo_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${arg_LABEL})
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(bench)
