@@ -5,6 +5,7 @@
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/feature_interaction.hpp"
 #include "vservo/core/interaction_model.hpp"
+#include "vservo/core/invariant_selection.hpp"
 #include "vservo/core/moment_features.hpp"
 #include "vservo/common/point_moments.hpp"
 #include "vservo/common/polygon_moments.hpp"
@@ -23,6 +24,7 @@ namespace vservo {
   template FeatureVector<S> feature_error<S>(const FeatureVector<S>&, const FeatureVector<S>&, AlphaMode); \
   template InteractionMatrix<S> select_interaction<S>(InteractionModel, const InteractionMatrix<S>&,       \
                                                       const InteractionMatrix<S>&);                        \
+  template InvariantSelection<S> select_invariants<S>(const MomentSet<S>&, const Plane<S>&, S, ObjectSymmetry); \
   template MomentSet<S> point_moments<S>(const S*, const S*, std::size_t);                                \
   template MomentSet<S> polygon_moments<S>(const S*, const S*, std::size_t);
 

@@ -44,28 +44,29 @@ Eigen::Matrix<S, 3, 3> rotation_exp(const Eigen::Matrix<S, 3, 1>& theta_u) {
   return Eigen::Matrix<S, 3, 3>::Identity() + sinc * k + cosc * k * k;
 }
 
-// θu of a rotation matrix (log map of SO(3)), θ in [0, π]. Near θ = π the axis comes from the
-// diagonal, where the antisymmetric part vanishes.
+// θu of a rotation matrix (log map of SO(3)), θ in [0, π]. Below π/2 the axis comes from the
+// antisymmetric part (R − Rᵀ)/2 = sinθ [u]×; above it, where sinθ loses precision, from the
+// symmetric part (R + Rᵀ)/2 = cosθ I + (1 − cosθ) uuᵀ, its sign from the antisymmetric part.
 template <typename S>
 Eigen::Matrix<S, 3, 1> theta_u(const Eigen::Matrix<S, 3, 3>& r) {
-  using std::acos;
   using std::atan2;
   using std::sqrt;
-  const Eigen::Matrix<S, 3, 1> w(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
-  const S sin2 = w.norm();               // 2 sin θ
-  const S cos2 = r.trace() - S(1);       // 2 cos θ
+  const Eigen::Matrix<S, 3, 1> w(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));  // 2 sinθ u
+  const S sin2 = w.norm();
+  const S cos2 = r.trace() - S(1);  // 2 cosθ
   const S theta = atan2(sin2, cos2);
   if (theta < S(1e-3)) {
     return (S(0.5) + theta * theta / S(12)) * w;  // θ / (2 sin θ) ≈ 1/2 + θ²/12
   }
-  if (theta < S(3.1)) return (theta / sin2) * w;
-  // θ near π: R ≈ 2uuᵀ − I, take the largest diagonal entry for the axis, sign from w.
+  if (cos2 > S(0)) return (theta / sin2) * w;
+  const S cos_theta = cos2 / S(2);
+  const Eigen::Matrix<S, 3, 3> uut =
+      (S(0.5) * (r + r.transpose()) - cos_theta * Eigen::Matrix<S, 3, 3>::Identity()) / (S(1) - cos_theta);
   int k = 0;
-  r.diagonal().maxCoeff(&k);
-  Eigen::Matrix<S, 3, 1> u = (r.col(k) + Eigen::Matrix<S, 3, 3>::Identity().col(k)) /
-                             sqrt(S(2) * (S(1) + r(k, k)));
+  uut.diagonal().maxCoeff(&k);
+  Eigen::Matrix<S, 3, 1> u = uut.col(k) / sqrt(uut(k, k));
   if (u.dot(w) < S(0)) u = -u;
-  return theta * u.normalized();
+  return theta * u;
 }
 
 // exp of a twist ξ = (v, ω): R = exp([ω]×), t = V v with V = I + (1 − cosθ)/θ² [ω]× + (θ − sinθ)/θ³ [ω]×².

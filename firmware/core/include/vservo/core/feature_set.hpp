@@ -39,9 +39,10 @@ struct FeatureConfig {
   Invariant second = Invariant::c6;
   AlphaMode alpha = AlphaMode::oriented;
 
-  // The documented defaults (docs/math.md, "Choosing the invariants"):
-  //  - non-symmetric objects: c4, c6 (third order, rotation invariant) with oriented α — the
-  //    best-conditioned rotation-invariant pair on the test objects;
+  // Fixed defaults per object kind (docs/math.md, "Choosing the invariants"); for a given object,
+  // select_invariants (invariant_selection.hpp) finds the best-conditioned pair instead:
+  //  - non-symmetric objects: c4, c6 (third order, rotation invariant, the pair ViSP's examples use
+  //    for point sets) with oriented α;
   //  - centro-symmetric objects: s_x, s_y (the only choice whose ω_x, ω_y rows do not vanish at
   //    the desired pose) with α mod π.
   static constexpr FeatureConfig for_object(ObjectSymmetry symmetry) {

@@ -35,6 +35,10 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
   Eigen::Matrix<S, Rows, Cols> w = a;
   Eigen::Matrix<S, Cols, Cols> v = Eigen::Matrix<S, Cols, Cols>::Identity();
 
+  // Columns whose norm has fallen below ε·‖A‖ are zero to working precision: rotating them
+  // against others only stirs rounding noise (and would never stop).
+  const S negligible = eps * eps * a.squaredNorm();
+
   SvdResult<S, Rows, Cols> out;
   for (int sweep = 0; sweep < kMaxJacobiSweeps && !out.converged; ++sweep) {
     bool rotated = false;
@@ -43,6 +47,7 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
         const S alpha = w.col(p).squaredNorm();
         const S beta = w.col(q).squaredNorm();
         const S gamma = w.col(p).dot(w.col(q));
+        if (!(alpha > negligible && beta > negligible)) continue;
         if (!(abs(gamma) > eps * sqrt(alpha * beta))) continue;
         rotated = true;
         const S zeta = (beta - alpha) / (S(2) * gamma);

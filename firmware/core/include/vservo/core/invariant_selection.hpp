@@ -1,0 +1,63 @@
+// Choosing the two invariants for a given object (paper §2.1: "the combinations of moments have
+// been chosen to minimise the non-linearities"; REFERENCE: choose per object by the conditioning
+// of L at the desired pose). No fixed pair is good for every shape — on vservo's test objects the
+// best pair has cond(L*) between 3 and 15 while the same pair elsewhere exceeds 100 (docs/math.md)
+// — so vservo picks, once, from the desired moments: the pair of rotation invariants whose L*
+// has the smallest condition number. Centro-symmetric objects have one sensible choice, s_x, s_y.
+#pragma once
+
+#include "vservo/core/feature_interaction.hpp"
+#include "vservo/core/pseudo_inverse.hpp"
+
+namespace vservo {
+
+template <typename S>
+struct InvariantSelection {
+  FeatureStatus status = FeatureStatus::vanishing_invariant;  // until a usable pair is found
+  FeatureConfig config{};
+  S condition_number = S(0);  // of L* with that pair
+};
+
+// Rotation-invariant candidates (s_x, s_y turn with the image and would couple ω_z back in).
+inline constexpr Invariant kRotationInvariants[] = {Invariant::c1, Invariant::c2, Invariant::c3, Invariant::c4,
+                                                   Invariant::c5, Invariant::c6, Invariant::c7, Invariant::c8,
+                                                   Invariant::c9, Invariant::c10, Invariant::px, Invariant::py};
+
+// L* is evaluated at the desired moments for the desired plane (the true one if known, else the
+// fronto-parallel plane at Z*). Bounded: 66 pairs, each one feature evaluation and one 6×6 SVD.
+template <typename S>
+InvariantSelection<S> select_invariants(const MomentSet<S>& desired, const Plane<S>& desired_plane, S desired_depth,
+                                        ObjectSymmetry symmetry) {
+  InvariantSelection<S> best;
+  if (symmetry == ObjectSymmetry::centro_symmetric) {
+    best.config = FeatureConfig::for_object(symmetry);
+    const auto ref = make_feature_reference(desired, desired_depth, best.config);
+    best.status = ref.status;
+    if (ref.status != FeatureStatus::ok) return best;
+    const auto sample = compute_features_and_interaction(desired, desired_plane, best.config, ref.reference);
+    best.status = sample.status;
+    if (sample.status == FeatureStatus::ok) best.condition_number = pseudo_inverse(sample.interaction).condition_number;
+    return best;
+  }
+  constexpr int kCandidates = sizeof(kRotationInvariants) / sizeof(kRotationInvariants[0]);
+  const FeatureConfig probe{Invariant::c1, Invariant::c2, AlphaMode::oriented};
+  const auto ref = make_feature_reference(desired, desired_depth, probe);
+  if (ref.status != FeatureStatus::ok) {
+    best.status = ref.status;
+    return best;
+  }
+  for (int p = 0; p < kCandidates; ++p) {
+    for (int q = p + 1; q < kCandidates; ++q) {
+      const FeatureConfig config{kRotationInvariants[p], kRotationInvariants[q], AlphaMode::oriented};
+      const auto sample = compute_features_and_interaction(desired, desired_plane, config, ref.reference);
+      if (sample.status != FeatureStatus::ok) continue;
+      const S condition = pseudo_inverse(sample.interaction).condition_number;
+      if (best.status != FeatureStatus::ok || condition < best.condition_number) {
+        best = {FeatureStatus::ok, config, condition};
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace vservo

@@ -1,0 +1,93 @@
+// The bounded one-sided Jacobi SVD and the pseudo-inverse, for double and float: reconstruction,
+// orthogonality, agreement with Eigen's JacobiSVD, rank and condition number of rank-deficient
+// and ill-conditioned matrices, Moore–Penrose identities. Tolerances are multiples of the scalar's ε.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include <Eigen/SVD>
+
+#include "vservo/core/pseudo_inverse.hpp"
+
+using namespace vservo;
+
+namespace {
+
+template <typename S>
+Eigen::Matrix<S, 6, 6> random_matrix(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Matrix<S, 6, 6> a;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) a(r, c) = static_cast<S>(u(rng));
+  return a;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("jacobi_svd_reconstructs_and_orthogonalises", "[svd]", double, float) {
+  using S = TestType;
+  const S eps = Eigen::NumTraits<S>::epsilon();
+  std::mt19937 rng(41);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Matrix<S, 6, 6> a = random_matrix<S>(rng);
+    const auto svd = jacobi_svd(a);
+    CHECK(svd.converged);
+    CHECK(svd.sweeps <= 10);
+    const Eigen::Matrix<S, 6, 6> rebuilt = svd.u * svd.sigma.asDiagonal() * svd.v.transpose();
+    CHECK((rebuilt - a).cwiseAbs().maxCoeff() < S(50) * eps * svd.sigma(0));
+    CHECK((svd.u.transpose() * svd.u - Eigen::Matrix<S, 6, 6>::Identity()).cwiseAbs().maxCoeff() < S(50) * eps);
+    CHECK((svd.v.transpose() * svd.v - Eigen::Matrix<S, 6, 6>::Identity()).cwiseAbs().maxCoeff() < S(50) * eps);
+    for (int k = 0; k + 1 < 6; ++k) CHECK(svd.sigma(k) >= svd.sigma(k + 1));
+    const Eigen::JacobiSVD<Eigen::Matrix<S, 6, 6>> eigen_svd(a);
+    CHECK((svd.sigma - eigen_svd.singularValues()).cwiseAbs().maxCoeff() < S(50) * eps * svd.sigma(0));
+  }
+}
+
+TEMPLATE_TEST_CASE("pseudo_inverse_satisfies_moore_penrose_identities_at_every_rank", "[svd]", double, float) {
+  using S = TestType;
+  const S eps = Eigen::NumTraits<S>::epsilon();
+  std::mt19937 rng(43);
+  for (int rank = 1; rank <= 6; ++rank) {
+    // A = B C with B 6×rank, C rank×6: rank exactly `rank`.
+    Eigen::Matrix<S, 6, 6> b = random_matrix<S>(rng), c = random_matrix<S>(rng);
+    b.rightCols(6 - rank).setZero();
+    const Eigen::Matrix<S, 6, 6> a = b * c;
+    const auto p = pseudo_inverse(a);
+    INFO("rank " << rank);
+    CHECK(p.converged);
+    CHECK(p.rank == rank);
+    if (rank < 6) CHECK(p.condition_number > S(1) / (S(100) * eps));
+    const S scale = a.cwiseAbs().maxCoeff();
+    CHECK((a * p.matrix * a - a).cwiseAbs().maxCoeff() < S(1000) * eps * scale);
+    CHECK((p.matrix * a * p.matrix - p.matrix).cwiseAbs().maxCoeff() < S(1000) * eps * p.matrix.cwiseAbs().maxCoeff());
+    const Eigen::Matrix<S, 6, 6> ap = a * p.matrix, pa = p.matrix * a;
+    CHECK((ap - ap.transpose()).cwiseAbs().maxCoeff() < S(1000) * eps);
+    CHECK((pa - pa.transpose()).cwiseAbs().maxCoeff() < S(1000) * eps);
+  }
+}
+
+TEST_CASE("condition_number_of_a_diagonal_matrix_is_the_ratio_of_its_extremes", "[svd]") {
+  Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
+  a.diagonal() << 3.0, -0.5, 2.0, 1.0, 0.25, 7.0;
+  const auto p = pseudo_inverse(a);
+  CHECK(p.rank == 6);
+  CHECK(p.condition_number == Approx(28.0));
+  CHECK((p.matrix * a - Eigen::Matrix<double, 6, 6>::Identity()).cwiseAbs().maxCoeff() < 1e-15);
+}
+
+TEST_CASE("pseudo_inverse_of_zero_has_rank_zero", "[svd]") {
+  const auto p = pseudo_inverse(Eigen::Matrix<double, 6, 6>::Zero().eval());
+  CHECK(p.rank == 0);
+  CHECK(p.matrix.isZero());
+  CHECK(std::isinf(p.condition_number));
+}
+
+TEST_CASE("jacobi_svd_handles_tall_matrices", "[svd]") {
+  std::mt19937 rng(47);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Matrix<double, 9, 4> a;
+  for (int r = 0; r < 9; ++r)
+    for (int c = 0; c < 4; ++c) a(r, c) = u(rng);
+  const auto svd = jacobi_svd(a);
+  CHECK((svd.u * svd.sigma.asDiagonal() * svd.v.transpose() - a).cwiseAbs().maxCoeff() < 1e-13);
+}
