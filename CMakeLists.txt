@@ -42,7 +42,7 @@ add_subdirectory(common)
 add_subdirectory(firmware)
 
 if(VSERVO_BUILD_HOST)
-  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
   add_subdirectory(host)
   add_subdirectory(sim)
   enable_testing()

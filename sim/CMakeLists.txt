@@ -1,1 +1,11 @@
-# sim
+# sim/: what the simulated world needs — planar objects, rendering; the arm comes with issue 4.
+add_library(vservo_sim STATIC
+  src/polygon_rasterizer.cpp)
+add_library(vservo::sim ALIAS vservo_sim)
+target_include_directories(vservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vservo_sim PUBLIC vservo::common Eigen3::Eigen opencv_core)
+vservo_warnings(vservo_sim)
+
+add_executable(vs-make-sample tools/vs_make_sample.cpp)
+target_link_libraries(vs-make-sample PRIVATE vservo::sim vservo::host opencv_imgcodecs)
+vservo_warnings(vs-make-sample)

@@ -7,7 +7,8 @@ add_library(vservo_catch_main OBJECT support/catch_main.cpp)
 target_link_libraries(vservo_catch_main PUBLIC Catch2::Catch2)
 
 add_library(vservo_test_support INTERFACE)
-target_include_directories(vservo_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_include_directories(vservo_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support
+  ${PROJECT_SOURCE_DIR}/sim/include)
 target_link_libraries(vservo_test_support INTERFACE vservo::core Catch2::Catch2)
 
 # vservo_add_test(NAME source.cpp LABEL label [LIBS lib...])

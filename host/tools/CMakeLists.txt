@@ -1,1 +1,3 @@
-
+add_executable(vs-moments vs_moments.cpp)
+target_link_libraries(vs-moments PRIVATE vservo::host)
+vservo_warnings(vs-moments)

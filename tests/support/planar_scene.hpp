@@ -14,6 +14,7 @@
 #include "vservo/common/polygon_moments.hpp"
 #include "vservo/common/se3.hpp"
 #include "vservo/core/plane.hpp"
+#include "vservo/sim/planar_shapes.hpp"
 
 namespace vservo::test {
 
@@ -66,12 +67,7 @@ inline Pose<double> camera_pose(double depth, const Eigen::Vector3d& tilt = Eige
   return cMo;
 }
 
-// A non-symmetric object of complex shape, about 20 cm across (paper §2.2.1 uses a "whale"-like
-// cut-out): non-convex, no symmetry axis, clear third-order signature.
-inline std::vector<Eigen::Vector2d> complex_shape() {
-  return {{-0.10, -0.03}, {-0.04, -0.06}, {0.02, -0.05}, {0.07, -0.08}, {0.11, -0.04},
-          {0.08, 0.00},   {0.10, 0.05},   {0.03, 0.04},  {-0.01, 0.07}, {-0.06, 0.03}};
-}
+inline std::vector<Eigen::Vector2d> complex_shape() { return sim::complex_shape(); }
 
 inline std::vector<Eigen::Vector2d> rectangle(double half_width, double half_height) {
   return {{-half_width, -half_height}, {half_width, -half_height}, {half_width, half_height}, {-half_width, half_height}};

@@ -2,5 +2,16 @@
 vservo_add_test(moment_set_test moment_set_test.cpp LABEL unit)
 vservo_add_test(polygon_moments_test polygon_moments_test.cpp LABEL unit)
 vservo_add_test(point_moments_test point_moments_test.cpp LABEL unit)
+vservo_add_test(moment_interaction_test moment_interaction_test.cpp LABEL unit)
+vservo_add_test(feature_interaction_test feature_interaction_test.cpp LABEL unit)
+vservo_add_test(invariant_test invariant_test.cpp LABEL unit)
+vservo_add_test(orientation_test orientation_test.cpp LABEL unit)
+vservo_add_test(desired_interaction_test desired_interaction_test.cpp LABEL unit)
+vservo_add_test(jacobi_svd_test jacobi_svd_test.cpp LABEL unit)
+vservo_add_test(control_law_test control_law_test.cpp LABEL unit)
+vservo_add_test(se3_test se3_test.cpp LABEL unit)
 
 # ... and of host/ (OpenCV).
+vservo_add_test(dense_moments_test dense_moments_test.cpp LABEL unit LIBS vservo::host)
+vservo_add_test(image_features_test image_features_test.cpp LABEL unit LIBS vservo::host vservo::sim)
+vservo_add_test(camera_intrinsics_test camera_intrinsics_test.cpp LABEL unit LIBS vservo::host)

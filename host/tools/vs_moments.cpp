@@ -1,0 +1,229 @@
+// vs-moments: image moments, decoupled moment features and their interaction matrix for one image
+// (dense moments of the binarised object) or one set of tracked points (discrete moments), as one
+// JSON object on stdout. Errors: one line on stderr, exit status 1 (bad data) or 2 (bad usage).
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "vservo/common/centred_moments.hpp"
+#include "vservo/core/invariant_selection.hpp"
+#include "vservo/host/camera_intrinsics.hpp"
+#include "vservo/host/image_moments.hpp"
+#include "vservo/host/json_writer.hpp"
+#include "vservo/host/point_file.hpp"
+
+namespace {
+
+using namespace vservo;
+
+constexpr const char* kUsage = R"(usage: vs-moments [IMAGE] --camera CAMERA.yaml [options]
+
+Moments up to order 6, the decoupled features (xn, yn, an, two invariants, alpha) and their
+interaction matrix for the object in IMAGE (binarised; dense moments) or for the points of
+--points (discrete moments; IMAGE may then be omitted). Prints one JSON object.
+
+options:
+  --camera FILE          OpenCV calibration YAML (camera_matrix, distortion_coefficients,
+                         image_width, image_height); required
+  --threshold N|otsu     binarisation threshold, 0..255, or Otsu's method (default: otsu)
+  --dark-object          the object is darker than the background (default: brighter)
+  --points FILE          tracked points, one 'u v' pixel pair a line: discrete moments
+  --desired-depth Z      Z* in metres (default 0.5)
+  --desired-area A       a* (default: the current a, so an = Z*)
+  --plane A,B,C          object plane 1/Z = Ax + By + C (default 0,0,1/Z*)
+  --symmetric            centro-symmetric object: invariants sx, sy and alpha mod pi
+  --invariants auto|P,Q  the two invariants (c1..c10, sx, sy, px, py); auto (default) picks the
+                         pair with the best-conditioned interaction matrix for this object
+  -h, --help             this text
+)";
+
+struct Options {
+  std::string image;
+  std::string camera;
+  std::string points;
+  std::optional<int> threshold;  // empty: Otsu
+  bool dark = false;
+  double desired_depth = 0.5;
+  std::optional<double> desired_area;
+  std::optional<Plane<double>> plane;
+  bool symmetric = false;
+  std::optional<FeatureConfig> invariants;  // empty: auto
+};
+
+struct UsageError {
+  std::string message;
+};
+
+double parse_number(const std::string& text, const char* option) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
+    throw UsageError{std::string(option) + ": not a number: '" + text + "'"};
+  }
+  return value;
+}
+
+std::optional<Invariant> invariant_by_name(const std::string& name) {
+  for (int k = 0; k < kInvariantCount; ++k) {
+    if (name == invariant_name(static_cast<Invariant>(k))) return static_cast<Invariant>(k);
+  }
+  return std::nullopt;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  auto next = [&](int& k, const char* option) -> std::string {
+    if (k + 1 >= argc) throw UsageError{std::string(option) + " needs a value"};
+    return argv[++k];
+  };
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if (arg == "-h" || arg == "--help") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else if (arg == "--camera") {
+      o.camera = next(k, "--camera");
+    } else if (arg == "--points") {
+      o.points = next(k, "--points");
+    } else if (arg == "--threshold") {
+      const std::string t = next(k, "--threshold");
+      if (t != "otsu") {
+        const double value = parse_number(t, "--threshold");
+        if (value < 0 || value > 255 || value != static_cast<int>(value)) {
+          throw UsageError{"--threshold: expected an integer 0..255 or 'otsu', got '" + t + "'"};
+        }
+        o.threshold = static_cast<int>(value);
+      }
+    } else if (arg == "--dark-object") {
+      o.dark = true;
+    } else if (arg == "--desired-depth") {
+      o.desired_depth = parse_number(next(k, "--desired-depth"), "--desired-depth");
+      if (!(o.desired_depth > 0)) throw UsageError{"--desired-depth must be positive"};
+    } else if (arg == "--desired-area") {
+      o.desired_area = parse_number(next(k, "--desired-area"), "--desired-area");
+      if (!(*o.desired_area > 0)) throw UsageError{"--desired-area must be positive"};
+    } else if (arg == "--plane") {
+      std::stringstream fields(next(k, "--plane"));
+      std::string a, b, c, extra;
+      if (!std::getline(fields, a, ',') || !std::getline(fields, b, ',') || !std::getline(fields, c, ',') ||
+          std::getline(fields, extra, ',')) {
+        throw UsageError{"--plane: expected A,B,C"};
+      }
+      o.plane = Plane<double>{parse_number(a, "--plane"), parse_number(b, "--plane"), parse_number(c, "--plane")};
+    } else if (arg == "--symmetric") {
+      o.symmetric = true;
+    } else if (arg == "--invariants") {
+      const std::string v = next(k, "--invariants");
+      if (v != "auto") {
+        const auto comma = v.find(',');
+        const auto p = invariant_by_name(v.substr(0, comma));
+        const auto q = comma == std::string::npos ? std::nullopt : invariant_by_name(v.substr(comma + 1));
+        if (!p || !q || *p == *q) throw UsageError{"--invariants: expected auto or two different names of c1..c10, sx, sy, px, py"};
+        o.invariants = FeatureConfig{*p, *q, AlphaMode::oriented};
+      }
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw UsageError{"unknown option '" + arg + "'"};
+    } else if (o.image.empty()) {
+      o.image = arg;
+    } else {
+      throw UsageError{"unexpected argument '" + arg + "'"};
+    }
+  }
+  if (o.camera.empty()) throw UsageError{"--camera is required"};
+  if (o.image.empty() && o.points.empty()) throw UsageError{"give an IMAGE or --points"};
+  return o;
+}
+
+struct DataError {
+  std::string message;
+};
+
+MomentSet<double> measure(const Options& o, const CameraIntrinsics& camera) {
+  if (!o.points.empty()) return pixel_point_moments(load_pixel_points(o.points), camera);
+  const cv::Mat gray = cv::imread(o.image, cv::IMREAD_GRAYSCALE);
+  if (gray.empty()) throw DataError{o.image + ": cannot read image"};
+  if (gray.cols != camera.width || gray.rows != camera.height) {
+    throw DataError{o.image + ": image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
+                    " but the camera file says " + std::to_string(camera.width) + "x" + std::to_string(camera.height)};
+  }
+  const Binarization b{o.threshold ? *o.threshold : otsu_threshold(gray), o.dark ? ObjectPolarity::dark : ObjectPolarity::bright};
+  const MomentSet<double> m = image_dense_moments(gray, camera, b);
+  if (!(m.m[0] > 0)) throw DataError{o.image + ": no object pixels after binarisation (threshold " + std::to_string(b.threshold) + ")"};
+  return m;
+}
+
+void write_moments(JsonWriter& json, const char* name, const char* prefix, const MomentArray<double>& values, int order) {
+  json.key(name).begin_object();
+  for_each_moment(order, [&](int i, int j, int index) {
+    if (std::string(prefix) == "mu" && i + j == 1) return;  // μ10 = μ01 = 0 by definition
+    json.key(std::string(prefix) + std::to_string(i) + std::to_string(j)).value(values[static_cast<std::size_t>(index)]);
+  });
+  json.end_object();
+}
+
+int run(const Options& o) {
+  const CameraIntrinsics camera = load_camera_intrinsics(o.camera);
+  const MomentSet<double> m = measure(o, camera);
+  if (const FeatureStatus s = validate_moments(m); s != FeatureStatus::ok) throw DataError{std::string("moments: ") + to_string(s)};
+
+  const Plane<double> plane = o.plane ? *o.plane : Plane<double>::fronto_parallel(o.desired_depth);
+  const ObjectSymmetry symmetry = o.symmetric ? ObjectSymmetry::centro_symmetric : ObjectSymmetry::non_symmetric;
+  FeatureConfig config = FeatureConfig::for_object(symmetry);
+  if (o.invariants) {
+    config.first = o.invariants->first;
+    config.second = o.invariants->second;
+  } else {
+    const auto choice = select_invariants(m, plane, o.desired_depth, symmetry);
+    if (choice.status != FeatureStatus::ok) throw DataError{std::string("features: ") + to_string(choice.status)};
+    config = choice.config;
+  }
+  auto ref = make_feature_reference(m, o.desired_depth, config);
+  if (ref.status != FeatureStatus::ok) throw DataError{std::string("features: ") + to_string(ref.status)};
+  if (o.desired_area) ref.reference.desired_area = *o.desired_area;
+  const FeatureSample<double> sample = compute_features_and_interaction(m, plane, config, ref.reference);
+  if (sample.status != FeatureStatus::ok) throw DataError{std::string("features: ") + to_string(sample.status)};
+
+  JsonWriter json(std::cout);
+  json.begin_object();
+  json.key("kind").value(m.kind == MomentKind::dense ? "dense" : "discrete");
+  write_moments(json, "moments", "m", m.m, kMaxMomentOrder);
+  write_moments(json, "centered", "mu", centred_moments(m.m, kMaxMomentOrder), kMaxMomentOrder);
+  const char* names[kFeatureCount] = {"xn", "yn", "an", invariant_name(config.first), invariant_name(config.second), "alpha"};
+  json.key("features").begin_object();
+  for (int k = 0; k < kFeatureCount; ++k) json.key(names[k]).value(sample.s(k));
+  json.end_object();
+  json.key("alpha_mode").value(config.alpha == AlphaMode::oriented ? "oriented" : "principal_axis");
+  json.key("interaction_matrix").begin_array();
+  for (int r = 0; r < kFeatureCount; ++r) {
+    json.begin_array();
+    for (int c = 0; c < 6; ++c) json.value(sample.interaction(r, c));
+    json.end_array();
+  }
+  json.end_array();
+  json.key("condition_number").value(pseudo_inverse(sample.interaction).condition_number);
+  json.end_object();
+  std::cout << '\n';
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(parse(argc, argv));
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "vs-moments: %s (see --help)\n", e.message.c_str());
+    return 2;
+  } catch (const DataError& e) {
+    std::fprintf(stderr, "vs-moments: %s\n", e.message.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vs-moments: %s\n", e.what());
+  }
+  return 1;
+}

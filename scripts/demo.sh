@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The main job: set up a fresh Debian 12 machine, build, and run vs-moments on the sample scene
+# (the complex planar object of paper §2.2.1). Run as root (or it asks sudo for the setup).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup.sh
+./scripts/build.sh release
+mkdir -p build/sample
+./build/bin/vs-make-sample build/sample
+echo "== vs-moments build/sample/object.png --camera build/sample/camera.yaml"
+./build/bin/vs-moments build/sample/object.png --camera build/sample/camera.yaml | tee build/sample/object.json
+echo "== written to build/sample/object.json"

@@ -1,0 +1,92 @@
+// Camera files as OpenCV's calibration sample writes them; every bad or missing field gives an
+// error that names it.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+#include "vservo/host/camera_intrinsics.hpp"
+
+using namespace vservo;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/vservo_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kGood = R"(%YAML:1.0
+---
+image_width: 640
+image_height: 480
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 612.5, 0., 321.25, 0., 610.0, 238.75, 0., 0., 1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 5
+   cols: 1
+   dt: d
+   data: [ -0.1, 0.02, 0., 0., 0. ]
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("camera_file_from_opencv_calibration_loads", "[host][camera]") {
+  const CameraIntrinsics c = load_camera_intrinsics(write_file("good.yaml", kGood));
+  CHECK(c.px == 612.5);
+  CHECK(c.py == 610.0);
+  CHECK(c.u0 == 321.25);
+  CHECK(c.v0 == 238.75);
+  CHECK(c.width == 640);
+  CHECK(c.height == 480);
+  CHECK(c.has_distortion());
+  CHECK(c.normalised_x(321.25 + 612.5) == Approx(1.0));
+}
+
+TEST_CASE("camera_file_round_trips_through_save", "[host][camera]") {
+  CameraIntrinsics c;
+  c.px = 800.0;
+  c.v0 = 200.0;
+  const std::string path = write_file("saved.yaml", "");
+  save_camera_intrinsics(c, path);
+  const CameraIntrinsics back = load_camera_intrinsics(path);
+  CHECK(back.px == 800.0);
+  CHECK(back.v0 == 200.0);
+  CHECK_FALSE(back.has_distortion());
+}
+
+TEST_CASE("camera_file_errors_name_the_field", "[host][camera]") {
+  struct Case {
+    std::string text;
+    std::string field;
+  };
+  const Case cases[] = {
+      {replace(kGood, "image_width: 640\n", ""), "image_width"},
+      {replace(kGood, "image_height: 480", "image_height: -3"), "image_height"},
+      {replace(kGood, "image_height: 480", "image_height: abc"), "image_height"},
+      {replace(kGood, "camera_matrix:", "camera_matrixx:"), "camera_matrix"},
+      {replace(kGood, "612.5, 0., 321.25", "-612.5, 0., 321.25"), "camera_matrix"},
+      {replace(kGood, "rows: 5", "rows: 6"), "distortion_coefficients"},
+      {replace(kGood, "distortion_coefficients:", "distortion:"), "distortion_coefficients"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.field);
+    try {
+      load_camera_intrinsics(write_file("bad.yaml", c.text));
+      FAIL("accepted a bad camera file");
+    } catch (const CameraFileError& e) {
+      CHECK_THAT(e.what(), Catch::Matchers::Contains(c.field));
+    }
+  }
+  CHECK_THROWS_AS(load_camera_intrinsics("/nonexistent/camera.yaml"), CameraFileError);
+  CHECK_THROWS_AS(load_camera_intrinsics(write_file("garbage.yaml", "{{{ not yaml")), CameraFileError);
+}
