@@ -1,6 +1,7 @@
 # tests/: one Catch2 executable per test file, each test case registered with CTest under its name
 # and labelled (unit: fast, in-process; later labels: sil, hil, target).
 find_package(Catch2 2.13 REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(Catch)
 
 add_library(vservo_catch_main OBJECT support/catch_main.cpp)

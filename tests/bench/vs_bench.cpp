@@ -1,0 +1,206 @@
+// vs-bench: every benchmark of docs/benchmarks.md, one JSON object a line:
+//   {"name": …, "median": …, "unit": "us", "baseline": …, "ratio": …}
+// median over repeated samples of the per-call time (each sample long enough to dwarf the clock's
+// resolution); `baseline` is a reference measured in the same run (cv::moments, a textbook
+// implementation), `ratio` = baseline / median (how many times faster). --quick: fewer samples.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vservo/common/point_moments.hpp"
+#include "vservo/common/polygon_moments.hpp"
+#include "vservo/core/control_law.hpp"
+#include "vservo/core/feature_error.hpp"
+#include "vservo/core/invariant_selection.hpp"
+#include "vservo/host/dense_moments.hpp"
+#include "vservo/sim/planar_shapes.hpp"
+#include "vservo/sim/polygon_rasterizer.hpp"
+
+namespace {
+
+using namespace vservo;
+using Clock = std::chrono::steady_clock;
+
+int g_samples = 41;
+
+template <typename T>
+void keep(const T& value) {
+  asm volatile("" : : "g"(&value) : "memory");  // the result is used: the work is not optimised away
+}
+
+// Median per-call time in microseconds.
+double median_us(const std::function<void()>& call) {
+  int calls = 1;
+  for (;;) {  // calibrate: one sample lasts at least 2 ms
+    const auto t0 = Clock::now();
+    for (int k = 0; k < calls; ++k) call();
+    if (Clock::now() - t0 > std::chrono::milliseconds(2) || calls > (1 << 24)) break;
+    calls *= 2;
+  }
+  std::vector<double> samples;
+  for (int s = 0; s < g_samples; ++s) {
+    const auto t0 = Clock::now();
+    for (int k = 0; k < calls; ++k) call();
+    samples.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / calls);
+  }
+  std::nth_element(samples.begin(), samples.begin() + static_cast<long>(samples.size() / 2), samples.end());
+  return samples[samples.size() / 2];
+}
+
+void report(const std::string& name, double median, std::optional<double> baseline = std::nullopt,
+            const std::string& baseline_name = "") {
+  std::printf("{\"name\": \"%s\", \"median\": %.4g, \"unit\": \"us\"", name.c_str(), median);
+  if (baseline) {
+    std::printf(", \"baseline\": %.4g, \"baseline_name\": \"%s\", \"ratio\": %.3g", *baseline, baseline_name.c_str(),
+                *baseline / median);
+  }
+  std::printf("}\n");
+  std::fflush(stdout);
+}
+
+CameraIntrinsics camera_of(int width, int height) {
+  CameraIntrinsics c;
+  c.width = width;
+  c.height = height;
+  c.px = c.py = 600.0 * width / 640.0;
+  c.u0 = (width - 1) / 2.0;
+  c.v0 = (height - 1) / 2.0;
+  return c;
+}
+
+// A star polygon with `spikes` spikes filling about a third of the image: its boundary length
+// grows with `spikes` at nearly constant area.
+cv::Mat star_image(int width, int height, int spikes) {
+  std::vector<cv::Point2d> poly;
+  const double r = 0.33 * height;
+  for (int k = 0; k < 2 * spikes; ++k) {
+    const double a = M_PI * k / spikes;
+    const double rho = (k % 2 == 0) ? r : 0.7 * r;
+    poly.emplace_back(width / 2.0 + rho * std::cos(a), height / 2.0 + rho * std::sin(a));
+  }
+  cv::Mat img(height, width, CV_8UC1, cv::Scalar(0));
+  sim::rasterize_polygon(img, poly, 255);
+  return img;
+}
+
+// The textbook order-6 dense moments: per foreground pixel, every power product.
+MomentSet<double> textbook_moments(const cv::Mat& img, const CameraIntrinsics& c) {
+  MomentSet<double> m;
+  for (int v = 0; v < img.rows; ++v) {
+    const unsigned char* row = img.ptr<unsigned char>(v);
+    const double y = c.normalised_y(v);
+    for (int u = 0; u < img.cols; ++u) {
+      if (row[u] <= 127) continue;
+      const double x = c.normalised_x(u);
+      double xp[7] = {1, x, x * x, 0, 0, 0, 0}, yp[7] = {1, y, y * y, 0, 0, 0, 0};
+      for (int k = 3; k < 7; ++k) {
+        xp[k] = xp[k - 1] * x;
+        yp[k] = yp[k - 1] * y;
+      }
+      for_each_moment(6, [&](int i, int j, int index) { m.m[static_cast<std::size_t>(index)] += xp[i] * yp[j]; });
+    }
+  }
+  return m;
+}
+
+void bench_dense_moments() {
+  const Binarization b{127, ObjectPolarity::bright};
+  struct Size {
+    int w, h;
+  };
+  for (const Size s : {Size{320, 240}, Size{640, 480}, Size{1280, 960}, Size{1920, 1080}}) {
+    const CameraIntrinsics c = camera_of(s.w, s.h);
+    const DenseMomentEngine engine(c);
+    const cv::Mat img = star_image(s.w, s.h, 12);
+    const std::string size = std::to_string(s.w) + "x" + std::to_string(s.h);
+    const double ours = median_us([&] { keep(engine.compute(img, b)); });
+    const double cv_time = median_us([&] { keep(cv::moments(img, true)); });
+    report("dense_moments_order6_" + size, ours, cv_time, "cv::moments(binary, order<=3)");
+    if (s.w == 640) {
+      report("dense_moments_order6_textbook_" + size, median_us([&] { keep(textbook_moments(img, c)); }), std::nullopt);
+      for (MaskScan scan : {MaskScan::scalar, MaskScan::sse2, MaskScan::avx2}) {
+        if (!DenseMomentEngine::available(scan)) continue;
+        const char* names[] = {"scalar", "sse2", "avx2"};
+        report(std::string("dense_moments_order6_640x480_scan_") + names[static_cast<int>(scan)],
+               median_us([&] { keep(engine.compute(img, b, scan)); }));
+      }
+    }
+  }
+  const CameraIntrinsics c = camera_of(640, 480);
+  const DenseMomentEngine engine(c);
+  for (int spikes : {5, 20, 50, 100, 200}) {
+    const cv::Mat img = star_image(640, 480, spikes);
+    report("dense_moments_order6_640x480_star" + std::to_string(spikes), median_us([&] { keep(engine.compute(img, b)); }),
+           median_us([&] { keep(cv::moments(img, true)); }), "cv::moments(binary, order<=3)");
+  }
+}
+
+void bench_point_moments() {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  std::vector<double> x(1000), y(1000);
+  for (std::size_t k = 0; k < 1000; ++k) {
+    x[k] = u(rng);
+    y[k] = u(rng);
+  }
+  report("discrete_moments_order6_1000_points_double", median_us([&] { keep(point_moments(x.data(), y.data(), 1000)); }));
+  std::vector<float> xf(x.begin(), x.end()), yf(y.begin(), y.end());
+  report("discrete_moments_order6_1000_points_float", median_us([&] { keep(point_moments(xf.data(), yf.data(), 1000)); }));
+}
+
+// Features, current-pose L and the control law from a moment set: the controller's per-image math.
+template <typename S>
+void bench_control_step(const char* scalar) {
+  std::vector<S> xs, ys;
+  for (const auto& p : sim::complex_shape()) {
+    xs.push_back(static_cast<S>(p.x() / 0.5));
+    ys.push_back(static_cast<S>(p.y() / 0.5));
+  }
+  const MomentSet<S> desired = polygon_moments(xs.data(), ys.data(), xs.size());
+  for (auto& v : xs) v = static_cast<S>(v * S(0.9) + S(0.02));
+  const MomentSet<S> current = polygon_moments(xs.data(), ys.data(), xs.size());
+  const Plane<S> plane = Plane<S>::fronto_parallel(S(0.5));
+  const FeatureConfig config = select_invariants(desired, plane, S(0.5), ObjectSymmetry::non_symmetric).config;
+  const auto ref = make_feature_reference(desired, S(0.5), config).reference;
+  const auto desired_sample = compute_features_and_interaction(desired, plane, config, ref);
+  const ControlLawConfig<S> law;
+  report(std::string("features_current_L_control_law_") + scalar, median_us([&] {
+           const auto sample = compute_features_and_interaction(current, plane, config, ref);
+           keep(compute_velocity(feature_error(sample.s, desired_sample.s, config.alpha), sample.interaction, law));
+         }));
+  report(std::string("features_desired_L_control_law_") + scalar, median_us([&] {
+           const auto f = compute_features(current, config, ref);
+           keep(compute_velocity(feature_error(f.s, desired_sample.s, config.alpha), desired_sample.interaction, law));
+         }));
+  report(std::string("pseudo_inverse_6x6_") + scalar, median_us([&] { keep(pseudo_inverse(desired_sample.interaction)); }));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int k = 1; k < argc; ++k) {
+    if (std::strcmp(argv[k], "--quick") == 0) {
+      g_samples = 5;
+    } else if (std::strcmp(argv[k], "--help") == 0 || std::strcmp(argv[k], "-h") == 0) {
+      std::puts("usage: vs-bench [--quick]\nRuns every benchmark and prints one JSON object a line.");
+      return 0;
+    } else {
+      std::fprintf(stderr, "vs-bench: unknown argument '%s' (see --help)\n", argv[k]);
+      return 2;
+    }
+  }
+  bench_dense_moments();
+  bench_point_moments();
+  bench_control_step<double>("double");
+  bench_control_step<float>("float");
+  return 0;
+}
