@@ -10,6 +10,7 @@ vservo_add_test(desired_interaction_test desired_interaction_test.cpp LABEL unit
 vservo_add_test(jacobi_svd_test jacobi_svd_test.cpp LABEL unit)
 vservo_add_test(control_law_test control_law_test.cpp LABEL unit)
 vservo_add_test(se3_test se3_test.cpp LABEL unit)
+vservo_add_test(core_no_heap_test core_no_heap_test.cpp LABEL unit)
 
 # ... and of host/ (OpenCV).
 vservo_add_test(dense_moments_test dense_moments_test.cpp LABEL unit LIBS vservo::host)

@@ -18,28 +18,10 @@
 
 // This executable replaces the global allocation functions to count heap allocations inside a
 // window, so that "compute() does not allocate" is checked rather than promised.
-namespace {
-bool g_count_allocations = false;
-int g_allocations = 0;
+#include "allocation_counter.hpp"
 
-void* counted_allocation(std::size_t size, std::size_t alignment) {
-  if (g_count_allocations) ++g_allocations;
-  const std::size_t rounded = (std::max<std::size_t>(size, 1) + alignment - 1) / alignment * alignment;
-  void* p = alignment <= alignof(std::max_align_t) ? std::malloc(rounded)
-                                                    : std::aligned_alloc(alignment, rounded);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return counted_allocation(size, 1); }
-void* operator new(std::size_t size, std::align_val_t alignment) {
-  return counted_allocation(size, static_cast<std::size_t>(alignment));
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+using vservo::test::g_allocations;
+using vservo::test::g_count_allocations;
 
 namespace vservo {
 namespace {
