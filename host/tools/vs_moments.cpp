@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "vservo/common/centred_moments.hpp"
@@ -215,6 +216,8 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // vs-moments reports its own errors, one line each; OpenCV's log would add a second.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   try {
     return run(parse(argc, argv));
   } catch (const UsageError& e) {

@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""vs-moments as a user runs it: the JSON it prints for an image and for points, and the one-line
+errors and exit codes for bad input. Usage: vs_moments_cli_test.py BIN_DIR"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+bin_dir = sys.argv[1]
+failures = []
+passed = []
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what)
+    (passed if condition else failures).append(what)
+
+
+def run(*args):
+    return subprocess.run([os.path.join(bin_dir, "vs-moments"), *args], capture_output=True, text=True)
+
+
+with tempfile.TemporaryDirectory() as d:
+    subprocess.run([os.path.join(bin_dir, "vs-make-sample"), d], check=True, capture_output=True)
+    cam, img, pts = f"{d}/camera.yaml", f"{d}/object.png", f"{d}/object_points.txt"
+
+    r = run(img, "--camera", cam)
+    check(r.returncode == 0, "image run exits 0")
+    out = json.loads(r.stdout)
+    moment_keys = [f"m{i}{n - i}" for n in range(7) for i in range(n, -1, -1)]
+    check(sorted(out["moments"]) == sorted(moment_keys), "28 moments m00 ... m06")
+    check("mu20" in out["centered"] and "mu06" in out["centered"], "centred moments")
+    keys = list(out["features"])
+    check(keys[:3] == ["xn", "yn", "an"] and keys[5] == "alpha" and len(keys) == 6, "feature keys in order")
+    check(abs(out["features"]["an"] - 0.5) < 1e-12, "an = Z* when a* = a (default)")
+    L = out["interaction_matrix"]
+    check(len(L) == 6 and all(len(row) == 6 for row in L), "6x6 interaction matrix")
+    check(out["condition_number"] >= 1.0, "condition number reported")
+    check(out["kind"] == "dense", "dense kind for an image")
+
+    r = run("--points", pts, "--camera", cam, "--invariants", "c4,c6", "--desired-depth", "0.6")
+    check(r.returncode == 0, "points run exits 0")
+    out = json.loads(r.stdout)
+    check(out["kind"] == "discrete" and list(out["features"])[3:5] == ["c4", "c6"], "discrete with forced invariants")
+    check(abs(out["features"]["an"] - 0.6) < 1e-12, "desired depth used")
+
+    r = run(img, "--camera", cam, "--dark-object", "--threshold", "10")
+    check(r.returncode == 0 and json.loads(r.stdout)["moments"]["m00"] > json.loads(run(img, "--camera", cam).stdout)["moments"]["m00"],
+          "dark object: the background becomes the region")
+
+    with open(f"{d}/bad_points.txt", "w") as f:
+        f.write("1 2\n3 x\n")
+    for args, code, words in [
+        ([img], 2, "--camera is required"),
+        ([img, "--camera", cam, "--threshold", "300"], 2, "--threshold"),
+        ([img, "--camera", cam, "--bogus"], 2, "unknown option"),
+        ([img, "--camera", cam, "--plane", "1,2"], 2, "--plane"),
+        ([f"{d}/missing.png", "--camera", cam], 1, "cannot read image"),
+        ([img, "--camera", f"{d}/missing.yaml"], 1, "cannot open camera file"),
+        (["--points", f"{d}/bad_points.txt", "--camera", cam], 1, "bad_points.txt:2"),
+        ([img, "--camera", cam, "--threshold", "255"], 1, "no object pixels"),
+    ]:
+        r = run(*args)
+        lines = r.stderr.strip().splitlines()
+        check(r.returncode == code and len(lines) == 1 and words in lines[0] and r.stdout == "",
+              f"{' '.join(args[-2:])}: exit {code}, one line naming '{words}' (got {r.returncode}: {r.stderr.strip()})")
+    r = run("--help")
+    check(r.returncode == 0 and "usage: vs-moments" in r.stdout, "--help")
+
+print(f"{len(passed)} passed, {len(failures)} failed")
+sys.exit(1 if failures else 0)
