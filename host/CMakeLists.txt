@@ -1,6 +1,7 @@
 # host/: the tracker side (OpenCV allowed): image moments, camera models, tools.
 add_library(vservo_host STATIC
   src/camera_intrinsics.cpp
+  src/fast_point_moments.cpp
   src/image_moments.cpp
   src/json_writer.cpp
   src/point_file.cpp

@@ -3,7 +3,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "vservo/common/point_moments.hpp"
+#include "vservo/host/fast_point_moments.hpp"
 
 namespace vservo {
 
@@ -33,7 +33,7 @@ MomentSet<double> pixel_point_moments(const std::vector<cv::Point2d>& pixels, co
       y.push_back(camera.normalised_y(p.y));
     }
   }
-  return point_moments(x.data(), y.data(), x.size());
+  return fast_point_moments(x.data(), y.data(), x.size());
 }
 
 }  // namespace vservo

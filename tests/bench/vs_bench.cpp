@@ -22,6 +22,7 @@
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/host/dense_moments.hpp"
+#include "vservo/host/fast_point_moments.hpp"
 #include "vservo/sim/planar_shapes.hpp"
 #include "vservo/sim/polygon_rasterizer.hpp"
 
@@ -152,9 +153,14 @@ void bench_point_moments() {
     x[k] = u(rng);
     y[k] = u(rng);
   }
-  report("discrete_moments_order6_1000_points_double", median_us([&] { keep(point_moments(x.data(), y.data(), 1000)); }));
   std::vector<float> xf(x.begin(), x.end()), yf(y.begin(), y.end());
-  report("discrete_moments_order6_1000_points_float", median_us([&] { keep(point_moments(xf.data(), yf.data(), 1000)); }));
+  // The host's build (multiversioned, AVX2 + FMA where the CPU has it) against the portable one.
+  const double portable = median_us([&] { keep(point_moments(x.data(), y.data(), 1000)); });
+  report("discrete_moments_order6_1000_points_double", median_us([&] { keep(fast_point_moments(x.data(), y.data(), 1000)); }),
+         portable, "portable build (baseline x86-64)");
+  const double portable_float = median_us([&] { keep(point_moments(xf.data(), yf.data(), 1000)); });
+  report("discrete_moments_order6_1000_points_float", median_us([&] { keep(fast_point_moments(xf.data(), yf.data(), 1000)); }),
+         portable_float, "portable build (baseline x86-64)");
 }
 
 // Features, current-pose L and the control law from a moment set: the controller's per-image math.

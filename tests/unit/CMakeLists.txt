@@ -11,8 +11,10 @@ vservo_add_test(jacobi_svd_test jacobi_svd_test.cpp LABEL unit)
 vservo_add_test(control_law_test control_law_test.cpp LABEL unit)
 vservo_add_test(se3_test se3_test.cpp LABEL unit)
 vservo_add_test(core_no_heap_test core_no_heap_test.cpp LABEL unit)
+vservo_add_test(float_pipeline_test float_pipeline_test.cpp LABEL unit)
 
 # ... and of host/ (OpenCV).
 vservo_add_test(dense_moments_test dense_moments_test.cpp LABEL unit LIBS vservo::host)
 vservo_add_test(image_features_test image_features_test.cpp LABEL unit LIBS vservo::host vservo::sim)
 vservo_add_test(camera_intrinsics_test camera_intrinsics_test.cpp LABEL unit LIBS vservo::host)
+vservo_add_test(fast_point_moments_test fast_point_moments_test.cpp LABEL unit LIBS vservo::host)
