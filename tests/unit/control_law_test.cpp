@@ -9,6 +9,7 @@
 #include "planar_scene.hpp"
 #include "vservo/core/control_law.hpp"
 #include "vservo/core/feature_error.hpp"
+#include "vservo/core/interaction_model.hpp"
 #include "vservo/core/invariant_selection.hpp"
 
 using namespace vservo;
@@ -45,8 +46,8 @@ Servo make_servo(std::vector<Eigen::Vector2d> object, bool dense, ObjectSymmetry
 }
 
 // Runs the continuous-time loop with explicit Euler steps of dt on the camera pose; returns ‖e‖ at
-// each step. `current` chooses L̂ = L(s) with the true plane, else L̂ = L*.
-std::vector<double> run(const Servo& servo, Pose<double> cMo, bool current, double lambda, double dt, int steps,
+// each step. L̂ is L* (desired), L(s) with the true plane (current) or their mean.
+std::vector<double> run(const Servo& servo, Pose<double> cMo, InteractionModel model, double lambda, double dt, int steps,
                         Pose<double>* final_pose = nullptr) {
   std::vector<double> norms;
   const auto config = unsaturated(lambda);
@@ -56,7 +57,7 @@ std::vector<double> run(const Servo& servo, Pose<double> cMo, bool current, doub
     REQUIRE(sample.status == FeatureStatus::ok);
     const FeatureVector<double> e = feature_error(sample.s, servo.desired, servo.config.alpha);
     norms.push_back(e.norm());
-    const auto command = compute_velocity(e, current ? sample.interaction : servo.desired_interaction, config);
+    const auto command = compute_velocity(e, select_interaction(model, servo.desired_interaction, sample.interaction), config);
     REQUIRE(command.status == ControlStatus::ok);
     cMo = test::move_camera(cMo, dt * command.velocity);
   }
@@ -91,7 +92,7 @@ TEST_CASE("current_interaction_decreases_the_error_as_exp_minus_lambda_t_through
   const Pose<double> start = test::camera_pose(0.62, Eigen::Vector3d(0.25, -0.2, 0.6), 0.06, -0.05);
   for (const auto& servo : {make_servo(test::complex_shape(), true, ObjectSymmetry::non_symmetric),
                             make_servo(test::rectangle(0.08, 0.04), true, ObjectSymmetry::centro_symmetric)}) {
-    const std::vector<double> norms = run(servo, start, true, lambda, dt, 3000);
+    const std::vector<double> norms = run(servo, start, InteractionModel::current, lambda, dt, 3000);
     for (int k : {500, 1000, 2000, 3000}) {
       INFO("t = " << k * dt);
       CHECK(norms[static_cast<std::size_t>(k)] / norms[0] == Approx(std::exp(-lambda * k * dt)).epsilon(0.01));
@@ -99,15 +100,22 @@ TEST_CASE("current_interaction_decreases_the_error_as_exp_minus_lambda_t_through
   }
 }
 
-TEST_CASE("desired_interaction_converges_to_the_desired_pose_monotonically", "[control]") {
+TEST_CASE("every_interaction_model_converges_to_the_desired_pose_monotonically", "[control]") {
+  // 12 s at λ = 1: the error falls by e^-12 ≈ 6e-6 at least, which puts the camera within 0.1 mm and
+  // 1e-4 rad of the desired pose (features and pose errors are of the same size near the goal).
   const Servo servo = make_servo(test::complex_shape(), true, ObjectSymmetry::non_symmetric);
   const Pose<double> start = test::camera_pose(0.6, Eigen::Vector3d(0.2, -0.15, 0.5), 0.05, -0.03);
-  Pose<double> final_pose;
-  const std::vector<double> norms = run(servo, start, false, 1.0, 0.01, 1200, &final_pose);
-  for (std::size_t k = 1; k < norms.size(); ++k) CHECK(norms[k] < norms[k - 1]);
-  const Pose<double> desired = test::camera_pose(0.5);
-  CHECK((final_pose.translation() - desired.translation()).norm() < 1e-4);
-  CHECK(theta_u(Eigen::Matrix3d(final_pose.linear() * desired.linear().transpose())).norm() < 1e-4);
+  for (InteractionModel model : {InteractionModel::desired, InteractionModel::current, InteractionModel::mean}) {
+    INFO(to_string(model));
+    Pose<double> final_pose;
+    const std::vector<double> norms = run(servo, start, model, 1.0, 0.01, 1200, &final_pose);
+    bool monotone = true;
+    for (std::size_t k = 1; k < norms.size(); ++k) monotone = monotone && norms[k] < norms[k - 1];
+    CHECK(monotone);
+    const Pose<double> desired = test::camera_pose(0.5);
+    CHECK((final_pose.translation() - desired.translation()).norm() < 1e-4);
+    CHECK(theta_u(Eigen::Matrix3d(final_pose.linear() * desired.linear().transpose())).norm() < 1e-4);
+  }
 }
 
 TEST_CASE("saturation_scales_the_whole_twist_and_keeps_its_direction", "[control]") {

@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "vservo/core/pseudo_inverse.hpp"
@@ -90,4 +91,42 @@ TEST_CASE("jacobi_svd_handles_tall_matrices", "[svd]") {
     for (int c = 0; c < 4; ++c) a(r, c) = u(rng);
   const auto svd = jacobi_svd(a);
   CHECK((svd.u * svd.sigma.asDiagonal() * svd.v.transpose() - a).cwiseAbs().maxCoeff() < 1e-13);
+}
+
+TEST_CASE("jacobi_svd_converges_on_a_real_interaction_matrix_with_clustered_singular_values", "[svd]") {
+  // Regression: L̂ = L(s) of the complex shape near convergence (control_law_test), whose singular
+  // values 1.186, 1.127, 1.009, 1.000 are close; a stopping tolerance of one ε never converged.
+  Eigen::Matrix<double, 6, 6> a;
+  a << -1.0006992220636817, 0.00012466537202925689, -0.00080071562361754001, -0.00076511303811011672,
+      -0.52212553393750472, -0.0077699764142730469, 0.00015568792004473463, -1.0005436527054548,
+      0.00020235160760035016, 0.51070328947301169, 0.00076511303811011662, -0.011845244428038755,
+      -0.010069584605040748, 0.0052890558092034143, -1.000142757805937, 0.01165496462140957, 0.017767866642058136, 0.0,
+      0.24491205620736306, 0.085469291970014294, -0.002477796380934726, -0.27493714671721259, 0.082580749081153981,
+      1.2612121789860668e-16, -0.050060316182157477, -0.013812299445766578, 0.0046053150431562342,
+      -0.26782945651159684, 0.25559720209592585, -8.6042876174922647e-16, -0.0073901529801841002,
+      0.071371535853949397, 0.0067142251148179719, 0.065235832442260527, 0.13327953393351025, -1.0000000000000002;
+  const auto svd = jacobi_svd(a);
+  CHECK(svd.converged);
+  CHECK(svd.sweeps <= 10);
+  CHECK((svd.u * svd.sigma.asDiagonal() * svd.v.transpose() - a).cwiseAbs().maxCoeff() < 1e-14);
+}
+
+TEMPLATE_TEST_CASE("jacobi_svd_converges_for_nearly_equal_singular_values", "[svd]", double, float) {
+  // Q1 diag(1 + δ_k) Q2ᵀ with δ_k down to 100 ε: the hardest case for the stopping rule.
+  using S = TestType;
+  const S eps = Eigen::NumTraits<S>::epsilon();
+  std::mt19937 rng(71);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::HouseholderQR<Eigen::Matrix<S, 6, 6>> q1(random_matrix<S>(rng)), q2(random_matrix<S>(rng));
+    const Eigen::Matrix<S, 6, 6> u = q1.householderQ(), v = q2.householderQ();
+    Eigen::Matrix<S, 6, 1> sigma;
+    std::uniform_real_distribution<double> spread(0.0, 1.0);
+    const double scale = std::pow(10.0, -2.0 - 12.0 * spread(rng));
+    for (int k = 0; k < 6; ++k) sigma(k) = S(1) + static_cast<S>(std::max(scale * spread(rng), 100.0 * double(eps)));
+    const Eigen::Matrix<S, 6, 6> a = u * sigma.asDiagonal() * v.transpose();
+    const auto svd = jacobi_svd(a);
+    INFO("trial " << trial << " spread " << scale);
+    CHECK(svd.converged);
+    CHECK((svd.u * svd.sigma.asDiagonal() * svd.v.transpose() - a).cwiseAbs().maxCoeff() < S(50) * eps);
+  }
 }

@@ -30,7 +30,7 @@ MomentArray<T> centred_moments(const MomentArray<T>& m, int order) {
     py[k] = py[k - 1] * minus_yg;
   }
 
-  MomentArray<T> mu{};
+  MomentArray<T> centred{};
   for_each_moment(order, [&](int i, int j, int index) {
     T sum = T(0);
     for (int k = 0; k <= i; ++k) {
@@ -40,12 +40,12 @@ MomentArray<T> centred_moments(const MomentArray<T>& m, int order) {
                         py[static_cast<std::size_t>(j - l)] * m[static_cast<std::size_t>(moment_index(k, l))];
       }
     }
-    mu[static_cast<std::size_t>(index)] = sum;
+    centred[static_cast<std::size_t>(index)] = sum;
   });
   // Exactly zero by definition; the expansion leaves rounding residue there.
-  mu[moment_index(1, 0)] = T(0);
-  mu[moment_index(0, 1)] = T(0);
-  return mu;
+  centred[moment_index(1, 0)] = T(0);
+  centred[moment_index(0, 1)] = T(0);
+  return centred;
 }
 
 template <typename T>

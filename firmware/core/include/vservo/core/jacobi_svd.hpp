@@ -48,7 +48,11 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
         const S beta = w.col(q).squaredNorm();
         const S gamma = w.col(p).dot(w.col(q));
         if (!(alpha > negligible && beta > negligible)) continue;
-        if (!(abs(gamma) > eps * sqrt(alpha * beta))) continue;
+        // Orthogonal to working precision. The tolerance is Rows·ε (LAPACK's dgesvj uses
+        // sqrt(Rows)·ε): a rotation leaves a residue of a few ε in the cosine, and a bound of one ε
+        // keeps re-rotating it for ever when singular values are close (seen on a real L near
+        // convergence, where four of them are within 2e-1 of 1; jacobi_svd_test).
+        if (!(abs(gamma) > S(Rows) * eps * sqrt(alpha * beta))) continue;
         rotated = true;
         const S zeta = (beta - alpha) / (S(2) * gamma);
         const S t = (zeta >= S(0) ? S(1) : S(-1)) / (abs(zeta) + sqrt(S(1) + zeta * zeta));
