@@ -4,6 +4,7 @@ add_library(vservo_host STATIC
   src/fast_point_moments.cpp
   src/image_moments.cpp
   src/json_writer.cpp
+  src/moment_overlay.cpp
   src/point_file.cpp
   src/dense_moments.cpp)
 add_library(vservo::host ALIAS vservo_host)

@@ -7,6 +7,8 @@ cd "$(dirname "$0")/.."
 ./scripts/build.sh release
 mkdir -p build/sample
 ./build/bin/vs-make-sample build/sample
-echo "== vs-moments build/sample/object.png --camera build/sample/camera.yaml"
-./build/bin/vs-moments build/sample/object.png --camera build/sample/camera.yaml | tee build/sample/object.json
-echo "== written to build/sample/object.json"
+echo "== vs-moments build/sample/object.png --camera build/sample/camera.yaml --overlay build/sample/object_overlay.png"
+./build/bin/vs-moments build/sample/object.png --camera build/sample/camera.yaml \
+  --overlay build/sample/object_overlay.png | tee build/sample/object.json
+echo "== features and interaction matrix: build/sample/object.json"
+echo "== picture (centre, equivalent ellipse, oriented axis alpha): build/sample/object_overlay.png"

@@ -17,6 +17,7 @@
 #include "vservo/host/camera_intrinsics.hpp"
 #include "vservo/host/image_moments.hpp"
 #include "vservo/host/json_writer.hpp"
+#include "vservo/host/moment_overlay.hpp"
 #include "vservo/host/point_file.hpp"
 
 namespace {
@@ -41,6 +42,8 @@ options:
   --symmetric            centro-symmetric object: invariants sx, sy and alpha mod pi
   --invariants auto|P,Q  the two invariants (c1..c10, sx, sy, px, py); auto (default) picks the
                          pair with the best-conditioned interaction matrix for this object
+  --overlay OUT.png      also draw the centre, the equivalent ellipse and the oriented axis
+                         alpha (green) over the image
   -h, --help             this text
 )";
 
@@ -55,6 +58,7 @@ struct Options {
   std::optional<Plane<double>> plane;
   bool symmetric = false;
   std::optional<FeatureConfig> invariants;  // empty: auto
+  std::string overlay;
 };
 
 struct UsageError {
@@ -117,6 +121,8 @@ Options parse(int argc, char** argv) {
         throw UsageError{"--plane: expected A,B,C"};
       }
       o.plane = Plane<double>{parse_number(a, "--plane"), parse_number(b, "--plane"), parse_number(c, "--plane")};
+    } else if (arg == "--overlay") {
+      o.overlay = next(k, "--overlay");
     } else if (arg == "--symmetric") {
       o.symmetric = true;
     } else if (arg == "--invariants") {
@@ -145,18 +151,36 @@ struct DataError {
   std::string message;
 };
 
-MomentSet<double> measure(const Options& o, const CameraIntrinsics& camera) {
-  if (!o.points.empty()) return pixel_point_moments(load_pixel_points(o.points), camera);
+struct Measurement {
+  MomentSet<double> moments;
+  cv::Mat image;                    // empty for points without an image
+  std::vector<cv::Point2d> points;  // empty for an image
+};
+
+cv::Mat read_image(const Options& o, const CameraIntrinsics& camera) {
   const cv::Mat gray = cv::imread(o.image, cv::IMREAD_GRAYSCALE);
   if (gray.empty()) throw DataError{o.image + ": cannot read image"};
   if (gray.cols != camera.width || gray.rows != camera.height) {
     throw DataError{o.image + ": image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
                     " but the camera file says " + std::to_string(camera.width) + "x" + std::to_string(camera.height)};
   }
-  const Binarization b{o.threshold ? *o.threshold : otsu_threshold(gray), o.dark ? ObjectPolarity::dark : ObjectPolarity::bright};
-  const MomentSet<double> m = image_dense_moments(gray, camera, b);
-  if (!(m.m[0] > 0)) throw DataError{o.image + ": no object pixels after binarisation (threshold " + std::to_string(b.threshold) + ")"};
-  return m;
+  return gray;
+}
+
+Measurement measure(const Options& o, const CameraIntrinsics& camera) {
+  Measurement out;
+  if (!o.image.empty()) out.image = read_image(o, camera);
+  if (!o.points.empty()) {
+    out.points = load_pixel_points(o.points);
+    out.moments = pixel_point_moments(out.points, camera);
+    return out;
+  }
+  const Binarization b{o.threshold ? *o.threshold : otsu_threshold(out.image), o.dark ? ObjectPolarity::dark : ObjectPolarity::bright};
+  out.moments = image_dense_moments(out.image, camera, b);
+  if (!(out.moments.m[0] > 0)) {
+    throw DataError{o.image + ": no object pixels after binarisation (threshold " + std::to_string(b.threshold) + ")"};
+  }
+  return out;
 }
 
 void write_moments(JsonWriter& json, const char* name, const char* prefix, const MomentArray<double>& values, int order) {
@@ -170,7 +194,8 @@ void write_moments(JsonWriter& json, const char* name, const char* prefix, const
 
 int run(const Options& o) {
   const CameraIntrinsics camera = load_camera_intrinsics(o.camera);
-  const MomentSet<double> m = measure(o, camera);
+  const Measurement measurement = measure(o, camera);
+  const MomentSet<double>& m = measurement.moments;
   if (const FeatureStatus s = validate_moments(m); s != FeatureStatus::ok) throw DataError{std::string("moments: ") + to_string(s)};
 
   const Plane<double> plane = o.plane ? *o.plane : Plane<double>::fronto_parallel(o.desired_depth);
@@ -210,6 +235,10 @@ int run(const Options& o) {
   json.key("condition_number").value(pseudo_inverse(sample.interaction).condition_number);
   json.end_object();
   std::cout << '\n';
+  if (!o.overlay.empty() &&
+      !cv::imwrite(o.overlay, draw_moment_overlay(measurement.image, camera, m, sample.s(kAlpha), measurement.points))) {
+    throw DataError{o.overlay + ": cannot write overlay image"};
+  }
   return 0;
 }
 

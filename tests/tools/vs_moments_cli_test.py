@@ -65,6 +65,15 @@ with tempfile.TemporaryDirectory() as d:
         lines = r.stderr.strip().splitlines()
         check(r.returncode == code and len(lines) == 1 and words in lines[0] and r.stdout == "",
               f"{' '.join(args[-2:])}: exit {code}, one line naming '{words}' (got {r.returncode}: {r.stderr.strip()})")
+    r = run(img, "--camera", cam, "--overlay", f"{d}/overlay.png")
+    with open(f"{d}/overlay.png", "rb") as f:
+        header = f.read(24)
+    check(r.returncode == 0 and header[:8] == b"\x89PNG\r\n\x1a\n" and
+          int.from_bytes(header[16:20], "big") == 640 and int.from_bytes(header[20:24], "big") == 480,
+          "--overlay writes a 640x480 PNG")
+    r = run(img, "--camera", cam, "--overlay", f"{d}/no/such/dir/overlay.png")
+    check(r.returncode == 1 and "cannot write overlay" in r.stderr, "unwritable overlay is an error")
+
     r = run("--help")
     check(r.returncode == 0 and "usage: vs-moments" in r.stdout, "--help")
 
