@@ -8,8 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   # libraries: Eigen (fixed-size, everywhere), OpenCV (host and sim only), Catch2 v2 (tests)
   libeigen3-dev libopencv-dev catch2
-  # tools used by tests and docs
-  python3 python3-matplotlib
+  # the command-line tool tests are Python scripts (standard library only)
+  python3
 )
 
 if [ "$(id -u)" -ne 0 ]; then
