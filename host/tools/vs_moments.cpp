@@ -13,6 +13,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vservo/common/centred_moments.hpp"
+#include "vservo/core/control_law.hpp"
+#include "vservo/core/feature_error.hpp"
+#include "vservo/core/interaction_model.hpp"
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/host/camera_intrinsics.hpp"
 #include "vservo/host/image_moments.hpp"
@@ -28,7 +31,8 @@ constexpr const char* kUsage = R"(usage: vs-moments [IMAGE] --camera CAMERA.yaml
 
 Moments up to order 6, the decoupled features (xn, yn, an, two invariants, alpha) and their
 interaction matrix for the object in IMAGE (binarised; dense moments) or for the points of
---points (discrete moments; IMAGE may then be omitted). Prints one JSON object.
+--points (discrete moments; IMAGE may then be omitted); with --desired, also the error to the
+desired features and one step of the control law. Prints one JSON object.
 
 options:
   --camera FILE          OpenCV calibration YAML (camera_matrix, distortion_coefficients,
@@ -44,13 +48,25 @@ options:
                          pair with the best-conditioned interaction matrix for this object
   --overlay OUT.png      also draw the centre, the equivalent ellipse and the oriented axis
                          alpha (green) over the image
+  --desired IMAGE        the desired image: adds the desired features, the error s - s* and
+                         one step of the control law v = -lambda L^+ (s - s*) to the output
+                         (a*, alpha's orientation and the invariants then come from it)
+  --desired-points FILE  the same for points
+  --gain LAMBDA          control gain (default 0.5)
+  --interaction M        desired|current|mean: the L inverted by the control law (default mean)
   -h, --help             this text
 )";
 
-struct Options {
+struct Source {
   std::string image;
-  std::string camera;
   std::string points;
+  bool given() const { return !image.empty() || !points.empty(); }
+};
+
+struct Options {
+  Source current;
+  Source desired;
+  std::string camera;
   std::optional<int> threshold;  // empty: Otsu
   bool dark = false;
   double desired_depth = 0.5;
@@ -59,6 +75,8 @@ struct Options {
   bool symmetric = false;
   std::optional<FeatureConfig> invariants;  // empty: auto
   std::string overlay;
+  double gain = 0.5;
+  InteractionModel interaction = InteractionModel::mean;
 };
 
 struct UsageError {
@@ -95,7 +113,25 @@ Options parse(int argc, char** argv) {
     } else if (arg == "--camera") {
       o.camera = next(k, "--camera");
     } else if (arg == "--points") {
-      o.points = next(k, "--points");
+      o.current.points = next(k, "--points");
+    } else if (arg == "--desired") {
+      o.desired.image = next(k, "--desired");
+    } else if (arg == "--desired-points") {
+      o.desired.points = next(k, "--desired-points");
+    } else if (arg == "--gain") {
+      o.gain = parse_number(next(k, "--gain"), "--gain");
+      if (!(o.gain > 0)) throw UsageError{"--gain must be positive"};
+    } else if (arg == "--interaction") {
+      const std::string v = next(k, "--interaction");
+      if (v == "desired") {
+        o.interaction = InteractionModel::desired;
+      } else if (v == "current") {
+        o.interaction = InteractionModel::current;
+      } else if (v == "mean") {
+        o.interaction = InteractionModel::mean;
+      } else {
+        throw UsageError{"--interaction: expected desired, current or mean, got '" + v + "'"};
+      }
     } else if (arg == "--threshold") {
       const std::string t = next(k, "--threshold");
       if (t != "otsu") {
@@ -136,14 +172,18 @@ Options parse(int argc, char** argv) {
       }
     } else if (!arg.empty() && arg[0] == '-') {
       throw UsageError{"unknown option '" + arg + "'"};
-    } else if (o.image.empty()) {
-      o.image = arg;
+    } else if (o.current.image.empty()) {
+      o.current.image = arg;
     } else {
       throw UsageError{"unexpected argument '" + arg + "'"};
     }
   }
   if (o.camera.empty()) throw UsageError{"--camera is required"};
-  if (o.image.empty() && o.points.empty()) throw UsageError{"give an IMAGE or --points"};
+  if (!o.current.given()) throw UsageError{"give an IMAGE or --points"};
+  if (!o.desired.image.empty() && !o.desired.points.empty()) throw UsageError{"give --desired or --desired-points, not both"};
+  if (o.desired.given() && o.desired.points.empty() != o.current.points.empty()) {
+    throw UsageError{"current and desired must be of one kind: images (dense) or points (discrete)"};
+  }
   return o;
 }
 
@@ -157,28 +197,31 @@ struct Measurement {
   std::vector<cv::Point2d> points;  // empty for an image
 };
 
-cv::Mat read_image(const Options& o, const CameraIntrinsics& camera) {
-  const cv::Mat gray = cv::imread(o.image, cv::IMREAD_GRAYSCALE);
-  if (gray.empty()) throw DataError{o.image + ": cannot read image"};
+cv::Mat read_image(const std::string& path, const CameraIntrinsics& camera) {
+  const cv::Mat gray = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  if (gray.empty()) throw DataError{path + ": cannot read image"};
   if (gray.cols != camera.width || gray.rows != camera.height) {
-    throw DataError{o.image + ": image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
+    throw DataError{path + ": image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
                     " but the camera file says " + std::to_string(camera.width) + "x" + std::to_string(camera.height)};
   }
   return gray;
 }
 
-Measurement measure(const Options& o, const CameraIntrinsics& camera) {
+Measurement measure(const Source& source, const Options& o, const CameraIntrinsics& camera) {
   Measurement out;
-  if (!o.image.empty()) out.image = read_image(o, camera);
-  if (!o.points.empty()) {
-    out.points = load_pixel_points(o.points);
+  if (!source.image.empty()) out.image = read_image(source.image, camera);
+  if (!source.points.empty()) {
+    out.points = load_pixel_points(source.points);
     out.moments = pixel_point_moments(out.points, camera);
-    return out;
+  } else {
+    const Binarization b{o.threshold ? *o.threshold : otsu_threshold(out.image), o.dark ? ObjectPolarity::dark : ObjectPolarity::bright};
+    out.moments = image_dense_moments(out.image, camera, b);
+    if (!(out.moments.m[0] > 0)) {
+      throw DataError{source.image + ": no object pixels after binarisation (threshold " + std::to_string(b.threshold) + ")"};
+    }
   }
-  const Binarization b{o.threshold ? *o.threshold : otsu_threshold(out.image), o.dark ? ObjectPolarity::dark : ObjectPolarity::bright};
-  out.moments = image_dense_moments(out.image, camera, b);
-  if (!(out.moments.m[0] > 0)) {
-    throw DataError{o.image + ": no object pixels after binarisation (threshold " + std::to_string(b.threshold) + ")"};
+  if (const FeatureStatus s = validate_moments(out.moments); s != FeatureStatus::ok) {
+    throw DataError{(source.points.empty() ? source.image : source.points) + ": " + to_string(s)};
   }
   return out;
 }
@@ -192,28 +235,43 @@ void write_moments(JsonWriter& json, const char* name, const char* prefix, const
   json.end_object();
 }
 
+void write_vector(JsonWriter& json, const char* name, const FeatureVector<double>& v, const char* const* keys) {
+  json.key(name).begin_object();
+  for (int k = 0; k < kFeatureCount; ++k) json.key(keys[k]).value(v(k));
+  json.end_object();
+}
+
 int run(const Options& o) {
   const CameraIntrinsics camera = load_camera_intrinsics(o.camera);
-  const Measurement measurement = measure(o, camera);
+  const Measurement measurement = measure(o.current, o, camera);
   const MomentSet<double>& m = measurement.moments;
-  if (const FeatureStatus s = validate_moments(m); s != FeatureStatus::ok) throw DataError{std::string("moments: ") + to_string(s)};
+  const std::optional<Measurement> desired =
+      o.desired.given() ? std::optional<Measurement>(measure(o.desired, o, camera)) : std::nullopt;
+  // Without a desired image the current one is its own reference (a* = a, α's orientation).
+  const MomentSet<double>& reference_moments = desired ? desired->moments : m;
 
-  const Plane<double> plane = o.plane ? *o.plane : Plane<double>::fronto_parallel(o.desired_depth);
+  const Plane<double> desired_plane = Plane<double>::fronto_parallel(o.desired_depth);
+  const Plane<double> plane = o.plane ? *o.plane : desired_plane;
   const ObjectSymmetry symmetry = o.symmetric ? ObjectSymmetry::centro_symmetric : ObjectSymmetry::non_symmetric;
   FeatureConfig config = FeatureConfig::for_object(symmetry);
   if (o.invariants) {
     config.first = o.invariants->first;
     config.second = o.invariants->second;
   } else {
-    const auto choice = select_invariants(m, plane, o.desired_depth, symmetry);
+    const auto choice = select_invariants(reference_moments, desired_plane, o.desired_depth, symmetry);
     if (choice.status != FeatureStatus::ok) throw DataError{std::string("features: ") + to_string(choice.status)};
     config = choice.config;
   }
-  auto ref = make_feature_reference(m, o.desired_depth, config);
+  auto ref = make_feature_reference(reference_moments, o.desired_depth, config);
   if (ref.status != FeatureStatus::ok) throw DataError{std::string("features: ") + to_string(ref.status)};
   if (o.desired_area) ref.reference.desired_area = *o.desired_area;
   const FeatureSample<double> sample = compute_features_and_interaction(m, plane, config, ref.reference);
   if (sample.status != FeatureStatus::ok) throw DataError{std::string("features: ") + to_string(sample.status)};
+  FeatureSample<double> at_desired;
+  if (desired) {
+    at_desired = compute_features_and_interaction(desired->moments, desired_plane, config, ref.reference);
+    if (at_desired.status != FeatureStatus::ok) throw DataError{std::string("desired features: ") + to_string(at_desired.status)};
+  }
 
   JsonWriter json(std::cout);
   json.begin_object();
@@ -221,9 +279,7 @@ int run(const Options& o) {
   write_moments(json, "moments", "m", m.m, kMaxMomentOrder);
   write_moments(json, "centered", "mu", centred_moments(m.m, kMaxMomentOrder), kMaxMomentOrder);
   const char* names[kFeatureCount] = {"xn", "yn", "an", invariant_name(config.first), invariant_name(config.second), "alpha"};
-  json.key("features").begin_object();
-  for (int k = 0; k < kFeatureCount; ++k) json.key(names[k]).value(sample.s(k));
-  json.end_object();
+  write_vector(json, "features", sample.s, names);
   json.key("alpha_mode").value(config.alpha == AlphaMode::oriented ? "oriented" : "principal_axis");
   json.key("interaction_matrix").begin_array();
   for (int r = 0; r < kFeatureCount; ++r) {
@@ -233,6 +289,26 @@ int run(const Options& o) {
   }
   json.end_array();
   json.key("condition_number").value(pseudo_inverse(sample.interaction).condition_number);
+  if (desired) {
+    write_vector(json, "desired_features", at_desired.s, names);
+    const FeatureVector<double> error = feature_error(sample.s, at_desired.s, config.alpha);
+    write_vector(json, "error", error, names);
+    ControlLawConfig<double> law;
+    law.gain = AdaptiveGain<double>::constant(o.gain);
+    const ControlCommand<double> command =
+        compute_velocity(error, select_interaction(o.interaction, at_desired.interaction, sample.interaction), law);
+    json.key("control").begin_object();
+    json.key("interaction_model").value(to_string(o.interaction));
+    json.key("gain").value(o.gain);
+    json.key("status").value(to_string(command.status));
+    json.key("condition_number").value(command.condition_number);
+    json.key("saturation_scale").value(command.saturation_scale);
+    const char* twist[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    json.key("velocity").begin_object();
+    for (int k = 0; k < 6; ++k) json.key(twist[k]).value(command.velocity(k));
+    json.end_object();
+    json.end_object();
+  }
   json.end_object();
   std::cout << '\n';
   if (!o.overlay.empty() &&

@@ -17,29 +17,62 @@ namespace {
 
 void usage(std::FILE* out) {
   std::fprintf(out,
-               "usage: vs-make-sample OUTDIR\n"
-               "Writes OUTDIR/camera.yaml (640x480, f = 600 px), OUTDIR/object.png (the complex planar\n"
-               "object of paper 2.2.1, white on black, 0.5 m in front of a slightly tilted camera) and\n"
-               "OUTDIR/object_points.txt (its vertices in pixels, one 'u v' per line).\n");
+               "usage: vs-make-sample OUTDIR [--pose tx,ty,tz,tux,tuy,tuz] [--name NAME]\n"
+               "Writes OUTDIR/camera.yaml (640x480, f = 600 px), OUTDIR/NAME.png (the complex planar\n"
+               "object of paper 2.2.1, white on black) and OUTDIR/NAME_points.txt (its vertices in\n"
+               "pixels, one 'u v' per line). The object is seen from the pose cMo given as a translation\n"
+               "(m) and a theta-u rotation (rad), by default 0.02,-0.01,0.5,0.15,-0.1,0.3; NAME is\n"
+               "'object' by default.\n");
+}
+
+bool parse_pose(const std::string& text, vservo::Pose<double>& cMo) {
+  double v[6];
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &tail) != 6) {
+    return false;
+  }
+  if (!(v[2] > 0.0)) return false;  // the object must be in front of the camera
+  cMo = vservo::Pose<double>::Identity();
+  cMo.linear() = vservo::rotation_exp(Eigen::Vector3d(v[3], v[4], v[5]));
+  cMo.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
-    usage(stdout);
-    return 0;
+  std::string dir, name = "object";
+  vservo::Pose<double> cMo;
+  parse_pose("0.02,-0.01,0.5,0.15,-0.1,0.3", cMo);
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if (arg == "--help" || arg == "-h") {
+      usage(stdout);
+      return 0;
+    }
+    if ((arg == "--pose" || arg == "--name") && k + 1 >= argc) {
+      std::fprintf(stderr, "vs-make-sample: %s needs a value (see --help)\n", arg.c_str());
+      return 2;
+    }
+    if (arg == "--pose") {
+      if (!parse_pose(argv[++k], cMo)) {
+        std::fprintf(stderr, "vs-make-sample: --pose: expected tx,ty,tz,tux,tuy,tuz with tz > 0, got '%s'\n", argv[k]);
+        return 2;
+      }
+    } else if (arg == "--name") {
+      name = argv[++k];
+    } else if (dir.empty() && arg[0] != '-') {
+      dir = arg;
+    } else {
+      std::fprintf(stderr, "vs-make-sample: unexpected argument '%s' (see --help)\n", arg.c_str());
+      return 2;
+    }
   }
-  if (argc != 2) {
+  if (dir.empty()) {
     usage(stderr);
     return 2;
   }
-  const std::string dir = argv[1];
   const vservo::CameraIntrinsics camera;  // 640×480, px = py = 600, centre (319.5, 239.5)
-
-  vservo::Pose<double> cMo = vservo::Pose<double>::Identity();
-  cMo.linear() = vservo::rotation_exp(Eigen::Vector3d(0.15, -0.1, 0.3));
-  cMo.translation() = Eigen::Vector3d(0.02, -0.01, 0.5);
 
   std::vector<cv::Point2d> pixels;
   for (const auto& p : vservo::sim::complex_shape()) {
@@ -55,17 +88,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "vs-make-sample: %s\n", e.what());
     return 1;
   }
-  if (!cv::imwrite(dir + "/object.png", image)) {
-    std::fprintf(stderr, "vs-make-sample: cannot write %s/object.png\n", dir.c_str());
+  const std::string png = dir + "/" + name + ".png", txt = dir + "/" + name + "_points.txt";
+  if (!cv::imwrite(png, image)) {
+    std::fprintf(stderr, "vs-make-sample: cannot write %s\n", png.c_str());
     return 1;
   }
-  std::ofstream points(dir + "/object_points.txt");
+  std::ofstream points(txt);
   points.precision(10);
   for (const auto& p : pixels) points << p.x << ' ' << p.y << '\n';
   if (!points) {
-    std::fprintf(stderr, "vs-make-sample: cannot write %s/object_points.txt\n", dir.c_str());
+    std::fprintf(stderr, "vs-make-sample: cannot write %s\n", txt.c_str());
     return 1;
   }
-  std::printf("wrote %s/camera.yaml, %s/object.png, %s/object_points.txt\n", dir.c_str(), dir.c_str(), dir.c_str());
+  std::printf("wrote %s/camera.yaml, %s, %s\n", dir.c_str(), png.c_str(), txt.c_str());
   return 0;
 }

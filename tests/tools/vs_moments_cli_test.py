@@ -65,6 +65,27 @@ with tempfile.TemporaryDirectory() as d:
         lines = r.stderr.strip().splitlines()
         check(r.returncode == code and len(lines) == 1 and words in lines[0] and r.stdout == "",
               f"{' '.join(args[-2:])}: exit {code}, one line naming '{words}' (got {r.returncode}: {r.stderr.strip()})")
+    # One control step against a desired image: the sample's pose turned back to fronto-parallel.
+    subprocess.run([os.path.join(bin_dir, "vs-make-sample"), d, "--pose", "0,0,0.5,0,0,0", "--name", "desired"],
+                   check=True, capture_output=True)
+    r = run(img, "--desired", f"{d}/desired.png", "--camera", cam)
+    out = json.loads(r.stdout)
+    check(r.returncode == 0 and out["control"]["status"] == "ok", "control step against a desired image")
+    err = out["error"]
+    check(all(abs(err[k] - (out["features"][k] - out["desired_features"][k])) < 1e-12 for k in list(err)[:5]),
+          "error = s - s* (but alpha)")
+    # The sample is the desired view turned by 0.3 rad about the optical axis (plus a small tilt).
+    check(abs(err["alpha"] - 0.3) < 0.03, f"alpha error is the 0.3 rad turn (got {err['alpha']:.4f})")
+    check(out["control"]["velocity"]["wz"] > 0.1, "the law turns the camera back about its axis")
+    r = run(img, "--desired", img, "--camera", cam, "--interaction", "desired")
+    out = json.loads(r.stdout)
+    check(r.returncode == 0 and max(abs(v) for v in out["control"]["velocity"].values()) == 0.0,
+          "zero velocity at the desired image")
+    r = run("--points", pts, "--desired-points", f"{d}/desired_points.txt", "--camera", cam)
+    check(r.returncode == 0 and json.loads(r.stdout)["control"]["status"] == "ok", "control step for points")
+    r = run(img, "--desired-points", pts, "--camera", cam)
+    check(r.returncode == 2 and "one kind" in r.stderr, "mixing dense and discrete is a usage error")
+
     r = run(img, "--camera", cam, "--overlay", f"{d}/overlay.png")
     with open(f"{d}/overlay.png", "rb") as f:
         header = f.read(24)
