@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <opencv2/core/utils/logger.hpp>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "vservo/common/centred_moments.hpp"
@@ -47,7 +48,7 @@ options:
   --invariants auto|P,Q  the two invariants (c1..c10, sx, sy, px, py); auto (default) picks the
                          pair with the best-conditioned interaction matrix for this object
   --overlay OUT.png      also draw the centre, the equivalent ellipse and the oriented axis
-                         alpha (green) over the image
+                         alpha over the image: current in green, desired in blue
   --desired IMAGE        the desired image: adds the desired features, the error s - s* and
                          one step of the control law v = -lambda L^+ (s - s*) to the output
                          (a*, alpha's orientation and the invariants then come from it)
@@ -311,9 +312,16 @@ int run(const Options& o) {
   }
   json.end_object();
   std::cout << '\n';
-  if (!o.overlay.empty() &&
-      !cv::imwrite(o.overlay, draw_moment_overlay(measurement.image, camera, m, sample.s(kAlpha), measurement.points))) {
-    throw DataError{o.overlay + ": cannot write overlay image"};
+  if (!o.overlay.empty()) {
+    const MomentDrawing now{m, sample.s(kAlpha), measurement.points};
+    const MomentDrawing goal = desired ? MomentDrawing{desired->moments, at_desired.s(kAlpha), desired->points} : MomentDrawing{};
+    cv::Mat background = measurement.image;
+    if (desired && !desired->image.empty() && !background.empty()) {
+      cv::addWeighted(measurement.image, 0.7, desired->image, 0.3, 0.0, background);  // the goal shows through
+    }
+    if (!cv::imwrite(o.overlay, draw_moment_overlay(background, camera, now, desired ? &goal : nullptr))) {
+      throw DataError{o.overlay + ": cannot write overlay image"};
+    }
   }
   return 0;
 }
