@@ -86,3 +86,29 @@ TEST_CASE("image_features_agree_with_exact_polygon_features", "[host][features]"
   CHECK(poses >= 20);
   CHECK(median(invariant_errors) < 5e-3);
 }
+
+TEST_CASE("staircase_error_shrinks_faster_than_the_pixel_size", "[host][features]") {
+  // Resolution ×4 (same field of view): a boundary bias would shrink the relative area error 4×,
+  // unbiased staircase noise about 4^1.5 = 8×. Summed over six generic poses to average the noise.
+  const auto shape = test::complex_shape();
+  auto area_error = [&](int scale) {
+    CameraIntrinsics camera;
+    camera.px = camera.py = 600.0 * scale;
+    camera.width = 640 * scale;
+    camera.height = 480 * scale;
+    camera.u0 = (camera.width - 1) / 2.0;
+    camera.v0 = (camera.height - 1) / 2.0;
+    const DenseMomentEngine engine(camera);
+    double sum = 0.0;
+    for (int t = 0; t < 6; ++t) {
+      const Pose<double> cMo = test::camera_pose(0.4, Eigen::Vector3d(0.3 * std::sin(t), -0.2 * std::cos(t), 0.9 * t), 0.0, 0.0);
+      const double exact = test::image_polygon_moments(cMo, shape).m[0];
+      const double measured = engine.compute(render(camera, cMo, shape).image, {127, ObjectPolarity::bright}).m[0];
+      sum += std::abs(measured - exact) / exact;
+    }
+    return sum;
+  };
+  const double coarse = area_error(1), fine = area_error(4);
+  INFO("relative area error, 640x480: " << coarse / 6 << ", 2560x1920: " << fine / 6);
+  CHECK(coarse / fine > 5.0);
+}
