@@ -3,7 +3,9 @@
 // per-object selection of the invariants by the condition number of L*.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
+#include <sstream>
 
 #include "planar_scene.hpp"
 #include "vservo/core/invariant_selection.hpp"
@@ -71,5 +73,50 @@ TEST_CASE("selected_invariants_are_no_worse_conditioned_than_the_fixed_default",
     const auto sample = compute_features_and_interaction(m, plane, fixed, ref.reference);
     REQUIRE(sample.status == FeatureStatus::ok);
     CHECK(choice.condition_number <= pseudo_inverse(sample.interaction).condition_number);
+  }
+}
+
+TEST_CASE("fixed_default_pairs_have_the_best_median_conditioning_over_the_test_objects", "[interaction]") {
+  // The table behind FeatureConfig::for_object (docs/math.md): for every pair of rotation
+  // invariants, cond(L*) over ten dense and ten discrete test objects at a fronto-parallel pose.
+  // The dense default has the best median among pairs whose worst case stays below 300; the
+  // discrete default has the best median outright.
+  std::mt19937 rng(99);
+  std::vector<MomentSet<double>> dense, discrete;
+  const Pose<double> desired = test::camera_pose(0.5);
+  dense.push_back(test::image_polygon_moments(desired, test::complex_shape()));
+  dense.push_back(test::image_polygon_moments(desired, test::triangle()));
+  for (int k = 0; k < 8; ++k) dense.push_back(test::image_polygon_moments(desired, test::random_polygon(rng, 8 + k, 0.1)));
+  for (int k = 0; k < 10; ++k) discrete.push_back(test::image_point_moments(desired, test::random_points(rng, 10 + 5 * k, 0.1)));
+  const auto plane = Plane<double>::fronto_parallel(0.5);
+
+  for (const auto* objects : {&dense, &discrete}) {
+    const MomentKind kind = objects->front().kind;
+    double best_median = 1e300;
+    FeatureConfig best{};
+    std::ostringstream table;
+    for (Invariant p : kRotationInvariants) {
+      for (Invariant q : kRotationInvariants) {
+        if (!(static_cast<int>(p) < static_cast<int>(q))) continue;
+        const FeatureConfig config{p, q, AlphaMode::oriented};
+        std::vector<double> conds;
+        for (const auto& m : *objects) {
+          const auto ref = make_feature_reference(m, 0.5, config);
+          const auto sample = compute_features_and_interaction(m, plane, config, ref.reference);
+          conds.push_back(sample.status == FeatureStatus::ok ? pseudo_inverse(sample.interaction).condition_number : 1e300);
+        }
+        std::sort(conds.begin(), conds.end());
+        const double median = conds[conds.size() / 2], worst = conds.back();
+        table << invariant_name(p) << "," << invariant_name(q) << " median " << median << " worst " << worst << "\n";
+        if ((kind == MomentKind::discrete || worst < 300.0) && median < best_median) {
+          best_median = median;
+          best = config;
+        }
+      }
+    }
+    const FeatureConfig fallback = FeatureConfig::for_object(ObjectSymmetry::non_symmetric, kind);
+    INFO((kind == MomentKind::dense ? "dense" : "discrete") << "\n" << table.str());
+    CHECK(best.first == fallback.first);
+    CHECK(best.second == fallback.second);
   }
 }

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "vservo/common/moment_set.hpp"
 #include "vservo/core/invariant.hpp"
 #include "vservo/core/orientation.hpp"
 
@@ -35,20 +36,24 @@ enum class ObjectSymmetry : std::uint8_t {
 };
 
 struct FeatureConfig {
-  Invariant first = Invariant::c4;
-  Invariant second = Invariant::c6;
+  Invariant first = Invariant::c5;
+  Invariant second = Invariant::c7;
   AlphaMode alpha = AlphaMode::oriented;
 
-  // Fixed defaults per object kind (docs/math.md, "Choosing the invariants"); for a given object,
-  // select_invariants (invariant_selection.hpp) finds the best-conditioned pair instead:
-  //  - non-symmetric objects: c4, c6 (third order, rotation invariant, the pair ViSP's examples use
-  //    for point sets) with oriented α;
+  // Fixed defaults per object kind (docs/math.md, "Choosing the invariants"). No fixed pair is
+  // good for every shape, so the recommended path is select_invariants (invariant_selection.hpp),
+  // which picks the best-conditioned pair for the object at hand; these are the fallbacks:
+  //  - non-symmetric dense regions: c5, c7 — the best median cond(L*) (50, worst 204) over
+  //    vservo's ten dense test objects among pairs whose worst case stays below 300;
+  //  - non-symmetric point sets: c8, c10 — the best median cond(L*) (7.0) over ten point sets;
   //  - centro-symmetric objects: s_x, s_y (the only choice whose ω_x, ω_y rows do not vanish at
   //    the desired pose) with α mod π.
-  static constexpr FeatureConfig for_object(ObjectSymmetry symmetry) {
-    return symmetry == ObjectSymmetry::non_symmetric
-               ? FeatureConfig{Invariant::c4, Invariant::c6, AlphaMode::oriented}
-               : FeatureConfig{Invariant::sx, Invariant::sy, AlphaMode::principal_axis};
+  static constexpr FeatureConfig for_object(ObjectSymmetry symmetry, MomentKind kind = MomentKind::dense) {
+    if (symmetry == ObjectSymmetry::centro_symmetric) {
+      return FeatureConfig{Invariant::sx, Invariant::sy, AlphaMode::principal_axis};
+    }
+    return kind == MomentKind::dense ? FeatureConfig{Invariant::c5, Invariant::c7, AlphaMode::oriented}
+                                     : FeatureConfig{Invariant::c8, Invariant::c10, AlphaMode::oriented};
   }
 };
 
