@@ -242,87 +242,116 @@ void write_vector(JsonWriter& json, const char* name, const FeatureVector<double
   json.end_object();
 }
 
-int run(const Options& o) {
-  const CameraIntrinsics camera = load_camera_intrinsics(o.camera);
-  const Measurement measurement = measure(o.current, o, camera);
-  const MomentSet<double>& m = measurement.moments;
-  const std::optional<Measurement> desired =
-      o.desired.given() ? std::optional<Measurement>(measure(o.desired, o, camera)) : std::nullopt;
-  // Without a desired image the current one is its own reference (a* = a, α's orientation).
-  const MomentSet<double>& reference_moments = desired ? desired->moments : m;
+void require_ok(FeatureStatus status, const char* what) {
+  if (status != FeatureStatus::ok) throw DataError{std::string(what) + ": " + to_string(status)};
+}
 
-  const Plane<double> desired_plane = Plane<double>::fronto_parallel(o.desired_depth);
-  const Plane<double> plane = o.plane ? *o.plane : desired_plane;
+// The invariants and α mode: forced by --invariants, else the best-conditioned pair at the
+// reference moments (the desired ones when given).
+FeatureConfig choose_features(const Options& o, const MomentSet<double>& reference, const Plane<double>& desired_plane) {
   const ObjectSymmetry symmetry = o.symmetric ? ObjectSymmetry::centro_symmetric : ObjectSymmetry::non_symmetric;
-  FeatureConfig config = FeatureConfig::for_object(symmetry);
+  FeatureConfig config = FeatureConfig::for_object(symmetry, reference.kind);
   if (o.invariants) {
     config.first = o.invariants->first;
     config.second = o.invariants->second;
-  } else {
-    const auto choice = select_invariants(reference_moments, desired_plane, o.desired_depth, symmetry);
-    if (choice.status != FeatureStatus::ok) throw DataError{std::string("features: ") + to_string(choice.status)};
-    config = choice.config;
+    return config;
   }
-  auto ref = make_feature_reference(reference_moments, o.desired_depth, config);
-  if (ref.status != FeatureStatus::ok) throw DataError{std::string("features: ") + to_string(ref.status)};
-  if (o.desired_area) ref.reference.desired_area = *o.desired_area;
-  const FeatureSample<double> sample = compute_features_and_interaction(m, plane, config, ref.reference);
-  if (sample.status != FeatureStatus::ok) throw DataError{std::string("features: ") + to_string(sample.status)};
-  FeatureSample<double> at_desired;
-  if (desired) {
-    at_desired = compute_features_and_interaction(desired->moments, desired_plane, config, ref.reference);
-    if (at_desired.status != FeatureStatus::ok) throw DataError{std::string("desired features: ") + to_string(at_desired.status)};
-  }
+  const auto choice = select_invariants(reference, desired_plane, o.desired_depth, symmetry);
+  require_ok(choice.status, "features");
+  return choice.config;
+}
 
+// Everything the tool computes, before it is printed or drawn.
+struct Result {
+  Measurement current;
+  std::optional<Measurement> desired;
+  FeatureConfig config;
+  FeatureSample<double> at_current;
+  FeatureSample<double> at_desired;      // when desired
+  ControlCommand<double> command;        // when desired
+};
+
+Result compute(const Options& o, const CameraIntrinsics& camera) {
+  Result r;
+  r.current = measure(o.current, o, camera);
+  if (o.desired.given()) r.desired = measure(o.desired, o, camera);
+  // Without a desired image the current one is its own reference (a* = a, α's orientation).
+  const MomentSet<double>& reference = r.desired ? r.desired->moments : r.current.moments;
+  const Plane<double> desired_plane = Plane<double>::fronto_parallel(o.desired_depth);
+  r.config = choose_features(o, reference, desired_plane);
+  auto ref = make_feature_reference(reference, o.desired_depth, r.config);
+  require_ok(ref.status, "features");
+  if (o.desired_area) ref.reference.desired_area = *o.desired_area;
+  r.at_current = compute_features_and_interaction(r.current.moments, o.plane ? *o.plane : desired_plane, r.config, ref.reference);
+  require_ok(r.at_current.status, "features");
+  if (!r.desired) return r;
+  r.at_desired = compute_features_and_interaction(r.desired->moments, desired_plane, r.config, ref.reference);
+  require_ok(r.at_desired.status, "desired features");
+  ControlLawConfig<double> law;
+  law.gain = AdaptiveGain<double>::constant(o.gain);
+  r.command = compute_velocity(feature_error(r.at_current.s, r.at_desired.s, r.config.alpha),
+                               select_interaction(o.interaction, r.at_desired.interaction, r.at_current.interaction), law);
+  return r;
+}
+
+void write_json(const Options& o, const Result& r) {
+  const MomentSet<double>& m = r.current.moments;
+  const FeatureSample<double>& sample = r.at_current;
   JsonWriter json(std::cout);
   json.begin_object();
   json.key("kind").value(m.kind == MomentKind::dense ? "dense" : "discrete");
   write_moments(json, "moments", "m", m.m, kMaxMomentOrder);
   write_moments(json, "centered", "mu", centred_moments(m.m, kMaxMomentOrder), kMaxMomentOrder);
-  const char* names[kFeatureCount] = {"xn", "yn", "an", invariant_name(config.first), invariant_name(config.second), "alpha"};
+  const char* names[kFeatureCount] = {"xn", "yn", "an", invariant_name(r.config.first), invariant_name(r.config.second), "alpha"};
   write_vector(json, "features", sample.s, names);
-  json.key("alpha_mode").value(config.alpha == AlphaMode::oriented ? "oriented" : "principal_axis");
+  json.key("alpha_mode").value(r.config.alpha == AlphaMode::oriented ? "oriented" : "principal_axis");
   json.key("interaction_matrix").begin_array();
-  for (int r = 0; r < kFeatureCount; ++r) {
+  for (int row = 0; row < kFeatureCount; ++row) {
     json.begin_array();
-    for (int c = 0; c < 6; ++c) json.value(sample.interaction(r, c));
+    for (int col = 0; col < 6; ++col) json.value(sample.interaction(row, col));
     json.end_array();
   }
   json.end_array();
   json.key("condition_number").value(pseudo_inverse(sample.interaction).condition_number);
-  if (desired) {
-    write_vector(json, "desired_features", at_desired.s, names);
-    const FeatureVector<double> error = feature_error(sample.s, at_desired.s, config.alpha);
-    write_vector(json, "error", error, names);
-    ControlLawConfig<double> law;
-    law.gain = AdaptiveGain<double>::constant(o.gain);
-    const ControlCommand<double> command =
-        compute_velocity(error, select_interaction(o.interaction, at_desired.interaction, sample.interaction), law);
+  if (r.desired) {
+    write_vector(json, "desired_features", r.at_desired.s, names);
+    write_vector(json, "error", feature_error(sample.s, r.at_desired.s, r.config.alpha), names);
     json.key("control").begin_object();
     json.key("interaction_model").value(to_string(o.interaction));
     json.key("gain").value(o.gain);
-    json.key("status").value(to_string(command.status));
-    json.key("condition_number").value(command.condition_number);
-    json.key("saturation_scale").value(command.saturation_scale);
+    json.key("status").value(to_string(r.command.status));
+    json.key("condition_number").value(r.command.condition_number);
+    json.key("saturation_scale").value(r.command.saturation_scale);
     const char* twist[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
     json.key("velocity").begin_object();
-    for (int k = 0; k < 6; ++k) json.key(twist[k]).value(command.velocity(k));
+    for (int k = 0; k < 6; ++k) json.key(twist[k]).value(r.command.velocity(k));
     json.end_object();
     json.end_object();
   }
   json.end_object();
   std::cout << '\n';
-  if (!o.overlay.empty()) {
-    const MomentDrawing now{m, sample.s(kAlpha), measurement.points};
-    const MomentDrawing goal = desired ? MomentDrawing{desired->moments, at_desired.s(kAlpha), desired->points} : MomentDrawing{};
-    cv::Mat background = measurement.image;
-    if (desired && !desired->image.empty() && !background.empty()) {
-      cv::addWeighted(measurement.image, 0.7, desired->image, 0.3, 0.0, background);  // the goal shows through
-    }
-    if (!cv::imwrite(o.overlay, draw_moment_overlay(background, camera, now, desired ? &goal : nullptr))) {
-      throw DataError{o.overlay + ": cannot write overlay image"};
+}
+
+void write_overlay(const std::string& path, const CameraIntrinsics& camera, const Result& r) {
+  const MomentDrawing now{r.current.moments, r.at_current.s(kAlpha), r.current.points};
+  MomentDrawing goal;
+  cv::Mat background = r.current.image;
+  if (r.desired) {
+    goal = {r.desired->moments, r.at_desired.s(kAlpha), r.desired->points};
+    if (!r.desired->image.empty() && !background.empty()) {
+      cv::addWeighted(r.current.image, 0.7, r.desired->image, 0.3, 0.0, background);  // the goal shows through
     }
   }
+  if (!cv::imwrite(path, draw_moment_overlay(background, camera, now, r.desired ? &goal : nullptr))) {
+    throw DataError{path + ": cannot write overlay image"};
+  }
+}
+
+int run(const Options& o) {
+  const CameraIntrinsics camera = load_camera_intrinsics(o.camera);
+  const Result result = compute(o, camera);
+  write_json(o, result);
+  if (!o.overlay.empty()) write_overlay(o.overlay, camera, result);
   return 0;
 }
 

@@ -15,6 +15,8 @@ namespace vservo {
 
 // Undistorts the image when the camera has distortion (bilinear remap onto the same pinhole),
 // then computes its dense moments. Throws std::invalid_argument on a wrong image size or type.
+// Builds the engine's tables on every call: for one image at a time (tools); a tracker loop keeps
+// a DenseMomentEngine.
 MomentSet<double> image_dense_moments(const cv::Mat& gray, const CameraIntrinsics& camera,
                                       const Binarization& binarization);
 

@@ -63,14 +63,15 @@ FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const 
     s[static_cast<std::size_t>(kR1 + k)] = r.numerator / r.denominator;
   }
 
-  const Ratio<T> anisotropy = invariant_ratio(Invariant::px, mu_all, m00);  // |μ20 − μ02 + 2iμ11|² / spread²
-  if (!(value_of(anisotropy.numerator) >
-        kMinAnisotropy<S> * kMinAnisotropy<S> * value_of(anisotropy.denominator))) {
+  // The branches below look at values only: they choose, they are not differentiated.
+  const MomentArray<S> mu_values = values_of(mu_all);
+  const Ratio<S> anisotropy = invariant_ratio(Invariant::px, mu_values, value_of(m00));  // |μ20 − μ02 + 2iμ11|² / spread²
+  if (!(anisotropy.numerator > kMinAnisotropy<S> * kMinAnisotropy<S> * anisotropy.denominator)) {
     return FeatureStatus::undefined_orientation;
   }
   T alpha = principal_axis_angle(mu_all);
   if (config.alpha == AlphaMode::oriented) {
-    const OrientationSignature<S> signature = orientation_signature(values_of(mu_all), value_of(m00), value_of(alpha));
+    const OrientationSignature<S> signature = orientation_signature(mu_values, value_of(m00), value_of(alpha));
     if (signature_dot(signature, reference.signature) < S(0)) alpha = alpha + kPi<S>;
   }
   s[kAlpha] = alpha;
