@@ -62,7 +62,7 @@ TEST_CASE("discrete_moment_rows_match_finite_differences_of_point_moments", "[in
 }
 
 TEST_CASE("area_row_matches_chaumette_closed_form", "[interaction]") {
-  // L_a = [−aA, −aB, a(3/Zg − C), 3a yg, −3a xg, 0] with 1/Zg = A xg + B yg + C (Chaumette 2004, eq. 19).
+  // L_a = [−aA, −aB, a(3/Zg − C), 3a yg, −3a xg, 0] with 1/Zg = A xg + B yg + C (Chaumette 2004).
   const Pose<double> cMo = test_poses()[2];
   const MomentSet<double> m = test::image_polygon_moments(cMo, test::complex_shape());
   const Plane<double> p = test::object_plane(cMo);

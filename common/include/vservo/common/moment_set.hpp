@@ -1,8 +1,8 @@
 // The raw image moments m_ij of order i + j <= 6 of one planar object, in normalised image
 // coordinates (x = (u - u0)/px, y = (v - v0)/py). 28 values: (n+1)(n+2)/2 for n = 6.
 //
-//   dense region:  m_ij = ∬_region x^i y^j dx dy          (Chaumette 2004, eq. 1)
-//   point set:     m_ij = Σ_k x_k^i y_k^j                   (Tahri & Chaumette 2005, eq. 1)
+//   dense region:  m_ij = ∬_region x^i y^j dx dy          (Chaumette 2004)
+//   point set:     m_ij = Σ_k x_k^i y_k^j                   (Tahri & Chaumette 2005)
 //
 // Order 6 is what the decoupled features need: the invariants use moments up to order 5, and the
 // interaction-matrix row of an order-n moment needs moments of order n + 1.

@@ -1,5 +1,5 @@
 // Discrete moments of a point set: m_ij = Σ_k x_k^i y_k^j, with (x_k, y_k) normalised image
-// coordinates (Tahri & Chaumette 2005, eq. 1).
+// coordinates (Tahri & Chaumette 2005).
 #pragma once
 
 #include <array>

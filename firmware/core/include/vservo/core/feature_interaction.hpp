@@ -1,5 +1,5 @@
 // The interaction matrix of the feature vector by the chain rule, L_f = Σ ∂f/∂m_ij · L_mij
-// (Chaumette 2004, §IV): every raw moment of order <= 5 is seeded as a Jet whose gradient is its
+// (Chaumette 2004): every raw moment of order <= 5 is seeded as a Jet whose gradient is its
 // interaction row (moment_interaction.hpp), and the feature code of moment_features.hpp runs on
 // those Jets. The gradients of the six results are the six rows of L.
 #pragma once

@@ -1,6 +1,7 @@
-// Which interaction matrix L̂ the control law inverts (paper eq. 1; Chaumette & Hutchinson 2006,
-// §III-C). L at the desired pose is constant and gives a straight feature-space decrease near
-// the goal; the current L follows the motion; their mean usually gives the best 3D trajectory.
+// Which interaction matrix L̂ the control law inverts (paper eq. 1; Chaumette & Hutchinson,
+// "Visual servo control, Part I", 2006). L at the desired pose is constant and gives a straight
+// feature-space decrease near the goal; the current L follows the motion; their mean usually
+// gives the best 3D trajectory.
 #pragma once
 
 #include <cstdint>

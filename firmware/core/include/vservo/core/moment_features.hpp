@@ -49,7 +49,7 @@ FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const 
   const T spread = mu(mu_all, 2, 0) + mu(mu_all, 0, 2);
   if (!(value_of(spread) > S(0))) return FeatureStatus::degenerate_spread;
 
-  // Normalised area and centre of gravity (Tahri & Chaumette 2005, eq. 34–36).
+  // Normalised area and centre of gravity (Tahri & Chaumette 2005).
   const T a = kind == MomentKind::dense ? m00 : spread;
   const T an = reference.desired_depth * sqrt(reference.desired_area / a);
   s[kXn] = an * (m[moment_index(1, 0)] / m00);

@@ -1,6 +1,6 @@
 // Interaction matrix of a raw image moment: ṁ_ij = L_mij · (v, ω) for a camera moving with twist
 // (v, ω) in front of a planar object 1/Z = A x + B y + C (Chaumette, "Image moments: a general and
-// useful set of features for visual servoing", IEEE T-RO 20(4), 2004, eq. 12 for dense regions;
+// useful set of features for visual servoing", IEEE T-RO 20(4), 2004, for dense regions;
 // Tahri & Chaumette, T-RO 21(6), 2005, for point sets). δ = 1 for a dense region, 0 for points:
 //
 //   v_x: −i(A m_ij + B m_{i−1,j+1} + C m_{i−1,j}) − δ A m_ij

@@ -1,5 +1,4 @@
-// The orientation α of the object in the image, which drives ω_z (paper §2.1; Chaumette 2004,
-// §V-B):
+// The orientation α of the object in the image, which drives ω_z (paper §2.1; Chaumette 2004):
 //
 //   α = ½ atan2(2 μ11, μ20 − μ02)          — the direction of the principal axis, defined mod π.
 //

@@ -1,5 +1,5 @@
 // The object plane in the camera frame, written as 1/Z = A x + B y + C for the normalised image
-// point (x, y) (Chaumette 2004, eq. 7). A plane with unit normal n and distance d (n·P = d) has
+// point (x, y) (Chaumette 2004). A plane with unit normal n and distance d (n·P = d) has
 // A = n_x/d, B = n_y/d, C = n_z/d; a fronto-parallel plane at depth Z is (0, 0, 1/Z).
 #pragma once
 
