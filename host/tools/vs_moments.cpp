@@ -268,6 +268,7 @@ struct Result {
   FeatureConfig config;
   FeatureSample<double> at_current;
   FeatureSample<double> at_desired;      // when desired
+  FeatureVector<double> error;           // s − s*, when desired
   ControlCommand<double> command;        // when desired
 };
 
@@ -289,8 +290,8 @@ Result compute(const Options& o, const CameraIntrinsics& camera) {
   require_ok(r.at_desired.status, "desired features");
   ControlLawConfig<double> law;
   law.gain = AdaptiveGain<double>::constant(o.gain);
-  r.command = compute_velocity(feature_error(r.at_current.s, r.at_desired.s, r.config.alpha),
-                               select_interaction(o.interaction, r.at_desired.interaction, r.at_current.interaction), law);
+  r.error = feature_error(r.at_current.s, r.at_desired.s, r.config.alpha);
+  r.command = compute_velocity(r.error, select_interaction(o.interaction, r.at_desired.interaction, r.at_current.interaction), law);
   return r;
 }
 
@@ -315,7 +316,7 @@ void write_json(const Options& o, const Result& r) {
   json.key("condition_number").value(pseudo_inverse(sample.interaction).condition_number);
   if (r.desired) {
     write_vector(json, "desired_features", r.at_desired.s, names);
-    write_vector(json, "error", feature_error(sample.s, r.at_desired.s, r.config.alpha), names);
+    write_vector(json, "error", r.error, names);
     json.key("control").begin_object();
     json.key("interaction_model").value(to_string(o.interaction));
     json.key("gain").value(o.gain);

@@ -23,38 +23,35 @@ inline constexpr Invariant kRotationInvariants[] = {Invariant::c1, Invariant::c2
                                                    Invariant::c5, Invariant::c6, Invariant::c7, Invariant::c8,
                                                    Invariant::c9, Invariant::c10, Invariant::px, Invariant::py};
 
+// cond(L*) of one feature choice, or the reason it has none.
+template <typename S>
+InvariantSelection<S> desired_conditioning(const MomentSet<S>& desired, const Plane<S>& desired_plane,
+                                           const FeatureConfig& config, const FeatureReference<S>& reference) {
+  const auto sample = compute_features_and_interaction(desired, desired_plane, config, reference);
+  if (sample.status != FeatureStatus::ok) return {sample.status, config, S(0)};
+  return {FeatureStatus::ok, config, pseudo_inverse(sample.interaction).condition_number};
+}
+
 // L* is evaluated at the desired moments for the desired plane (the true one if known, else the
 // fronto-parallel plane at Z*). Bounded: 66 pairs, each one feature evaluation and one 6×6 SVD.
 template <typename S>
 InvariantSelection<S> select_invariants(const MomentSet<S>& desired, const Plane<S>& desired_plane, S desired_depth,
                                         ObjectSymmetry symmetry) {
-  InvariantSelection<S> best;
+  // The reference (a*, α's signature) does not depend on the invariants: one serves every pair.
+  const FeatureConfig first_choice = FeatureConfig::for_object(symmetry, desired.kind);
+  const auto ref = make_feature_reference(desired, desired_depth, first_choice);
+  if (ref.status != FeatureStatus::ok) return {ref.status, first_choice, S(0)};
   if (symmetry == ObjectSymmetry::centro_symmetric) {
-    best.config = FeatureConfig::for_object(symmetry);
-    const auto ref = make_feature_reference(desired, desired_depth, best.config);
-    best.status = ref.status;
-    if (ref.status != FeatureStatus::ok) return best;
-    const auto sample = compute_features_and_interaction(desired, desired_plane, best.config, ref.reference);
-    best.status = sample.status;
-    if (sample.status == FeatureStatus::ok) best.condition_number = pseudo_inverse(sample.interaction).condition_number;
-    return best;
+    return desired_conditioning(desired, desired_plane, first_choice, ref.reference);
   }
   constexpr int kCandidates = sizeof(kRotationInvariants) / sizeof(kRotationInvariants[0]);
-  const FeatureConfig probe{Invariant::c1, Invariant::c2, AlphaMode::oriented};
-  const auto ref = make_feature_reference(desired, desired_depth, probe);
-  if (ref.status != FeatureStatus::ok) {
-    best.status = ref.status;
-    return best;
-  }
+  InvariantSelection<S> best;
   for (int p = 0; p < kCandidates; ++p) {
     for (int q = p + 1; q < kCandidates; ++q) {
       const FeatureConfig config{kRotationInvariants[p], kRotationInvariants[q], AlphaMode::oriented};
-      const auto sample = compute_features_and_interaction(desired, desired_plane, config, ref.reference);
-      if (sample.status != FeatureStatus::ok) continue;
-      const S condition = pseudo_inverse(sample.interaction).condition_number;
-      if (best.status != FeatureStatus::ok || condition < best.condition_number) {
-        best = {FeatureStatus::ok, config, condition};
-      }
+      const InvariantSelection<S> candidate = desired_conditioning(desired, desired_plane, config, ref.reference);
+      if (candidate.status != FeatureStatus::ok) continue;
+      if (best.status != FeatureStatus::ok || candidate.condition_number < best.condition_number) best = candidate;
     }
   }
   return best;
