@@ -19,3 +19,10 @@ vservo_add_test(image_features_test image_features_test.cpp LABEL unit LIBS vser
 vservo_add_test(camera_intrinsics_test camera_intrinsics_test.cpp LABEL unit LIBS vservo::host)
 vservo_add_test(fast_point_moments_test fast_point_moments_test.cpp LABEL unit LIBS vservo::host)
 vservo_add_test(image_moments_test image_moments_test.cpp LABEL unit LIBS vservo::host vservo::sim opencv_calib3d)
+
+# The CAN protocol (common/include/vservo/protocol).
+vservo_add_test(crc8_test crc8_test.cpp LABEL unit)
+vservo_add_test(message_catalogue_test message_catalogue_test.cpp LABEL unit)
+vservo_add_test(frame_codec_test frame_codec_test.cpp LABEL unit)
+vservo_add_test(sample_assembler_test sample_assembler_test.cpp LABEL unit)
+vservo_add_test(moment_codec_test moment_codec_test.cpp LABEL unit LIBS vservo::core)

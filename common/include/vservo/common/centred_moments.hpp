@@ -48,6 +48,35 @@ MomentArray<T> centred_moments(const MomentArray<T>& m, int order) {
   return centred;
 }
 
+// The inverse expansion: raw moments m_ij (i + j <= order) of an object whose centred moments are
+// `centred` (with μ00 = m00, μ10 = μ01 = 0) and whose centroid is (xg, yg).
+//
+//   m_ij = Σ_{k<=i} Σ_{l<=j} C(i,k) C(j,l) xg^(i−k) yg^(j−l) μ_kl
+template <typename T>
+MomentArray<T> raw_moments_from_centred(const MomentArray<T>& centred, T xg, T yg, int order) {
+  std::array<T, kMaxMomentOrder + 1> px{};
+  std::array<T, kMaxMomentOrder + 1> py{};
+  px[0] = T(1);
+  py[0] = T(1);
+  for (std::size_t k = 1; k <= kMaxMomentOrder; ++k) {
+    px[k] = px[k - 1] * xg;
+    py[k] = py[k - 1] * yg;
+  }
+  MomentArray<T> raw{};
+  for_each_moment(order, [&](int i, int j, int index) {
+    T sum = T(0);
+    for (int k = 0; k <= i; ++k) {
+      for (int l = 0; l <= j; ++l) {
+        const T weight = T(binomial(i, k) * binomial(j, l));
+        sum = sum + weight * px[static_cast<std::size_t>(i - k)] * py[static_cast<std::size_t>(j - l)] *
+                        centred[static_cast<std::size_t>(moment_index(k, l))];
+      }
+    }
+    raw[static_cast<std::size_t>(index)] = sum;
+  });
+  return raw;
+}
+
 template <typename T>
 constexpr const T& mu(const MomentArray<T>& centred, int i, int j) {
   return centred[static_cast<std::size_t>(moment_index(i, j))];

@@ -1,0 +1,285 @@
+// The message catalogue: every CAN message of vservo, defined once. The DBC file (docs/vservo.dbc,
+// printed by `vs-dbc`), docs/protocol.md and both ends of the bus derive from these tables.
+//
+// Conventions of every message (docs/protocol.md, "Frame layout"):
+//  - byte 0: …CRC, CRC-8 SAE J1850 over the data ID and bytes 1..n-1 (e2e_protection.hpp);
+//  - byte 1, bits 0-3: …Counter, the alive counter of the sample;
+//  - byte 1, bits 4-7: …Frame, the multiplexor of multi-frame messages (free in single frames);
+//  - bytes 2-7: the signals, little-endian (Intel), fixed point.
+// Identifiers order priorities: commands and state first, then measurements, then telemetry and
+// set-points. Periods are those of a 100 Hz control loop (the rate is a configuration: 50-200 Hz).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "vservo/protocol/can_frame.hpp"
+#include "vservo/protocol/message_spec.hpp"
+#include "vservo/protocol/wire_enums.hpp"
+
+namespace vservo::protocol {
+
+inline constexpr std::uint16_t kControlPeriodMs = 10;
+
+// --- ControllerCommand (host → controller, on event) ------------------------------------------
+enum CommandSignal : int { kCommandCrc, kCommandCounter, kCommandCode };
+inline constexpr SignalSpec kCommandSignals[] = {
+    crc_signal("CommandCRC"),
+    counter_signal("CommandCounter"),
+    enum_signal("CommandCode", 16, 8, kMaxCommandCode, "1 enable, 2 disable, 3 stop, 4 clear fault"),
+};
+
+// --- ControllerHeartbeat (controller → host, 50 ms and on every state change) -------------------
+enum HeartbeatSignal : int {
+  kHeartbeatCrc, kHeartbeatCounter, kHeartbeatState, kHeartbeatMode, kHeartbeatFault, kHeartbeatSteps,
+  kHeartbeatErrorNorm
+};
+inline constexpr SignalSpec kHeartbeatSignals[] = {
+    crc_signal("HeartbeatCRC"),
+    counter_signal("HeartbeatCounter"),
+    enum_signal("SupervisorState", 16, 4, kMaxSupervisorState, "0 idle, 1 servoing, 2 converged, 3 fault"),
+    enum_signal("ServoMode", 20, 4, kMaxServoMode, "0 none, 1 moments, 2 pose"),
+    enum_signal("FaultCode", 24, 8, kMaxFaultCode, "first cause of the latched fault, 0 none"),
+    unsigned_signal("StepCount", 32, 16, 1.0, "", "control steps since start, modulo 65536"),
+    unsigned_signal("ErrorNorm", 48, 16, 1e-4, "", "|s - s*| of the last step"),
+};
+
+// --- MomentSample (tracker → controller, every image) and DesiredMoments (host, on event) --------
+// The 28 moments m_ij, i + j <= 6, shape-normalised so that fixed point keeps their precision
+// (docs/protocol.md, "Moment encoding"): m00, the centroid (xg, yg), the spread r² = (μ20 + μ02)/m00
+// and η_ij = μ_ij / (m00 r^(i+j)), the scale-free centred moments (η20 + η02 = 1, so η02 is implied).
+// Ranges ±2 (orders 2, 3), ±4 (orders 4, 5), ±8 (order 6) hold any compact object: a 20:1 bar has
+// η40 = 1.8 and η60 = 3.9; an object beyond them (far-apart blobs, outlier points) is refused.
+enum MomentSignal : int {
+  kMomentCrc, kMomentCounter, kMomentFrame, kMomentKind, kMomentM00, kMomentXg, kMomentYg, kMomentSpread,
+  kMomentEta20, kMomentEta11, kMomentEta30, kMomentFirstHigherEta  // then η21 … η06 in moment_index order
+};
+inline constexpr int kMomentFrames = 15;
+inline constexpr SignalSpec kMomentSignals[] = {
+    crc_signal("MomentCRC"),
+    counter_signal("MomentCounter"),
+    multiplexor_signal("MomentFrame"),
+    enum_signal("MomentKind", 16, 1, 1, "0 dense region, 1 discrete points", 0),
+    unsigned_signal("MomentM00", 24, 40, 0x1p-28, "", "m00: area in normalised units, or the number of points", 0),
+    signed_signal("MomentXg", 16, 24, 0x1p-20, "", "centroid x, normalised image coordinates", 1),
+    signed_signal("MomentYg", 40, 24, 0x1p-20, "", "centroid y, normalised image coordinates", 1),
+    unsigned_signal("MomentSpread", 16, 32, 0x1p-32, "", "r2 = (mu20 + mu02) / m00", 2),
+    signed_signal("MomentEta20", 40, 24, 0x1p-22, "", "normalised centred moment, order 2", 14),
+    signed_signal("MomentEta11", 16, 24, 0x1p-22, "", "normalised centred moment, order 2", 3),
+    signed_signal("MomentEta30", 40, 24, 0x1p-22, "", "normalised centred moment, order 3", 3),
+    signed_signal("MomentEta21", 16, 24, 0x1p-22, "", "normalised centred moment, order 3", 4),
+    signed_signal("MomentEta12", 40, 24, 0x1p-22, "", "normalised centred moment, order 3", 4),
+    signed_signal("MomentEta03", 16, 24, 0x1p-22, "", "normalised centred moment, order 3", 5),
+    signed_signal("MomentEta40", 40, 24, 0x1p-21, "", "normalised centred moment, order 4", 5),
+    signed_signal("MomentEta31", 16, 24, 0x1p-21, "", "normalised centred moment, order 4", 6),
+    signed_signal("MomentEta22", 40, 24, 0x1p-21, "", "normalised centred moment, order 4", 6),
+    signed_signal("MomentEta13", 16, 24, 0x1p-21, "", "normalised centred moment, order 4", 7),
+    signed_signal("MomentEta04", 40, 24, 0x1p-21, "", "normalised centred moment, order 4", 7),
+    signed_signal("MomentEta50", 16, 24, 0x1p-21, "", "normalised centred moment, order 5", 8),
+    signed_signal("MomentEta41", 40, 24, 0x1p-21, "", "normalised centred moment, order 5", 8),
+    signed_signal("MomentEta32", 16, 24, 0x1p-21, "", "normalised centred moment, order 5", 9),
+    signed_signal("MomentEta23", 40, 24, 0x1p-21, "", "normalised centred moment, order 5", 9),
+    signed_signal("MomentEta14", 16, 24, 0x1p-21, "", "normalised centred moment, order 5", 10),
+    signed_signal("MomentEta05", 40, 24, 0x1p-21, "", "normalised centred moment, order 5", 10),
+    signed_signal("MomentEta60", 16, 24, 0x1p-20, "", "normalised centred moment, order 6", 11),
+    signed_signal("MomentEta51", 40, 24, 0x1p-20, "", "normalised centred moment, order 6", 11),
+    signed_signal("MomentEta42", 16, 24, 0x1p-20, "", "normalised centred moment, order 6", 12),
+    signed_signal("MomentEta33", 40, 24, 0x1p-20, "", "normalised centred moment, order 6", 12),
+    signed_signal("MomentEta24", 16, 24, 0x1p-20, "", "normalised centred moment, order 6", 13),
+    signed_signal("MomentEta15", 40, 24, 0x1p-20, "", "normalised centred moment, order 6", 13),
+    signed_signal("MomentEta06", 16, 24, 0x1p-20, "", "normalised centred moment, order 6", 14),
+};
+
+// --- ObjectPose (tracker → controller, every image) and DesiredPose (host, on event) ------------
+// cMo, the pose of the object in the camera frame: translation and θu (paper §3, 2½D servo).
+enum PoseSignal : int {
+  kPoseCrc, kPoseCounter, kPoseFrame, kPoseTx, kPoseTy, kPoseTz, kPoseTux, kPoseTuy, kPoseTuz,
+  kPoseInlierRatio, kPoseResidual, kPoseSites
+};
+inline constexpr int kPoseFrames = 4;
+inline constexpr SignalSpec kPoseSignals[] = {
+    crc_signal("PoseCRC"),
+    counter_signal("PoseCounter"),
+    multiplexor_signal("PoseFrame"),
+    signed_signal("PoseTx", 16, 24, 0x1p-20, "m", "translation of cMo", 0),
+    signed_signal("PoseTy", 40, 24, 0x1p-20, "m", "translation of cMo", 0),
+    signed_signal("PoseTz", 16, 24, 0x1p-20, "m", "translation of cMo", 1),
+    signed_signal("PoseTux", 40, 24, 0x1p-21, "rad", "theta-u rotation of cMo", 1),
+    signed_signal("PoseTuy", 16, 24, 0x1p-21, "rad", "theta-u rotation of cMo", 2),
+    signed_signal("PoseTuz", 40, 24, 0x1p-21, "rad", "theta-u rotation of cMo", 2),
+    bounded_signal("PoseInlierRatio", 16, 16, 1e-4, 0.0, 1.0, "", "share of sites with robust weight > 0.5", 3),
+    unsigned_signal("PoseResidual", 32, 16, 1e-3, "px", "robust RMS residual", 3),
+    unsigned_signal("PoseSites", 48, 16, 1.0, "", "sites used by the estimator", 3),
+};
+
+// --- TrackingStatus (tracker → controller, 100 ms) ------------------------------------------------
+enum TrackingSignal : int { kTrackingCrc, kTrackingCounter, kTrackingState, kTrackingImages, kTrackingTime };
+inline constexpr SignalSpec kTrackingSignals[] = {
+    crc_signal("TrackingCRC"),
+    counter_signal("TrackingCounter"),
+    enum_signal("TrackingState", 16, 4, kMaxTrackingState, "0 initialising, 1 tracking, 2 lost"),
+    unsigned_signal("ImageCount", 24, 16, 1.0, "", "images processed, modulo 65536"),
+    unsigned_signal("ProcessingTime", 40, 16, 0.01, "ms", "time from image to measurement sent"),
+};
+
+// --- CameraVelocity (controller → host, every step) ---------------------------------------------
+enum VelocitySignal : int { kVelocityCrc, kVelocityCounter, kVelocityFrame, kVx, kVy, kVz, kWx, kWy, kWz };
+inline constexpr SignalSpec kVelocitySignals[] = {
+    crc_signal("VelocityCRC"),
+    counter_signal("VelocityCounter"),
+    multiplexor_signal("VelocityFrame"),
+    signed_signal("Vx", 16, 16, 1e-4, "m/s", "commanded camera velocity, camera frame", 0),
+    signed_signal("Vy", 32, 16, 1e-4, "m/s", "commanded camera velocity, camera frame", 0),
+    signed_signal("Vz", 48, 16, 1e-4, "m/s", "commanded camera velocity, camera frame", 0),
+    signed_signal("Wx", 16, 16, 1e-4, "rad/s", "commanded camera velocity, camera frame", 1),
+    signed_signal("Wy", 32, 16, 1e-4, "rad/s", "commanded camera velocity, camera frame", 1),
+    signed_signal("Wz", 48, 16, 1e-4, "rad/s", "commanded camera velocity, camera frame", 1),
+};
+
+// --- JointPosition (controller → host, every step) ------------------------------------------------
+enum JointPositionSignal : int { kJointPositionCrc, kJointPositionCounter, kJointPositionFrame, kQ1 };
+inline constexpr SignalSpec kJointPositionSignals[] = {
+    crc_signal("JointPositionCRC"),
+    counter_signal("JointPositionCounter"),
+    multiplexor_signal("JointPositionFrame"),
+    signed_signal("Q1", 16, 24, 0x1p-20, "rad", "joint position", 0),
+    signed_signal("Q2", 40, 24, 0x1p-20, "rad", "joint position", 0),
+    signed_signal("Q3", 16, 24, 0x1p-20, "rad", "joint position", 1),
+    signed_signal("Q4", 40, 24, 0x1p-20, "rad", "joint position", 1),
+    signed_signal("Q5", 16, 24, 0x1p-20, "rad", "joint position", 2),
+    signed_signal("Q6", 40, 24, 0x1p-20, "rad", "joint position", 2),
+};
+
+// --- JointVelocity (controller → host, 100 ms) ----------------------------------------------------
+enum JointVelocitySignal : int { kJointVelocityCrc, kJointVelocityCounter, kJointVelocityFrame, kQd1 };
+inline constexpr SignalSpec kJointVelocitySignals[] = {
+    crc_signal("JointVelocityCRC"),
+    counter_signal("JointVelocityCounter"),
+    multiplexor_signal("JointVelocityFrame"),
+    signed_signal("Qd1", 16, 16, 1e-4, "rad/s", "joint velocity", 0),
+    signed_signal("Qd2", 32, 16, 1e-4, "rad/s", "joint velocity", 0),
+    signed_signal("Qd3", 48, 16, 1e-4, "rad/s", "joint velocity", 0),
+    signed_signal("Qd4", 16, 16, 1e-4, "rad/s", "joint velocity", 1),
+    signed_signal("Qd5", 32, 16, 1e-4, "rad/s", "joint velocity", 1),
+    signed_signal("Qd6", 48, 16, 1e-4, "rad/s", "joint velocity", 1),
+};
+
+// --- FaultCounters (controller → host, 1 s) -------------------------------------------------------
+enum FaultCounterSignal : int {
+  kCountersCrc, kCountersCounter, kCountersFrame, kCrcErrors, kCounterRepeats, kCounterJumps, kWrongLength,
+  kUnknownId, kPartialSamples, kRangeErrors, kStaleMeasurements, kBusErrors
+};
+inline constexpr SignalSpec kFaultCounterSignals[] = {
+    crc_signal("CountersCRC"),
+    counter_signal("CountersCounter"),
+    multiplexor_signal("CountersFrame"),
+    unsigned_signal("CrcErrors", 16, 16, 1.0, "", "frames rejected for a bad CRC (saturates)", 0),
+    unsigned_signal("CounterRepeats", 32, 16, 1.0, "", "samples rejected as repeated", 0),
+    unsigned_signal("CounterJumps", 48, 16, 1.0, "", "samples rejected for a counter jump", 0),
+    unsigned_signal("WrongLength", 16, 16, 1.0, "", "frames rejected for their length", 1),
+    unsigned_signal("UnknownId", 32, 16, 1.0, "", "frames with an identifier nobody expects", 1),
+    unsigned_signal("PartialSamples", 48, 16, 1.0, "", "multi-frame samples dropped incomplete", 1),
+    unsigned_signal("RangeErrors", 16, 16, 1.0, "", "frames with a signal out of range", 2),
+    unsigned_signal("StaleMeasurements", 32, 16, 1.0, "", "watchdog expiries", 2),
+    unsigned_signal("BusErrors", 48, 16, 1.0, "", "error frames and failed sends", 2),
+};
+
+// --- Configuration (host → controller, on event) ----------------------------------------------
+enum SelectModeSignal : int {
+  kSelectCrc, kSelectCounter, kSelectServoMode, kSelectSymmetry, kSelectInteraction, kSelectFirstInvariant,
+  kSelectSecondInvariant
+};
+inline constexpr SignalSpec kSelectModeSignals[] = {
+    crc_signal("SelectModeCRC"),
+    counter_signal("SelectModeCounter"),
+    enum_signal("ServoMode", 16, 4, kMaxServoMode, "1 moments, 2 pose"),
+    enum_signal("ObjectSymmetry", 20, 1, 1, "0 non-symmetric, 1 centro-symmetric (alpha mod pi)"),
+    enum_signal("InteractionModel", 24, 2, 2, "0 desired L*, 1 current L, 2 their mean"),
+    enum_signal("FirstInvariant", 32, 8, 14, "0 automatic selection, 1..10 c1..c10, 11 sx, 12 sy, 13 px, 14 py"),
+    enum_signal("SecondInvariant", 40, 8, 14, "as FirstInvariant"),
+};
+
+enum SetGainSignal : int { kGainCrc, kGainCounter, kGainZero, kGainInfinity, kGainSlope };
+inline constexpr SignalSpec kSetGainSignals[] = {
+    crc_signal("SetGainCRC"),
+    counter_signal("SetGainCounter"),
+    unsigned_signal("GainZero", 16, 16, 1e-3, "1/s", "adaptive gain at zero error (lambda(0))"),
+    unsigned_signal("GainInfinity", 32, 16, 1e-3, "1/s", "adaptive gain at large error"),
+    unsigned_signal("GainSlope", 48, 16, 1e-2, "", "slope of the gain at zero error; 0 with equal gains: constant"),
+};
+
+enum SetLimitsSignal : int { kLimitsCrc, kLimitsCounter, kMaxLinearSpeed, kMaxAngularSpeed, kMaxCondition };
+inline constexpr SignalSpec kSetLimitsSignals[] = {
+    crc_signal("SetLimitsCRC"),
+    counter_signal("SetLimitsCounter"),
+    unsigned_signal("MaxLinearSpeed", 16, 16, 1e-4, "m/s", "camera translation speed limit"),
+    unsigned_signal("MaxAngularSpeed", 32, 16, 1e-4, "rad/s", "camera rotation speed limit"),
+    unsigned_signal("MaxConditionNumber", 48, 16, 1.0, "", "interaction matrices worse than this are refused"),
+};
+
+enum SetTargetSignal : int {
+  kTargetCrc, kTargetCounter, kTargetDepth, kTargetThreshold, kTargetSteps, kTargetWatchdog
+};
+inline constexpr SignalSpec kSetTargetSignals[] = {
+    crc_signal("SetTargetCRC"),
+    counter_signal("SetTargetCounter"),
+    unsigned_signal("DesiredDepth", 16, 16, 1e-4, "m", "Z*, depth of the object at the desired pose (moment servo)"),
+    unsigned_signal("ConvergenceThreshold", 32, 16, 1e-5, "", "|s - s*| below which a step counts as converged"),
+    unsigned_signal("ConvergenceSteps", 48, 8, 1.0, "", "consecutive converged steps to report convergence"),
+    unsigned_signal("WatchdogPeriods", 56, 8, 1.0, "", "control periods without a measurement before a fault"),
+};
+
+// --- The catalogue ----------------------------------------------------------------------------
+template <typename T, std::size_t N>
+constexpr std::uint8_t count_of(const T (&)[N]) { return static_cast<std::uint8_t>(N); }
+
+enum MessageIndex : int {
+  kControllerCommand, kControllerHeartbeat, kMomentSample, kObjectPose, kTrackingStatus, kCameraVelocity,
+  kJointPosition, kSelectMode, kSetGain, kSetLimits, kSetTarget, kDesiredMoments, kDesiredPose, kJointVelocity,
+  kFaultCounters, kMessageCount
+};
+
+inline constexpr MessageSpec kMessages[kMessageCount] = {
+    {"ControllerCommand", 0x010, 3, 0, Node::host, Node::controller, 1, kCommandSignals, count_of(kCommandSignals),
+     "enable, disable, stop, clear fault"},
+    {"ControllerHeartbeat", 0x020, 8, 50, Node::controller, Node::host, 1, kHeartbeatSignals,
+     count_of(kHeartbeatSignals), "supervisor state, mode, fault, error norm; also sent on every state change"},
+    {"MomentSample", 0x100, 8, kControlPeriodMs, Node::tracker, Node::controller, kMomentFrames, kMomentSignals,
+     count_of(kMomentSignals), "image moments of the tracked object, one sample per image"},
+    {"ObjectPose", 0x110, 8, kControlPeriodMs, Node::tracker, Node::controller, kPoseFrames, kPoseSignals,
+     count_of(kPoseSignals), "pose cMo of the tracked object with its quality, one sample per image"},
+    {"TrackingStatus", 0x120, 7, 100, Node::tracker, Node::controller, 1, kTrackingSignals,
+     count_of(kTrackingSignals), "state of the tracker"},
+    {"CameraVelocity", 0x180, 8, kControlPeriodMs, Node::controller, Node::host, 2, kVelocitySignals,
+     count_of(kVelocitySignals), "camera velocity commanded to the arm in the last step"},
+    {"JointPosition", 0x190, 8, kControlPeriodMs, Node::controller, Node::host, 3, kJointPositionSignals,
+     count_of(kJointPositionSignals), "joint positions read in the last step"},
+    {"SelectMode", 0x200, 6, 0, Node::host, Node::controller, 1, kSelectModeSignals, count_of(kSelectModeSignals),
+     "servo mode and moment-feature choices"},
+    {"SetGain", 0x201, 8, 0, Node::host, Node::controller, 1, kSetGainSignals, count_of(kSetGainSignals),
+     "control gain"},
+    {"SetLimits", 0x202, 8, 0, Node::host, Node::controller, 1, kSetLimitsSignals, count_of(kSetLimitsSignals),
+     "velocity limits and conditioning bound"},
+    {"SetTarget", 0x203, 8, 0, Node::host, Node::controller, 1, kSetTargetSignals, count_of(kSetTargetSignals),
+     "desired depth, convergence test, watchdog"},
+    {"DesiredMoments", 0x210, 8, 0, Node::host, Node::controller, kMomentFrames, kMomentSignals,
+     count_of(kMomentSignals), "moments of the object in the desired image (s* and L*)"},
+    {"DesiredPose", 0x220, 8, 0, Node::host, Node::controller, kPoseFrames, kPoseSignals, count_of(kPoseSignals),
+     "desired pose c*Mo of the object for the 2-1/2D servo"},
+    {"JointVelocity", 0x300, 8, 100, Node::controller, Node::host, 2, kJointVelocitySignals,
+     count_of(kJointVelocitySignals), "joint velocities read in the last step"},
+    {"FaultCounters", 0x310, 8, 1000, Node::controller, Node::host, 3, kFaultCounterSignals,
+     count_of(kFaultCounterSignals), "receive-side error counters"},
+};
+
+constexpr const MessageSpec& message(MessageIndex index) { return kMessages[index]; }
+
+// The catalogue entry of an identifier, or nullptr.
+constexpr const MessageSpec* find_message(std::uint16_t id) {
+  for (const MessageSpec& m : kMessages) {
+    if (m.id == id) return &m;
+  }
+  return nullptr;
+}
+
+}  // namespace vservo::protocol

@@ -1,0 +1,84 @@
+// The catalogue's own consistency: what a DBC reader and the bus need of it. Identifiers unique and
+// standard, every signal inside the frame, no two signals of one frame sharing a bit, E2E signals
+// where the frame layout says, every multiplexed frame carrying data, names unique per message,
+// ranges representable in their fields.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <set>
+#include <string>
+
+#include "vservo/protocol/message_catalogue.hpp"
+#include "vservo/protocol/signal_codec.hpp"
+
+using namespace vservo::protocol;
+
+TEST_CASE("catalogue_identifiers_are_unique_standard_and_found") {
+  std::set<unsigned> ids;
+  for (const MessageSpec& m : kMessages) {
+    CHECK(m.id <= kMaxStandardId);
+    CHECK(ids.insert(m.id).second);
+    CHECK(find_message(m.id) == &m);
+    CHECK(m.length >= 2);
+    CHECK(m.length <= kMaxClassicLength);
+    CHECK(m.frame_count >= 1);
+    CHECK(m.frame_count <= kMaxFramesPerMessage);
+    CHECK(m.signal_count <= kMaxSignalsPerMessage);
+  }
+  CHECK(find_message(0x7FF) == nullptr);
+}
+
+TEST_CASE("catalogue_signals_fit_their_frames_without_overlap") {
+  for (const MessageSpec& m : kMessages) {
+    INFO(m.name);
+    std::set<std::string> names;
+    REQUIRE(m.signals[0].role == SignalRole::crc);
+    REQUIRE(m.signals[1].role == SignalRole::counter);
+    REQUIRE(std::string(m.signals[0].name).find("CRC") != std::string::npos);
+    REQUIRE(std::string(m.signals[1].name).find("Counter") != std::string::npos);
+    for (int frame = 0; frame < m.frame_count; ++frame) {
+      std::uint64_t used = 0;
+      int data_signals = 0;
+      for (int k = 0; k < m.signal_count; ++k) {
+        const SignalSpec& s = m.signals[k];
+        INFO(s.name);
+        const bool in_frame = s.role != SignalRole::value || (m.multiplexed() ? s.mux == frame : true);
+        if (!in_frame) continue;
+        if (s.role == SignalRole::multiplexor) REQUIRE(m.multiplexed());
+        REQUIRE(static_cast<unsigned>(s.start) + s.length <= 8U * m.length);
+        const std::uint64_t bits = field_mask(s.length) << s.start;
+        CHECK((used & bits) == 0);
+        used |= bits;
+        if (s.role == SignalRole::value) ++data_signals;
+      }
+      CHECK(data_signals > 0);
+    }
+    for (int k = 0; k < m.signal_count; ++k) CHECK(names.insert(m.signals[k].name).second);
+  }
+}
+
+TEST_CASE("catalogue_ranges_are_representable_in_their_fields") {
+  for (const MessageSpec& m : kMessages) {
+    for (int k = 0; k < m.signal_count; ++k) {
+      const SignalSpec& s = m.signals[k];
+      INFO(m.name << "." << s.name);
+      REQUIRE(s.factor > 0.0);
+      REQUIRE(s.minimum <= s.maximum);
+      // The range ends encode and decode back within half a step.
+      for (double end : {s.minimum, s.maximum}) {
+        const RawSignal raw = encode_signal(s, end);
+        REQUIRE(raw.status == SignalStatus::ok);
+        const PhysicalSignal<double> back = decode_signal<double>(s, raw.raw);
+        REQUIRE(back.status == SignalStatus::ok);
+        CHECK(std::abs(back.value - end) <= 0.5 * s.factor);
+      }
+      if (s.is_signed) {
+        CHECK(s.minimum >= -s.factor * max_signed_code(s.length) - 0.5 * s.factor);
+        CHECK(s.maximum <= s.factor * max_signed_code(s.length) + 0.5 * s.factor);
+      } else {
+        CHECK(s.minimum >= 0.0);
+        CHECK(s.maximum <= s.factor * max_unsigned_code(s.length) + 0.5 * s.factor);
+      }
+    }
+  }
+}
