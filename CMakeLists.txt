@@ -39,6 +39,7 @@ if(VSERVO_SANITIZE)
 endif()
 
 add_subdirectory(common)
+add_subdirectory(hal)
 add_subdirectory(firmware)
 
 if(VSERVO_BUILD_HOST)

@@ -1,0 +1,158 @@
+#include "vservo/hal/socketcan_bus.hpp"
+
+#include <fcntl.h>
+#include <linux/can.h>
+#include <linux/can/error.h>
+#include <linux/can/raw.h>
+#include <net/if.h>
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+
+namespace vservo::hal {
+
+SocketCanBus::~SocketCanBus() { close(); }
+
+void SocketCanBus::close() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+bool SocketCanBus::fail(const std::string& what) {
+  error_ = what + ": " + std::strerror(errno);
+  close();
+  return false;
+}
+
+bool SocketCanBus::open(const std::string& interface, const SocketCanOptions& options) {
+  close();
+  options_ = options;
+  state_ = BusState::error_active;
+  if (interface.empty() || interface.size() >= IFNAMSIZ) {
+    error_ = "invalid CAN interface name '" + interface + "'";
+    return false;
+  }
+  fd_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
+  if (fd_ < 0) return fail("socket(PF_CAN, SOCK_RAW, CAN_RAW)");
+  const unsigned index = if_nametoindex(interface.c_str());
+  if (index == 0) return fail("no CAN interface '" + interface + "'");
+
+  const int on = 1;
+  if (setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMP, &on, sizeof on) != 0) return fail("SO_TIMESTAMP");
+  if (options.fd_frames && setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on) != 0) {
+    return fail("CAN_RAW_FD_FRAMES");
+  }
+  if (options.receive_own && setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &on, sizeof on) != 0) {
+    return fail("CAN_RAW_RECV_OWN_MSGS");
+  }
+  if (options.error_frames) {
+    const can_err_mask_t mask = CAN_ERR_TX_TIMEOUT | CAN_ERR_CRTL | CAN_ERR_BUSOFF | CAN_ERR_RESTARTED;
+    if (setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &mask, sizeof mask) != 0) return fail("CAN_RAW_ERR_FILTER");
+  }
+  sockaddr_can address{};
+  address.can_family = AF_CAN;
+  address.can_ifindex = static_cast<int>(index);
+  if (bind(fd_, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
+    return fail("bind to '" + interface + "'");
+  }
+  error_.clear();
+  return true;
+}
+
+SendStatus SocketCanBus::do_send(const CanFrame& frame) {
+  if (fd_ < 0) return SendStatus::io_error;
+  can_frame out{};
+  out.can_id = frame.id;
+  out.len = frame.length;
+  std::memcpy(out.data, frame.data.data(), frame.length);
+  const ssize_t written = ::write(fd_, &out, sizeof out);
+  if (written == static_cast<ssize_t>(sizeof out)) return SendStatus::ok;
+  if (written < 0 && (errno == EAGAIN || errno == ENOBUFS)) return SendStatus::queue_full;
+  if (written < 0 && errno == ENETDOWN) return SendStatus::bus_off;
+  return SendStatus::io_error;
+}
+
+bool SocketCanBus::do_receive(ReceivedFrame& out) {
+  if (fd_ < 0) return false;
+  for (;;) {
+    canfd_frame frame{};
+    iovec io{&frame, sizeof frame};
+    std::array<char, CMSG_SPACE(sizeof(timeval))> control{};
+    msghdr message{};
+    message.msg_iov = &io;
+    message.msg_iovlen = 1;
+    message.msg_control = control.data();
+    message.msg_controllen = control.size();
+    const ssize_t got = recvmsg(fd_, &message, 0);
+    if (got < 0) return false;  // EAGAIN: nothing pending (other errors look the same to the loop)
+
+    if ((frame.can_id & CAN_ERR_FLAG) != 0) {
+      ++mutable_counters().error_frames;
+      on_error_frame(frame.can_id, frame.data);
+      continue;
+    }
+    const bool classic = got == static_cast<ssize_t>(CAN_MTU);
+    const bool fd = got == static_cast<ssize_t>(CANFD_MTU);
+    // Extended identifiers, remote frames and FD payloads above 8 bytes are nothing vservo sends.
+    if ((!classic && !fd) || (frame.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG)) != 0 || frame.len > 8) {
+      ++mutable_counters().dropped;
+      continue;
+    }
+    out.frame.id = static_cast<std::uint16_t>(frame.can_id & CAN_SFF_MASK);
+    out.frame.length = frame.len;
+    out.frame.data = {};
+    std::memcpy(out.frame.data.data(), frame.data, frame.len);
+    out.timestamp_us = 0;
+    for (cmsghdr* c = CMSG_FIRSTHDR(&message); c != nullptr; c = CMSG_NXTHDR(&message, c)) {
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
+        timeval tv{};
+        std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
+        out.timestamp_us = static_cast<std::uint64_t>(tv.tv_sec) * 1000000U + static_cast<std::uint64_t>(tv.tv_usec);
+      }
+    }
+    return true;
+  }
+}
+
+// Error frames (linux/can/error.h): controller problems in data[1], bus-off and restart as classes.
+void SocketCanBus::on_error_frame(std::uint32_t can_id, const std::uint8_t* data) {
+  if ((can_id & CAN_ERR_BUSOFF) != 0) {
+    state_ = BusState::bus_off;
+  } else if ((can_id & CAN_ERR_RESTARTED) != 0) {
+    state_ = BusState::error_active;
+  } else if ((can_id & CAN_ERR_CRTL) != 0) {
+    const std::uint8_t crtl = data[1];
+    if ((crtl & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE)) != 0) state_ = BusState::error_passive;
+#ifdef CAN_ERR_CRTL_ACTIVE
+    if ((crtl & CAN_ERR_CRTL_ACTIVE) != 0) state_ = BusState::error_active;
+#endif
+  }
+}
+
+bool SocketCanBus::do_set_filters(const CanFilter* filters, std::size_t count) {
+  if (fd_ < 0) return false;
+  std::array<can_filter, kMaxCanFilters> kernel{};
+  for (std::size_t k = 0; k < count; ++k) {
+    kernel[k].can_id = filters[k].id;
+    // Match standard frames only: the EFF bit in the mask makes extended frames never match.
+    kernel[k].can_mask = filters[k].mask | CAN_EFF_FLAG | CAN_RTR_FLAG;
+  }
+  if (count == 0) {  // accept everything again
+    kernel[0].can_id = 0;
+    kernel[0].can_mask = 0;
+    count = 1;
+  }
+  return setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FILTER, kernel.data(),
+                    static_cast<socklen_t>(count * sizeof(can_filter))) == 0;
+}
+
+bool socketcan_available(const std::string& interface) {
+  SocketCanBus bus;
+  return bus.open(interface);
+}
+
+}  // namespace vservo::hal

@@ -1,0 +1,9 @@
+# HAL backends. The SocketCAN cases need a CAN interface; without one they print "SKIPPED" and
+# CTest reports them as skipped.
+vservo_add_test(loopback_bus_test loopback_bus_test.cpp LABEL unit LIBS vservo::hal)
+vservo_add_test(candump_log_test candump_log_test.cpp LABEL unit LIBS vservo::hal_linux)
+add_executable(socketcan_bus_test socketcan_bus_test.cpp $<TARGET_OBJECTS:vservo_catch_main>)
+target_link_libraries(socketcan_bus_test PRIVATE vservo::hal_linux Catch2::Catch2)
+vservo_warnings(socketcan_bus_test)
+catch_discover_tests(socketcan_bus_test TEST_PREFIX "socketcan_bus_test:"
+  PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "SKIPPED:")
