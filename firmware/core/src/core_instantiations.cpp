@@ -7,6 +7,9 @@
 #include "vservo/core/interaction_model.hpp"
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/core/moment_features.hpp"
+#include "vservo/core/moment_servo.hpp"
+#include "vservo/core/pose_servo.hpp"
+#include "vservo/core/supervisor.hpp"
 #include "vservo/common/point_moments.hpp"
 #include "vservo/common/polygon_moments.hpp"
 
@@ -26,7 +29,10 @@ namespace vservo {
                                                       const InteractionMatrix<S>&);                        \
   template InvariantSelection<S> select_invariants<S>(const MomentSet<S>&, const Plane<S>&, S, ObjectSymmetry); \
   template MomentSet<S> point_moments<S>(const S*, const S*, std::size_t);                                \
-  template MomentSet<S> polygon_moments<S>(const S*, const S*, std::size_t);
+  template MomentSet<S> polygon_moments<S>(const S*, const S*, std::size_t);                                \
+  template class MomentServo<S>;                                                                            \
+  template PoseFeatures<S> pose_features<S>(const Vector3<S>&, const Vector3<S>&, const Vector3<S>&,        \
+                                            const Vector3<S>&);
 
 VSERVO_INSTANTIATE_CORE(double)
 VSERVO_INSTANTIATE_CORE(float)
