@@ -273,6 +273,7 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
 };
 
 constexpr const MessageSpec& message(MessageIndex index) { return kMessages[index]; }
+constexpr std::uint16_t id_of(MessageIndex index) { return kMessages[index].id; }
 
 // The catalogue entry of an identifier, or nullptr.
 constexpr const MessageSpec* find_message(std::uint16_t id) {

@@ -1,0 +1,464 @@
+// The controller application: one bounded step of the control loop, the same code on a PC and on a
+// microcontroller (it talks only to the HAL). Each step:
+//
+//   1. drain the bus (at most max_frames_per_step frames): reassemble, validate (E2E, ranges),
+//      apply commands and settings, keep the newest measurement of the active mode;
+//   2. supervise: bus state, measurement watchdog, tracking state, joint limits;
+//   3. on a new measurement while servoing: features, L̂, control law (core);
+//   4. command the arm — zero velocity in any state but servoing/converged, and in the very step a
+//      fault is raised;
+//   5. publish the commanded velocity, the joint state, the heartbeat and the counters.
+//
+// A step may be called at a fixed rate or whenever a measurement arrives (lockstep simulation);
+// between measurements the last velocity is held until the watchdog expires. No heap, no
+// exceptions; every failure is a fault code, a refusal counter or both.
+#pragma once
+
+#include <cstdint>
+
+#include "vservo/app/controller_config.hpp"
+#include "vservo/app/controller_counters.hpp"
+#include "vservo/core/moment_servo.hpp"
+#include "vservo/core/pose_servo.hpp"
+#include "vservo/core/supervisor.hpp"
+#include "vservo/hal/arm.hpp"
+#include "vservo/hal/can_bus.hpp"
+#include "vservo/hal/clock.hpp"
+#include "vservo/protocol/message_catalogue.hpp"
+#include "vservo/protocol/moment_codec.hpp"
+#include "vservo/protocol/pose_codec.hpp"
+#include "vservo/protocol/sample_assembler.hpp"
+
+namespace vservo::app {
+
+using protocol::CommandCode;
+using protocol::ServoMode;
+
+template <typename S>
+class Controller {
+ public:
+  Controller(hal::CanBus& bus, hal::Arm& arm, const hal::Clock& clock, const ControllerConfig<S>& config)
+      : bus_(&bus), arm_(&arm), clock_(&clock), config_(config),
+        command_rx_(protocol::message(protocol::kControllerCommand), 1),
+        select_rx_(protocol::message(protocol::kSelectMode), 1),
+        gain_rx_(protocol::message(protocol::kSetGain), 1),
+        limits_rx_(protocol::message(protocol::kSetLimits), 1),
+        target_rx_(protocol::message(protocol::kSetTarget), 1),
+        desired_moments_rx_(protocol::message(protocol::kDesiredMoments), 1),
+        desired_pose_rx_(protocol::message(protocol::kDesiredPose), 1),
+        moments_rx_(protocol::message(protocol::kMomentSample), config.max_counter_delta),
+        pose_rx_(protocol::message(protocol::kObjectPose), config.max_counter_delta),
+        tracking_rx_(protocol::message(protocol::kTrackingStatus), config.max_counter_delta) {
+    config_valid_ = config_.valid();
+    if (!config_valid_) supervisor_.raise(protocol::FaultCode::not_configured);
+    if (config_.install_filters) install_filters();
+  }
+
+  void step() {
+    const std::uint64_t now = clock_->now_us();
+    const bool fresh = drain(now);
+    supervise(now);
+    if (fresh && supervisor_.motion_allowed()) servo();
+    if (!supervisor_.motion_allowed()) velocity_.setZero();
+    command_arm();
+    publish(now);
+    protocol::count(counters_.steps);
+  }
+
+  SupervisorState state() const { return supervisor_.state(); }
+  protocol::FaultCode fault() const { return supervisor_.fault(); }
+  ServoMode mode() const { return mode_; }
+  const Twist<S>& velocity() const { return velocity_; }
+  S error_norm() const { return error_norm_; }
+  const ControllerCounters& counters() const { return counters_; }
+  const ControllerConfig<S>& config() const { return config_; }
+  const MomentServo<S>& moment_servo() const { return moment_servo_; }
+
+ private:
+  // --- 1. receive ---------------------------------------------------------------------------
+  bool drain(std::uint64_t now) {
+    bool fresh = false;
+    hal::ReceivedFrame received;
+    for (std::uint16_t k = 0; k < config_.max_frames_per_step && bus_->receive(received); ++k) {
+      fresh = route(received.frame, now) || fresh;
+    }
+    return fresh;
+  }
+
+  // Returns true when the frame completed a measurement of the active mode.
+  bool route(const protocol::CanFrame& frame, std::uint64_t now) {
+    using protocol::SampleEvent;
+    protocol::ReceiveCounters& rx = counters_.rx;
+    switch (frame.id) {
+      case protocol::id_of(protocol::kControllerCommand): if (command_rx_.accept(frame, rx) == SampleEvent::complete) on_command(now); return false;
+      case protocol::id_of(protocol::kSelectMode): if (select_rx_.accept(frame, rx) == SampleEvent::complete) on_select_mode(); return false;
+      case protocol::id_of(protocol::kSetGain): if (gain_rx_.accept(frame, rx) == SampleEvent::complete) on_set_gain(); return false;
+      case protocol::id_of(protocol::kSetLimits): if (limits_rx_.accept(frame, rx) == SampleEvent::complete) on_set_limits(); return false;
+      case protocol::id_of(protocol::kSetTarget): if (target_rx_.accept(frame, rx) == SampleEvent::complete) on_set_target(); return false;
+      case protocol::id_of(protocol::kDesiredMoments): if (desired_moments_rx_.accept(frame, rx) == SampleEvent::complete) on_desired_moments(); return false;
+      case protocol::id_of(protocol::kDesiredPose): if (desired_pose_rx_.accept(frame, rx) == SampleEvent::complete) on_desired_pose(); return false;
+      case protocol::id_of(protocol::kMomentSample): return moments_rx_.accept(frame, rx) == SampleEvent::complete && on_moment_sample(now);
+      case protocol::id_of(protocol::kObjectPose): return pose_rx_.accept(frame, rx) == SampleEvent::complete && on_pose_sample(now);
+      case protocol::id_of(protocol::kTrackingStatus): if (tracking_rx_.accept(frame, rx) == SampleEvent::complete) on_tracking_status(); return false;
+      default: protocol::count(rx.unknown_id); return false;
+    }
+  }
+
+  void install_filters() {
+    using namespace protocol;
+    constexpr std::uint16_t ids[] = {id_of(kControllerCommand), id_of(kSelectMode),     id_of(kSetGain),
+                                     id_of(kSetLimits),         id_of(kSetTarget),      id_of(kDesiredMoments),
+                                     id_of(kDesiredPose),       id_of(kMomentSample),   id_of(kObjectPose),
+                                     id_of(kTrackingStatus)};
+    hal::CanFilter filters[sizeof(ids) / sizeof(ids[0])]{};
+    for (std::size_t k = 0; k < sizeof(ids) / sizeof(ids[0]); ++k) filters[k] = {ids[k], protocol::kMaxStandardId};
+    bus_->set_filters(filters, sizeof(ids) / sizeof(ids[0]));
+  }
+
+  void refuse() { protocol::count(counters_.commands_refused); }
+
+  void on_command(std::uint64_t now) {
+    const auto code = static_cast<CommandCode>(command_rx_.values()[protocol::kCommandCode]);
+    switch (code) {
+      case CommandCode::enable: enable(now); break;
+      case CommandCode::disable: supervisor_.disable(); break;
+      case CommandCode::stop:
+        arm_->emergency_stop();
+        supervisor_.raise(protocol::FaultCode::emergency_stop);
+        break;
+      case CommandCode::clear_fault:
+        if (!config_valid_ || !supervisor_.clear_fault()) refuse();
+        moments_rx_.reset();
+        pose_rx_.reset();
+        break;
+      case CommandCode::none: refuse(); break;
+    }
+  }
+
+  void enable(std::uint64_t now) {
+    if (supervisor_.state() != SupervisorState::idle) {
+      refuse();
+      return;
+    }
+    if (!prepare_reference()) {
+      supervisor_.raise(protocol::FaultCode::not_configured);
+      return;
+    }
+    if (arm_->enable() != hal::ArmStatus::ok) {
+      supervisor_.raise(protocol::FaultCode::arm_fault);
+      return;
+    }
+    supervisor_.enable();
+    watchdog_start_us_ = now;
+    velocity_.setZero();
+  }
+
+  // The reference of the selected mode, computed once per enable (select_invariants runs 66 SVDs:
+  // too heavy for every step, fine once).
+  bool prepare_reference() {
+    if (mode_ == ServoMode::moments) {
+      return has_desired_moments_ &&
+             moment_servo_.set_desired(desired_moments_, config_.desired_depth, config_.moments) == FeatureStatus::ok;
+    }
+    if (mode_ == ServoMode::pose) return has_desired_pose_;
+    return false;
+  }
+
+  bool settings_locked() const { return supervisor_.motion_allowed(); }
+
+  void on_select_mode() {
+    const protocol::SignalValues<S>& v = select_rx_.values();
+    const auto mode = static_cast<ServoMode>(v[protocol::kSelectServoMode]);
+    const int first = static_cast<int>(v[protocol::kSelectFirstInvariant]);
+    const int second = static_cast<int>(v[protocol::kSelectSecondInvariant]);
+    const bool automatic = first == 0 && second == 0;
+    if (settings_locked() || mode == ServoMode::none || (!automatic && (first == 0 || second == 0 || first == second))) {
+      refuse();
+      return;
+    }
+    mode_ = mode;
+    config_.moments.symmetry = v[protocol::kSelectSymmetry] > S(0.5) ? ObjectSymmetry::centro_symmetric
+                                                                       : ObjectSymmetry::non_symmetric;
+    config_.moments.model = static_cast<InteractionModel>(static_cast<int>(v[protocol::kSelectInteraction]));
+    config_.moments.automatic_invariants = automatic;
+    if (!automatic) {
+      config_.moments.first = static_cast<Invariant>(first - 1);
+      config_.moments.second = static_cast<Invariant>(second - 1);
+    }
+  }
+
+  void on_set_gain() {
+    const protocol::SignalValues<S>& v = gain_rx_.values();
+    const AdaptiveGain<S> gain{v[protocol::kGainZero], v[protocol::kGainInfinity], v[protocol::kGainSlope]};
+    if (!gain.valid()) {
+      refuse();
+      return;
+    }
+    config_.law.gain = gain;
+  }
+
+  void on_set_limits() {
+    const protocol::SignalValues<S>& v = limits_rx_.values();
+    const VelocityLimits<S> limits{v[protocol::kMaxLinearSpeed], v[protocol::kMaxAngularSpeed]};
+    const S condition = v[protocol::kMaxCondition];
+    if (!limits.valid() || !(condition >= S(1))) {
+      refuse();
+      return;
+    }
+    config_.law.limits = limits;
+    config_.law.max_condition_number = condition;
+  }
+
+  void on_set_target() {
+    const protocol::SignalValues<S>& v = target_rx_.values();
+    const S depth = v[protocol::kTargetDepth];
+    const S steps = v[protocol::kTargetSteps];
+    const S watchdog = v[protocol::kTargetWatchdog];
+    if (settings_locked() || !(depth > S(0)) || !(steps >= S(1)) || !(watchdog >= S(1))) {
+      refuse();
+      return;
+    }
+    config_.desired_depth = depth;
+    config_.convergence_threshold = v[protocol::kTargetThreshold];
+    config_.convergence_steps = static_cast<std::uint8_t>(steps);
+    config_.watchdog_periods = static_cast<std::uint8_t>(watchdog);
+  }
+
+  void on_desired_moments() {
+    if (settings_locked()) {
+      refuse();
+      return;
+    }
+    const protocol::DecodedMoments<S> decoded = protocol::moments_from_signal_values(desired_moments_rx_.values());
+    has_desired_moments_ = decoded.valid;
+    if (!decoded.valid) {
+      refuse();
+      return;
+    }
+    desired_moments_ = decoded.moments;
+  }
+
+  void on_desired_pose() {
+    if (settings_locked()) {
+      refuse();
+      return;
+    }
+    desired_pose_ = protocol::pose_from_signal_values(desired_pose_rx_.values());
+    has_desired_pose_ = pose_is_valid(desired_pose_.translation, desired_pose_.theta_u);
+    if (!has_desired_pose_) refuse();
+  }
+
+  bool on_moment_sample(std::uint64_t now) {
+    if (mode_ != ServoMode::moments) return false;
+    const protocol::DecodedMoments<S> decoded = protocol::moments_from_signal_values(moments_rx_.values());
+    if (!decoded.valid) {
+      invalid_measurement_ = true;
+      return false;
+    }
+    moments_ = decoded.moments;
+    return accept_measurement(now);
+  }
+
+  bool on_pose_sample(std::uint64_t now) {
+    if (mode_ != ServoMode::pose) return false;
+    pose_ = protocol::pose_from_signal_values(pose_rx_.values());
+    return accept_measurement(now);
+  }
+
+  bool accept_measurement(std::uint64_t now) {
+    last_measurement_us_ = now;
+    has_measurement_ = true;
+    protocol::count(counters_.measurements);
+    return true;
+  }
+
+  void on_tracking_status() {
+    const auto state = static_cast<protocol::TrackingState>(static_cast<int>(tracking_rx_.values()[protocol::kTrackingState]));
+    if (state == protocol::TrackingState::lost && supervisor_.motion_allowed()) {
+      supervisor_.raise(protocol::FaultCode::tracking_lost);
+    }
+  }
+
+  // --- 2. supervise -------------------------------------------------------------------------
+  void supervise(std::uint64_t now) {
+    if (bus_->state() == hal::BusState::bus_off) supervisor_.raise(protocol::FaultCode::bus_off);
+    if (invalid_measurement_ && supervisor_.motion_allowed()) supervisor_.raise(protocol::FaultCode::invalid_measurement);
+    invalid_measurement_ = false;
+    if (supervisor_.motion_allowed()) {
+      const std::uint64_t since = has_measurement_ && last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_
+                                                                                              : watchdog_start_us_;
+      const std::uint64_t limit = static_cast<std::uint64_t>(config_.watchdog_periods) * config_.period_us;
+      if (now - since > limit) {
+        protocol::count(counters_.stale_measurements);
+        supervisor_.raise(protocol::FaultCode::stale_measurement);
+      }
+    }
+    check_joints();
+  }
+
+  void check_joints() {
+    if (arm_->read_joint_state(joints_) != hal::ArmStatus::ok) {
+      if (supervisor_.motion_allowed()) supervisor_.raise(protocol::FaultCode::arm_fault);
+      return;
+    }
+    const bool inside = (joints_.position.array() >= config_.joint_lower.array()).all() &&
+                        (joints_.position.array() <= config_.joint_upper.array()).all();
+    const bool slow_enough = (joints_.velocity.cwiseAbs().array() <= config_.max_joint_speed.array()).all();
+    const bool finite = joints_.position.allFinite() && joints_.velocity.allFinite();
+    if (supervisor_.motion_allowed() && !(inside && slow_enough && finite)) {
+      supervisor_.raise(protocol::FaultCode::joint_limit);
+    }
+  }
+
+  // --- 3. servo -----------------------------------------------------------------------------
+  void servo() {
+    ControlCommand<S> command;
+    if (mode_ == ServoMode::moments) {
+      const MomentServoStep<S> out = moment_servo_.step(moments_, config_.law);
+      if (out.feature_status != FeatureStatus::ok) {
+        supervisor_.raise(protocol::FaultCode::invalid_measurement);
+        return;
+      }
+      error_norm_ = out.error_norm;
+      command = out.command;
+    } else {
+      if (!(pose_.inlier_ratio >= config_.min_inlier_ratio)) {
+        supervisor_.raise(protocol::FaultCode::invalid_measurement);
+        return;
+      }
+      const PoseFeatures<S> f =
+          pose_features(pose_.translation, pose_.theta_u, desired_pose_.translation, desired_pose_.theta_u);
+      if (!f.valid) {
+        supervisor_.raise(protocol::FaultCode::invalid_measurement);
+        return;
+      }
+      error_norm_ = f.error.norm();
+      command = compute_velocity(f.error, f.interaction, config_.law);
+    }
+    if (command.status != ControlStatus::ok) {
+      supervisor_.raise(protocol::FaultCode::ill_conditioned);
+      return;
+    }
+    velocity_ = command.velocity;
+    supervisor_.observe_error(error_norm_, config_.convergence_threshold, config_.convergence_steps);
+  }
+
+  // --- 4. command ---------------------------------------------------------------------------
+  void command_arm() {
+    if (!arm_->enabled()) return;
+    const hal::ArmStatus status = arm_->command_camera_velocity(velocity_.template cast<float>());
+    if (status != hal::ArmStatus::ok && supervisor_.motion_allowed()) {
+      supervisor_.raise(protocol::FaultCode::arm_fault);
+      velocity_.setZero();
+      arm_->command_camera_velocity(hal::CameraTwist::Zero());
+    }
+  }
+
+  // --- 5. publish ---------------------------------------------------------------------------
+  void publish(std::uint64_t now) {
+    using namespace protocol;
+    SignalValues<S> v{};
+    for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kVx + k)] = velocity_(k);
+    send(message(kCameraVelocity), v, velocity_counter_);
+    v = {};
+    for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kQ1 + k)] = static_cast<S>(joints_.position(k));
+    send(message(kJointPosition), v, joint_position_counter_);
+
+    const bool changed = supervisor_.state() != published_state_ || supervisor_.fault() != published_fault_;
+    if (changed || due(now, last_heartbeat_us_, config_.heartbeat_period_us)) publish_heartbeat();
+    if (due(now, last_joint_velocity_us_, config_.joint_velocity_period_us)) {
+      v = {};
+      for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kQd1 + k)] = static_cast<S>(joints_.velocity(k));
+      send(message(kJointVelocity), v, joint_velocity_counter_);
+    }
+    if (due(now, last_counters_us_, config_.counters_period_us)) publish_counters();
+  }
+
+  void publish_heartbeat() {
+    using namespace protocol;
+    SignalValues<S> v{};
+    v[kHeartbeatState] = static_cast<S>(supervisor_.state());
+    v[kHeartbeatMode] = static_cast<S>(mode_);
+    v[kHeartbeatFault] = static_cast<S>(supervisor_.fault());
+    v[kHeartbeatSteps] = static_cast<S>(counters_.steps % 65536U);
+    const S norm_limit = static_cast<S>(message(kControllerHeartbeat).signals[kHeartbeatErrorNorm].maximum);
+    v[kHeartbeatErrorNorm] = error_norm_ < norm_limit ? error_norm_ : norm_limit;
+    send(message(kControllerHeartbeat), v, heartbeat_counter_);
+    published_state_ = supervisor_.state();
+    published_fault_ = supervisor_.fault();
+  }
+
+  void publish_counters() {
+    using namespace protocol;
+    const ReceiveCounters& rx = counters_.rx;
+    const std::uint32_t values[] = {rx.crc_errors, rx.counter_repeats, rx.counter_jumps,
+                                    rx.wrong_length + rx.bad_frame_index, rx.unknown_id, rx.partial_samples,
+                                    rx.out_of_range, counters_.stale_measurements,
+                                    counters_.send_failures + bus_->counters().error_frames};
+    SignalValues<S> v{};
+    for (std::size_t k = 0; k < sizeof(values) / sizeof(values[0]); ++k) {
+      v[kCrcErrors + k] = static_cast<S>(values[k] < 65535U ? values[k] : 65535U);  // saturate on the wire
+    }
+    send(message(kFaultCounters), v, counters_counter_);
+  }
+
+  static bool due(std::uint64_t now, std::uint64_t& last, std::uint32_t period) {
+    if (now - last < period && last != 0) return false;
+    last = now == 0 ? 1 : now;
+    return true;
+  }
+
+  void send(const protocol::MessageSpec& message, const protocol::SignalValues<S>& values, std::uint8_t& counter) {
+    const protocol::EncodedSample sample = protocol::encode_sample(message, values, counter);
+    counter = protocol::next_counter(counter);
+    if (sample.status != protocol::FrameStatus::ok) {
+      protocol::count(counters_.send_failures);
+      return;
+    }
+    for (std::uint8_t k = 0; k < sample.frame_count; ++k) {
+      if (bus_->send(sample.frames[k]) != hal::SendStatus::ok) protocol::count(counters_.send_failures);
+    }
+  }
+
+  hal::CanBus* bus_;
+  hal::Arm* arm_;
+  const hal::Clock* clock_;
+  ControllerConfig<S> config_;
+  bool config_valid_ = false;
+  Supervisor supervisor_;
+  ControllerCounters counters_;
+
+  protocol::SampleAssembler<S> command_rx_, select_rx_, gain_rx_, limits_rx_, target_rx_, desired_moments_rx_,
+      desired_pose_rx_, moments_rx_, pose_rx_, tracking_rx_;
+
+  ServoMode mode_ = ServoMode::none;
+  MomentServo<S> moment_servo_;
+  MomentSet<S> desired_moments_{};
+  bool has_desired_moments_ = false;
+  protocol::PoseSample<S> desired_pose_{};
+  bool has_desired_pose_ = false;
+
+  MomentSet<S> moments_{};
+  protocol::PoseSample<S> pose_{};
+  bool has_measurement_ = false;
+  bool invalid_measurement_ = false;
+  std::uint64_t last_measurement_us_ = 0;
+  std::uint64_t watchdog_start_us_ = 0;
+
+  hal::JointState joints_{};
+  Twist<S> velocity_ = Twist<S>::Zero();
+  S error_norm_ = S(0);
+
+  SupervisorState published_state_ = SupervisorState::idle;
+  protocol::FaultCode published_fault_ = protocol::FaultCode::none;
+  std::uint64_t last_heartbeat_us_ = 0;
+  std::uint64_t last_joint_velocity_us_ = 0;
+  std::uint64_t last_counters_us_ = 0;
+  std::uint8_t velocity_counter_ = 0;
+  std::uint8_t joint_position_counter_ = 0;
+  std::uint8_t joint_velocity_counter_ = 0;
+  std::uint8_t heartbeat_counter_ = 0;
+  std::uint8_t counters_counter_ = 0;
+};
+
+}  // namespace vservo::app

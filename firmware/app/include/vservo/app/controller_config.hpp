@@ -1,0 +1,50 @@
+// What the controller application needs to be told: its period, the watchdog, the convergence
+// test, the control law's gain and limits, the moment-feature choices, and the arm's joint limits.
+// Defaults are those of a 100 Hz loop on a Viper-850-class arm (docs/protocol.md, docs/safety.md);
+// the host can change gain, limits and targets at run time over CAN.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "vservo/core/control_law.hpp"
+#include "vservo/core/moment_servo.hpp"
+#include "vservo/hal/arm.hpp"
+#include "vservo/protocol/message_catalogue.hpp"
+
+namespace vservo::app {
+
+template <typename S>
+struct ControllerConfig {
+  std::uint32_t period_us = 1000U * protocol::kControlPeriodMs;
+  std::uint8_t watchdog_periods = 3;      // a measurement older than this many periods is a fault
+  std::uint8_t max_counter_delta = 2;     // E2E: samples that may be lost between two accepted ones
+  std::uint16_t max_frames_per_step = 64; // bounded work: frames drained per step at most
+  bool install_filters = true;            // CAN acceptance filters for the identifiers listened to
+
+  S desired_depth = S(0.5);               // Z* (SetTarget.DesiredDepth)
+  S convergence_threshold = S(1e-4);      // ‖s − s*‖ (SetTarget.ConvergenceThreshold)
+  std::uint8_t convergence_steps = 10;    // (SetTarget.ConvergenceSteps)
+  S min_inlier_ratio = S(0.3);            // pose servo: a worse pose is an invalid measurement
+
+  ControlLawConfig<S> law{};
+  MomentServoSettings moments{};
+
+  hal::JointVector joint_lower = hal::JointVector::Constant(-6.3F);  // rad
+  hal::JointVector joint_upper = hal::JointVector::Constant(6.3F);   // rad
+  hal::JointVector max_joint_speed = hal::JointVector::Constant(3.0F);  // rad/s
+
+  std::uint32_t heartbeat_period_us = 50000;
+  std::uint32_t joint_velocity_period_us = 100000;
+  std::uint32_t counters_period_us = 1000000;
+
+  bool valid() const {
+    using std::isfinite;
+    return period_us > 0 && watchdog_periods > 0 && max_frames_per_step > 0 && isfinite(desired_depth) &&
+           desired_depth > S(0) && isfinite(convergence_threshold) && convergence_threshold >= S(0) &&
+           convergence_steps > 0 && law.gain.valid() && law.limits.valid() && law.max_condition_number >= S(1) &&
+           (joint_lower.array() < joint_upper.array()).all() && (max_joint_speed.array() > 0.0F).all();
+  }
+};
+
+}  // namespace vservo::app

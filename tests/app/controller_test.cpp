@@ -1,0 +1,376 @@
+// The controller application against the loopback bus, with a scripted host/tracker on the other
+// node and a fake arm that moves the camera as commanded: enable → servo → converge (moment and
+// 2½D servo, double and float); watchdog → fault → zero velocity; clear → idle; bad frames counted
+// and ignored; every other fault path latched with zero velocity in the step it is raised.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "allocation_counter.hpp"
+#include "fake_arm.hpp"
+#include "planar_scene.hpp"
+#include "scripted_host.hpp"
+#include "vservo/app/controller.hpp"
+#include "vservo/hal/simulated_clock.hpp"
+
+using namespace vservo;
+using protocol::CommandCode;
+using protocol::FaultCode;
+using protocol::ServoMode;
+
+namespace {
+
+const Pose<double> kDesired = test::camera_pose(0.5);
+const Pose<double> kStart = test::camera_pose(0.56, {0.12, -0.1, 0.35}, 0.03, -0.02);
+constexpr double kDt = 0.01;
+
+double translation_error(const Pose<double>& a, const Pose<double>& b) {
+  return (a.translation() - b.translation()).norm();
+}
+double rotation_error_deg(const Pose<double>& a, const Pose<double>& b) {
+  return theta_u(Eigen::Matrix3d(a.linear() * b.linear().transpose())).norm() * 180.0 / M_PI;
+}
+
+template <typename S>
+struct Rig {
+  hal::SimulatedClock clock{1000000};
+  hal::LoopbackBus bus{clock};
+  hal::LoopbackNode controller_node{bus};
+  test::FakeArm arm;
+  test::ScriptedHost host{bus};
+  app::Controller<S> controller;
+  std::vector<Eigen::Vector2d> object = test::complex_shape();
+
+  explicit Rig(const Pose<double>& start = kStart, const app::ControllerConfig<S>& config = {})
+      : arm(start), controller(controller_node, arm, clock, config) {}
+
+  void configure_moments(double gain = 2.0) {
+    host.select_mode(ServoMode::moments);
+    host.set_target(0.5, 1e-4, 10, 3);
+    host.set_gain(gain);
+    host.desired_moments(test::image_polygon_moments(kDesired, object));
+    period(false);
+  }
+
+  // One control period: the tracker measures, the controller steps, the arm moves.
+  void period(bool measure = true) {
+    if (measure) host.moments(test::image_polygon_moments(arm.camera_to_object(), object));
+    controller.step();
+    arm.advance(kDt);
+    clock.advance(static_cast<std::uint64_t>(kDt * 1e6));
+    host.receive();
+  }
+
+  int run_until_converged(int max_periods) {
+    for (int k = 0; k < max_periods; ++k) {
+      period();
+      if (controller.state() == protocol::SupervisorState::converged) return k + 1;
+      if (controller.state() == protocol::SupervisorState::fault) return -1;
+    }
+    return 0;
+  }
+};
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("controller_enable_servo_converge_with_moments", "", double, float) {
+  Rig<TestType> rig;
+  rig.configure_moments();
+  CHECK(rig.controller.state() == protocol::SupervisorState::idle);
+  for (int k = 0; k < 5; ++k) rig.period();
+  CHECK(rig.arm.last_command().isZero());  // measurements alone never move the arm
+  rig.host.command(CommandCode::enable);
+  rig.period();
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  const int periods = rig.run_until_converged(1500);
+  INFO("converged after " << periods << " periods");
+  REQUIRE(periods > 0);
+  CHECK(rig.host.heartbeat_state == protocol::SupervisorState::converged);
+  // 10 steps below ‖e‖ = 1e-4: the pose is within the paper-like targets of issue 4.
+  CHECK(translation_error(rig.arm.camera_to_object(), kDesired) < 1e-3);
+  CHECK(rotation_error_deg(rig.arm.camera_to_object(), kDesired) < 0.1);
+  CHECK(rig.controller.counters().rx.crc_errors == 0);
+  CHECK(rig.host.velocities > 0);
+}
+
+TEST_CASE("controller_watchdog_faults_with_zero_velocity_and_clear_returns_to_idle") {
+  Rig<double> rig;
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  for (int k = 0; k < 20; ++k) rig.period();
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  REQUIRE_FALSE(rig.arm.last_command().isZero());
+  // The tracker falls silent: 3 periods of grace (watchdog_periods = 3), a fault in the next step.
+  int silent = 0;
+  while (rig.controller.state() != protocol::SupervisorState::fault && silent < 10) {
+    rig.period(false);
+    ++silent;
+  }
+  CHECK(silent == 4);
+  CHECK(rig.controller.fault() == FaultCode::stale_measurement);
+  CHECK(rig.arm.last_command().isZero());  // zero velocity in the very step of the fault
+  CHECK(rig.host.heartbeat_fault == FaultCode::stale_measurement);  // published at once
+  CHECK(rig.host.velocity.isZero());
+  CHECK(rig.controller.counters().stale_measurements == 1);
+  // Latched: measurements coming back do not restart motion.
+  for (int k = 0; k < 5; ++k) rig.period();
+  CHECK(rig.controller.state() == protocol::SupervisorState::fault);
+  CHECK(rig.arm.last_command().isZero());
+  rig.host.command(CommandCode::clear_fault);
+  rig.period();
+  CHECK(rig.controller.state() == protocol::SupervisorState::idle);
+  CHECK(rig.controller.fault() == FaultCode::none);
+}
+
+TEST_CASE("controller_counts_and_ignores_bad_frames_and_still_converges") {
+  Rig<double> rig;
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  int injected_crc = 0;
+  int converged_at = 0;
+  for (int k = 0; k < 1500 && converged_at == 0; ++k) {
+    const MomentSet<double> m = test::image_polygon_moments(rig.arm.camera_to_object(), rig.object);
+    if (k % 10 == 3) {  // a frame with a flipped bit
+      protocol::EncodedSample bad = protocol::encode_moments(protocol::message(protocol::kMomentSample), m, 0);
+      bad.frames[4].data[3] = static_cast<std::uint8_t>(bad.frames[4].data[3] ^ 0x40U);
+      rig.host.send_raw(bad.frames[4]);
+      ++injected_crc;
+    }
+    if (k % 10 == 5) {  // garbage on an identifier nobody uses, and a frame of the wrong length
+      protocol::CanFrame garbage;
+      garbage.id = 0x555;
+      garbage.length = 8;
+      rig.host.send_raw(garbage);
+      protocol::CanFrame short_frame;
+      short_frame.id = protocol::id_of(protocol::kMomentSample);
+      short_frame.length = 3;
+      rig.host.send_raw(short_frame);
+    }
+    rig.period();
+    if (rig.controller.state() == protocol::SupervisorState::converged) converged_at = k;
+    REQUIRE(rig.controller.state() != protocol::SupervisorState::fault);
+  }
+  REQUIRE(converged_at > 0);
+  const auto& rx = rig.controller.counters().rx;
+  CHECK(rx.crc_errors == static_cast<std::uint32_t>(injected_crc));
+  // With acceptance filters the garbage identifier never reaches the controller; the short frame
+  // on a listened identifier does and is counted.
+  CHECK(rx.unknown_id == 0);
+  CHECK(rx.wrong_length > 0);
+  CHECK(translation_error(rig.arm.camera_to_object(), kDesired) < 1e-3);
+}
+
+TEST_CASE("controller_counts_unknown_identifiers_without_filters") {
+  app::ControllerConfig<double> config;
+  config.install_filters = false;
+  Rig<double> rig(kStart, config);
+  protocol::CanFrame garbage;
+  garbage.id = 0x555;
+  garbage.length = 8;
+  rig.host.send_raw(garbage);
+  rig.period(false);
+  CHECK(rig.controller.counters().rx.unknown_id == 1);
+}
+
+TEST_CASE("controller_rejects_repeated_and_jumping_measurement_counters") {
+  Rig<double> rig;
+  rig.configure_moments();
+  const MomentSet<double> m = test::image_polygon_moments(rig.arm.camera_to_object(), rig.object);
+  const auto& spec = protocol::message(protocol::kMomentSample);
+  rig.host.send_frames(protocol::encode_moments(spec, m, 3));
+  rig.host.send_frames(protocol::encode_moments(spec, m, 3));  // repeated
+  rig.host.send_frames(protocol::encode_moments(spec, m, 9));  // jump of 6 > max delta 2
+  protocol::EncodedSample partial = protocol::encode_moments(spec, m, 10);
+  partial.frame_count = 7;  // the rest never comes
+  rig.host.send_frames(partial);
+  rig.host.send_frames(protocol::encode_moments(spec, m, 11));
+  rig.period(false);
+  const auto& rx = rig.controller.counters().rx;
+  CHECK(rx.counter_repeats == 1);
+  CHECK(rx.counter_jumps == 1);
+  CHECK(rx.partial_samples == 1);
+  CHECK(rx.samples_ok >= 2);
+}
+
+TEST_CASE("controller_enable_without_reference_is_a_fault") {
+  Rig<double> rig;
+  rig.host.command(CommandCode::enable);
+  rig.period(false);
+  CHECK(rig.controller.state() == protocol::SupervisorState::fault);
+  CHECK(rig.controller.fault() == FaultCode::not_configured);
+  CHECK(rig.arm.last_command().isZero());
+}
+
+TEST_CASE("controller_stop_is_an_emergency_stop") {
+  Rig<double> rig;
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  for (int k = 0; k < 10; ++k) rig.period();
+  rig.host.command(CommandCode::stop);
+  rig.period();
+  CHECK(rig.controller.fault() == FaultCode::emergency_stop);
+  CHECK(rig.arm.emergency_stops() == 1);
+  CHECK_FALSE(rig.arm.enabled());
+}
+
+TEST_CASE("controller_faults_on_joint_limits_arm_failures_bus_off_and_lost_tracking") {
+  SECTION("joint outside its limits") {
+    Rig<double> rig;
+    rig.configure_moments();
+    rig.host.command(CommandCode::enable);
+    rig.period();
+    rig.arm.joints.position(2) = 7.0F;
+    rig.period();
+    CHECK(rig.controller.fault() == FaultCode::joint_limit);
+    CHECK(rig.arm.last_command().isZero());
+  }
+  SECTION("joint too fast") {
+    Rig<double> rig;
+    rig.configure_moments();
+    rig.host.command(CommandCode::enable);
+    rig.period();
+    rig.arm.joints.velocity(4) = -3.5F;
+    rig.period();
+    CHECK(rig.controller.fault() == FaultCode::joint_limit);
+  }
+  SECTION("arm refuses the command") {
+    Rig<double> rig;
+    rig.configure_moments();
+    rig.host.command(CommandCode::enable);
+    rig.period();
+    rig.arm.fail_commands_with = hal::ArmStatus::singular;
+    rig.period();
+    CHECK(rig.controller.fault() == FaultCode::arm_fault);
+  }
+  SECTION("arm refuses to enable") {
+    Rig<double> rig;
+    rig.configure_moments();
+    rig.arm.fail_enable_with = hal::ArmStatus::fault;
+    rig.host.command(CommandCode::enable);
+    rig.period();
+    CHECK(rig.controller.fault() == FaultCode::arm_fault);
+  }
+  SECTION("bus-off") {
+    Rig<double> rig;
+    rig.configure_moments();
+    rig.host.command(CommandCode::enable);
+    rig.period();
+    rig.controller_node.set_state(hal::BusState::bus_off);
+    rig.period();
+    CHECK(rig.controller.fault() == FaultCode::bus_off);
+    CHECK(rig.arm.last_command().isZero());
+  }
+  SECTION("tracker reports lost") {
+    Rig<double> rig;
+    rig.configure_moments();
+    rig.host.command(CommandCode::enable);
+    rig.period();
+    rig.host.tracking(protocol::TrackingState::lost);
+    rig.period();
+    CHECK(rig.controller.fault() == FaultCode::tracking_lost);
+  }
+  SECTION("interaction matrix worse conditioned than allowed") {
+    Rig<double> rig;
+    rig.configure_moments();
+    rig.host.set_limits(0.2, 0.7, 1.0);  // only a perfectly conditioned L̂ would pass
+    rig.host.command(CommandCode::enable);
+    rig.period();
+    rig.period();
+    CHECK(rig.controller.fault() == FaultCode::ill_conditioned);
+    CHECK(rig.arm.last_command().isZero());
+  }
+  SECTION("measurement whose features are undefined") {
+    Rig<double> rig;
+    rig.configure_moments();
+    rig.host.command(CommandCode::enable);
+    rig.period();
+    const Pose<double> facing = test::camera_pose(0.5);
+    rig.host.moments(test::image_polygon_moments(facing, test::rectangle(0.05, 0.05)));  // a square: no α
+    rig.controller.step();
+    CHECK(rig.controller.fault() == FaultCode::invalid_measurement);
+  }
+}
+
+TEST_CASE("controller_refuses_invalid_settings_and_settings_while_moving") {
+  Rig<double> rig;
+  rig.configure_moments();
+  const auto refused = [&] { return rig.controller.counters().commands_refused; };
+  rig.host.set_gain(0.0);  // λ must be positive
+  rig.period(false);
+  CHECK(refused() == 1);
+  rig.host.select_mode(ServoMode::moments, 3, 3);  // the same invariant twice
+  rig.period(false);
+  CHECK(refused() == 2);
+  rig.host.command(CommandCode::enable);
+  rig.period();
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  rig.host.set_target(0.8, 1e-4, 10, 3);  // Z* cannot change under a moving arm
+  rig.host.desired_moments(test::image_polygon_moments(kStart, rig.object));
+  rig.period();
+  CHECK(refused() == 4);
+  CHECK(rig.controller.config().desired_depth == 0.5);
+  rig.host.set_gain(1.0);  // the gain can
+  rig.period();
+  CHECK(refused() == 4);
+  CHECK(rig.controller.config().law.gain.at_zero == Approx(1.0));
+}
+
+TEST_CASE("controller_pose_servo_converges") {
+  Rig<double> rig(test::camera_pose(0.7, {0.3, -0.4, 0.6}, 0.06, 0.04));
+  rig.host.select_mode(ServoMode::pose);
+  rig.host.set_target(0.5, 1e-4, 10, 3);
+  rig.host.set_gain(2.0);
+  rig.host.pose(protocol::kDesiredPose, kDesired);
+  rig.period(false);
+  rig.host.command(CommandCode::enable);
+  int converged_at = 0;
+  for (int k = 0; k < 1500 && converged_at == 0; ++k) {
+    rig.host.pose(protocol::kObjectPose, rig.arm.camera_to_object());
+    rig.period(false);
+    if (rig.controller.state() == protocol::SupervisorState::converged) converged_at = k;
+    REQUIRE(rig.controller.state() != protocol::SupervisorState::fault);
+  }
+  REQUIRE(converged_at > 0);
+  CHECK(translation_error(rig.arm.camera_to_object(), kDesired) < 1e-3);
+  CHECK(rotation_error_deg(rig.arm.camera_to_object(), kDesired) < 0.1);
+}
+
+TEST_CASE("controller_pose_servo_refuses_a_poor_pose") {
+  Rig<double> rig;
+  rig.host.select_mode(ServoMode::pose);
+  rig.host.pose(protocol::kDesiredPose, kDesired);
+  rig.period(false);
+  rig.host.command(CommandCode::enable);
+  rig.host.pose(protocol::kObjectPose, rig.arm.camera_to_object(), 0.1);  // 10% inliers
+  rig.period(false);
+  CHECK(rig.controller.fault() == FaultCode::invalid_measurement);
+}
+
+TEST_CASE("controller_step_never_allocates") {
+  Rig<double> rig;
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  rig.period();
+  for (int k = 0; k < 50; ++k) {
+    rig.host.moments(test::image_polygon_moments(rig.arm.camera_to_object(), rig.object));
+    test::g_allocations = 0;
+    test::g_count_allocations = true;
+    rig.controller.step();
+    test::g_count_allocations = false;
+    REQUIRE(test::g_allocations == 0);
+    rig.arm.advance(kDt);
+    rig.clock.advance(10000);
+    rig.host.receive();
+  }
+}
+
+TEST_CASE("controller_with_an_invalid_configuration_stays_in_fault") {
+  app::ControllerConfig<double> config;
+  config.period_us = 0;
+  Rig<double> rig(kStart, config);
+  rig.period(false);
+  CHECK(rig.controller.fault() == FaultCode::not_configured);
+  rig.host.command(CommandCode::clear_fault);
+  rig.period(false);
+  CHECK(rig.controller.state() == protocol::SupervisorState::fault);
+}
