@@ -39,8 +39,8 @@ if(VSERVO_SANITIZE)
 endif()
 
 add_subdirectory(common)
-add_subdirectory(hal)
 add_subdirectory(firmware)
+add_subdirectory(hal)
 
 if(VSERVO_BUILD_HOST)
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)

@@ -6,10 +6,11 @@ add_library(vservo_host STATIC
   src/json_writer.cpp
   src/moment_overlay.cpp
   src/point_file.cpp
-  src/dense_moments.cpp)
+  src/dense_moments.cpp
+  src/dbc_writer.cpp)
 add_library(vservo::host ALIAS vservo_host)
 target_include_directories(vservo_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vservo_host PUBLIC vservo::core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+target_link_libraries(vservo_host PUBLIC vservo::core vservo::hal_linux opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
 vservo_warnings(vservo_host)
 
 add_subdirectory(tools)

@@ -29,3 +29,8 @@ add_subdirectory(bench)
 # The tools as a user runs them.
 add_test(NAME vs_moments_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/vs_moments_cli_test.py ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(vs_moments_cli PROPERTIES LABELS tools)
+
+# The DBC: checked in, equal to vs-dbc's output, and decoding the frames the encoder writes.
+add_test(NAME dbc_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/dbc_check.py
+  ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/docs/vservo.dbc)
+set_tests_properties(dbc_check PROPERTIES LABELS tools)
