@@ -1,8 +1,8 @@
 # vs-bench: the benchmarks quoted in docs/benchmarks.md (never timed tests: the machines are shared).
 add_executable(vs-bench vs_bench.cpp)
-target_link_libraries(vs-bench PRIVATE vservo::host vservo::sim opencv_imgproc)
+target_link_libraries(vs-bench PRIVATE vservo::host vservo::sim vservo::app opencv_imgproc)
 vservo_warnings(vs-bench)
 # The benchmark tool itself must keep working: a quick run whose every line is a JSON object.
 add_test(NAME vs_bench_runs_and_prints_json_lines
-  COMMAND ${Python3_EXECUTABLE} -c "import json,subprocess,sys; out=subprocess.run([sys.argv[1],'--quick'],check=True,capture_output=True,text=True).stdout.splitlines(); rows=[json.loads(l) for l in out]; assert len(rows)>=15, len(rows); assert all({'name','median','unit'}<=set(r) and r['median']>0 for r in rows)" $<TARGET_FILE:vs-bench>)
+  COMMAND ${Python3_EXECUTABLE} -c "import json,subprocess,sys; out=subprocess.run([sys.argv[1],'--quick'],check=True,capture_output=True,text=True).stdout.splitlines(); rows=[json.loads(l) for l in out]; assert len(rows)>=17, len(rows); assert all({'name','median','unit'}<=set(r) and r['median']>0 for r in rows)" $<TARGET_FILE:vs-bench>)
 set_tests_properties(vs_bench_runs_and_prints_json_lines PROPERTIES LABELS bench)

@@ -16,7 +16,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vservo/app/controller.hpp"
 #include "vservo/common/point_moments.hpp"
+#include "vservo/hal/loopback_bus.hpp"
+#include "vservo/hal/simulated_clock.hpp"
+#include "vservo/protocol/moment_codec.hpp"
 #include "vservo/common/polygon_moments.hpp"
 #include "vservo/core/control_law.hpp"
 #include "vservo/core/feature_error.hpp"
@@ -190,6 +194,83 @@ void bench_control_step(const char* scalar) {
   report(std::string("pseudo_inverse_6x6_") + scalar, median_us([&] { keep(pseudo_inverse(desired_sample.interaction)); }));
 }
 
+// An arm that accepts every command and never moves: the step's cost without the arm's.
+class StillArm final : public vservo::hal::Arm {
+  vservo::hal::ArmStatus do_enable() override { enabled_ = true; return vservo::hal::ArmStatus::ok; }
+  void do_emergency_stop() override { enabled_ = false; }
+  bool do_enabled() const override { return enabled_; }
+  vservo::hal::ArmStatus do_command_camera_velocity(const vservo::hal::CameraTwist&) override { return vservo::hal::ArmStatus::ok; }
+  vservo::hal::ArmStatus do_command_joint_velocity(const vservo::hal::JointVector&) override { return vservo::hal::ArmStatus::ok; }
+  vservo::hal::ArmStatus do_read_joint_state(vservo::hal::JointState& out) const override {
+    out = {};
+    return vservo::hal::ArmStatus::ok;
+  }
+  bool enabled_ = false;
+};
+
+// One full controller step (issue 3's figure): drain and decode the 15 frames of a moment sample
+// from the loopback bus, features and the current-pose L (L̂ = mean of L* and L), pseudo-inverse,
+// control law, saturation, arm command, encode and send the telemetry (5 frames).
+template <typename S>
+void bench_controller_step(const char* scalar) {
+  using namespace vservo;
+  namespace proto = vservo::protocol;
+  hal::SimulatedClock clock(1000000);
+  hal::LoopbackBus bus(clock);
+  hal::LoopbackNode controller_node(bus);
+  hal::LoopbackNode host(bus);
+  const hal::CanFilter nothing{0x7FF, 0x7FF};  // the host ignores the telemetry
+  host.set_filters(&nothing, 1);
+  StillArm arm;
+  app::Controller<S> controller(controller_node, arm, clock, {});
+  const auto object = sim::complex_shape();
+  const auto moments_at = [&](const Pose<double>& cMo) {
+    std::vector<double> x, y;
+    for (const auto& p : object) {
+      const Eigen::Vector3d c = cMo * Eigen::Vector3d(p.x(), p.y(), 0.0);
+      x.push_back(c.x() / c.z());
+      y.push_back(c.y() / c.z());
+    }
+    return polygon_moments(x.data(), y.data(), x.size());
+  };
+  Pose<double> desired = Pose<double>::Identity();
+  desired.translation() = Eigen::Vector3d(0, 0, 0.5);
+  Pose<double> current = desired;
+  current.linear() = rotation_exp(Eigen::Vector3d(0.1, -0.1, 0.3));
+  current.translation() = Eigen::Vector3d(0.02, -0.01, 0.55);
+  std::uint8_t counter = 0;
+  const auto send = [&](proto::MessageIndex index, const proto::SignalValues<double>& v) {
+    const proto::EncodedSample sample = proto::encode_sample(proto::message(index), v, counter++);
+    for (int f = 0; f < sample.frame_count; ++f) host.send(sample.frames[static_cast<std::size_t>(f)]);
+  };
+  proto::SignalValues<double> v{};
+  v[proto::kSelectServoMode] = 1;
+  v[proto::kSelectInteraction] = 2;
+  send(proto::kSelectMode, v);
+  const proto::EncodedSample desired_frames =
+      proto::encode_moments(proto::message(proto::kDesiredMoments), moments_at(desired), 0);
+  for (int f = 0; f < desired_frames.frame_count; ++f) host.send(desired_frames.frames[static_cast<std::size_t>(f)]);
+  v = {};
+  v[proto::kCommandCode] = 1;
+  send(proto::kControllerCommand, v);
+  controller.step();
+  std::array<proto::EncodedSample, 16> samples;
+  for (std::uint8_t k = 0; k < 16; ++k) {
+    samples[k] = proto::encode_moments(proto::message(proto::kMomentSample), moments_at(current), k);
+  }
+  std::size_t next = 0;
+  report(std::string("controller_step_moments_current_L_") + scalar, median_us([&] {
+           const proto::EncodedSample& sample = samples[next++ % samples.size()];
+           for (int f = 0; f < sample.frame_count; ++f) host.send(sample.frames[static_cast<std::size_t>(f)]);
+           clock.advance(10000);
+           controller.step();
+         }));
+  if (controller.state() != proto::SupervisorState::servoing) {
+    std::fprintf(stderr, "vs-bench: the benchmarked controller left servoing (%s)\n", proto::to_string(controller.fault()));
+    std::exit(1);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -208,5 +289,7 @@ int main(int argc, char** argv) {
   bench_point_moments();
   bench_control_step<double>("double");
   bench_control_step<float>("float");
+  bench_controller_step<double>("double");
+  bench_controller_step<float>("float");
   return 0;
 }

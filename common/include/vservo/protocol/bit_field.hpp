@@ -17,27 +17,37 @@ constexpr bool bit_field_fits(unsigned start, unsigned length) {
   return length >= 1 && length <= 64 && start + length <= 8U * kMaxClassicLength;
 }
 
-constexpr std::uint64_t read_bits(const Payload& payload, unsigned start, unsigned length) {
-  std::uint64_t value = 0;
-  for (unsigned b = 0; b < length; ++b) {
-    const unsigned n = start + b;
-    const std::uint64_t bit = (payload[n / 8U] >> (n % 8U)) & 1U;
-    value |= bit << b;
-  }
-  return value;
+// The payload as one little-endian 64-bit word: payload bit n is word bit n.
+constexpr std::uint64_t payload_word(const Payload& payload) {
+  std::uint64_t word = 0;
+  for (unsigned k = 0; k < kMaxClassicLength; ++k) word |= static_cast<std::uint64_t>(payload[k]) << (8U * k);
+  return word;
 }
 
-// Writes the low `length` bits of `value`; the other payload bits are left as they are.
+constexpr void store_payload_word(Payload& payload, std::uint64_t word) {
+  for (unsigned k = 0; k < kMaxClassicLength; ++k) payload[k] = static_cast<std::uint8_t>(word >> (8U * k));
+}
+
+constexpr std::uint64_t low_bits_mask(unsigned length) {
+  return length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1U;
+}
+
+constexpr std::uint64_t read_bits(std::uint64_t word, unsigned start, unsigned length) {
+  return (word >> start) & low_bits_mask(length);
+}
+
+constexpr std::uint64_t read_bits(const Payload& payload, unsigned start, unsigned length) {
+  return read_bits(payload_word(payload), start, length);
+}
+
+// Writes the low `length` bits of `value` into the word; the other bits are left as they are.
+constexpr std::uint64_t write_bits(std::uint64_t word, unsigned start, unsigned length, std::uint64_t value) {
+  const std::uint64_t mask = low_bits_mask(length) << start;
+  return (word & ~mask) | ((value << start) & mask);
+}
+
 constexpr void write_bits(Payload& payload, unsigned start, unsigned length, std::uint64_t value) {
-  for (unsigned b = 0; b < length; ++b) {
-    const unsigned n = start + b;
-    const auto mask = static_cast<std::uint8_t>(1U << (n % 8U));
-    if ((value >> b) & 1U) {
-      payload[n / 8U] = static_cast<std::uint8_t>(payload[n / 8U] | mask);
-    } else {
-      payload[n / 8U] = static_cast<std::uint8_t>(payload[n / 8U] & ~mask);
-    }
-  }
+  store_payload_word(payload, write_bits(payload_word(payload), start, length, value));
 }
 
 }  // namespace vservo::protocol

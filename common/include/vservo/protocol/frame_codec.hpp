@@ -53,6 +53,7 @@ FrameStatus encode_frame(const MessageSpec& message, int frame_index, const Sign
   frame = CanFrame{};
   frame.id = message.id;
   frame.length = message.length;
+  std::uint64_t word = 0;
   for (std::uint8_t k = 0; k < message.signal_count; ++k) {
     const SignalSpec& signal = message.signals[k];
     std::uint64_t raw = 0;
@@ -68,8 +69,9 @@ FrameStatus encode_frame(const MessageSpec& message, int frame_index, const Sign
     } else {
       continue;
     }
-    if (signal.role != SignalRole::crc) write_bits(frame.data, signal.start, signal.length, raw);
+    if (signal.role != SignalRole::crc) word = write_bits(word, signal.start, signal.length, raw);
   }
+  store_payload_word(frame.data, word);
   protect_frame(frame);
   return FrameStatus::ok;
 }
@@ -96,28 +98,31 @@ DecodedFrame<S> decode_frame(const MessageSpec& message, const CanFrame& frame, 
   }
   if (out.status != FrameStatus::ok) return out;
 
-  SignalValues<S> decoded = values;
+  const std::uint64_t word = payload_word(frame.data);
   for (std::uint8_t k = 0; k < message.signal_count; ++k) {
     const SignalSpec& signal = message.signals[k];
-    const std::uint64_t raw = read_bits(frame.data, signal.start, signal.length);
-    if (signal.role == SignalRole::counter) out.counter = static_cast<std::uint8_t>(raw);
-    if (signal.role == SignalRole::multiplexor) out.frame_index = static_cast<int>(raw);
+    if (signal.role == SignalRole::counter) out.counter = static_cast<std::uint8_t>(read_bits(word, signal.start, signal.length));
+    if (signal.role == SignalRole::multiplexor) out.frame_index = static_cast<int>(read_bits(word, signal.start, signal.length));
   }
   if (out.frame_index >= message.frame_count) {
     out.status = FrameStatus::bad_frame_index;
     return out;
   }
+  // Two passes so that nothing is written unless the whole frame is in range.
   for (std::uint8_t k = 0; k < message.signal_count; ++k) {
     const SignalSpec& signal = message.signals[k];
     if (!carried_in(signal, message, out.frame_index)) continue;
-    const PhysicalSignal<S> value = decode_signal<S>(signal, read_bits(frame.data, signal.start, signal.length));
-    if (value.status != SignalStatus::ok) {
+    if (decode_signal<S>(signal, read_bits(word, signal.start, signal.length)).status != SignalStatus::ok) {
       out.status = FrameStatus::out_of_range;
       return out;
     }
-    decoded[k] = value.value;
   }
-  values = decoded;
+  for (std::uint8_t k = 0; k < message.signal_count; ++k) {
+    const SignalSpec& signal = message.signals[k];
+    if (carried_in(signal, message, out.frame_index)) {
+      values[k] = decode_signal<S>(signal, read_bits(word, signal.start, signal.length)).value;
+    }
+  }
   return out;
 }
 
