@@ -117,6 +117,30 @@ std::string bus_load_table() {
   return out;
 }
 
+std::string catalogue_markdown() {
+  std::string out;
+  for (const MessageSpec& m : kMessages) {
+    char head[256];
+    std::snprintf(head, sizeof head, "### %s — 0x%03X\n\n%s → %s, %u bytes%s, %s. %s.\n\n", m.name,
+                  static_cast<unsigned>(m.id), to_string(m.sender), to_string(m.receiver),
+                  static_cast<unsigned>(m.length),
+                  m.multiplexed() ? (", " + std::to_string(m.frame_count) + " frames per sample").c_str() : "",
+                  m.period_ms > 0 ? ("every " + std::to_string(m.period_ms) + " ms").c_str() : "on event", m.comment);
+    out += head;
+    out += "| signal | frame | bits | type | resolution | range | unit | meaning |\n|---|---|---|---|---|---|---|---|\n";
+    for (int k = 0; k < m.signal_count; ++k) {
+      const SignalSpec& s = m.signals[k];
+      const std::string frame = s.role == SignalRole::value && m.multiplexed() ? std::to_string(s.mux) : "all";
+      out += "| " + std::string(s.name) + " | " + frame + " | " + std::to_string(s.start) + "–" +
+             std::to_string(s.start + s.length - 1) + " | " + (s.is_signed ? "s" : "u") + std::to_string(s.length) +
+             " | " + number(s.factor) + " | " + number(s.minimum) + " … " + number(s.maximum) + " | " + s.unit +
+             " | " + s.comment + " |\n";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 std::string example_log() {
   std::string out = "# One sample of every message, as candump -l writes it; before each frame, the\n"
                     "# physical values it carries (checked against the DBC by tests/tools/dbc_check.py).\n";

@@ -8,9 +8,10 @@
 namespace {
 void usage(std::FILE* to) {
   std::fprintf(to,
-               "usage: vs-dbc [--bus-load | --example-log]\n"
+               "usage: vs-dbc [--bus-load | --markdown | --example-log]\n"
                "  prints the DBC file of the vservo CAN protocol on standard output\n"
-               "  --bus-load  print the worst-case bus load at 1 Mbit/s per mode and rate instead\n"
+               "  --bus-load     print the worst-case bus load at 1 Mbit/s per mode and rate instead\n"
+               "  --markdown     print the message tables of docs/protocol.md\n"
                "  --example-log  print a candump log of one sample of every message, with the values\n"
                "                 of each frame in a comment line before it\n");
 }
@@ -23,6 +24,10 @@ int main(int argc, char** argv) {
   }
   if (argc == 2 && std::strcmp(argv[1], "--bus-load") == 0) {
     std::fputs(vservo::host::bus_load_table().c_str(), stdout);
+    return 0;
+  }
+  if (argc == 2 && std::strcmp(argv[1], "--markdown") == 0) {
+    std::fputs(vservo::host::catalogue_markdown().c_str(), stdout);
     return 0;
   }
   if (argc == 2 && std::strcmp(argv[1], "--example-log") == 0) {

@@ -67,6 +67,13 @@ def main():
         checked_in = f.read()
     if printed != checked_in:
         sys.exit(f"{dbc_path} differs from what vs-dbc prints: regenerate it with build/bin/vs-dbc > {dbc_path}")
+    with open(dbc_path.replace("vservo.dbc", "protocol.md")) as f:
+        protocol_md = f.read()
+    for option in ("--markdown", "--bus-load"):
+        block = subprocess.run([bin_dir + "/vs-dbc", option], check=True, capture_output=True, text=True).stdout
+        marked = f"<!-- BEGIN vs-dbc {option} -->\n{block}<!-- END vs-dbc {option} -->"
+        if marked not in protocol_md:
+            sys.exit(f"docs/protocol.md: the block of 'vs-dbc {option}' is stale: paste its output between the markers")
     messages, cycle = parse_dbc(checked_in)
     assert messages, "no messages parsed"
     for id_, m in messages.items():

@@ -13,6 +13,9 @@ std::string catalogue_dbc();
 // docs/protocol.md's bus-load table: worst-case load at 1 Mbit/s per mode and rate, in Markdown.
 std::string bus_load_table();
 
+// docs/protocol.md's message tables, in Markdown.
+std::string catalogue_markdown();
+
 // A candump log with one sample of every message, each frame preceded by a comment line listing
 // the physical values of its signals: the material for checking the DBC independently of vservo's
 // own decoder.
