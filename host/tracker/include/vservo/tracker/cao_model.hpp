@@ -71,4 +71,19 @@ CaoLoadResult load_cao(std::string_view text);
 // Reads the file, then load_cao; an unreadable file is an error at line 0.
 CaoLoadResult load_cao_file(const std::string& path);
 
+// Bounds that keep a hostile file from costing gigabytes or recursing forever: no section may
+// declare more entries than kCaoMaxCount (ViSP stops at 100 000), no face more vertices, and
+// load("...") includes (load_cao_file only) nest at most kCaoMaxIncludeDepth files deep.
+inline constexpr long long kCaoMaxCount = 1'000'000;
+inline constexpr int kCaoMaxIncludeDepth = 8;
+
+// "line 7: expected 3 coordinates for point 2, got 2" (or the bare message at line 0).
+std::string describe(const CaoError& error);
+
+// The model as V1 text that load_cao reads back to an equal model: coordinates in shortest
+// round-trip form, faces with `lines` in the faces-from-lines section, the others (in their order)
+// in the faces-from-points section, names quoted when they hold blanks or '#'. Names must not hold
+// '"' or control characters (load_cao never produces such names). Includes come out flattened.
+std::string to_cao_text(const CaoModel& model);
+
 }  // namespace vservo::tracker

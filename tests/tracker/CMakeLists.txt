@@ -1,0 +1,3 @@
+# Unit tests of host/tracker/. The sample models in tests/data/models are also the fuzzer's seeds.
+vservo_add_test(cao_model_test cao_model_test.cpp LABEL unit LIBS vservo::tracker)
+target_compile_definitions(cao_model_test PRIVATE VSERVO_MODEL_DIR="${PROJECT_SOURCE_DIR}/tests/data/models")
