@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libopencv-dev catch2
   # the command-line tool tests are Python scripts (standard library only)
   python3
+  # the fuzzers (scripts/fuzz.sh): clang with its libFuzzer and sanitizer runtimes
+  clang libclang-rt-14-dev
 )
 
 if [ "$(id -u)" -ne 0 ]; then

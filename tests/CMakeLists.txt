@@ -23,6 +23,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(tracker)
+add_subdirectory(fuzz)
 add_subdirectory(bench)
 
 # The tools as a user runs them.
