@@ -2,6 +2,9 @@
 # files, the initial pose from 2D–3D correspondences. One source a line, so parallel additions merge.
 add_library(vservo_tracker STATIC
   src/cao_model.cpp
+  src/correspondence_file.cpp
+  src/pose_file.cpp
+  src/pose_from_points.cpp
 )
 add_library(vservo::tracker ALIAS vservo_tracker)
 target_include_directories(vservo_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
