@@ -328,11 +328,14 @@ class Parser {
     }
     point_offset_ = static_cast<long long>(model_.points.size());
     line_offset_ = static_cast<long long>(model_.lines.size());
-    const int points_line = line.number;
-    return parse_count(line, "points", own_points_) && points() && (model_.points.empty()
-               ? fail(points_line, "the model has no points")
-               : true) &&
-           lines() && faces_from_lines() && faces_from_points() && cylinders_and_circles();
+    if (!parse_count(line, "points", own_points_) || !points()) return false;
+    if (model_.points.empty()) return fail(line.number, "the model has no points");
+    if (!lines() || !faces_from_lines() || !faces_from_points()) return false;
+    bool present = false;
+    if (!cylinders(present)) return false;
+    if (!present) return true;
+    if (!circles(present)) return false;
+    return !present || nothing_after_circles();
   }
 
   bool points() {
@@ -475,9 +478,9 @@ class Parser {
     return true;
   }
 
-  bool cylinders_and_circles() {
+  // `present` says whether the section was there (it may be missing at the end of the file).
+  bool cylinders(bool& present) {
     long long count = 0;
-    bool present = false;
     if (!read_optional_count("cylinders", count, present)) return false;
     if (!present) return true;
     ContentLine line;
@@ -499,9 +502,15 @@ class Parser {
       }
       model_.cylinders.push_back(std::move(c));
     }
+    return true;
+  }
 
+  bool circles(bool& present) {
+    long long count = 0;
     if (!read_optional_count("circles", count, present)) return false;
     if (!present) return true;
+    ContentLine line;
+    std::vector<std::string_view> values, attributes;
     for (long long k = 0; k < count; ++k) {
       const std::string what = "circle " + std::to_string(k);
       if (!expect_line(line, what) || !split_record(line, what, values, attributes)) return false;
@@ -521,7 +530,10 @@ class Parser {
       }
       model_.circles.push_back(std::move(c));
     }
+    return true;
+  }
 
+  bool nothing_after_circles() {
     ContentLine rest;
     switch (next_line(rest)) {
       case Next::end: return true;
