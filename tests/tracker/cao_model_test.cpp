@@ -169,6 +169,8 @@ TEST_CASE("load_cao_ignores_the_level_of_detail_attributes", "[unit][tracker][ca
   const CaoModel m = load_ok(load_cao(with_line(
       kTriangle, 7, "0 1 useLod=1 minLineLengthThreshold=+12.5 minPolygonAreaThreshold=0 name=edge")));
   CHECK(m.lines[0].name == "edge");
+  CHECK(load_cao(with_line(kTriangle, 7, "0 1 useLod=True")).model.has_value());  // any case, as ViSP
+  CHECK(load_cao(with_line(kTriangle, 7, "0 1 useLod=FALSE")).model.has_value());
 }
 
 TEST_CASE("load_cao_file_merges_includes_with_their_transform", "[unit][tracker][cao]") {

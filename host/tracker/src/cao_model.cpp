@@ -272,7 +272,12 @@ class Parser {
         }
         name.assign(value);
       } else if (slot == 1) {
-        if (value != "true" && value != "false" && value != "1" && value != "0") {
+        // As vpIoTools::parseBoolean: true or false in any case, or 1 or 0.
+        std::string lower(value);
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](char c) {
+          return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+        });
+        if (lower != "true" && lower != "false" && lower != "1" && lower != "0") {
           return fail(line.number, "useLod of " + what + " must be true, false, 1 or 0, got " + echo(value));
         }
       } else {
