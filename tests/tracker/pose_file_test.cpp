@@ -82,6 +82,7 @@ TEST_CASE("parse_pose_text_rejects_malformed_poses", "[unit][tracker][pose]") {
   expect_error("0 0 0.5\n0 nan 0", "line 2: the number 'nan' is not finite");
   expect_error("0 0 0.5 0 0 1e999", "line 1: expected a number, got '1e999'");
   expect_error("0,1 0 0.5 0 0 0", "line 1: expected a number, got '0,1'");
+  expect_error("0 0 0.5 0 0 1e200", "the rotation θu is too large");
 }
 
 TEST_CASE("pose_files_report_unreadable_and_unwritable_paths", "[unit][tracker][pose]") {

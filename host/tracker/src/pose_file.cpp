@@ -71,6 +71,8 @@ PoseFileResult parse_pose_text(std::string_view text) {
   Pose<double> cMo = Pose<double>::Identity();
   cMo.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
   cMo.linear() = rotation_exp(Eigen::Vector3d(v[3], v[4], v[5]));
+  // θ² overflows beyond about 1e154 rad, and the sine of infinity is NaN.
+  if (!cMo.linear().allFinite()) return failure("line " + std::to_string(line) + ": the rotation θu is too large to be a rotation");
   PoseFileResult r;
   r.pose = cMo;
   return r;
