@@ -24,6 +24,8 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(hal)
 add_subdirectory(app)
+add_subdirectory(tracker)
+add_subdirectory(fuzz)
 add_subdirectory(bench)
 
 # The tools as a user runs them.
