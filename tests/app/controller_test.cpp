@@ -374,3 +374,71 @@ TEST_CASE("controller_with_an_invalid_configuration_stays_in_fault") {
   rig.period(false);
   CHECK(rig.controller.state() == protocol::SupervisorState::fault);
 }
+
+#include <cstdio>
+
+#include "vservo/hal/candump_log.hpp"
+#include "vservo/hal/replay_bus.hpp"
+
+namespace {
+// Records every frame on the loopback wire into a candump log, as `candump -l` would.
+struct CandumpTap final : hal::FrameInjector {
+  hal::CandumpWriter writer;
+  const hal::Clock* clock = nullptr;
+  bool on_frame(protocol::CanFrame& frame) override {
+    writer.write(hal::ReceivedFrame{frame, clock->now_us()});
+    return true;
+  }
+};
+}  // namespace
+
+TEST_CASE("controller_replayed_from_a_candump_log_commands_the_same_velocities") {
+  const std::string log_path = "controller_replay_test.log";
+  std::vector<protocol::CanFrame> original_velocities;
+  {
+    Rig<double> rig;
+    CandumpTap tap;
+    tap.clock = &rig.clock;
+    REQUIRE(tap.writer.open(log_path, "vcan0"));
+    rig.bus.set_injector(&tap);
+    rig.configure_moments();
+    rig.host.command(CommandCode::enable);
+    for (int k = 0; k < 200; ++k) rig.period();
+    rig.bus.set_injector(nullptr);
+  }
+  const hal::CandumpLog log = hal::read_candump_log(log_path);
+  REQUIRE(log.error.empty());
+  std::vector<hal::ReceivedFrame> host_frames;
+  for (const hal::ReceivedFrame& f : log.frames) {
+    if (f.frame.id == protocol::id_of(protocol::kCameraVelocity)) original_velocities.push_back(f.frame);
+    const protocol::MessageSpec* spec = protocol::find_message(f.frame.id);
+    REQUIRE(spec != nullptr);
+    if (spec->sender != protocol::Node::controller) host_frames.push_back(f);
+  }
+  REQUIRE(original_velocities.size() >= 2 * 200);
+
+  // A fresh controller fed the host's and tracker's frames from the log, on the same time base.
+  hal::SimulatedClock clock(log.frames.front().timestamp_us);
+  hal::ReplayBus replay(host_frames, clock, host_frames.front().timestamp_us);
+  test::FakeArm arm(kStart);
+  app::Controller<double> controller(replay, arm, clock, {});
+  const std::size_t original_steps = original_velocities.size() / protocol::message(protocol::kCameraVelocity).frame_count;
+  for (std::size_t step = 0; step < original_steps + 1; ++step) {  // one more: the log's end is no fault yet
+    controller.step();
+    clock.advance(static_cast<std::uint64_t>(kDt * 1e6));
+  }
+  std::vector<protocol::CanFrame> replayed_velocities;
+  for (const protocol::CanFrame& f : replay.sent()) {
+    if (f.id == protocol::id_of(protocol::kCameraVelocity)) replayed_velocities.push_back(f);
+  }
+  REQUIRE(replayed_velocities.size() >= original_velocities.size());
+  // Same inputs, same code, same order: the very same bytes, counters and CRCs included.
+  for (std::size_t k = 0; k < original_velocities.size(); ++k) {
+    INFO("velocity frame " << k);
+    REQUIRE(replayed_velocities[k] == original_velocities[k]);
+  }
+  INFO("fault: " << protocol::to_string(controller.fault()) << ", " << original_velocities.size() << " velocities, "
+                  << replayed_velocities.size() << " replayed");
+  CHECK(controller.state() == protocol::SupervisorState::servoing);
+  std::remove(log_path.c_str());
+}
