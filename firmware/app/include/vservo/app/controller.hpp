@@ -87,21 +87,42 @@ class Controller {
 
   // Returns true when the frame completed a measurement of the active mode.
   bool route(const protocol::CanFrame& frame, std::uint64_t now) {
-    using protocol::SampleEvent;
-    protocol::ReceiveCounters& rx = counters_.rx;
+    using protocol::id_of;
     switch (frame.id) {
-      case protocol::id_of(protocol::kControllerCommand): if (command_rx_.accept(frame, rx) == SampleEvent::complete) on_command(now); return false;
-      case protocol::id_of(protocol::kSelectMode): if (select_rx_.accept(frame, rx) == SampleEvent::complete) on_select_mode(); return false;
-      case protocol::id_of(protocol::kSetGain): if (gain_rx_.accept(frame, rx) == SampleEvent::complete) on_set_gain(); return false;
-      case protocol::id_of(protocol::kSetLimits): if (limits_rx_.accept(frame, rx) == SampleEvent::complete) on_set_limits(); return false;
-      case protocol::id_of(protocol::kSetTarget): if (target_rx_.accept(frame, rx) == SampleEvent::complete) on_set_target(); return false;
-      case protocol::id_of(protocol::kDesiredMoments): if (desired_moments_rx_.accept(frame, rx) == SampleEvent::complete) on_desired_moments(); return false;
-      case protocol::id_of(protocol::kDesiredPose): if (desired_pose_rx_.accept(frame, rx) == SampleEvent::complete) on_desired_pose(); return false;
-      case protocol::id_of(protocol::kMomentSample): return moments_rx_.accept(frame, rx) == SampleEvent::complete && on_moment_sample(now);
-      case protocol::id_of(protocol::kObjectPose): return pose_rx_.accept(frame, rx) == SampleEvent::complete && on_pose_sample(now);
-      case protocol::id_of(protocol::kTrackingStatus): if (tracking_rx_.accept(frame, rx) == SampleEvent::complete) on_tracking_status(); return false;
-      default: protocol::count(rx.unknown_id); return false;
+      case id_of(protocol::kMomentSample): return complete(moments_rx_, frame) && on_moment_sample(now);
+      case id_of(protocol::kObjectPose): return complete(pose_rx_, frame) && on_pose_sample(now);
+      case id_of(protocol::kControllerCommand):
+        if (complete(command_rx_, frame)) on_command(now);
+        return false;
+      case id_of(protocol::kSelectMode):
+        if (complete(select_rx_, frame)) on_select_mode();
+        return false;
+      case id_of(protocol::kSetGain):
+        if (complete(gain_rx_, frame)) on_set_gain();
+        return false;
+      case id_of(protocol::kSetLimits):
+        if (complete(limits_rx_, frame)) on_set_limits();
+        return false;
+      case id_of(protocol::kSetTarget):
+        if (complete(target_rx_, frame)) on_set_target();
+        return false;
+      case id_of(protocol::kDesiredMoments):
+        if (complete(desired_moments_rx_, frame)) on_desired_moments();
+        return false;
+      case id_of(protocol::kDesiredPose):
+        if (complete(desired_pose_rx_, frame)) on_desired_pose();
+        return false;
+      case id_of(protocol::kTrackingStatus):
+        if (complete(tracking_rx_, frame)) on_tracking_status();
+        return false;
+      default:
+        protocol::count(counters_.rx.unknown_id);
+        return false;
     }
+  }
+
+  bool complete(protocol::SampleAssembler<S>& receiver, const protocol::CanFrame& frame) {
+    return receiver.accept(frame, counters_.rx) == protocol::SampleEvent::complete;
   }
 
   void install_filters() {
