@@ -8,8 +8,8 @@
 
 #include "vservo/hal/candump_log.hpp"
 #include "vservo/protocol/bus_load.hpp"
-#include "vservo/protocol/message_frames.hpp"
 #include "vservo/protocol/message_catalogue.hpp"
+#include "vservo/protocol/message_frames.hpp"
 #include "vservo/protocol/wire_enums.hpp"
 
 namespace vservo::host {
@@ -89,7 +89,8 @@ std::string catalogue_dbc() {
   out += "BA_DEF_ BO_ \"GenMsgCycleTime\" INT 0 65535;\n";
   out += "BA_DEF_DEF_ \"GenMsgCycleTime\" 0;\n";
   for (const MessageSpec& m : kMessages) {
-    if (m.period_ms > 0) out += "BA_ \"GenMsgCycleTime\" BO_ " + std::to_string(m.id) + " " + std::to_string(m.period_ms) + ";\n";
+    if (m.period_ms > 0)
+      out += "BA_ \"GenMsgCycleTime\" BO_ " + std::to_string(m.id) + " " + std::to_string(m.period_ms) + ";\n";
   }
   for (const MessageSpec& m : kMessages) {
     for (int k = 0; k < m.signal_count; ++k) {
@@ -105,7 +106,8 @@ std::string catalogue_dbc() {
 
 std::string bus_load_table() {
   std::string out = "| mode | 50 Hz | 100 Hz | 200 Hz |\n|---|---|---|---|\n";
-  for (const auto& [mode, name] : {std::pair{ServoMode::moments, "moment servo"}, std::pair{ServoMode::pose, "2½D pose servo"}}) {
+  for (const auto& [mode, name] :
+       {std::pair{ServoMode::moments, "moment servo"}, std::pair{ServoMode::pose, "2½D pose servo"}}) {
     out += std::string("| ") + name;
     for (double rate : {50.0, 100.0, 200.0}) {
       char cell[32];
@@ -127,14 +129,15 @@ std::string catalogue_markdown() {
                   m.multiplexed() ? (", " + std::to_string(m.frame_count) + " frames per sample").c_str() : "",
                   m.period_ms > 0 ? ("every " + std::to_string(m.period_ms) + " ms").c_str() : "on event", m.comment);
     out += head;
-    out += "| signal | frame | bits | type | resolution | range | unit | meaning |\n|---|---|---|---|---|---|---|---|\n";
+    out +=
+        "| signal | frame | bits | type | resolution | range | unit | meaning |\n|---|---|---|---|---|---|---|---|\n";
     for (int k = 0; k < m.signal_count; ++k) {
       const SignalSpec& s = m.signals[k];
       const std::string frame = s.role == SignalRole::value && m.multiplexed() ? std::to_string(s.mux) : "all";
       out += "| " + std::string(s.name) + " | " + frame + " | " + std::to_string(s.start) + "–" +
              std::to_string(s.start + s.length - 1) + " | " + (s.is_signed ? "s" : "u") + std::to_string(s.length) +
-             " | " + number(s.factor) + " | " + number(s.minimum) + " … " + number(s.maximum) + " | " + s.unit +
-             " | " + s.comment + " |\n";
+             " | " + number(s.factor) + " | " + number(s.minimum) + " … " + number(s.maximum) + " | " + s.unit + " | " +
+             s.comment + " |\n";
     }
     out += "\n";
   }
@@ -142,8 +145,9 @@ std::string catalogue_markdown() {
 }
 
 std::string example_log() {
-  std::string out = "# One sample of every message, as candump -l writes it; before each frame, the\n"
-                    "# physical values it carries (checked against the DBC by tests/tools/dbc_check.py).\n";
+  std::string out =
+      "# One sample of every message, as candump -l writes it; before each frame, the\n"
+      "# physical values it carries (checked against the DBC by tests/tools/dbc_check.py).\n";
   std::uint64_t time_us = 1000000;
   for (const MessageSpec& m : kMessages) {
     SignalValues<double> values{};

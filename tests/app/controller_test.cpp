@@ -108,7 +108,7 @@ TEST_CASE("controller_watchdog_faults_with_zero_velocity_and_clear_returns_to_id
   }
   CHECK(silent == 4);
   CHECK(rig.controller.fault() == FaultCode::stale_measurement);
-  CHECK(rig.arm.last_command().isZero());  // zero velocity in the very step of the fault
+  CHECK(rig.arm.last_command().isZero());                           // zero velocity in the very step of the fault
   CHECK(rig.host.heartbeat_fault == FaultCode::stale_measurement);  // published at once
   CHECK(rig.host.velocity.isZero());
   CHECK(rig.controller.counters().stale_measurements == 1);
@@ -422,7 +422,8 @@ TEST_CASE("controller_replayed_from_a_candump_log_commands_the_same_velocities")
   hal::ReplayBus replay(host_frames, clock, host_frames.front().timestamp_us);
   test::FakeArm arm(kStart);
   app::Controller<double> controller(replay, arm, clock, {});
-  const std::size_t original_steps = original_velocities.size() / protocol::message(protocol::kCameraVelocity).frame_count;
+  const std::size_t original_steps =
+      original_velocities.size() / protocol::message(protocol::kCameraVelocity).frame_count;
   for (std::size_t step = 0; step < original_steps + 1; ++step) {  // one more: the log's end is no fault yet
     controller.step();
     clock.advance(static_cast<std::uint64_t>(kDt * 1e6));
@@ -438,7 +439,7 @@ TEST_CASE("controller_replayed_from_a_candump_log_commands_the_same_velocities")
     REQUIRE(replayed_velocities[k] == original_velocities[k]);
   }
   INFO("fault: " << protocol::to_string(controller.fault()) << ", " << original_velocities.size() << " velocities, "
-                  << replayed_velocities.size() << " replayed");
+                 << replayed_velocities.size() << " replayed");
   CHECK(controller.state() == protocol::SupervisorState::servoing);
   std::remove(log_path.c_str());
 }

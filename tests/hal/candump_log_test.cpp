@@ -30,10 +30,10 @@ TEST_CASE("candump_line_matches_can_utils_format_and_parses_back") {
 }
 
 TEST_CASE("candump_parser_rejects_what_is_not_a_classic_standard_frame") {
-  for (const char* bad : {"", "1.0 can0 123#00", "(1.00001) can0 123#00", "(1.000001) can0", "(1.000001) can0 12345678#00",
-                          "(1.000001) can0 800#00", "(1.000001) can0 123#0", "(1.000001) can0 123#001122334455667788",
-                          "(1.000001) can0 123##1122", "(1.000001) can0 123#R", "(1.000001) can0 12G#00",
-                          "(1.000001) can0 123#0G"}) {
+  for (const char* bad :
+       {"", "1.0 can0 123#00", "(1.00001) can0 123#00", "(1.000001) can0", "(1.000001) can0 12345678#00",
+        "(1.000001) can0 800#00", "(1.000001) can0 123#0", "(1.000001) can0 123#001122334455667788",
+        "(1.000001) can0 123##1122", "(1.000001) can0 123#R", "(1.000001) can0 12G#00", "(1.000001) can0 123#0G"}) {
     INFO(bad);
     const CandumpLine parsed = parse_candump_line(bad);
     CHECK_FALSE(parsed.ok);

@@ -44,7 +44,8 @@ CandumpLine parse_candump_line(const std::string& line) {
   if (line.size() < 3 || line[0] != '(') return failure("expected '(' and a timestamp");
   const std::size_t close = line.find(')');
   const std::size_t dot = line.find('.');
-  if (close == std::string::npos || dot == std::string::npos || dot > close) return failure("timestamp not seconds.microseconds");
+  if (close == std::string::npos || dot == std::string::npos || dot > close)
+    return failure("timestamp not seconds.microseconds");
   std::uint64_t seconds = 0;
   for (std::size_t k = 1; k < dot; ++k) {
     if (!std::isdigit(static_cast<unsigned char>(line[k]))) return failure("timestamp not numeric");

@@ -12,8 +12,8 @@ inline constexpr std::uint16_t kMaxStandardId = 0x7FF;
 inline constexpr std::uint8_t kMaxClassicLength = 8;
 
 struct CanFrame {
-  std::uint16_t id = 0;      // 11-bit standard identifier
-  std::uint8_t length = 0;   // data length code, 0…8
+  std::uint16_t id = 0;     // 11-bit standard identifier
+  std::uint8_t length = 0;  // data length code, 0…8
   std::array<std::uint8_t, kMaxClassicLength> data{};
 };
 

@@ -18,12 +18,12 @@ using SignalValues = std::array<S, kMaxSignalsPerMessage>;
 
 enum class FrameStatus : std::uint8_t {
   ok,
-  wrong_id,        // the frame's identifier is not the message's
-  wrong_length,    // data length differs from the catalogue's
+  wrong_id,      // the frame's identifier is not the message's
+  wrong_length,  // data length differs from the catalogue's
   crc_error,
-  bad_frame_index, // multiplexor beyond the message's frame count
-  not_finite,      // (encoding) a value is NaN or infinite
-  out_of_range,    // a value outside its signal's range
+  bad_frame_index,  // multiplexor beyond the message's frame count
+  not_finite,       // (encoding) a value is NaN or infinite
+  out_of_range,     // a value outside its signal's range
 };
 
 constexpr const char* to_string(FrameStatus status) {
@@ -101,8 +101,10 @@ DecodedFrame<S> decode_frame(const MessageSpec& message, const CanFrame& frame, 
   const std::uint64_t word = payload_word(frame.data);
   for (std::uint8_t k = 0; k < message.signal_count; ++k) {
     const SignalSpec& signal = message.signals[k];
-    if (signal.role == SignalRole::counter) out.counter = static_cast<std::uint8_t>(read_bits(word, signal.start, signal.length));
-    if (signal.role == SignalRole::multiplexor) out.frame_index = static_cast<int>(read_bits(word, signal.start, signal.length));
+    if (signal.role == SignalRole::counter)
+      out.counter = static_cast<std::uint8_t>(read_bits(word, signal.start, signal.length));
+    if (signal.role == SignalRole::multiplexor)
+      out.frame_index = static_cast<int>(read_bits(word, signal.start, signal.length));
   }
   if (out.frame_index >= message.frame_count) {
     out.status = FrameStatus::bad_frame_index;

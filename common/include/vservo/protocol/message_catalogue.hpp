@@ -31,7 +31,12 @@ inline constexpr SignalSpec kCommandSignals[] = {
 
 // --- ControllerHeartbeat (controller → host, 50 ms and on every state change) -------------------
 enum HeartbeatSignal : int {
-  kHeartbeatCrc, kHeartbeatCounter, kHeartbeatState, kHeartbeatMode, kHeartbeatFault, kHeartbeatSteps,
+  kHeartbeatCrc,
+  kHeartbeatCounter,
+  kHeartbeatState,
+  kHeartbeatMode,
+  kHeartbeatFault,
+  kHeartbeatSteps,
   kHeartbeatErrorNorm
 };
 inline constexpr SignalSpec kHeartbeatSignals[] = {
@@ -51,8 +56,18 @@ inline constexpr SignalSpec kHeartbeatSignals[] = {
 // Ranges ±2 (orders 2, 3), ±4 (orders 4, 5), ±8 (order 6) hold any compact object: a 20:1 bar has
 // η40 = 1.8 and η60 = 3.9; an object beyond them (far-apart blobs, outlier points) is refused.
 enum MomentSignal : int {
-  kMomentCrc, kMomentCounter, kMomentFrame, kMomentKind, kMomentM00, kMomentXg, kMomentYg, kMomentSpread,
-  kMomentEta20, kMomentEta11, kMomentEta30, kMomentFirstHigherEta  // then η21 … η06 in moment_index order
+  kMomentCrc,
+  kMomentCounter,
+  kMomentFrame,
+  kMomentKind,
+  kMomentM00,
+  kMomentXg,
+  kMomentYg,
+  kMomentSpread,
+  kMomentEta20,
+  kMomentEta11,
+  kMomentEta30,
+  kMomentFirstHigherEta  // then η21 … η06 in moment_index order
 };
 inline constexpr int kMomentFrames = 15;
 inline constexpr SignalSpec kMomentSignals[] = {
@@ -93,8 +108,18 @@ inline constexpr SignalSpec kMomentSignals[] = {
 // --- ObjectPose (tracker → controller, every image) and DesiredPose (host, on event) ------------
 // cMo, the pose of the object in the camera frame: translation and θu (paper §3, 2½D servo).
 enum PoseSignal : int {
-  kPoseCrc, kPoseCounter, kPoseFrame, kPoseTx, kPoseTy, kPoseTz, kPoseTux, kPoseTuy, kPoseTuz,
-  kPoseInlierRatio, kPoseResidual, kPoseSites
+  kPoseCrc,
+  kPoseCounter,
+  kPoseFrame,
+  kPoseTx,
+  kPoseTy,
+  kPoseTz,
+  kPoseTux,
+  kPoseTuy,
+  kPoseTuz,
+  kPoseInlierRatio,
+  kPoseResidual,
+  kPoseSites
 };
 inline constexpr int kPoseFrames = 4;
 inline constexpr SignalSpec kPoseSignals[] = {
@@ -166,8 +191,18 @@ inline constexpr SignalSpec kJointVelocitySignals[] = {
 
 // --- FaultCounters (controller → host, 1 s) -------------------------------------------------------
 enum FaultCounterSignal : int {
-  kCountersCrc, kCountersCounter, kCountersFrame, kCrcErrors, kCounterRepeats, kCounterJumps, kWrongLength,
-  kUnknownId, kPartialSamples, kRangeErrors, kStaleMeasurements, kBusErrors
+  kCountersCrc,
+  kCountersCounter,
+  kCountersFrame,
+  kCrcErrors,
+  kCounterRepeats,
+  kCounterJumps,
+  kWrongLength,
+  kUnknownId,
+  kPartialSamples,
+  kRangeErrors,
+  kStaleMeasurements,
+  kBusErrors
 };
 inline constexpr SignalSpec kFaultCounterSignals[] = {
     crc_signal("CountersCRC"),
@@ -186,7 +221,12 @@ inline constexpr SignalSpec kFaultCounterSignals[] = {
 
 // --- Configuration (host → controller, on event) ----------------------------------------------
 enum SelectModeSignal : int {
-  kSelectCrc, kSelectCounter, kSelectServoMode, kSelectSymmetry, kSelectInteraction, kSelectFirstInvariant,
+  kSelectCrc,
+  kSelectCounter,
+  kSelectServoMode,
+  kSelectSymmetry,
+  kSelectInteraction,
+  kSelectFirstInvariant,
   kSelectSecondInvariant
 };
 inline constexpr SignalSpec kSelectModeSignals[] = {
@@ -218,7 +258,12 @@ inline constexpr SignalSpec kSetLimitsSignals[] = {
 };
 
 enum SetTargetSignal : int {
-  kTargetCrc, kTargetCounter, kTargetDepth, kTargetThreshold, kTargetSteps, kTargetWatchdog
+  kTargetCrc,
+  kTargetCounter,
+  kTargetDepth,
+  kTargetThreshold,
+  kTargetSteps,
+  kTargetWatchdog
 };
 inline constexpr SignalSpec kSetTargetSignals[] = {
     crc_signal("SetTargetCRC"),
@@ -231,12 +276,27 @@ inline constexpr SignalSpec kSetTargetSignals[] = {
 
 // --- The catalogue ----------------------------------------------------------------------------
 template <typename T, std::size_t N>
-constexpr std::uint8_t count_of(const T (&)[N]) { return static_cast<std::uint8_t>(N); }
+constexpr std::uint8_t count_of(const T (&)[N]) {
+  return static_cast<std::uint8_t>(N);
+}
 
 enum MessageIndex : int {
-  kControllerCommand, kControllerHeartbeat, kMomentSample, kObjectPose, kTrackingStatus, kCameraVelocity,
-  kJointPosition, kSelectMode, kSetGain, kSetLimits, kSetTarget, kDesiredMoments, kDesiredPose, kJointVelocity,
-  kFaultCounters, kMessageCount
+  kControllerCommand,
+  kControllerHeartbeat,
+  kMomentSample,
+  kObjectPose,
+  kTrackingStatus,
+  kCameraVelocity,
+  kJointPosition,
+  kSelectMode,
+  kSetGain,
+  kSetLimits,
+  kSetTarget,
+  kDesiredMoments,
+  kDesiredPose,
+  kJointVelocity,
+  kFaultCounters,
+  kMessageCount
 };
 
 inline constexpr MessageSpec kMessages[kMessageCount] = {
@@ -248,8 +308,8 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
      count_of(kMomentSignals), "image moments of the tracked object, one sample per image"},
     {"ObjectPose", 0x110, 8, kControlPeriodMs, Node::tracker, Node::controller, kPoseFrames, kPoseSignals,
      count_of(kPoseSignals), "pose cMo of the tracked object with its quality, one sample per image"},
-    {"TrackingStatus", 0x120, 7, 100, Node::tracker, Node::controller, 1, kTrackingSignals,
-     count_of(kTrackingSignals), "state of the tracker"},
+    {"TrackingStatus", 0x120, 7, 100, Node::tracker, Node::controller, 1, kTrackingSignals, count_of(kTrackingSignals),
+     "state of the tracker"},
     {"CameraVelocity", 0x180, 8, kControlPeriodMs, Node::controller, Node::host, 2, kVelocitySignals,
      count_of(kVelocitySignals), "camera velocity commanded to the arm in the last step"},
     {"JointPosition", 0x190, 8, kControlPeriodMs, Node::controller, Node::host, 3, kJointPositionSignals,

@@ -26,11 +26,11 @@ inline constexpr int kMaxFramesPerMessage = 16;  // the multiplexor has 4 bits
 struct MessageSpec {
   const char* name;
   std::uint16_t id;
-  std::uint8_t length;         // data bytes of every frame of the message
-  std::uint16_t period_ms;     // 0: sent on event (commands, set-points)
+  std::uint8_t length;      // data bytes of every frame of the message
+  std::uint16_t period_ms;  // 0: sent on event (commands, set-points)
   Node sender;
   Node receiver;
-  std::uint8_t frame_count;    // 1, or the number of multiplexed frames of one sample
+  std::uint8_t frame_count;  // 1, or the number of multiplexed frames of one sample
   const SignalSpec* signals;
   std::uint8_t signal_count;
   const char* comment;

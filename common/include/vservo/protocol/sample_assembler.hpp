@@ -22,9 +22,9 @@ struct ReceiveCounters {
   std::uint32_t out_of_range = 0;
   std::uint32_t counter_repeats = 0;
   std::uint32_t counter_jumps = 0;
-  std::uint32_t samples_lost = 0;      // samples skipped by an accepted counter step of 2 … max_delta
-  std::uint32_t partial_samples = 0;   // dropped incomplete, or with a frame index twice
-  std::uint32_t unknown_id = 0;        // kept here for the receiver that routes by identifier
+  std::uint32_t samples_lost = 0;     // samples skipped by an accepted counter step of 2 … max_delta
+  std::uint32_t partial_samples = 0;  // dropped incomplete, or with a frame index twice
+  std::uint32_t unknown_id = 0;       // kept here for the receiver that routes by identifier
 };
 
 inline void count(std::uint32_t& counter) {
@@ -85,24 +85,15 @@ class SampleAssembler {
  private:
   enum class Phase : std::uint8_t { idle, collecting, discarding };
 
-  std::uint16_t full_mask() const {
-    return static_cast<std::uint16_t>((1U << message_->frame_count) - 1U);
-  }
+  std::uint16_t full_mask() const { return static_cast<std::uint16_t>((1U << message_->frame_count) - 1U); }
 
   SampleEvent check_counter(ReceiveCounters& counters) {
     switch (monitor_.check(sample_counter_)) {
-      case CounterCheck::repeated:
-        count(counters.counter_repeats);
-        return SampleEvent::rejected;
-      case CounterCheck::wrong_sequence:
-        count(counters.counter_jumps);
-        return SampleEvent::rejected;
-      case CounterCheck::ok_some_lost:
-        count(counters.samples_lost);
-        break;
+      case CounterCheck::repeated: count(counters.counter_repeats); return SampleEvent::rejected;
+      case CounterCheck::wrong_sequence: count(counters.counter_jumps); return SampleEvent::rejected;
+      case CounterCheck::ok_some_lost: count(counters.samples_lost); break;
       case CounterCheck::initial:
-      case CounterCheck::ok:
-        break;
+      case CounterCheck::ok: break;
     }
     count(counters.samples_ok);
     return SampleEvent::complete;

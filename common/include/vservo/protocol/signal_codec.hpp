@@ -57,8 +57,8 @@ RawSignal encode_signal(const SignalSpec& spec, S physical) {
 template <typename S>
 PhysicalSignal<S> decode_signal(const SignalSpec& spec, std::uint64_t raw) {
   PhysicalSignal<S> out;
-  const std::int64_t code = spec.is_signed ? sign_extend(raw, spec.length)
-                                           : static_cast<std::int64_t>(raw & field_mask(spec.length));
+  const std::int64_t code =
+      spec.is_signed ? sign_extend(raw, spec.length) : static_cast<std::int64_t>(raw & field_mask(spec.length));
   const double value = static_cast<double>(code) * spec.factor + spec.offset;
   // Half a step of slack: the encoder rounds to the nearest code, so a value at the range limit
   // may come back half a step outside it.

@@ -24,35 +24,67 @@ struct SignalSpec {
   bool is_signed;       // two's complement raw value, DBC "-"
   double factor;
   double offset;
-  double minimum;       // physical range accepted by receivers
+  double minimum;  // physical range accepted by receivers
   double maximum;
   const char* unit;
   SignalRole role;
-  int mux;              // the multiplexor value of the frame that carries it, or kNotMultiplexed
+  int mux;  // the multiplexor value of the frame that carries it, or kNotMultiplexed
   const char* comment;
 };
 
 // Builders that keep the catalogue readable: one line per signal.
 constexpr SignalSpec crc_signal(const char* name) {
-  return {name, 0, 8, false, 1.0, 0.0, 0.0, 255.0, "", SignalRole::crc, kNotMultiplexed,
+  return {name,
+          0,
+          8,
+          false,
+          1.0,
+          0.0,
+          0.0,
+          255.0,
+          "",
+          SignalRole::crc,
+          kNotMultiplexed,
           "CRC-8 SAE J1850 over the data ID (CAN id, 2 bytes) and data bytes 1..n-1"};
 }
 constexpr SignalSpec counter_signal(const char* name) {
-  return {name, 8, 4, false, 1.0, 0.0, 0.0, 15.0, "", SignalRole::counter, kNotMultiplexed,
+  return {name,
+          8,
+          4,
+          false,
+          1.0,
+          0.0,
+          0.0,
+          15.0,
+          "",
+          SignalRole::counter,
+          kNotMultiplexed,
           "alive counter, +1 (mod 16) per sample; all frames of one sample carry the same value"};
 }
 constexpr SignalSpec multiplexor_signal(const char* name) {
-  return {name, 12, 4, false, 1.0, 0.0, 0.0, 15.0, "", SignalRole::multiplexor, kNotMultiplexed,
+  return {name,
+          12,
+          4,
+          false,
+          1.0,
+          0.0,
+          0.0,
+          15.0,
+          "",
+          SignalRole::multiplexor,
+          kNotMultiplexed,
           "frame index within the sample"};
 }
 // Full-range fixed-point signals: the physical range is everything the raw field can hold.
 constexpr double max_unsigned_code(unsigned length) { return static_cast<double>((std::uint64_t{1} << length) - 1U); }
-constexpr double max_signed_code(unsigned length) { return static_cast<double>((std::uint64_t{1} << (length - 1U)) - 1U); }
+constexpr double max_signed_code(unsigned length) {
+  return static_cast<double>((std::uint64_t{1} << (length - 1U)) - 1U);
+}
 
 constexpr SignalSpec unsigned_signal(const char* name, std::uint8_t start, std::uint8_t length, double factor,
                                      const char* unit, const char* comment, int mux = kNotMultiplexed) {
-  return {name, start, length, false, factor, 0.0, 0.0, factor * max_unsigned_code(length), unit,
-          SignalRole::value, mux, comment};
+  return {name, start,  length, false, factor, 0.0, 0.0, factor * max_unsigned_code(length), unit, SignalRole::value,
+          mux,  comment};
 }
 constexpr SignalSpec signed_signal(const char* name, std::uint8_t start, std::uint8_t length, double factor,
                                    const char* unit, const char* comment, int mux = kNotMultiplexed) {

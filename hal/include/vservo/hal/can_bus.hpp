@@ -52,8 +52,8 @@ struct BusCounters {
   std::uint32_t sent = 0;
   std::uint32_t send_failures = 0;
   std::uint32_t received = 0;
-  std::uint32_t error_frames = 0;    // error frames reported by the controller
-  std::uint32_t dropped = 0;         // receive queue overruns and frames the protocol cannot carry
+  std::uint32_t error_frames = 0;  // error frames reported by the controller
+  std::uint32_t dropped = 0;       // receive queue overruns and frames the protocol cannot carry
 };
 
 class CanBus {

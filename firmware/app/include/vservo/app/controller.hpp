@@ -38,7 +38,10 @@ template <typename S>
 class Controller {
  public:
   Controller(hal::CanBus& bus, hal::Arm& arm, const hal::Clock& clock, const ControllerConfig<S>& config)
-      : bus_(&bus), arm_(&arm), clock_(&clock), config_(config),
+      : bus_(&bus),
+        arm_(&arm),
+        clock_(&clock),
+        config_(config),
         command_rx_(protocol::message(protocol::kControllerCommand), 1),
         select_rx_(protocol::message(protocol::kSelectMode), 1),
         gain_rx_(protocol::message(protocol::kSetGain), 1),
@@ -115,9 +118,7 @@ class Controller {
       case id_of(protocol::kTrackingStatus):
         if (complete(tracking_rx_, frame)) on_tracking_status();
         return false;
-      default:
-        protocol::count(counters_.rx.unknown_id);
-        return false;
+      default: protocol::count(counters_.rx.unknown_id); return false;
     }
   }
 
@@ -127,9 +128,9 @@ class Controller {
 
   void install_filters() {
     using namespace protocol;
-    constexpr std::uint16_t ids[] = {id_of(kControllerCommand), id_of(kSelectMode),     id_of(kSetGain),
-                                     id_of(kSetLimits),         id_of(kSetTarget),      id_of(kDesiredMoments),
-                                     id_of(kDesiredPose),       id_of(kMomentSample),   id_of(kObjectPose),
+    constexpr std::uint16_t ids[] = {id_of(kControllerCommand), id_of(kSelectMode),   id_of(kSetGain),
+                                     id_of(kSetLimits),         id_of(kSetTarget),    id_of(kDesiredMoments),
+                                     id_of(kDesiredPose),       id_of(kMomentSample), id_of(kObjectPose),
                                      id_of(kTrackingStatus)};
     hal::CanFilter filters[sizeof(ids) / sizeof(ids[0])]{};
     for (std::size_t k = 0; k < sizeof(ids) / sizeof(ids[0]); ++k) filters[k] = {ids[k], protocol::kMaxStandardId};
@@ -193,13 +194,14 @@ class Controller {
     const int first = static_cast<int>(v[protocol::kSelectFirstInvariant]);
     const int second = static_cast<int>(v[protocol::kSelectSecondInvariant]);
     const bool automatic = first == 0 && second == 0;
-    if (settings_locked() || mode == ServoMode::none || (!automatic && (first == 0 || second == 0 || first == second))) {
+    if (settings_locked() || mode == ServoMode::none ||
+        (!automatic && (first == 0 || second == 0 || first == second))) {
       refuse();
       return;
     }
     mode_ = mode;
-    config_.moments.symmetry = v[protocol::kSelectSymmetry] > S(0.5) ? ObjectSymmetry::centro_symmetric
-                                                                       : ObjectSymmetry::non_symmetric;
+    config_.moments.symmetry =
+        v[protocol::kSelectSymmetry] > S(0.5) ? ObjectSymmetry::centro_symmetric : ObjectSymmetry::non_symmetric;
     config_.moments.model = static_cast<InteractionModel>(static_cast<int>(v[protocol::kSelectInteraction]));
     config_.moments.automatic_invariants = automatic;
     if (!automatic) {
@@ -294,7 +296,8 @@ class Controller {
   }
 
   void on_tracking_status() {
-    const auto state = static_cast<protocol::TrackingState>(static_cast<int>(tracking_rx_.values()[protocol::kTrackingState]));
+    const auto state =
+        static_cast<protocol::TrackingState>(static_cast<int>(tracking_rx_.values()[protocol::kTrackingState]));
     if (state == protocol::TrackingState::lost && supervisor_.motion_allowed()) {
       supervisor_.raise(protocol::FaultCode::tracking_lost);
     }
@@ -303,11 +306,12 @@ class Controller {
   // --- 2. supervise -------------------------------------------------------------------------
   void supervise(std::uint64_t now) {
     if (bus_->state() == hal::BusState::bus_off) supervisor_.raise(protocol::FaultCode::bus_off);
-    if (invalid_measurement_ && supervisor_.motion_allowed()) supervisor_.raise(protocol::FaultCode::invalid_measurement);
+    if (invalid_measurement_ && supervisor_.motion_allowed())
+      supervisor_.raise(protocol::FaultCode::invalid_measurement);
     invalid_measurement_ = false;
     if (supervisor_.motion_allowed()) {
-      const std::uint64_t since = has_measurement_ && last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_
-                                                                                              : watchdog_start_us_;
+      const std::uint64_t since =
+          has_measurement_ && last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_ : watchdog_start_us_;
       const std::uint64_t limit = static_cast<std::uint64_t>(config_.watchdog_periods) * config_.period_us;
       if (now - since > limit) {
         protocol::count(counters_.stale_measurements);
@@ -412,9 +416,14 @@ class Controller {
   void publish_counters() {
     using namespace protocol;
     const ReceiveCounters& rx = counters_.rx;
-    const std::uint32_t values[] = {rx.crc_errors, rx.counter_repeats, rx.counter_jumps,
-                                    rx.wrong_length + rx.bad_frame_index, rx.unknown_id, rx.partial_samples,
-                                    rx.out_of_range, counters_.stale_measurements,
+    const std::uint32_t values[] = {rx.crc_errors,
+                                    rx.counter_repeats,
+                                    rx.counter_jumps,
+                                    rx.wrong_length + rx.bad_frame_index,
+                                    rx.unknown_id,
+                                    rx.partial_samples,
+                                    rx.out_of_range,
+                                    counters_.stale_measurements,
                                     counters_.send_failures + bus_->counters().error_frames};
     SignalValues<S> v{};
     for (std::size_t k = 0; k < sizeof(values) / sizeof(values[0]); ++k) {

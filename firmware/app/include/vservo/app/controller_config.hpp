@@ -17,21 +17,21 @@ namespace vservo::app {
 template <typename S>
 struct ControllerConfig {
   std::uint32_t period_us = 1000U * protocol::kControlPeriodMs;
-  std::uint8_t watchdog_periods = 3;      // a measurement older than this many periods is a fault
-  std::uint8_t max_counter_delta = 2;     // E2E: samples that may be lost between two accepted ones
-  std::uint16_t max_frames_per_step = 64; // bounded work: frames drained per step at most
-  bool install_filters = true;            // CAN acceptance filters for the identifiers listened to
+  std::uint8_t watchdog_periods = 3;       // a measurement older than this many periods is a fault
+  std::uint8_t max_counter_delta = 2;      // E2E: samples that may be lost between two accepted ones
+  std::uint16_t max_frames_per_step = 64;  // bounded work: frames drained per step at most
+  bool install_filters = true;             // CAN acceptance filters for the identifiers listened to
 
-  S desired_depth = S(0.5);               // Z* (SetTarget.DesiredDepth)
-  S convergence_threshold = S(1e-4);      // ‖s − s*‖ (SetTarget.ConvergenceThreshold)
-  std::uint8_t convergence_steps = 10;    // (SetTarget.ConvergenceSteps)
-  S min_inlier_ratio = S(0.3);            // pose servo: a worse pose is an invalid measurement
+  S desired_depth = S(0.5);             // Z* (SetTarget.DesiredDepth)
+  S convergence_threshold = S(1e-4);    // ‖s − s*‖ (SetTarget.ConvergenceThreshold)
+  std::uint8_t convergence_steps = 10;  // (SetTarget.ConvergenceSteps)
+  S min_inlier_ratio = S(0.3);          // pose servo: a worse pose is an invalid measurement
 
   ControlLawConfig<S> law{};
   MomentServoSettings moments{};
 
-  hal::JointVector joint_lower = hal::JointVector::Constant(-6.3F);  // rad
-  hal::JointVector joint_upper = hal::JointVector::Constant(6.3F);   // rad
+  hal::JointVector joint_lower = hal::JointVector::Constant(-6.3F);     // rad
+  hal::JointVector joint_upper = hal::JointVector::Constant(6.3F);      // rad
   hal::JointVector max_joint_speed = hal::JointVector::Constant(3.0F);  // rad/s
 
   std::uint32_t heartbeat_period_us = 50000;

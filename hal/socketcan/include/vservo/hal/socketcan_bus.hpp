@@ -13,9 +13,9 @@
 namespace vservo::hal {
 
 struct SocketCanOptions {
-  bool fd_frames = false;      // accept CAN FD frames (payloads above 8 bytes are dropped and counted)
-  bool receive_own = false;    // also receive the frames this socket sends (CAN_RAW_RECV_OWN_MSGS)
-  bool error_frames = true;    // subscribe to controller error frames (bus state)
+  bool fd_frames = false;    // accept CAN FD frames (payloads above 8 bytes are dropped and counted)
+  bool receive_own = false;  // also receive the frames this socket sends (CAN_RAW_RECV_OWN_MSGS)
+  bool error_frames = true;  // subscribe to controller error frames (bus state)
 };
 
 class SocketCanBus final : public CanBus {
