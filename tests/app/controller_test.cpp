@@ -443,3 +443,17 @@ TEST_CASE("controller_replayed_from_a_candump_log_commands_the_same_velocities")
   CHECK(controller.state() == protocol::SupervisorState::servoing);
   std::remove(log_path.c_str());
 }
+
+TEST_CASE("controller_publishes_telemetry_at_the_catalogue_periods") {
+  Rig<double> rig;
+  for (int k = 0; k < 100; ++k) rig.period(false);  // 1 s at 100 Hz, idle, no state change
+  CHECK(rig.host.velocities == 100);                // every step
+  CHECK(rig.host.heartbeats == 20);                 // every 50 ms
+  CHECK(rig.host.crc_errors_reported == 0.0);       // FaultCounters came (once a second)
+  CHECK(rig.host.counters().crc_errors == 0);
+  CHECK(rig.host.counters().counter_repeats == 0);  // the controller's counters advance
+  rig.host.command(CommandCode::enable);            // enable without reference: a fault
+  rig.period(false);
+  CHECK(rig.host.heartbeats == 21);  // a state change is published at once
+  CHECK(rig.host.heartbeat_fault == FaultCode::not_configured);
+}

@@ -390,13 +390,13 @@ class Controller {
     send(message(kJointPosition), v, joint_position_counter_);
 
     const bool changed = supervisor_.state() != published_state_ || supervisor_.fault() != published_fault_;
-    if (changed || due(now, last_heartbeat_us_, config_.heartbeat_period_us)) publish_heartbeat();
-    if (due(now, last_joint_velocity_us_, config_.joint_velocity_period_us)) {
+    if (changed || due(now, next_heartbeat_us_, config_.heartbeat_period_us)) publish_heartbeat();
+    if (due(now, next_joint_velocity_us_, config_.joint_velocity_period_us)) {
       v = {};
       for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kQd1 + k)] = static_cast<S>(joints_.velocity(k));
       send(message(kJointVelocity), v, joint_velocity_counter_);
     }
-    if (due(now, last_counters_us_, config_.counters_period_us)) publish_counters();
+    if (due(now, next_counters_us_, config_.counters_period_us)) publish_counters();
   }
 
   void publish_heartbeat() {
@@ -432,9 +432,10 @@ class Controller {
     send(message(kFaultCounters), v, counters_counter_);
   }
 
-  static bool due(std::uint64_t now, std::uint64_t& last, std::uint32_t period) {
-    if (now - last < period && last != 0) return false;
-    last = now == 0 ? 1 : now;
+  // Whether a periodic message is due at `now`; if so, schedules the next one a period later.
+  static bool due(std::uint64_t now, std::uint64_t& next_due, std::uint32_t period) {
+    if (now < next_due) return false;
+    next_due = now + period;
     return true;
   }
 
@@ -481,9 +482,9 @@ class Controller {
 
   SupervisorState published_state_ = SupervisorState::idle;
   protocol::FaultCode published_fault_ = protocol::FaultCode::none;
-  std::uint64_t last_heartbeat_us_ = 0;
-  std::uint64_t last_joint_velocity_us_ = 0;
-  std::uint64_t last_counters_us_ = 0;
+  std::uint64_t next_heartbeat_us_ = 0;
+  std::uint64_t next_joint_velocity_us_ = 0;
+  std::uint64_t next_counters_us_ = 0;
   std::uint8_t velocity_counter_ = 0;
   std::uint8_t joint_position_counter_ = 0;
   std::uint8_t joint_velocity_counter_ = 0;
