@@ -274,22 +274,36 @@ void bench_controller_step(const char* scalar) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::string only;
   for (int k = 1; k < argc; ++k) {
     if (std::strcmp(argv[k], "--quick") == 0) {
       g_samples = 5;
+    } else if (std::strcmp(argv[k], "--only") == 0 && k + 1 < argc) {
+      only = argv[++k];
+      if (only != "dense" && only != "points" && only != "control" && only != "controller") {
+        std::fprintf(stderr, "vs-bench: --only takes dense, points, control or controller, not '%s'\n", only.c_str());
+        return 2;
+      }
     } else if (std::strcmp(argv[k], "--help") == 0 || std::strcmp(argv[k], "-h") == 0) {
-      std::puts("usage: vs-bench [--quick]\nRuns every benchmark and prints one JSON object a line.");
+      std::puts(
+          "usage: vs-bench [--quick] [--only dense|points|control|controller]\n"
+          "Runs the benchmarks (all, or one group) and prints one JSON object a line.");
       return 0;
     } else {
       std::fprintf(stderr, "vs-bench: unknown argument '%s' (see --help)\n", argv[k]);
       return 2;
     }
   }
-  bench_dense_moments();
-  bench_point_moments();
-  bench_control_step<double>("double");
-  bench_control_step<float>("float");
-  bench_controller_step<double>("double");
-  bench_controller_step<float>("float");
+  const auto wanted = [&](const char* group) { return only.empty() || only == group; };
+  if (wanted("dense")) bench_dense_moments();
+  if (wanted("points")) bench_point_moments();
+  if (wanted("control")) {
+    bench_control_step<double>("double");
+    bench_control_step<float>("float");
+  }
+  if (wanted("controller")) {
+    bench_controller_step<double>("double");
+    bench_controller_step<float>("float");
+  }
   return 0;
 }
