@@ -99,3 +99,27 @@ TEST_CASE("socketcan_fd_sockets_still_exchange_classic_frames") {
   REQUIRE(receive_within(b, r, 1000));
   CHECK(r.frame == f);
 }
+
+#include <linux/can.h>
+#include <linux/can/error.h>
+
+TEST_CASE("error_frames_move_the_bus_state_through_iso_11898_fault_confinement") {
+  std::uint8_t data[8] = {};
+  CHECK(bus_state_after_error_frame(BusState::error_active, CAN_ERR_FLAG | CAN_ERR_BUSOFF, data) == BusState::bus_off);
+  CHECK(bus_state_after_error_frame(BusState::bus_off, CAN_ERR_FLAG | CAN_ERR_RESTARTED, data) ==
+        BusState::error_active);
+  data[1] = CAN_ERR_CRTL_RX_PASSIVE;
+  CHECK(bus_state_after_error_frame(BusState::error_active, CAN_ERR_FLAG | CAN_ERR_CRTL, data) ==
+        BusState::error_passive);
+  data[1] = CAN_ERR_CRTL_TX_PASSIVE;
+  CHECK(bus_state_after_error_frame(BusState::error_active, CAN_ERR_FLAG | CAN_ERR_CRTL, data) ==
+        BusState::error_passive);
+  data[1] = CAN_ERR_CRTL_ACTIVE;
+  CHECK(bus_state_after_error_frame(BusState::error_passive, CAN_ERR_FLAG | CAN_ERR_CRTL, data) ==
+        BusState::error_active);
+  data[1] = CAN_ERR_CRTL_RX_WARNING;  // a warning changes nothing
+  CHECK(bus_state_after_error_frame(BusState::error_active, CAN_ERR_FLAG | CAN_ERR_CRTL, data) ==
+        BusState::error_active);
+  CHECK(bus_state_after_error_frame(BusState::error_passive, CAN_ERR_FLAG | CAN_ERR_TX_TIMEOUT, data) ==
+        BusState::error_passive);
+}

@@ -92,7 +92,7 @@ bool SocketCanBus::do_receive(ReceivedFrame& out) {
 
     if ((frame.can_id & CAN_ERR_FLAG) != 0) {
       ++mutable_counters().error_frames;
-      on_error_frame(frame.can_id, frame.data);
+      state_ = bus_state_after_error_frame(state_, frame.can_id, frame.data);
       continue;
     }
     const bool classic = got == static_cast<ssize_t>(CAN_MTU);
@@ -118,19 +118,15 @@ bool SocketCanBus::do_receive(ReceivedFrame& out) {
   }
 }
 
-// Error frames (linux/can/error.h): controller problems in data[1], bus-off and restart as classes.
-void SocketCanBus::on_error_frame(std::uint32_t can_id, const std::uint8_t* data) {
-  if ((can_id & CAN_ERR_BUSOFF) != 0) {
-    state_ = BusState::bus_off;
-  } else if ((can_id & CAN_ERR_RESTARTED) != 0) {
-    state_ = BusState::error_active;
-  } else if ((can_id & CAN_ERR_CRTL) != 0) {
+BusState bus_state_after_error_frame(BusState current, std::uint32_t can_id, const std::uint8_t* data) {
+  if ((can_id & CAN_ERR_BUSOFF) != 0) return BusState::bus_off;
+  if ((can_id & CAN_ERR_RESTARTED) != 0) return BusState::error_active;
+  if ((can_id & CAN_ERR_CRTL) != 0) {
     const std::uint8_t crtl = data[1];
-    if ((crtl & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE)) != 0) state_ = BusState::error_passive;
-#ifdef CAN_ERR_CRTL_ACTIVE
-    if ((crtl & CAN_ERR_CRTL_ACTIVE) != 0) state_ = BusState::error_active;
-#endif
+    if ((crtl & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE)) != 0) return BusState::error_passive;
+    if ((crtl & CAN_ERR_CRTL_ACTIVE) != 0) return BusState::error_active;
   }
+  return current;
 }
 
 bool SocketCanBus::do_set_filters(const CanFilter* filters, std::size_t count) {

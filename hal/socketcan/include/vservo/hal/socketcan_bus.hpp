@@ -38,7 +38,6 @@ class SocketCanBus final : public CanBus {
   bool do_set_filters(const CanFilter* filters, std::size_t count) override;
   BusState do_state() const override { return state_; }
 
-  void on_error_frame(std::uint32_t can_id, const std::uint8_t* data);
   bool fail(const std::string& what);
 
   int fd_ = -1;
@@ -46,6 +45,10 @@ class SocketCanBus final : public CanBus {
   BusState state_ = BusState::error_active;
   std::string error_;
 };
+
+// The bus state after an error frame (linux/can/error.h): bus-off and restart are error classes in
+// the identifier, controller problems (error passive, back to error active) are in data[1].
+BusState bus_state_after_error_frame(BusState current, std::uint32_t can_id, const std::uint8_t* data);
 
 // Whether this machine can open a CAN_RAW socket on `interface` at all (tests skip, not pass,
 // where it cannot: this project's CI kernels have no CAN, see DESIGN.md).
