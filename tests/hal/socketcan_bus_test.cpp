@@ -103,6 +103,37 @@ TEST_CASE("socketcan_fd_sockets_still_exchange_classic_frames") {
 #include <linux/can.h>
 #include <linux/can/error.h>
 
+TEST_CASE("socketcan_fd_sending_needs_fd_frames") {
+  SocketCanBus bus;
+  SocketCanOptions options;
+  options.send_fd = true;
+  CHECK_FALSE(bus.open("vcan0", options));
+  CHECK(bus.error().find("fd_frames") != std::string::npos);
+}
+
+TEST_CASE("socketcan_fd_frames_sent_with_bit_rate_switch_arrive_intact") {
+  if (skip_without_can()) return;
+  SocketCanOptions fd;
+  fd.fd_frames = true;
+  fd.send_fd = true;
+  SocketCanBus a, b;
+  if (!a.open(test_interface(), fd)) {
+    WARN("SKIPPED: " << a.error());
+    return;
+  }
+  SocketCanOptions receive_fd;
+  receive_fd.fd_frames = true;
+  REQUIRE(b.open(test_interface(), receive_fd));
+  CanFrame f;
+  f.id = 0x1A5;
+  f.length = 8;
+  f.data = {8, 7, 6, 5, 4, 3, 2, 1};
+  REQUIRE(a.send(f) == SendStatus::ok);
+  ReceivedFrame r;
+  REQUIRE(receive_within(b, r, 1000));
+  CHECK(r.frame == f);
+}
+
 TEST_CASE("error_frames_move_the_bus_state_through_iso_11898_fault_confinement") {
   std::uint8_t data[8] = {};
   CHECK(bus_state_after_error_frame(BusState::error_active, CAN_ERR_FLAG | CAN_ERR_BUSOFF, data) == BusState::bus_off);

@@ -36,6 +36,10 @@ bool SocketCanBus::open(const std::string& interface, const SocketCanOptions& op
     error_ = "invalid CAN interface name '" + interface + "'";
     return false;
   }
+  if (options.send_fd && !options.fd_frames) {
+    error_ = "send_fd needs fd_frames";
+    return false;
+  }
   fd_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
   if (fd_ < 0) return fail("socket(PF_CAN, SOCK_RAW, CAN_RAW)");
   const unsigned index = if_nametoindex(interface.c_str());
@@ -65,12 +69,25 @@ bool SocketCanBus::open(const std::string& interface, const SocketCanOptions& op
 
 SendStatus SocketCanBus::do_send(const CanFrame& frame) {
   if (fd_ < 0) return SendStatus::io_error;
-  can_frame out{};
-  out.can_id = frame.id;
-  out.len = frame.length;
-  std::memcpy(out.data, frame.data.data(), frame.length);
-  const ssize_t written = ::write(fd_, &out, sizeof out);
-  if (written == static_cast<ssize_t>(sizeof out)) return SendStatus::ok;
+  ssize_t written = 0;
+  std::size_t size = 0;
+  if (options_.send_fd) {
+    canfd_frame out{};
+    out.can_id = frame.id;
+    out.len = frame.length;
+    out.flags = CANFD_BRS;
+    std::memcpy(out.data, frame.data.data(), frame.length);
+    size = sizeof out;
+    written = ::write(fd_, &out, size);
+  } else {
+    can_frame out{};
+    out.can_id = frame.id;
+    out.len = frame.length;
+    std::memcpy(out.data, frame.data.data(), frame.length);
+    size = sizeof out;
+    written = ::write(fd_, &out, size);
+  }
+  if (written == static_cast<ssize_t>(size)) return SendStatus::ok;
   if (written < 0 && (errno == EAGAIN || errno == ENOBUFS)) return SendStatus::queue_full;
   if (written < 0 && errno == ENETDOWN) return SendStatus::bus_off;
   return SendStatus::io_error;

@@ -2,7 +2,8 @@
 // bound to one interface (can0, vcan0, slcan0), kernel acceptance filters (CAN_RAW_FILTER),
 // receive timestamps (SO_TIMESTAMP), error frames (CAN_RAW_ERR_FILTER) turned into the bus state,
 // and optionally CAN FD framing (CAN_RAW_FD_FRAMES): FD frames of up to 8 bytes are received as
-// classic ones; the protocol itself never needs more.
+// classic ones, and frames may be sent as FD frames with bit-rate switching (shorter on the wire
+// at a higher data rate); the protocol itself never needs more than 8 bytes.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,7 @@ namespace vservo::hal {
 
 struct SocketCanOptions {
   bool fd_frames = false;    // accept CAN FD frames (payloads above 8 bytes are dropped and counted)
+  bool send_fd = false;      // send CAN FD frames with bit-rate switch (needs fd_frames and an FD bus)
   bool receive_own = false;  // also receive the frames this socket sends (CAN_RAW_RECV_OWN_MSGS)
   bool error_frames = true;  // subscribe to controller error frames (bus state)
 };
