@@ -23,6 +23,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(bench)
+add_subdirectory(scene)
 
 # The tools as a user runs them.
 add_test(NAME vs_moments_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/vs_moments_cli_test.py ${CMAKE_BINARY_DIR}/bin)

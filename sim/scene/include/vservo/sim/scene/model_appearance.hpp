@@ -1,0 +1,28 @@
+// What the surfaces of an ObjectModel look like: one texture per face, per cylinder side and per
+// cylinder cap, drawn at random (base grey level, pattern, tints) from a seed.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "vservo/sim/scene/object_model.hpp"
+#include "vservo/sim/scene/texture.hpp"
+
+namespace vservo::sim::scene {
+
+struct CylinderAppearance {
+  Texture side;   // s = arc length from the reference generator, t = height along the axis
+  Texture first_cap;
+  Texture second_cap;
+};
+
+struct ModelAppearance {
+  std::vector<Texture> faces;  // one per ObjectModel::faces
+  std::vector<CylinderAppearance> cylinders;
+};
+
+ModelAppearance random_appearance(const ObjectModel& model, std::uint64_t seed);
+// Every surface the same uniform grey level (for tests of geometry).
+ModelAppearance uniform_appearance(const ObjectModel& model, float grey);
+
+}  // namespace vservo::sim::scene

@@ -1,0 +1,31 @@
+#include "vservo/sim/scene/occluder.hpp"
+
+#include <cmath>
+
+namespace vservo::sim::scene {
+
+namespace {
+
+// How far the board reaches beyond the image: right of the leading edge and below the image.
+constexpr double kReach = 2000.0;  // pixels
+
+double leading_edge_u(const Occluder& o, const PinholeCamera& camera, double v) {
+  return o.leading_u + (v - camera.v0) * std::tan(o.tilt);
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> Occluder::corners(const PinholeCamera& camera) const {
+  const double bottom_v = camera.height + kReach;
+  const double top_u = leading_edge_u(*this, camera, top_v), bottom_u = leading_edge_u(*this, camera, bottom_v);
+  const Eigen::Vector2d image[4] = {{top_u, top_v}, {top_u + kReach, top_v}, {bottom_u + kReach, bottom_v}, {bottom_u, bottom_v}};
+  std::vector<Eigen::Vector3d> c;
+  for (const auto& p : image) c.push_back(depth * camera.ray(p.x(), p.y()));
+  return c;
+}
+
+bool Occluder::covers(const PinholeCamera& camera, double u, double v) const {
+  return v >= top_v && u >= leading_edge_u(*this, camera, v) && u <= leading_edge_u(*this, camera, v) + kReach;
+}
+
+}  // namespace vservo::sim::scene
