@@ -9,3 +9,8 @@ add_test(NAME make_tracker_sequences
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vs-make-sequence> -DOUT=${CMAKE_BINARY_DIR}/sequences
           -P ${CMAKE_CURRENT_SOURCE_DIR}/make_tracker_sequences.cmake)
 set_tests_properties(make_tracker_sequences PROPERTIES FIXTURES_SETUP tracker_sequences LABELS sim TIMEOUT 600)
+
+# The tool as a user runs it.
+add_test(NAME vs_make_sequence_cli
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vs_make_sequence_cli_test.py ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(vs_make_sequence_cli PROPERTIES LABELS tools)

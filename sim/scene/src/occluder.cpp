@@ -6,7 +6,7 @@ namespace vservo::sim::scene {
 
 namespace {
 
-// How far the board reaches beyond the image: right of the leading edge and below the image.
+// How far the board reaches below the image.
 constexpr double kReach = 2000.0;  // pixels
 
 double leading_edge_u(const Occluder& o, const PinholeCamera& camera, double v) {
@@ -18,14 +18,14 @@ double leading_edge_u(const Occluder& o, const PinholeCamera& camera, double v) 
 std::vector<Eigen::Vector3d> Occluder::corners(const PinholeCamera& camera) const {
   const double bottom_v = camera.height + kReach;
   const double top_u = leading_edge_u(*this, camera, top_v), bottom_u = leading_edge_u(*this, camera, bottom_v);
-  const Eigen::Vector2d image[4] = {{top_u, top_v}, {top_u + kReach, top_v}, {bottom_u + kReach, bottom_v}, {bottom_u, bottom_v}};
+  const Eigen::Vector2d image[4] = {{top_u, top_v}, {top_u + width, top_v}, {bottom_u + width, bottom_v}, {bottom_u, bottom_v}};
   std::vector<Eigen::Vector3d> c;
   for (const auto& p : image) c.push_back(depth * camera.ray(p.x(), p.y()));
   return c;
 }
 
 bool Occluder::covers(const PinholeCamera& camera, double u, double v) const {
-  return v >= top_v && u >= leading_edge_u(*this, camera, v) && u <= leading_edge_u(*this, camera, v) + kReach;
+  return v >= top_v && u >= leading_edge_u(*this, camera, v) && u <= leading_edge_u(*this, camera, v) + width;
 }
 
 }  // namespace vservo::sim::scene

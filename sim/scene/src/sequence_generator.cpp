@@ -12,7 +12,7 @@ namespace vservo::sim::scene {
 namespace {
 
 constexpr double kOcclusionCoverage = 0.30;
-constexpr double kOccluderSpeed = 6.0;  // px per frame, while it enters or leaves
+constexpr double kOccluderSpeed = 10.0;  // px per frame (300 px/s at 30 Hz), while it enters or leaves
 constexpr double kOffImage = 1e9;       // leading-edge column of an occluder that is away
 constexpr int kBackgroundMargin = 64;
 
@@ -27,6 +27,8 @@ SequenceOptions checked(const SequenceOptions& o) {
 
 // Distinct, reproducible seeds for the parts of the scene.
 std::uint64_t sub_seed(std::uint64_t seed, std::uint64_t part) { return seed * 0x9E3779B97F4A7C15ull + part * 0xBF58476D1CE4E5B9ull; }
+// Each object gets its own textures and clutter for the same seed.
+std::uint64_t object_seed(const SequenceOptions& o) { return sub_seed(o.seed, 1000 + static_cast<std::uint64_t>(o.object)); }
 
 Texture occluder_texture(std::uint64_t seed) {
   TextureSpec spec;
@@ -67,10 +69,10 @@ bool SequencePhases::in_occlusion_hold(int k) const {
 SequenceGenerator::SequenceGenerator(const SequenceOptions& options)
     : options_(checked(options)),
       model_(object_model(options.object)),
-      appearance_(random_appearance(model_, sub_seed(options.seed, 1))),
+      appearance_(random_appearance(model_, sub_seed(object_seed(options), 1))),
       renderer_(camera_for_size(options.width, options.height)),
-      background_(cv::Size(options.width, options.height), sub_seed(options.seed, 2), kBackgroundMargin),
-      occluder_texture_(occluder_texture(sub_seed(options.seed, 3))),
+      background_(cv::Size(options.width, options.height), sub_seed(object_seed(options), 2), kBackgroundMargin),
+      occluder_texture_(occluder_texture(sub_seed(object_seed(options), 3))),
       phases_(sequence_phases(options.frames)) {
   plan_occluder();
 }
@@ -83,8 +85,9 @@ Lighting SequenceGenerator::lighting(int k) const {
 }
 
 double SequenceGenerator::leading_edge_for_coverage(const std::vector<cv::Point>& silhouette, double coverage) const {
-  // The board covers pixel (u, v) when v ≥ top_v and u − (v − v0) tan τ ≥ leading_u, so sorting
-  // these keys gives the exact leading edge for any fraction of the silhouette's pixels.
+  // The board covers pixel (u, v) when v ≥ top_v and leading_u ≤ u − (v − v0) tan τ ≤ leading_u +
+  // width, so sorting these keys gives the exact leading edge for any fraction of the silhouette's
+  // pixels — as long as the board is wider than the silhouette (checked by the sequence tests).
   const Occluder shape = occluders_.front();
   const double slope = std::tan(shape.tilt);
   std::vector<double> keys;
@@ -104,6 +107,7 @@ void SequenceGenerator::plan_occluder() {
   const int n = options_.frames;
   Occluder shape;
   shape.top_v = 0.08 * options_.height;
+  shape.width = 0.45 * options_.width;
   shape.texture = &occluder_texture_;
   occluders_.assign(static_cast<std::size_t>(n), shape);
   occluder_shown_.assign(static_cast<std::size_t>(n), false);
@@ -115,7 +119,7 @@ void SequenceGenerator::plan_occluder() {
   }
   // The edge enters and leaves at kOccluderSpeed at most: u(k) = min_s (wanted(s) + speed |k − s|),
   // never left of where the coverage target puts it, so the coverage is at least the target.
-  const double visible_until = options_.width + std::tan(shape.tilt) * (camera().v0 - shape.top_v) + 2.0;
+  const double visible_until = options_.width + std::tan(shape.tilt) * (camera().v0 - shape.top_v) + 2.0;  // top corner
   for (int k = 0; k < n; ++k) {
     double u = kOffImage;
     for (int s = 0; s < n; ++s) u = std::min(u, wanted[static_cast<std::size_t>(s)] + kOccluderSpeed * std::abs(k - s));
@@ -147,7 +151,7 @@ SequenceFrame SequenceGenerator::render(int k) const {
   cv::Mat1f lit = frame.render.image.clone();
   apply_lighting(lit, lighting(k));
   if (options_.noise_sigma > 0.0) {
-    cv::RNG rng(sub_seed(options_.seed, 100 + static_cast<std::uint64_t>(k)));
+    cv::RNG rng(sub_seed(object_seed(options_), 100 + static_cast<std::uint64_t>(k)));
     cv::Mat1f noise(lit.size());
     rng.fill(noise, cv::RNG::NORMAL, 0.0, options_.noise_sigma);
     lit += noise;

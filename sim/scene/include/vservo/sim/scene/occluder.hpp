@@ -1,7 +1,7 @@
 // A flat textured board held in front of the camera, parallel to the image plane at depth `depth`,
 // that slides in from the right: its leading edge is a line tilted by `tilt` from the vertical,
-// crossing the centre row at column `leading_u`; it extends to the right beyond the image, and
-// from row `top_v` down beyond the image (so its top corner shows).
+// crossing the centre row at column `leading_u`; it is `width` pixels wide along the rows, and
+// reaches from row `top_v` down beyond the image (so its top corners show).
 #pragma once
 
 #include <vector>
@@ -15,6 +15,7 @@ namespace vservo::sim::scene {
 
 struct Occluder {
   double leading_u = 0.0;
+  double width = 288.0;  // pixels
   double top_v = 40.0;
   double tilt = 0.2;     // radians
   double depth = 0.27;   // metres
