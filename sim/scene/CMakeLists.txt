@@ -9,6 +9,7 @@ add_library(vservo_sim_scene STATIC
   src/object_catalogue.cpp
   src/object_model.cpp
   src/occluder.cpp
+  src/pixel_coverage.cpp
   src/pixel_sample_pattern.cpp
   src/ray_surfaces.cpp
   src/sequence_generator.cpp

@@ -63,44 +63,62 @@ TEST_CASE("render_square_area_matches_its_projection") {
   const double coverage = cv::sum(r.image)[0] / inside;
   const std::vector<Eigen::Vector2d> corners = projected_corners(m, square_pose());
   const double exact = shoelace_area(corners);
-  // Each edge pixel's coverage is a 34-sample lattice estimate, off by at most ~1/34 of a pixel
-  // (the lattice's discrepancy for half-planes); the ~4 × 120 edge pixels would give at most
-  // ~14 px² even if every error had the same sign; they alternate, so expect far less.
-  const double perimeter = 4.0 * (corners[0] - corners[1]).norm();
-  CHECK(std::abs(coverage - exact) < perimeter / 34.0);
-  CHECK(std::abs(coverage - exact) / exact < 1e-4);
+  // Pixels crossed by one edge are split exactly; only the few pixels at each corner, crossed by
+  // two edges, are estimated by the 34-sample lattice, each off by ≲ 1/34 px² — say ≤ 3 pixels per
+  // corner: 12/34 ≈ 0.35 px² at most, of 14 400 px².
+  INFO("rendered " << coverage << " px², projected " << exact << " px²");
+  CHECK(std::abs(coverage - exact) < 0.35);
 }
 
-TEST_CASE("render_edge_found_by_gradient_centroid_lies_on_projected_edge") {
-  const ObjectModel m = square_model(0.1);
-  const RenderResult r = render_square(m, square_pose());
-  const std::vector<Eigen::Vector2d> c = projected_corners(m, square_pose());
-  // The edge from corner 0 to corner 1, the left side of the square in the image.
-  const Eigen::Vector2d a = c[0], b = c[1];
-  const double v_lo = std::min(a.y(), b.y()) + 3.0, v_hi = std::max(a.y(), b.y()) - 3.0;
-  double sum_error = 0.0, max_error = 0.0;
-  int rows = 0;
-  for (int v = static_cast<int>(std::ceil(v_lo)); v <= static_cast<int>(std::floor(v_hi)); ++v) {
-    // The area-averaged row crosses the edge where the edge meets the row's centre line.
-    const double u_edge = a.x() + (v - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-    const int u_start = static_cast<int>(std::floor(u_edge)) - 4;
-    // Gradient centroid: Σ (u + ½) g(u + ½) / Σ g, with g(u + ½) = I(u + 1) − I(u); exact for an
-    // area-sampled step.
-    double moment = 0.0, mass = 0.0;
-    for (int u = u_start; u < u_start + 9; ++u) {
-      const double g = std::abs(static_cast<double>(r.image(v, u + 1)) - r.image(v, u));
-      moment += (u + 0.5) * g;
-      mass += g;
+TEST_CASE("render_edge_found_by_gradient_fit_lies_on_projected_edge") {
+  // The square turned by several angles, among them 0.55 rad, the direction of the sample
+  // lattice's rows (slope 21/34), where an unrotated lattice errs coherently along the edge.
+  for (double angle : {0.1, 0.3, 0.55, 0.8}) {
+    const ObjectModel m = square_model(0.1);
+    vservo::Pose<double> cMo = square_pose();
+    cMo.linear() = vservo::rotation_exp(Eigen::Vector3d(0.0, 0.0, angle));
+    const RenderResult r = render_square(m, cMo);
+    const std::vector<Eigen::Vector2d> c = projected_corners(m, cMo);
+    // The edge from corner 0 to corner 1 (the left side of the square, steeper than 45°).
+    const Eigen::Vector2d a = c[0], b = c[1];
+    const auto edge_u = [&](double v) { return a.x() + (v - a.y()) * (b.x() - a.x()) / (b.y() - a.y()); };
+    std::vector<double> vs, errors;
+    for (int v = static_cast<int>(std::ceil(std::min(a.y(), b.y()) + 3.0));
+         v <= static_cast<int>(std::floor(std::max(a.y(), b.y()) - 3.0)); ++v) {
+      // Gradient centroid along the row: Σ (u + ½) g(u + ½) / Σ g with g(u + ½) = |I(u + 1) − I(u)|;
+      // for an area-sampled straight edge it is exactly where the edge crosses the row's centre line.
+      const int u_start = static_cast<int>(std::floor(edge_u(v))) - 4;
+      double moment = 0.0, mass = 0.0;
+      for (int u = u_start; u < u_start + 9; ++u) {
+        const double g = std::abs(static_cast<double>(r.image(v, u + 1)) - r.image(v, u));
+        moment += (u + 0.5) * g;
+        mass += g;
+      }
+      vs.push_back(v);
+      errors.push_back(moment / mass - edge_u(v));
     }
-    const double error = std::abs(moment / mass - u_edge);
-    sum_error += error;
-    max_error = std::max(max_error, error);
-    ++rows;
+    REQUIRE(vs.size() > 50);
+    // Least-squares line through the measured errors: the fitted edge's offset at both ends.
+    const double n = static_cast<double>(vs.size());
+    double sv = 0.0, se = 0.0, svv = 0.0, sve = 0.0, abs_sum = 0.0;
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      sv += vs[i];
+      se += errors[i];
+      svv += vs[i] * vs[i];
+      sve += vs[i] * errors[i];
+      abs_sum += std::abs(errors[i]);
+    }
+    const double slope = (n * sve - sv * se) / (n * svv - sv * sv), offset = (se - slope * sv) / n;
+    const double end_first = offset + slope * vs.front(), end_last = offset + slope * vs.back();
+    INFO("angle " << angle << ": fitted edge off by " << end_first << " and " << end_last << " px at its ends, mean |row error| "
+                  << abs_sum / n << " px");
+    // Pixels crossed by a single edge are split analytically, so what is left is float rounding
+    // (grey levels in float: ~1e-5 of a grey level of 200, i.e. ~1e-7 px); 1e-3 px leaves room
+    // for other compilers and still proves the edge sits where the model puts it.
+    CHECK(std::abs(end_first) < 1e-3);
+    CHECK(std::abs(end_last) < 1e-3);
+    CHECK(abs_sum / n < 1e-3);
   }
-  REQUIRE(rows > 50);
-  INFO("mean " << sum_error / rows << " px, max " << max_error << " px over " << rows << " rows");
-  CHECK(max_error < 0.05);
-  CHECK(sum_error / rows < 0.02);
 }
 
 TEST_CASE("render_face_behind_another_does_not_show") {

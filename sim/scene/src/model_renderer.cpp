@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "pixel_coverage.hpp"
 #include "ray_surfaces.hpp"
 
 namespace vservo::sim::scene {
@@ -47,7 +48,47 @@ cv::Mat1b edge_pixels(const cv::Mat1i& ids, const cv::Rect& roi, const std::vect
   return mask;
 }
 
+// What a ray through image point (su, sv) of pixel (u, v) sees.
+float sample(const RaySurfaces& surfaces, const PinholeCamera& camera, int u, int v, double su, double sv, float background) {
+  const Eigen::Vector3d ray = camera.ray(su, sv);
+  RayHit object, occluder;
+  surfaces.trace(u, v, su, sv, ray, object, occluder);
+  const RayHit& seen = occluder.depth < object.depth ? occluder : object;
+  return seen.hit() ? surfaces.radiance(seen, ray) : background;
+}
+
 }  // namespace
+
+// An edge pixel's value. Crossed by a single straight edge, the pixel is split exactly: each part's
+// exact area weighs the mean radiance of the samples falling in it (texture antialiasing), or of a
+// ray through its centroid when no sample does. Otherwise (corners, curved limbs, several edges)
+// the plain average of the samples estimates the area coverage.
+float ModelRenderer::edge_pixel_value(const RaySurfaces& surfaces, int u, int v, const std::vector<Eigen::Vector2d>& offsets,
+                                      float background) const {
+  Eigen::Vector2d a, b;
+  if (!surfaces.single_edge(u, v, a, b)) {
+    float sum = 0.0f;
+    for (const auto& o : offsets) sum += sample(surfaces, camera_, u, v, u + o.x(), v + o.y(), background);
+    return sum / static_cast<float>(offsets.size());
+  }
+  const PixelSplit split = split_pixel(a, b, u, v);
+  const Eigen::Vector2d d = b - a;
+  double sums[2] = {0.0, 0.0};
+  int counts[2] = {0, 0};
+  for (const auto& o : offsets) {
+    const double su = u + o.x(), sv = v + o.y();
+    const int left = d.x() * (sv - a.y()) - d.y() * (su - a.x()) > 0.0 ? 1 : 0;
+    sums[left] += sample(surfaces, camera_, u, v, su, sv, background);
+    ++counts[left];
+  }
+  const Eigen::Vector2d centroids[2] = {split.right_centroid, split.left_centroid};
+  double means[2];
+  for (int side = 0; side < 2; ++side) {
+    means[side] = counts[side] > 0 ? sums[side] / counts[side]
+                                   : sample(surfaces, camera_, u, v, centroids[side].x(), centroids[side].y(), background);
+  }
+  return static_cast<float>(split.left_area * means[1] + (1.0 - split.left_area) * means[0]);
+}
 
 RenderResult ModelRenderer::render(const SceneView& view) const {
   RenderResult result;
@@ -82,24 +123,16 @@ RenderResult ModelRenderer::render(const SceneView& view) const {
     }
   }
 
-  // Pass 2: the pixels that an edge may cross, area-sampled.
+  // Pass 2: the pixels that an edge may cross.
   const cv::Mat1b mask = edge_pixels(ids, roi, surfaces.image_vertices());
-  const float weight = 1.0f / static_cast<float>(pattern_.offsets.size());
+  std::vector<Eigen::Vector2d> offsets;
   for (int v = roi.y; v < roi.y + roi.height; ++v) {
     for (int u = roi.x; u < roi.x + roi.width; ++u) {
       if (!mask(v - roi.y, u - roi.x)) continue;
       ++result.supersampled_pixels;
+      rotated_offsets(pattern_, u, v, offsets);
       const float background = view.background != nullptr ? (*view.background)(v, u) : 0.0f;
-      float sum = 0.0f;
-      for (const auto& o : pattern_.offsets) {
-        const double su = u + o.x(), sv = v + o.y();
-        const Eigen::Vector3d ray = camera_.ray(su, sv);
-        RayHit object, occluder;
-        surfaces.trace(u, v, su, sv, ray, object, occluder);
-        const RayHit& seen = occluder.depth < object.depth ? occluder : object;
-        sum += seen.hit() ? surfaces.radiance(seen, ray) : background;
-      }
-      result.image(v, u) = sum * weight;
+      result.image(v, u) = edge_pixel_value(surfaces, u, v, offsets, background);
     }
   }
   return result;

@@ -1,5 +1,7 @@
 #include "ray_surfaces.hpp"
 
+#include "pixel_coverage.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -188,6 +190,32 @@ void RaySurfaces::trace(int pu, int pv, double u, double v, const Eigen::Vector3
     }
     ++id;
   }
+}
+
+bool RaySurfaces::single_edge(int pu, int pv, Eigen::Vector2d& a, Eigen::Vector2d& b) const {
+  for (const DiscSurface& d : discs_) {
+    if (in_box(d.box, pu, pv)) return false;
+  }
+  for (const CylinderSideSurface& s : sides_) {
+    if (in_box(s.box, pu, pv)) return false;
+  }
+  bool found = false;
+  for (const PolygonSurface& s : polygons_) {
+    if (!in_box(s.box, pu, pv)) continue;
+    const std::size_t n = s.image.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d& p = s.image[i];
+      const Eigen::Vector2d& q = s.image[(i + 1) % n];
+      if (!segment_meets_pixel(p, q, pu, pv)) continue;
+      // The same model edge projects to bit-identical end points in both faces that share it.
+      const bool same = found && ((p == a && q == b) || (p == b && q == a));
+      if (found && !same) return false;
+      a = p;
+      b = q;
+      found = true;
+    }
+  }
+  return found;
 }
 
 float RaySurfaces::radiance(const RayHit& hit, const Eigen::Vector3d& ray) const {

@@ -60,6 +60,12 @@ class RaySurfaces {
   void trace(int pu, int pv, double u, double v, const Eigen::Vector3d& ray, RayHit& object, RayHit& occluder) const;
   float radiance(const RayHit& hit, const Eigen::Vector3d& ray) const;
 
+  // Whether exactly one straight boundary can cross pixel (pu, pv): no curved surface near it and
+  // exactly one distinct projected polygon edge meeting its square (an edge shared by two faces
+  // counts once). Every boundary between what the rays see lies on such an edge, so the pixel is
+  // then split by that edge's line (a → b) into two parts that each see a single surface.
+  bool single_edge(int pu, int pv, Eigen::Vector2d& a, Eigen::Vector2d& b) const;
+
   cv::Rect bounds() const { return bounds_; }  // union of all boxes, inside the image
   const std::vector<Eigen::Vector2d>& image_vertices() const { return vertices_; }
 
