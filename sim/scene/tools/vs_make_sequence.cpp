@@ -1,8 +1,9 @@
 // vs-make-sequence: writes a synthetic model-tracking sequence (issue 7) — the frames of a textured
 // object moving over clutter, with occlusion, lighting change and noise — with its ground truth,
 // .cao model, camera file and initial pose.
-#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -151,7 +152,8 @@ int run(const Arguments& args) {
   std::error_code ec;
   fs::create_directories(args.dir, ec);
   if (ec) throw std::runtime_error("cannot create " + args.dir + ": " + ec.message());
-  const auto start = std::chrono::steady_clock::now();
+  // Processor time, not wall time: the figure stays meaningful on a shared, loaded machine.
+  const std::clock_t start = std::clock();
   const vservo::sim::scene::SequenceGenerator generator(args.options);
   write_text(args.dir + "/model.cao", vservo::sim::scene::to_cao(generator.model()));
   vservo::save_camera_intrinsics(intrinsics_of(generator.camera()), args.dir + "/camera.yaml");
@@ -159,9 +161,9 @@ int run(const Arguments& args) {
   std::string csv = "frame,tx,ty,tz,tux,tuy,tuz,occluded_fraction\n";
   double render_seconds = 0.0;
   for (int k = 0; k < args.options.frames; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();
     const vservo::sim::scene::SequenceFrame frame = generator.render(k);
-    render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    render_seconds += static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     char name[32];
     std::snprintf(name, sizeof name, "/image%04d.png", k);
     if (!cv::imwrite(args.dir + name, frame.image)) throw std::runtime_error("cannot write " + args.dir + name);
@@ -170,8 +172,9 @@ int run(const Arguments& args) {
     csv += std::to_string(k) + "," + pose_fields(frame.cMo, ',') + fraction;
   }
   write_text(args.dir + "/ground_truth.csv", csv);
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("wrote %d frames of %s to %s: %.1f ms/frame rendering, %.1f ms/frame in all\n", args.options.frames,
+  const double total = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  std::printf("wrote %d frames of %s to %s: %.1f ms/frame rendering, %.1f ms/frame in all (processor time)\n",
+              args.options.frames,
               vservo::sim::scene::scene_object_name(args.options.object).c_str(), args.dir.c_str(),
               1e3 * render_seconds / args.options.frames, 1e3 * total / args.options.frames);
   return 0;
