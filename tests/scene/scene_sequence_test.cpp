@@ -29,6 +29,47 @@ std::vector<Eigen::Vector3d> outline_points(const ObjectModel& m) {
   return p;
 }
 
+// Whether image point q lies inside polygon `loop` (even–odd).
+bool inside(const std::vector<Eigen::Vector2d>& loop, const Eigen::Vector2d& q) {
+  bool in = false;
+  for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+    if ((loop[i].y() > q.y()) != (loop[j].y() > q.y()) &&
+        q.x() < loop[i].x() + (q.y() - loop[i].y()) * (loop[j].x() - loop[i].x()) / (loop[j].y() - loop[i].y())) {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+// Whether some vertex of a face turned towards the camera is hidden by another such face of the
+// same object (the ray to it meets that face's plane, inside the face, nearer than the vertex).
+bool hides_own_vertex(const ObjectModel& m, const vservo::Pose<double>& cMo, const PinholeCamera& camera) {
+  struct Front {
+    std::vector<Eigen::Vector3d> c;
+    std::vector<Eigen::Vector2d> image;
+    Eigen::Vector3d n;
+  };
+  std::vector<Front> front;
+  for (const auto& f : m.faces) {
+    Front x;
+    for (int i : f.points) x.c.push_back(cMo * m.points[static_cast<std::size_t>(i)]);
+    x.n = cMo.linear() * face_normal(m, f);
+    if (x.n.dot(x.c[0]) >= 0.0) continue;
+    for (const auto& p : x.c) x.image.push_back(camera.project(p));
+    front.push_back(x);
+  }
+  for (const Front& f : front) {
+    for (const Eigen::Vector3d& p : f.c) {
+      const Eigen::Vector3d ray = p / p.z();
+      for (const Front& g : front) {
+        const double depth = g.n.dot(g.c[0]) / g.n.dot(ray);
+        if (depth < p.z() - 1e-6 && inside(g.image, camera.project(p))) return true;
+      }
+    }
+  }
+  return false;
+}
+
 SequenceOptions options_for(SceneObject object) {
   SequenceOptions o;
   o.object = object;
@@ -89,6 +130,17 @@ TEST_CASE("sequence_faces_appear_and_disappear") {
     INFO(scene_object_name(object));
     CHECK(visible_sets.size() >= 3);
   }
+}
+
+TEST_CASE("sequence_nonconvex_object_hides_some_of_its_own_edges") {
+  const SequenceGenerator g(options_for(SceneObject::nonconvex));
+  int frames_with_hidden_vertex = 0;
+  for (int k = 0; k < g.options().frames; ++k) frames_with_hidden_vertex += hides_own_vertex(g.model(), g.pose(k), g.camera()) ? 1 : 0;
+  INFO(frames_with_hidden_vertex << " of " << g.options().frames << " frames");
+  CHECK(frames_with_hidden_vertex >= 15);
+  // A convex box never does.
+  const SequenceGenerator box(options_for(SceneObject::box));
+  for (int k = 0; k < box.options().frames; k += 10) CHECK_FALSE(hides_own_vertex(box.model(), box.pose(k), box.camera()));
 }
 
 TEST_CASE("sequence_occlusion_phase_covers_30_percent") {

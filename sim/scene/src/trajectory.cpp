@@ -6,15 +6,17 @@ namespace vservo::sim::scene {
 
 namespace {
 
-// Phases of the sines, one set per object so the three sequences differ.
+// Phases of the sines, one set per object so the three sequences differ, and the yaw the object
+// turns about (the L-shaped block turns so that its notch is seen from both sides).
 struct TrajectoryPhases {
   double yaw, elevation, x, y, z;
+  double yaw_centre = 0.75;
 };
 
 TrajectoryPhases phases_of(SceneObject object) {
   switch (object) {
     case SceneObject::box: return {0.0, 0.5, 0.3, 1.0, 1.2};
-    case SceneObject::nonconvex: return {-0.6, 2.0, 2.5, 0.2, 0.4};
+    case SceneObject::nonconvex: return {-0.6, 2.0, 2.5, 0.2, 0.4, 2.4};
     case SceneObject::box_cylinder: return {0.8, 1.0, 4.0, 2.2, 2.6};
   }
   return {0.0, 0.0, 0.0, 0.0, 0.0};
@@ -31,9 +33,9 @@ Eigen::Matrix3d rotation_z(double a) { return Eigen::AngleAxisd(a, Eigen::Vector
 
 Pose<double> object_trajectory(SceneObject object, double t) {
   const TrajectoryPhases p = phases_of(object);
-  // Yaw ψ about the object's own z (its "up"), peak rate 2π·0.12·1.0 = 0.75 rad/s; elevation e of
+  // Yaw ψ about the object's own z (its "up"), ψ0 ± 1 rad, peak rate 2π·0.12·1.0 = 0.75 rad/s; elevation e of
   // the view above the object's base plane, 0.52 ± 0.2 rad.
-  const double yaw = 0.75 + wave(1.0, 0.12, t, p.yaw);
+  const double yaw = p.yaw_centre + wave(1.0, 0.12, t, p.yaw);
   const double elevation = 0.52 + wave(0.2, 0.1, t, p.elevation);
   Pose<double> cMo = Pose<double>::Identity();
   // Rx(π/2 + e) sends the object's z to (0, −cos e, −sin e) in the camera: up in the image and
