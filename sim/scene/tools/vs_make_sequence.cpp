@@ -66,6 +66,39 @@ struct Arguments {
   bool help = false;
 };
 
+// Applies option `arg` with its `value` to `args`; returns the empty string or what is wrong.
+std::string apply_option(const std::string& arg, const std::string& value, Arguments& args) {
+  long long n = 0;
+  if (arg == "--object") {
+    const auto object = vservo::sim::scene::parse_scene_object(value);
+    if (!object) return "--object: expected box, nonconvex or box_cylinder, got '" + value + "'";
+    args.options.object = *object;
+    args.object_given = true;
+  } else if (arg == "--frames") {
+    if (!parse_int(value, 1, 100000, n)) return "--frames: expected an integer in [1, 100000], got '" + value + "'";
+    args.options.frames = static_cast<int>(n);
+  } else if (arg == "--seed") {
+    if (!parse_int(value, 0, 1LL << 62, n)) return "--seed: expected a non-negative integer, got '" + value + "'";
+    args.options.seed = static_cast<std::uint64_t>(n);
+  } else if (arg == "--width" || arg == "--height") {
+    const bool width = arg == "--width";
+    if (!parse_int(value, width ? 64 : 48, 8192, n)) {
+      return arg + ": expected an integer in [" + (width ? "64" : "48") + ", 8192], got '" + value + "'";
+    }
+    (width ? args.options.width : args.options.height) = static_cast<int>(n);
+  } else {  // --noise
+    double sigma = 0.0;
+    if (!parse_double(value, sigma) || sigma < 0.0) return "--noise: expected a sigma >= 0, got '" + value + "'";
+    args.options.noise_sigma = sigma;
+  }
+  return "";
+}
+
+bool takes_value(const std::string& arg) {
+  return arg == "--object" || arg == "--frames" || arg == "--seed" || arg == "--width" || arg == "--height" ||
+         arg == "--noise";
+}
+
 // Parses argv into `args`; returns the empty string or what is wrong.
 std::string parse(int argc, char** argv, Arguments& args) {
   for (int k = 1; k < argc; ++k) {
@@ -74,46 +107,16 @@ std::string parse(int argc, char** argv, Arguments& args) {
       args.help = true;
       return "";
     }
-    if (arg == "--no-occlusion") {
-      args.options.occlusion = false;
-      continue;
-    }
-    if (arg == "--no-lighting") {
-      args.options.lighting = false;
-      continue;
-    }
-    const bool valued = arg == "--object" || arg == "--frames" || arg == "--seed" || arg == "--width" ||
-                        arg == "--height" || arg == "--noise";
-    if (valued && k + 1 >= argc) return arg + " needs a value";
-    if (!valued) {
-      if (!arg.empty() && arg[0] != '-' && args.dir.empty()) {
-        args.dir = arg;
-        continue;
-      }
-      return "unexpected argument '" + arg + "'";
-    }
-    const std::string value = argv[++k];
-    long long n = 0;
-    if (arg == "--object") {
-      const auto object = vservo::sim::scene::parse_scene_object(value);
-      if (!object) return "--object: expected box, nonconvex or box_cylinder, got '" + value + "'";
-      args.options.object = *object;
-      args.object_given = true;
-    } else if (arg == "--frames") {
-      if (!parse_int(value, 1, 100000, n)) return "--frames: expected an integer in [1, 100000], got '" + value + "'";
-      args.options.frames = static_cast<int>(n);
-    } else if (arg == "--seed") {
-      if (!parse_int(value, 0, 1LL << 62, n)) return "--seed: expected a non-negative integer, got '" + value + "'";
-      args.options.seed = static_cast<std::uint64_t>(n);
-    } else if (arg == "--width" || arg == "--height") {
-      if (!parse_int(value, arg == "--width" ? 64 : 48, 8192, n)) {
-        return arg + ": expected an integer in [" + (arg == "--width" ? "64" : "48") + ", 8192], got '" + value + "'";
-      }
-      (arg == "--width" ? args.options.width : args.options.height) = static_cast<int>(n);
+    if (arg == "--no-occlusion" || arg == "--no-lighting") {
+      (arg == "--no-occlusion" ? args.options.occlusion : args.options.lighting) = false;
+    } else if (takes_value(arg)) {
+      if (k + 1 >= argc) return arg + " needs a value";
+      const std::string error = apply_option(arg, argv[++k], args);
+      if (!error.empty()) return error;
+    } else if (!arg.empty() && arg[0] != '-' && args.dir.empty()) {
+      args.dir = arg;
     } else {
-      double sigma = 0.0;
-      if (!parse_double(value, sigma) || sigma < 0.0) return "--noise: expected a sigma >= 0, got '" + value + "'";
-      args.options.noise_sigma = sigma;
+      return "unexpected argument '" + arg + "'";
     }
   }
   if (args.dir.empty()) return "missing OUTDIR";
