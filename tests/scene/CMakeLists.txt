@@ -1,6 +1,7 @@
 # Tests of sim/scene/: the renderer's geometry, the objects and their .cao text, the sequences.
 vservo_add_test(scene_renderer_test scene_renderer_test.cpp LABEL unit LIBS vservo::sim_scene)
 vservo_add_test(scene_models_test scene_models_test.cpp LABEL unit LIBS vservo::sim_scene)
+vservo_add_test(scene_appearance_test scene_appearance_test.cpp LABEL unit LIBS vservo::sim_scene)
 vservo_add_test(scene_sequence_test scene_sequence_test.cpp LABEL sim LIBS vservo::sim_scene)
 
 # The three sequences of the tracker's accuracy tests, generated once into the build tree

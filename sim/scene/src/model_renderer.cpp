@@ -90,25 +90,22 @@ float ModelRenderer::edge_pixel_value(const RaySurfaces& surfaces, int u, int v,
   return static_cast<float>(split.left_area * means[1] + (1.0 - split.left_area) * means[0]);
 }
 
-RenderResult ModelRenderer::render(const SceneView& view) const {
-  RenderResult result;
-  if (view.background != nullptr) {
-    if (view.background->size() != cv::Size(camera_.width, camera_.height)) {
-      throw std::invalid_argument("ModelRenderer::render: background size differs from the camera's");
-    }
-    result.image = view.background->clone();
-  } else {
-    result.image = cv::Mat1f(camera_.height, camera_.width, 0.0f);
-  }
-  const RaySurfaces surfaces(view, camera_, true);
-  const cv::Rect roi = surfaces.bounds();
-  if (roi.area() == 0) return result;
+namespace {
 
-  // Pass 1: one ray through each pixel centre.
+cv::Mat1f starting_image(const SceneView& view, const PinholeCamera& camera) {
+  if (view.background == nullptr) return cv::Mat1f(camera.height, camera.width, 0.0f);
+  if (view.background->size() != cv::Size(camera.width, camera.height)) {
+    throw std::invalid_argument("ModelRenderer::render: background size differs from the camera's");
+  }
+  return view.background->clone();
+}
+
+// Pass 1: one ray through each pixel centre of the region of interest; returns what each sees.
+cv::Mat1i centre_pass(const RaySurfaces& surfaces, const PinholeCamera& camera, const cv::Rect& roi, RenderResult& result) {
   cv::Mat1i ids(roi.size(), -1);
   for (int v = roi.y; v < roi.y + roi.height; ++v) {
     for (int u = roi.x; u < roi.x + roi.width; ++u) {
-      const Eigen::Vector3d ray = camera_.ray(u, v);
+      const Eigen::Vector3d ray = camera.ray(u, v);
       RayHit object, occluder;
       surfaces.trace(u, v, u, v, ray, object, occluder);
       if (object.hit()) {
@@ -122,6 +119,18 @@ RenderResult ModelRenderer::render(const SceneView& view) const {
       }
     }
   }
+  return ids;
+}
+
+}  // namespace
+
+RenderResult ModelRenderer::render(const SceneView& view) const {
+  RenderResult result;
+  result.image = starting_image(view, camera_);
+  const RaySurfaces surfaces(view, camera_, true);
+  const cv::Rect roi = surfaces.bounds();
+  if (roi.area() == 0) return result;
+  const cv::Mat1i ids = centre_pass(surfaces, camera_, roi, result);
 
   // Pass 2: the pixels that an edge may cross.
   const cv::Mat1b mask = edge_pixels(ids, roi, surfaces.image_vertices());
