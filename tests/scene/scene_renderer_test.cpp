@@ -147,28 +147,45 @@ TEST_CASE("render_face_behind_another_does_not_show") {
 }
 
 TEST_CASE("render_cylinder_limbs_at_their_exact_projection") {
-  // A vertical cylinder (axis along the camera's y) of radius r at depth D: its limbs are the
-  // tangent rays, at x = ± r / √(D² − r²) in normalised coordinates.
-  const double radius = 0.03, depth = 0.5;
+  // A cylinder with its axis along the camera's y, centred at (X0, ·, D): its limbs are the rays
+  // tangent to the circle of radius r about (X0, D) in the xz-plane, at angles atan2(X0, D) ±
+  // asin(r/ρ) from the optical axis (ρ = √(X0² + D²)) — vertical lines u = u0 + f tan(angle).
+  const double radius = 0.03, depth = 0.5, x0 = 0.0123;
   ObjectModel m;
   m.points = {{0.0, -0.08, 0.0}, {0.0, 0.08, 0.0}};
   m.cylinders.push_back(ModelCylinder{0, 1, radius});
   const ModelAppearance look = uniform_appearance(m, kFaceGrey);
+  const PinholeCamera camera;
   SceneView view;
   view.model = &m;
   view.appearance = &look;
   view.cMo = vservo::Pose<double>::Identity();
-  view.cMo.translation() = Eigen::Vector3d(0.0, 0.0, depth);
-  // The side's Lambert shading changes fast near the limbs, so coverage cannot be read from grey
-  // levels there; count the pixel centres the rays find on the cylinder instead.
-  const std::vector<cv::Point> silhouette = ModelRenderer(PinholeCamera{}).silhouette(m, view.cMo);
-  const double half_width = 600.0 * radius / std::sqrt(depth * depth - radius * radius);
-  int row_pixels = 0;
-  for (const auto& p : silhouette) row_pixels += p.y == 240 ? 1 : 0;
-  // Pixel centres inside (−w, w) around u0 = 319.5: an integer count within one pixel of 2w.
-  CHECK(std::abs(row_pixels - 2.0 * half_width) <= 1.0);
-  const RenderResult r = ModelRenderer(PinholeCamera{}).render(view);
-  CHECK(r.object_pixels > 0);
-  CHECK(r.image(240, 319) > 0.0f);
-  CHECK(r.image(240, static_cast<int>(319.5 + half_width + 2.0)) == 0.0f);
+  view.cMo.translation() = Eigen::Vector3d(x0, 0.0, depth);
+  // The side's Lambert shading changes fast near the limbs, so coverage cannot be read from one
+  // image; over two uniform backgrounds 0 and 100, a pixel of coverage c reads c S and
+  // c S + (1 − c) 100, whatever its radiance S.
+  const cv::Mat1f dark(camera.height, camera.width, 0.0f), light(camera.height, camera.width, 100.0f);
+  view.background = &dark;
+  const RenderResult on_dark = ModelRenderer(camera).render(view);
+  view.background = &light;
+  const RenderResult on_light = ModelRenderer(camera).render(view);
+  const double rho = std::hypot(x0, depth), centre = std::atan2(x0, depth), spread = std::asin(radius / rho);
+  for (int side : {-1, 1}) {
+    const double limb_u = camera.u0 + camera.px * std::tan(centre + side * spread);
+    double worst = 0.0;
+    for (int v = 200; v <= 280; v += 10) {
+      // Coverage summed over a window across the limb: the covered length, from the window's
+      // inner end (fully on the cylinder) to the limb.
+      const int inner = static_cast<int>(std::floor(limb_u)) - side * 4;
+      double covered = 0.0;
+      for (int k = 0; k <= 8; ++k) {
+        const int u = inner + side * k;
+        covered += 1.0 - (static_cast<double>(on_light.image(v, u)) - on_dark.image(v, u)) / 100.0;
+      }
+      const double measured = inner - side * 0.5 + side * covered;
+      worst = std::max(worst, std::abs(measured - limb_u));
+    }
+    INFO("limb " << side << " at u = " << limb_u << ": worst row off by " << worst << " px");
+    CHECK(worst < 1e-3);  // analytic split along the limb: float rounding only
+  }
 }

@@ -132,9 +132,27 @@ void RaySurfaces::add_cylinder(const ObjectModel& model, std::size_t c, const Po
     }
   }
   s.box = box_of(hull);
+  for (std::size_t end = 0; end < 2; ++end) {
+    s.rim_boxes[end] = box_of({hull[4 * end], hull[4 * end + 1], hull[4 * end + 2], hull[4 * end + 3]});
+  }
+  add_limbs(s);
   sides_.push_back(s);
   add_disc(s.base, -s.axis, s.e1, s.radius, look.first_cap);
   add_disc(top, s.axis, s.e1, s.radius, look.second_cap);
+}
+
+void RaySurfaces::add_limbs(CylinderSideSurface& s) const {
+  // A ray from the camera centre (the origin) grazes the side at base + r n + h axis, n = cos θ e1 +
+  // sin θ e2, when it is perpendicular to the normal n there: n · base = −r. With the part of base
+  // perpendicular to the axis written ρ (cos α e1 + sin α e2): ρ cos(θ − α) = −r.
+  const double x = s.base.dot(s.e1), y = s.base.dot(s.e2);
+  const double rho = std::hypot(x, y);
+  if (rho <= s.radius) return;  // the camera is inside the cylinder's infinite extension: no limbs
+  const double alpha = std::atan2(y, x), spread = std::acos(-s.radius / rho);
+  for (double theta : {alpha + spread, alpha - spread}) {
+    const Eigen::Vector3d foot = s.base + s.radius * (std::cos(theta) * s.e1 + std::sin(theta) * s.e2);
+    s.limbs.emplace_back(camera_.project(foot), camera_.project(foot + s.length * s.axis));
+  }
 }
 
 void RaySurfaces::add_occluder(const Occluder& occluder) {
@@ -196,26 +214,26 @@ bool RaySurfaces::single_edge(int pu, int pv, Eigen::Vector2d& a, Eigen::Vector2
   for (const DiscSurface& d : discs_) {
     if (in_box(d.box, pu, pv)) return false;
   }
+  bool found = false, conflict = false;
+  const auto consider = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    if (conflict || !segment_meets_pixel(p, q, pu, pv)) return;
+    // The same model edge projects to bit-identical end points in both faces that share it.
+    const bool same = found && ((p == a && q == b) || (p == b && q == a));
+    if (found && !same) conflict = true;
+    a = p;
+    b = q;
+    found = true;
+  };
   for (const CylinderSideSurface& s : sides_) {
-    if (in_box(s.box, pu, pv)) return false;
+    if (!in_box(s.box, pu, pv)) continue;
+    if (in_box(s.rim_boxes[0], pu, pv) || in_box(s.rim_boxes[1], pu, pv)) return false;
+    for (const auto& limb : s.limbs) consider(limb.first, limb.second);
   }
-  bool found = false;
   for (const PolygonSurface& s : polygons_) {
     if (!in_box(s.box, pu, pv)) continue;
-    const std::size_t n = s.image.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector2d& p = s.image[i];
-      const Eigen::Vector2d& q = s.image[(i + 1) % n];
-      if (!segment_meets_pixel(p, q, pu, pv)) continue;
-      // The same model edge projects to bit-identical end points in both faces that share it.
-      const bool same = found && ((p == a && q == b) || (p == b && q == a));
-      if (found && !same) return false;
-      a = p;
-      b = q;
-      found = true;
-    }
+    for (std::size_t i = 0, n = s.image.size(); i < n; ++i) consider(s.image[i], s.image[(i + 1) % n]);
   }
-  return found;
+  return found && !conflict;
 }
 
 float RaySurfaces::radiance(const RayHit& hit, const Eigen::Vector3d& ray) const {

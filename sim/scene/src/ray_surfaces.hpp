@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,6 +50,9 @@ struct CylinderSideSurface {
   double length = 0.0, radius = 0.0;
   const Texture* texture = nullptr;
   cv::Rect box;
+  cv::Rect rim_boxes[2];  // around the two rim circles, whose images are curved
+  // The limbs: the two generators where rays graze the side, straight segments in the image.
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> limbs;
 };
 
 class RaySurfaces {
@@ -60,10 +64,11 @@ class RaySurfaces {
   void trace(int pu, int pv, double u, double v, const Eigen::Vector3d& ray, RayHit& object, RayHit& occluder) const;
   float radiance(const RayHit& hit, const Eigen::Vector3d& ray) const;
 
-  // Whether exactly one straight boundary can cross pixel (pu, pv): no curved surface near it and
-  // exactly one distinct projected polygon edge meeting its square (an edge shared by two faces
-  // counts once). Every boundary between what the rays see lies on such an edge, so the pixel is
-  // then split by that edge's line (a → b) into two parts that each see a single surface.
+  // Whether exactly one straight boundary can cross pixel (pu, pv): no curved boundary (cap or
+  // rim ellipse) near it and exactly one distinct straight edge — a projected polygon edge or a
+  // cylinder limb — meeting its square (an edge shared by two faces counts once). Every boundary
+  // between what the rays see lies on such an edge or curve, so the pixel is then split by that
+  // edge's line (a → b) into two parts that each see a single surface.
   bool single_edge(int pu, int pv, Eigen::Vector2d& a, Eigen::Vector2d& b) const;
 
   cv::Rect bounds() const { return bounds_; }  // union of all boxes, inside the image
@@ -75,6 +80,7 @@ class RaySurfaces {
   void add_disc(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, const Eigen::Vector3d& e1, double radius,
                 const Texture& texture);
   void add_occluder(const Occluder& occluder);
+  void add_limbs(CylinderSideSurface& side) const;
   cv::Rect box_of(const std::vector<Eigen::Vector3d>& points);
 
   PinholeCamera camera_;

@@ -2,12 +2,12 @@
 // of the image, intersected with each face plane (inside test on the exactly projected polygon),
 // each cylinder side (quadratic) and cap (disc), the nearest hit wins (depth test). Pixels are
 // first sampled at their centre; those whose 5×5 neighbourhood sees more than one surface (or a
-// model vertex) are edge pixels. An edge pixel crossed by a single projected polygon edge is split
-// by that edge's line exactly (its two parts weighted by their exact areas, each part's radiance
-// averaged over the samples of a PixelSamplePattern in it); any other edge pixel (corners,
-// cylinder limbs and caps, crossings) is the average of the pattern's samples. So straight edges
-// are exactly area-antialiased and curved ones to ~1/34 px, while the inside of surfaces costs one
-// ray per pixel.
+// model vertex) are edge pixels. An edge pixel crossed by a single straight edge (a projected
+// polygon edge or a cylinder limb) is split by that edge's line exactly (its two parts weighted by
+// their exact areas, each part's radiance averaged over the samples of a PixelSamplePattern in
+// it); any other edge pixel (corners, crossings, the cylinder's rim ellipses) is the average of
+// the pattern's samples. So straight edges are exactly area-antialiased and curved ones to
+// ~1/34 px, while the inside of surfaces costs one ray per pixel.
 // Faces are back-face culled (the models are closed solids); the occluder is two-sided.
 #pragma once
 
