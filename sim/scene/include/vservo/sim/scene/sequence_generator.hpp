@@ -52,6 +52,9 @@ struct SequenceFrame {
 class SequenceGenerator {
  public:
   explicit SequenceGenerator(const SequenceOptions& options);
+  // Its occluders point at its own texture: not copyable, not movable.
+  SequenceGenerator(const SequenceGenerator&) = delete;
+  SequenceGenerator& operator=(const SequenceGenerator&) = delete;
 
   const SequenceOptions& options() const { return options_; }
   const ObjectModel& model() const { return model_; }
