@@ -136,7 +136,7 @@ const Occluder* SequenceGenerator::occluder(int k) const {
 SequenceFrame SequenceGenerator::render(int k) const {
   if (k < 0 || k >= options_.frames) throw std::out_of_range("SequenceGenerator::render: frame out of range");
   const double t = k / kFrameRate;
-  // The wall drifts by at most 0.3 px per frame.
+  // The wall drifts by at most 30 · 2π · 0.05 / 30 ≈ 0.31 px per frame.
   const cv::Mat1f background = background_.view(30.0 * std::sin(2.0 * M_PI * 0.05 * t), 15.0 * std::sin(2.0 * M_PI * 0.07 * t + 1.0));
   SequenceFrame frame;
   frame.cMo = pose(k);
