@@ -20,7 +20,8 @@ double signed_volume(const ObjectModel& m) {
   for (const auto& f : m.faces) {
     const Eigen::Vector3d& p0 = m.points[static_cast<std::size_t>(f.points[0])];
     for (std::size_t i = 1; i + 1 < f.points.size(); ++i) {
-      v += p0.dot(m.points[static_cast<std::size_t>(f.points[i])].cross(m.points[static_cast<std::size_t>(f.points[i + 1])]));
+      v += p0.dot(
+          m.points[static_cast<std::size_t>(f.points[i])].cross(m.points[static_cast<std::size_t>(f.points[i + 1])]));
     }
   }
   return v / 6.0;
@@ -68,7 +69,8 @@ TEST_CASE("cylinder_cap_circle_lies_on_the_cylinder_top") {
   const ModelCircle& k = m.circles[0];
   CHECK(k.centre == c.axis_second);
   CHECK(k.radius == c.radius);
-  const Eigen::Vector3d axis = m.points[static_cast<std::size_t>(c.axis_second)] - m.points[static_cast<std::size_t>(c.axis_first)];
+  const Eigen::Vector3d axis =
+      m.points[static_cast<std::size_t>(c.axis_second)] - m.points[static_cast<std::size_t>(c.axis_first)];
   for (int p : {k.on_plane_first, k.on_plane_second}) {
     const Eigen::Vector3d d = m.points[static_cast<std::size_t>(p)] - m.points[static_cast<std::size_t>(k.centre)];
     CHECK(std::abs(d.dot(axis)) < 1e-12);  // in the cap's plane

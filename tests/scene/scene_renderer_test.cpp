@@ -110,8 +110,8 @@ TEST_CASE("render_edge_found_by_gradient_fit_lies_on_projected_edge") {
     }
     const double slope = (n * sve - sv * se) / (n * svv - sv * sv), offset = (se - slope * sv) / n;
     const double end_first = offset + slope * vs.front(), end_last = offset + slope * vs.back();
-    INFO("angle " << angle << ": fitted edge off by " << end_first << " and " << end_last << " px at its ends, mean |row error| "
-                  << abs_sum / n << " px");
+    INFO("angle " << angle << ": fitted edge off by " << end_first << " and " << end_last
+                  << " px at its ends, mean |row error| " << abs_sum / n << " px");
     // Pixels crossed by a single edge are split analytically, so what is left is float rounding
     // (grey levels in float: ~1e-5 of a grey level of 200, i.e. ~1e-7 px); 1e-3 px leaves room
     // for other compilers and still proves the edge sits where the model puts it.

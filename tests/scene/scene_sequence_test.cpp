@@ -18,7 +18,8 @@ const SceneObject kObjects[] = {SceneObject::box, SceneObject::nonconvex, SceneO
 std::vector<Eigen::Vector3d> outline_points(const ObjectModel& m) {
   std::vector<Eigen::Vector3d> p = m.points;
   for (const auto& c : m.cylinders) {
-    const Eigen::Vector3d a = m.points[static_cast<std::size_t>(c.axis_first)], b = m.points[static_cast<std::size_t>(c.axis_second)];
+    const Eigen::Vector3d a = m.points[static_cast<std::size_t>(c.axis_first)],
+                          b = m.points[static_cast<std::size_t>(c.axis_second)];
     const Eigen::Vector3d axis = (b - a).normalized();
     const Eigen::Vector3d e1 = axis.cross(Eigen::Vector3d::UnitX()).normalized(), e2 = axis.cross(e1);
     for (int k = 0; k < 64; ++k) {
@@ -93,7 +94,8 @@ TEST_CASE("sequence_object_stays_in_image_between_0_3_and_0_7_m") {
         min_margin = std::min({min_margin, q.x(), q.y(), g.camera().width - 1 - q.x(), g.camera().height - 1 - q.y()});
       }
     }
-    INFO(scene_object_name(object) << ": depth " << min_depth << " to " << max_depth << " m, margin " << min_margin << " px");
+    INFO(scene_object_name(object) << ": depth " << min_depth << " to " << max_depth << " m, margin " << min_margin
+                                   << " px");
     CHECK(min_depth > 0.3);
     CHECK(max_depth < 0.7);
     CHECK(min_margin > 20.0);  // room for the tracker's ±7 px search around every edge
@@ -135,12 +137,14 @@ TEST_CASE("sequence_faces_appear_and_disappear") {
 TEST_CASE("sequence_nonconvex_object_hides_some_of_its_own_edges") {
   const SequenceGenerator g(options_for(SceneObject::nonconvex));
   int frames_with_hidden_vertex = 0;
-  for (int k = 0; k < g.options().frames; ++k) frames_with_hidden_vertex += hides_own_vertex(g.model(), g.pose(k), g.camera()) ? 1 : 0;
+  for (int k = 0; k < g.options().frames; ++k)
+    frames_with_hidden_vertex += hides_own_vertex(g.model(), g.pose(k), g.camera()) ? 1 : 0;
   INFO(frames_with_hidden_vertex << " of " << g.options().frames << " frames");
   CHECK(frames_with_hidden_vertex >= 15);
   // A convex box never does.
   const SequenceGenerator box(options_for(SceneObject::box));
-  for (int k = 0; k < box.options().frames; k += 10) CHECK_FALSE(hides_own_vertex(box.model(), box.pose(k), box.camera()));
+  for (int k = 0; k < box.options().frames; k += 10)
+    CHECK_FALSE(hides_own_vertex(box.model(), box.pose(k), box.camera()));
 }
 
 TEST_CASE("sequence_occlusion_phase_covers_30_percent") {

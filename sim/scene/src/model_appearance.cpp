@@ -32,8 +32,8 @@ ModelAppearance random_appearance(const ObjectModel& model, std::uint64_t seed) 
   for (std::size_t f = 0; f < model.faces.size(); ++f) a.faces.push_back(random_texture(rng, 0.12, 0.12));
   for (const auto& c : model.cylinders) {
     const double circumference = 2.0 * M_PI * c.radius;
-    a.cylinders.push_back(
-        CylinderAppearance{side_texture(rng, circumference), random_texture(rng, 0.06, 0.06), random_texture(rng, 0.06, 0.06)});
+    a.cylinders.push_back(CylinderAppearance{side_texture(rng, circumference), random_texture(rng, 0.06, 0.06),
+                                             random_texture(rng, 0.06, 0.06)});
   }
   return a;
 }

@@ -49,7 +49,8 @@ cv::Mat1b edge_pixels(const cv::Mat1i& ids, const cv::Rect& roi, const std::vect
 }
 
 // What a ray through image point (su, sv) of pixel (u, v) sees.
-float sample(const RaySurfaces& surfaces, const PinholeCamera& camera, int u, int v, double su, double sv, float background) {
+float sample(const RaySurfaces& surfaces, const PinholeCamera& camera, int u, int v, double su, double sv,
+             float background) {
   const Eigen::Vector3d ray = camera.ray(su, sv);
   RayHit object, occluder;
   surfaces.trace(u, v, su, sv, ray, object, occluder);
@@ -63,8 +64,8 @@ float sample(const RaySurfaces& surfaces, const PinholeCamera& camera, int u, in
 // exact area weighs the mean radiance of the samples falling in it (texture antialiasing), or of a
 // ray through its centroid when no sample does. Otherwise (corners, curved limbs, several edges)
 // the plain average of the samples estimates the area coverage.
-float ModelRenderer::edge_pixel_value(const RaySurfaces& surfaces, int u, int v, const std::vector<Eigen::Vector2d>& offsets,
-                                      float background) const {
+float ModelRenderer::edge_pixel_value(const RaySurfaces& surfaces, int u, int v,
+                                      const std::vector<Eigen::Vector2d>& offsets, float background) const {
   Eigen::Vector2d a, b;
   if (!surfaces.single_edge(u, v, a, b)) {
     float sum = 0.0f;
@@ -84,8 +85,9 @@ float ModelRenderer::edge_pixel_value(const RaySurfaces& surfaces, int u, int v,
   const Eigen::Vector2d centroids[2] = {split.right_centroid, split.left_centroid};
   double means[2];
   for (int side = 0; side < 2; ++side) {
-    means[side] = counts[side] > 0 ? sums[side] / counts[side]
-                                   : sample(surfaces, camera_, u, v, centroids[side].x(), centroids[side].y(), background);
+    means[side] = counts[side] > 0
+                      ? sums[side] / counts[side]
+                      : sample(surfaces, camera_, u, v, centroids[side].x(), centroids[side].y(), background);
   }
   return static_cast<float>(split.left_area * means[1] + (1.0 - split.left_area) * means[0]);
 }
@@ -101,7 +103,8 @@ cv::Mat1f starting_image(const SceneView& view, const PinholeCamera& camera) {
 }
 
 // Pass 1: one ray through each pixel centre of the region of interest; returns what each sees.
-cv::Mat1i centre_pass(const RaySurfaces& surfaces, const PinholeCamera& camera, const cv::Rect& roi, RenderResult& result) {
+cv::Mat1i centre_pass(const RaySurfaces& surfaces, const PinholeCamera& camera, const cv::Rect& roi,
+                      RenderResult& result) {
   cv::Mat1i ids(roi.size(), -1);
   for (int v = roi.y; v < roi.y + roi.height; ++v) {
     for (int u = roi.x; u < roi.x + roi.width; ++u) {

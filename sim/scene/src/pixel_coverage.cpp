@@ -28,7 +28,8 @@ bool segment_meets_pixel(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int
 namespace {
 
 // Area and centroid of a simple polygon (shoelace); the centroid is `fallback` when degenerate.
-void area_centroid(const Eigen::Vector2d* p, int n, double& area, Eigen::Vector2d& centroid, const Eigen::Vector2d& fallback) {
+void area_centroid(const Eigen::Vector2d* p, int n, double& area, Eigen::Vector2d& centroid,
+                   const Eigen::Vector2d& fallback) {
   double twice = 0.0;
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (int i = 0; i < n; ++i) {

@@ -50,7 +50,8 @@ RaySurfaces::RaySurfaces(const SceneView& view, const PinholeCamera& camera, boo
   if (view.model == nullptr || view.appearance == nullptr) throw std::invalid_argument("RaySurfaces: no model");
   const ObjectModel& model = *view.model;
   for (std::size_t f = 0; f < model.faces.size(); ++f) add_face(model, f, view.cMo, view.appearance->faces.at(f));
-  for (std::size_t c = 0; c < model.cylinders.size(); ++c) add_cylinder(model, c, view.cMo, view.appearance->cylinders.at(c));
+  for (std::size_t c = 0; c < model.cylinders.size(); ++c)
+    add_cylinder(model, c, view.cMo, view.appearance->cylinders.at(c));
   if (with_occluder && view.occluder != nullptr) add_occluder(*view.occluder);
 }
 

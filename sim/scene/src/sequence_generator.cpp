@@ -26,9 +26,13 @@ SequenceOptions checked(const SequenceOptions& o) {
 }
 
 // Distinct, reproducible seeds for the parts of the scene.
-std::uint64_t sub_seed(std::uint64_t seed, std::uint64_t part) { return seed * 0x9E3779B97F4A7C15ull + part * 0xBF58476D1CE4E5B9ull; }
+std::uint64_t sub_seed(std::uint64_t seed, std::uint64_t part) {
+  return seed * 0x9E3779B97F4A7C15ull + part * 0xBF58476D1CE4E5B9ull;
+}
 // Each object gets its own textures and clutter for the same seed.
-std::uint64_t object_seed(const SequenceOptions& o) { return sub_seed(o.seed, 1000 + static_cast<std::uint64_t>(o.object)); }
+std::uint64_t object_seed(const SequenceOptions& o) {
+  return sub_seed(o.seed, 1000 + static_cast<std::uint64_t>(o.object));
+}
 
 Texture occluder_texture(std::uint64_t seed) {
   TextureSpec spec;
@@ -96,7 +100,8 @@ double SequenceGenerator::leading_edge_for_coverage(const std::vector<cv::Point>
   }
   if (silhouette.empty() || keys.empty()) return kOffImage;
   std::sort(keys.begin(), keys.end(), std::greater<double>());
-  const std::size_t wanted = std::min(keys.size(), static_cast<std::size_t>(std::lround(coverage * static_cast<double>(silhouette.size()))));
+  const std::size_t wanted =
+      std::min(keys.size(), static_cast<std::size_t>(std::lround(coverage * static_cast<double>(silhouette.size()))));
   if (wanted == 0) return keys.front() + 0.5;
   const double last_in = keys[wanted - 1];
   const double first_out = wanted < keys.size() ? keys[wanted] : last_in - 1.0;
@@ -115,7 +120,8 @@ void SequenceGenerator::plan_occluder() {
   std::vector<double> wanted(static_cast<std::size_t>(n), kOffImage);
   for (int k = 0; k < n; ++k) {
     const double target = phases_.occlusion_target(k);
-    if (target > 0.0) wanted[static_cast<std::size_t>(k)] = leading_edge_for_coverage(renderer_.silhouette(model_, pose(k)), target);
+    if (target > 0.0)
+      wanted[static_cast<std::size_t>(k)] = leading_edge_for_coverage(renderer_.silhouette(model_, pose(k)), target);
   }
   // The edge enters and leaves at kOccluderSpeed at most: u(k) = min_s (wanted(s) + speed |k − s|),
   // never left of where the coverage target puts it, so the coverage is at least the target.
@@ -137,7 +143,8 @@ SequenceFrame SequenceGenerator::render(int k) const {
   if (k < 0 || k >= options_.frames) throw std::out_of_range("SequenceGenerator::render: frame out of range");
   const double t = k / kFrameRate;
   // The wall drifts by at most 30 · 2π · 0.05 / 30 ≈ 0.31 px per frame.
-  const cv::Mat1f background = background_.view(30.0 * std::sin(2.0 * M_PI * 0.05 * t), 15.0 * std::sin(2.0 * M_PI * 0.07 * t + 1.0));
+  const cv::Mat1f background =
+      background_.view(30.0 * std::sin(2.0 * M_PI * 0.05 * t), 15.0 * std::sin(2.0 * M_PI * 0.07 * t + 1.0));
   SequenceFrame frame;
   frame.cMo = pose(k);
   SceneView view;

@@ -41,7 +41,8 @@ Pose<double> object_trajectory(SceneObject object, double t) {
   // Rx(π/2 + e) sends the object's z to (0, −cos e, −sin e) in the camera: up in the image and
   // towards the camera, so the top is seen from above at elevation e.
   cMo.linear() = rotation_x(M_PI / 2.0 + elevation) * rotation_z(yaw);
-  cMo.translation() = Eigen::Vector3d(wave(0.04, 0.1, t, p.x), wave(0.025, 0.13, t, p.y), 0.47 + wave(0.07, 0.08, t, p.z));
+  cMo.translation() =
+      Eigen::Vector3d(wave(0.04, 0.1, t, p.x), wave(0.025, 0.13, t, p.y), 0.47 + wave(0.07, 0.08, t, p.z));
   return cMo;
 }
 
