@@ -15,8 +15,8 @@ if ! command -v "$cxx" >/dev/null; then
 fi
 
 # Only the loader and Eigen's headers: the fuzzer needs nothing of OpenCV.
-sources=("$root/tests/fuzz/cao_fuzz.cpp" "$root/host/tracker/src/cao_model.cpp")
-headers=("$root/host/tracker/include/vservo/tracker/cao_model.hpp" "$root/common/include/vservo/common/se3.hpp")
+sources=("$root/tests/fuzz/cao_fuzz.cpp" "$root/host/tracker/src/cao_model.cpp" "$root/host/tracker/src/text_fields.cpp")
+headers=("$root/host/tracker/include/vservo/tracker/cao_model.hpp" "$root/host/tracker/include/vservo/tracker/text_fields.hpp" "$root/common/include/vservo/common/se3.hpp")
 binary=$out/cao_fuzz
 if [ ! -x "$binary" ] || [ -n "$(find "${sources[@]}" "${headers[@]}" "$0" -newer "$binary" 2>/dev/null)" ]; then
   echo "fuzz: building $binary"

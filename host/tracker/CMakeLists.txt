@@ -5,6 +5,7 @@ add_library(vservo_tracker STATIC
   src/correspondence_file.cpp
   src/pose_file.cpp
   src/pose_from_points.cpp
+  src/text_fields.cpp
 )
 add_library(vservo::tracker ALIAS vservo_tracker)
 target_include_directories(vservo_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -20,6 +20,8 @@
 
 #include "vservo/common/se3.hpp"
 
+#include "vservo/tracker/text_fields.hpp"
+
 namespace vservo::tracker {
 
 std::string describe(const CaoError& error) {
@@ -37,49 +39,6 @@ using IncludeResolver = std::function<CaoLoadResult(const std::string& path)>;
 constexpr std::uintmax_t kMaxFileBytes = 256u * 1024u * 1024u;
 
 constexpr double kPi = 3.14159265358979323846;
-
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-// A piece of the input, safe to put in a message: at most 40 characters, unprintable bytes as '?'.
-std::string echo(std::string_view s) {
-  constexpr std::size_t kMax = 40;
-  std::string out;
-  for (std::size_t i = 0; i < s.size() && i < kMax; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    out += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
-  }
-  if (s.size() > kMax) out += "...";
-  return "'" + out + "'";
-}
-
-// from_chars, because it is locale-independent and allocation-free, plus the leading '+' that
-// ViSP's iostream reading accepts.
-std::string_view without_plus(std::string_view s) {
-  if (s.size() > 1 && s.front() == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
-  return s;
-}
-
-bool parse_integer(std::string_view s, long long& value) {
-  s = without_plus(s);
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, value);
-  return ec == std::errc() && ptr == end;
-}
-
-// Only finite numbers count: "nan" and "inf" parse but are refused by the callers with their own
-// message, an out-of-range literal such as 1e999 fails here.
-bool parse_number(std::string_view s, double& value) {
-  s = without_plus(s);
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, value, std::chars_format::general);
-  return ec == std::errc() && ptr == end;
-}
 
 std::string plural(long long n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -187,10 +146,10 @@ class Parser {
 
   bool parse_count(const ContentLine& line, const std::string& what, long long& count) {
     if (line.tokens.size() != 1) {
-      return fail(line.number, "expected the number of " + what + " alone on its line, got " + echo(line.content));
+      return fail(line.number, "expected the number of " + what + " alone on its line, got " + quoted_excerpt(line.content));
     }
     if (!parse_integer(line.tokens[0], count)) {
-      return fail(line.number, "expected the number of " + what + ", got " + echo(line.tokens[0]));
+      return fail(line.number, "expected the number of " + what + ", got " + quoted_excerpt(line.tokens[0]));
     }
     if (count < 0) return fail(line.number, "the number of " + what + " is negative (" + std::to_string(count) + ")");
     if (count > kCaoMaxCount) {
@@ -225,7 +184,7 @@ class Parser {
       if (token.find('=') != std::string_view::npos && token.front() != '"') {
         attributes.push_back(token);
       } else if (!attributes.empty()) {
-        return fail(line.number, "unexpected " + echo(token) + " after the attributes of " + what);
+        return fail(line.number, "unexpected " + quoted_excerpt(token) + " after the attributes of " + what);
       } else {
         values.push_back(token);
       }
@@ -253,17 +212,17 @@ class Parser {
       } else if (key == "minPolygonAreaThreshold") {
         slot = 3;
       } else {
-        return fail(line.number, "unknown attribute " + echo(key) + " of " + what +
+        return fail(line.number, "unknown attribute " + quoted_excerpt(key) + " of " + what +
                                      " (known: name, useLod, minLineLengthThreshold, minPolygonAreaThreshold)");
       }
-      if (seen[slot]) return fail(line.number, "attribute " + echo(key) + " of " + what + " given twice");
+      if (seen[slot]) return fail(line.number, "attribute " + quoted_excerpt(key) + " of " + what + " given twice");
       seen[slot] = true;
       if (slot == 0) {
         if (value.size() >= 2 && value.front() == '"' && value.back() == '"') {
           value = value.substr(1, value.size() - 2);
         }
         if (value.find('"') != std::string_view::npos) {
-          return fail(line.number, "the name of " + what + " has a stray quote: " + echo(attribute));
+          return fail(line.number, "the name of " + what + " has a stray quote: " + quoted_excerpt(attribute));
         }
         for (char c : value) {
           if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
@@ -278,12 +237,12 @@ class Parser {
           return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
         });
         if (lower != "true" && lower != "false" && lower != "1" && lower != "0") {
-          return fail(line.number, "useLod of " + what + " must be true, false, 1 or 0, got " + echo(value));
+          return fail(line.number, "useLod of " + what + " must be true, false, 1 or 0, got " + quoted_excerpt(value));
         }
       } else {
         double threshold = 0.0;
         if (!parse_number(value, threshold) || !std::isfinite(threshold) || threshold < 0.0) {
-          return fail(line.number, std::string(key) + " of " + what + " must be a non-negative number, got " + echo(value));
+          return fail(line.number, std::string(key) + " of " + what + " must be a non-negative number, got " + quoted_excerpt(value));
         }
       }
     }
@@ -296,7 +255,7 @@ class Parser {
                    const std::string& kind, const std::string& what, int& index) {
     long long value = 0;
     if (!parse_integer(token, value)) {
-      return fail(line.number, "expected a " + kind + " index for " + what + ", got " + echo(token));
+      return fail(line.number, "expected a " + kind + " index for " + what + ", got " + quoted_excerpt(token));
     }
     if (value < 0 || value >= count) {
       return fail(line.number, kind + " index " + std::to_string(value) + " of " + what + " is out of range (" +
@@ -307,9 +266,9 @@ class Parser {
   }
 
   bool parse_positive(const ContentLine& line, std::string_view token, const std::string& what, double& value) {
-    if (!parse_number(token, value)) return fail(line.number, "expected the radius of " + what + ", got " + echo(token));
+    if (!parse_number(token, value)) return fail(line.number, "expected the radius of " + what + ", got " + quoted_excerpt(token));
     if (!std::isfinite(value) || !(value > 0.0)) {
-      return fail(line.number, "the radius of " + what + " must be positive and finite, got " + echo(token));
+      return fail(line.number, "the radius of " + what + " must be positive and finite, got " + quoted_excerpt(token));
     }
     return true;
   }
@@ -319,11 +278,11 @@ class Parser {
     if (!expect_line(line, "the header V1")) return false;
     if (line.tokens[0] != "V1") {
       if (line.tokens[0].size() >= 2 && line.tokens[0].front() == 'V') {
-        return fail(line.number, "unsupported version " + echo(line.tokens[0]) + ", only V1 is supported");
+        return fail(line.number, "unsupported version " + quoted_excerpt(line.tokens[0]) + ", only V1 is supported");
       }
-      return fail(line.number, "expected the header V1, got " + echo(line.tokens[0]));
+      return fail(line.number, "expected the header V1, got " + quoted_excerpt(line.tokens[0]));
     }
-    if (line.tokens.size() > 1) return fail(line.number, "unexpected " + echo(line.tokens[1]) + " after the header V1");
+    if (line.tokens.size() > 1) return fail(line.number, "unexpected " + quoted_excerpt(line.tokens[1]) + " after the header V1");
 
     // Includes come first (as in ViSP), then this file's points count.
     for (;;) {
@@ -352,13 +311,13 @@ class Parser {
         return fail(line.number, "expected 3 coordinates for " + what + ", got " + std::to_string(line.tokens.size()));
       }
       if (line.tokens.size() > 3) {
-        return fail(line.number, "unexpected " + echo(line.tokens[3]) + " after the 3 coordinates of " + what);
+        return fail(line.number, "unexpected " + quoted_excerpt(line.tokens[3]) + " after the 3 coordinates of " + what);
       }
       Eigen::Vector3d p;
       for (int i = 0; i < 3; ++i) {
         const std::string_view token = line.tokens[static_cast<std::size_t>(i)];
-        if (!parse_number(token, p[i])) return fail(line.number, "coordinate " + echo(token) + " of " + what + " is not a number");
-        if (!std::isfinite(p[i])) return fail(line.number, "coordinate " + echo(token) + " of " + what + " is not finite");
+        if (!parse_number(token, p[i])) return fail(line.number, "coordinate " + quoted_excerpt(token) + " of " + what + " is not a number");
+        if (!std::isfinite(p[i])) return fail(line.number, "coordinate " + quoted_excerpt(token) + " of " + what + " is not finite");
       }
       model_.points.push_back(p);
     }
@@ -430,7 +389,7 @@ class Parser {
     long long n = 0;
     if (values.empty() || !parse_integer(values[0], n)) {
       return fail(line.number, std::string("expected the number of ") + kind + "s of " + what + ", got " +
-                                   echo(values.empty() ? line.content : values[0]));
+                                   quoted_excerpt(values.empty() ? line.content : values[0]));
     }
     if (n < 3) return fail(line.number, what + " needs at least 3 " + kind + "s, got " + std::to_string(n));
     if (n > kCaoMaxCount) return fail(line.number, what + " has more " + kind + "s than the limit of " + std::to_string(kCaoMaxCount));
@@ -543,7 +502,7 @@ class Parser {
     switch (next_line(rest)) {
       case Next::end: return true;
       case Next::error: return false;
-      case Next::line: return fail(rest.number, "unexpected " + echo(rest.content) + " after the last section (circles)");
+      case Next::line: return fail(rest.number, "unexpected " + quoted_excerpt(rest.content) + " after the last section (circles)");
     }
     return false;
   }
@@ -552,7 +511,7 @@ class Parser {
   // this one by p' = R(θu) p + t; a θu value may end in "deg" or "rad" (the default).
   bool include(const ContentLine& line) {
     std::string_view rest = line.content.substr(5);
-    if (rest.empty() || rest.back() != ')') return fail(line.number, "expected ')' at the end of " + echo(line.content));
+    if (rest.empty() || rest.back() != ')') return fail(line.number, "expected ')' at the end of " + quoted_excerpt(line.content));
     rest = trim(rest.substr(0, rest.size() - 1));
     if (rest.empty() || rest.front() != '"') return fail(line.number, "expected a quoted path in load(...)");
     const std::size_t close = rest.find('"', 1);
@@ -565,25 +524,25 @@ class Parser {
     Eigen::Vector3d tu = Eigen::Vector3d::Zero();
     bool has_t = false, has_tu = false;
     while (!rest.empty()) {
-      if (rest.front() != ',') return fail(line.number, "expected ',' before " + echo(rest) + " in load(...)");
+      if (rest.front() != ',') return fail(line.number, "expected ',' before " + quoted_excerpt(rest) + " in load(...)");
       rest = trim(rest.substr(1));
       const std::size_t end = rest.find(',');
       const std::string_view param = trim(rest.substr(0, end));
       rest = end == std::string_view::npos ? std::string_view() : rest.substr(end);
       const bool is_tu = param.substr(0, 4) == "tu=[";
       if (!is_tu && param.substr(0, 3) != "t=[") {
-        return fail(line.number, "unknown load(...) parameter " + echo(param) + " (known: t=[x;y;z], tu=[a;b;c])");
+        return fail(line.number, "unknown load(...) parameter " + quoted_excerpt(param) + " (known: t=[x;y;z], tu=[a;b;c])");
       }
       bool& seen = is_tu ? has_tu : has_t;
-      if (seen) return fail(line.number, "load(...) parameter " + echo(param.substr(0, is_tu ? 2 : 1)) + " given twice");
+      if (seen) return fail(line.number, "load(...) parameter " + quoted_excerpt(param.substr(0, is_tu ? 2 : 1)) + " given twice");
       seen = true;
-      if (param.back() != ']') return fail(line.number, "expected ']' at the end of " + echo(param));
+      if (param.back() != ']') return fail(line.number, "expected ']' at the end of " + quoted_excerpt(param));
       std::string_view list = param.substr(is_tu ? 4 : 3);
       list.remove_suffix(1);
       Eigen::Vector3d& v = is_tu ? tu : t;
       for (int i = 0; i < 3; ++i) {
         const std::size_t semi = list.find(';');
-        if ((i < 2) == (semi == std::string_view::npos)) return fail(line.number, "expected 3 values separated by ';' in " + echo(param));
+        if ((i < 2) == (semi == std::string_view::npos)) return fail(line.number, "expected 3 values separated by ';' in " + quoted_excerpt(param));
         std::string_view value = trim(list.substr(0, semi));
         list = semi == std::string_view::npos ? std::string_view() : list.substr(semi + 1);
         double scale = 1.0;
@@ -594,18 +553,18 @@ class Parser {
           value = trim(value.substr(0, value.size() - 3));
         }
         if (!parse_number(value, v[i]) || !std::isfinite(v[i])) {
-          return fail(line.number, "expected a finite number in " + echo(param) + ", got " + echo(value));
+          return fail(line.number, "expected a finite number in " + quoted_excerpt(param) + ", got " + quoted_excerpt(value));
         }
         v[i] *= scale;
       }
     }
 
     if (resolver_ == nullptr) {
-      return fail(line.number, "load(" + echo(path) + "): includes are only supported when loading a file (load_cao_file)");
+      return fail(line.number, "load(" + quoted_excerpt(path) + "): includes are only supported when loading a file (load_cao_file)");
     }
     CaoLoadResult included = (*resolver_)(path);
     if (!included.model) {
-      return fail(line.number, "in included file " + echo(path) + ": " + describe(included.error));
+      return fail(line.number, "in included file " + quoted_excerpt(path) + ": " + describe(included.error));
     }
     CaoModel& sub = *included.model;
     if (static_cast<long long>(model_.points.size() + sub.points.size()) > kCaoMaxCount) {

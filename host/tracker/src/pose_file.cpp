@@ -7,29 +7,11 @@
 #include <sstream>
 #include <system_error>
 
+#include "vservo/tracker/text_fields.hpp"
+
 namespace vservo::tracker {
 
 namespace {
-
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-// from_chars: locale-independent, and strict (no trailing characters), plus the '+' that ViSP's
-// iostream reading accepts.
-bool parse_number(std::string_view s, double& value) {
-  if (s.size() > 1 && s.front() == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, value, std::chars_format::general);
-  return ec == std::errc() && ptr == end;
-}
-
-std::string echo(std::string_view s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size() && i < 40; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    out += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
-  }
-  return "'" + out + (s.size() > 40 ? "...'" : "'");
-}
 
 PoseFileResult failure(std::string message) {
   PoseFileResult r;
@@ -58,9 +40,9 @@ PoseFileResult parse_pose_text(std::string_view text) {
       while (i < text.size() && text[i] != '\n' && text[i] != '#' && !is_blank(text[i])) ++i;
       const std::string_view token = text.substr(start, i - start);
       const std::string where = "line " + std::to_string(line) + ": ";
-      if (count == v.size()) return failure(where + "unexpected " + echo(token) + " after the 6 numbers of the pose");
-      if (!parse_number(token, v[count])) return failure(where + "expected a number, got " + echo(token));
-      if (!std::isfinite(v[count])) return failure(where + "the number " + echo(token) + " is not finite");
+      if (count == v.size()) return failure(where + "unexpected " + quoted_excerpt(token) + " after the 6 numbers of the pose");
+      if (!parse_number(token, v[count])) return failure(where + "expected a number, got " + quoted_excerpt(token));
+      if (!std::isfinite(v[count])) return failure(where + "the number " + quoted_excerpt(token) + " is not finite");
       ++count;
     }
   }
