@@ -13,3 +13,4 @@ target_link_libraries(vservo_host PUBLIC vservo::core opencv_core opencv_imgproc
 vservo_warnings(vservo_host)
 
 add_subdirectory(tools)
+add_subdirectory(tracker)

@@ -22,6 +22,7 @@ function(vservo_add_test name source)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(tracker)
 add_subdirectory(bench)
 
 # The tools as a user runs them.

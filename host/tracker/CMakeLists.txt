@@ -1,0 +1,17 @@
+# host/tracker/: the model-based edge tracker of paper §3 (Moving Edges + virtual visual servoing).
+add_library(vservo_tracker STATIC
+  src/edge_tracker.cpp
+  src/model_drawing.cpp
+  src/model_edges.cpp
+  src/moving_edge_masks.cpp
+  src/moving_edges.cpp
+  src/point_line_feature.cpp
+  src/pose_estimator.cpp
+  src/robust_weights.cpp
+  src/tracker_parameters.cpp
+  src/visible_edges.cpp
+)
+add_library(vservo::tracker ALIAS vservo_tracker)
+target_include_directories(vservo_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vservo_tracker PUBLIC vservo::host vservo::common opencv_core opencv_imgproc)
+vservo_warnings(vservo_tracker)

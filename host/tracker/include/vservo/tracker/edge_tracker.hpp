@@ -1,0 +1,97 @@
+// The per-frame loop of the model-based edge tracker (Comport et al. 2006): from the previous pose,
+// find the visible model edges, sample sites along them, search each site's Moving Edge, estimate
+// the pose by robust VVS, grade the frame and, when it fails, report it and start the next frame
+// again from the last good pose.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "vservo/common/se3.hpp"
+#include "vservo/host/camera_intrinsics.hpp"
+#include "vservo/tracker/cao_model.hpp"
+#include "vservo/tracker/model_edges.hpp"
+#include "vservo/tracker/moving_edge_masks.hpp"
+#include "vservo/tracker/pose_estimator.hpp"
+#include "vservo/tracker/tracker_parameters.hpp"
+
+namespace vservo::tracker {
+
+enum class TrackingStatus { ok, lost };
+const char* to_string(TrackingStatus status);
+
+// Thresholds of failure detection: a frame is lost when fewer than `min_sites` edge points were
+// found, when fewer than `min_inlier_ratio` of them are inliers of the robust fit, when the fit's
+// weighted RMS residual exceeds `max_residual_px`, or when the pose is not finite or behind the camera.
+struct FailureCriteria {
+  int min_sites = 12;
+  double min_inlier_ratio = 0.4;
+  double max_residual_px = 2.0;
+};
+
+struct FrameQuality {
+  TrackingStatus status = TrackingStatus::ok;
+  int sites_sampled = 0;  // sites searched
+  int sites = 0;          // sites with a Moving Edge match, used by the pose estimate
+  int inliers = 0;        // of those, weight > 0.5
+  double residual_px = 0.0;
+  int iterations = 0;
+  double moving_edges_ms = 0.0;
+  double pose_ms = 0.0;
+};
+
+// A site of the current frame, for drawing and for the next frame's contrast test.
+struct TrackedSite {
+  int edge = 0;
+  double t = 0.0;  // parameter along the edge, 0 at its first point
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // measured edge point
+  double contrast = 0.0;
+  double weight = 0.0;
+};
+
+class EdgeTracker {
+ public:
+  EdgeTracker(const CaoModel& model, const CameraIntrinsics& camera, const TrackerParameters& parameters);
+
+  void initialise(const Pose<double>& cMo);
+  // gray: 8-bit single channel of the camera's size.
+  FrameQuality track(const cv::Mat& gray);
+
+  const Pose<double>& pose() const { return cMo_; }
+  const std::vector<TrackedSite>& sites() const { return sites_; }
+  const ModelGeometry& geometry() const { return geometry_; }
+  const std::vector<bool>& face_visibility() const { return face_visible_; }
+  const TrackerParameters& parameters() const { return parameters_; }
+  const CameraIntrinsics& camera() const { return camera_; }
+  FailureCriteria& failure_criteria() { return failure_; }
+  PoseEstimatorSettings& estimator_settings() { return estimator_; }
+
+ private:
+  struct Sample {
+    int edge;
+    double t;
+    double previous_contrast;
+    Eigen::Vector2d pixel;
+    Eigen::Vector2d normal;
+  };
+  void sample_sites(std::vector<Sample>& samples) const;
+  double previous_contrast(int edge, double t, double tolerance) const;
+  FrameQuality grade(const PoseEstimate& estimate, int sampled) const;
+
+  ModelGeometry geometry_;
+  CameraIntrinsics camera_;
+  TrackerParameters parameters_;
+  MovingEdgeMasks masks_;
+  FailureCriteria failure_;
+  PoseEstimatorSettings estimator_;
+  Pose<double> cMo_ = Pose<double>::Identity();
+  Pose<double> last_good_ = Pose<double>::Identity();
+  std::vector<bool> face_visible_;
+  std::vector<TrackedSite> sites_;
+  std::vector<std::vector<TrackedSite>> previous_by_edge_;  // sorted by t
+};
+
+}  // namespace vservo::tracker

@@ -1,0 +1,54 @@
+// Pose by robust virtual visual servoing (Comport, Marchand, Pressigout, Chaumette 2006, §3):
+// the camera of the pose cMo is moved virtually until the projected model lines pass through the
+// measured edge points. Each iteration computes the distances e and rows L of every observation
+// at the current pose, Tukey weights W from e (robust_weights), the Gauss–Newton step
+//   v = −λ (W L)⁺ W e = −λ (Lᵀ W² L)⁻¹ Lᵀ W² e
+// (normal equations: 6×6, no heap), and moves the camera by the exponential map,
+// cMo ← exp(v)⁻¹ · cMo. It stops when the step is below `step_tolerance` or after
+// `max_iterations`.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vservo/common/se3.hpp"
+
+namespace vservo::tracker {
+
+// A measured edge point (normalised coordinates) that must lie on the projection of the model
+// line through a_o and b_o (object frame).
+struct LineObservation {
+  Eigen::Vector3d a_o = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b_o = Eigen::Vector3d::UnitX();
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct PoseEstimatorSettings {
+  int max_iterations = 30;
+  double gain = 1.0;              // λ
+  double step_tolerance = 1e-9;   // |v| (metres + radians) below which the loop stops
+  double sigma_floor = 1.0 / 600.0;  // floor of the robust scale, normalised units (~1 pixel)
+};
+
+struct PoseEstimate {
+  Pose<double> cMo = Pose<double>::Identity();
+  int iterations = 0;
+  bool converged = false;
+  bool valid = false;   // false: too few observations or a singular system
+  double sigma = 0.0;   // last robust scale, normalised units
+  double residual_rms = 0.0;  // weighted RMS distance at the final pose, normalised units
+  int inliers = 0;            // observations with weight > 0.5
+  std::vector<double> weights;
+  std::vector<double> residuals;
+};
+
+PoseEstimate estimate_pose(const std::vector<LineObservation>& observations, const Pose<double>& initial,
+                           const PoseEstimatorSettings& settings);
+
+// Distances (the error vector e) of the observations at a pose, for tests and diagnostics.
+void observation_distances(const std::vector<LineObservation>& observations, const Pose<double>& cMo,
+                           std::vector<double>& distances);
+
+}  // namespace vservo::tracker

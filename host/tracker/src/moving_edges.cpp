@@ -1,0 +1,80 @@
+#include "vservo/tracker/moving_edges.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace vservo::tracker {
+namespace {
+
+constexpr int kMaxCandidates = 2 * 100 + 3;  // range ≤ 100 (validate) plus one neighbour each side
+
+struct Candidate {
+  double offset = 0.0;  // (pixel − site) · normal
+  double response = std::numeric_limits<double>::quiet_NaN();
+};
+
+bool passes(double response, const TrackerParameters& p, double previous) {
+  if (!(std::abs(response) >= p.threshold)) return false;
+  if (previous == 0.0) return true;
+  const double ratio = response / previous;
+  return ratio >= 1.0 - p.mu1 && ratio <= 1.0 + p.mu2;
+}
+
+// Vertex of the parabola through (x0, y0), (x1, y1), (x2, y2) — unequal spacings allowed — kept
+// within [x0, x2]; x1 when the three points are not a strict maximum.
+double parabola_peak(double x0, double y0, double x1, double y1, double x2, double y2) {
+  const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
+  if (std::abs(d) < 1e-12) return x1;
+  const double a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
+  const double b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
+  if (!(a < 0.0)) return x1;
+  const double peak = -b / (2.0 * a);
+  const double lo = std::min(x0, x2), hi = std::max(x0, x2);
+  return peak < lo ? lo : (peak > hi ? hi : peak);
+}
+
+}  // namespace
+
+MovingEdgeMatch search_moving_edge(const cv::Mat& gray, const MovingEdgeMasks& masks,
+                                   const TrackerParameters& parameters, const MovingEdgeSite& site) {
+  double sign = 1.0;
+  const int mask = masks.index_of(std::atan2(site.normal.y(), site.normal.x()), sign);
+  const int h = masks.half();
+  const int reach = parameters.range + 1;
+  std::array<Candidate, kMaxCandidates> candidates;
+  for (int s = -reach; s <= reach; ++s) {
+    const Eigen::Vector2d p = site.pixel + s * site.normal;
+    const int u = static_cast<int>(std::lround(p.x()));
+    const int v = static_cast<int>(std::lround(p.y()));
+    Candidate& c = candidates[static_cast<std::size_t>(s + reach)];
+    c.offset = (Eigen::Vector2d(u, v) - site.pixel).dot(site.normal);
+    if (u < h || v < h || u >= gray.cols - h || v >= gray.rows - h) continue;
+    c.response = sign * masks.response(gray, mask, u, v);
+  }
+  MovingEdgeMatch match;
+  int best = -1;
+  for (int s = 1; s < 2 * reach; ++s) {
+    const double r = candidates[static_cast<std::size_t>(s)].response;
+    if (!passes(r, parameters, site.previous_contrast)) continue;
+    if (best < 0 || std::abs(r) > std::abs(candidates[static_cast<std::size_t>(best)].response)) best = s;
+  }
+  if (best < 0) return match;
+  const Candidate& lo = candidates[static_cast<std::size_t>(best - 1)];
+  const Candidate& mid = candidates[static_cast<std::size_t>(best)];
+  const Candidate& hi = candidates[static_cast<std::size_t>(best + 1)];
+  double offset = mid.offset;
+  if (std::isfinite(lo.response) && std::isfinite(hi.response) && std::abs(mid.response) >= std::abs(lo.response) &&
+      std::abs(mid.response) >= std::abs(hi.response)) {
+    offset = parabola_peak(lo.offset, std::abs(lo.response), mid.offset, std::abs(mid.response), hi.offset,
+                           std::abs(hi.response));
+  }
+  match.found = true;
+  match.contrast = mid.response;
+  match.offset = offset;
+  match.pixel = site.pixel + offset * site.normal;
+  return match;
+}
+
+}  // namespace vservo::tracker

@@ -1,0 +1,78 @@
+#include "vservo/tracker/pose_estimator.hpp"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "vservo/tracker/point_line_feature.hpp"
+#include "vservo/tracker/robust_weights.hpp"
+
+namespace vservo::tracker {
+namespace {
+
+constexpr std::size_t kMinimumObservations = 6;
+
+// Distances and rows at cMo; rows of lines through the optical centre are zero (weight zero).
+void linearise(const std::vector<LineObservation>& observations, const Pose<double>& cMo,
+               std::vector<double>& distances, std::vector<InteractionRow>* rows) {
+  distances.resize(observations.size());
+  if (rows != nullptr) rows->resize(observations.size());
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const LineObservation& o = observations[i];
+    const ProjectedLine line = project_line(cMo * o.a_o, cMo * o.b_o);
+    const PointLineDistance d = point_line_distance(line, o.x, o.y);
+    distances[i] = line.valid ? d.distance : 0.0;
+    if (rows != nullptr) (*rows)[i] = line.valid ? d.row : InteractionRow::Zero();
+  }
+}
+
+}  // namespace
+
+void observation_distances(const std::vector<LineObservation>& observations, const Pose<double>& cMo,
+                           std::vector<double>& distances) {
+  linearise(observations, cMo, distances, nullptr);
+}
+
+PoseEstimate estimate_pose(const std::vector<LineObservation>& observations, const Pose<double>& initial,
+                           const PoseEstimatorSettings& settings) {
+  PoseEstimate estimate;
+  estimate.cMo = initial;
+  if (observations.size() < kMinimumObservations) return estimate;
+  std::vector<InteractionRow> rows;
+  std::vector<double> scratch;
+  for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
+    linearise(observations, estimate.cMo, estimate.residuals, &rows);
+    estimate.sigma = tukey_weights(estimate.residuals, settings.sigma_floor, estimate.weights, scratch);
+    Eigen::Matrix<double, 6, 6> h = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const double w2 = estimate.weights[i] * estimate.weights[i];
+      h.noalias() += w2 * rows[i].transpose() * rows[i];
+      g.noalias() += w2 * estimate.residuals[i] * rows[i].transpose();
+    }
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(h);
+    if (solver.info() != Eigen::Success || !solver.isPositive() || h.diagonal().minCoeff() <= 0.0) return estimate;
+    const Twist<double> v = -settings.gain * solver.solve(g);
+    if (!v.allFinite()) return estimate;
+    estimate.cMo = twist_exp(v).inverse() * estimate.cMo;
+    estimate.iterations = iteration + 1;
+    if (v.norm() < settings.step_tolerance) {
+      estimate.converged = true;
+      break;
+    }
+  }
+  linearise(observations, estimate.cMo, estimate.residuals, nullptr);
+  estimate.sigma = tukey_weights(estimate.residuals, settings.sigma_floor, estimate.weights, scratch);
+  double sum_w = 0.0, sum_we2 = 0.0;
+  estimate.inliers = 0;
+  for (std::size_t i = 0; i < estimate.residuals.size(); ++i) {
+    sum_w += estimate.weights[i];
+    sum_we2 += estimate.weights[i] * estimate.residuals[i] * estimate.residuals[i];
+    if (estimate.weights[i] > 0.5) ++estimate.inliers;
+  }
+  estimate.residual_rms = sum_w > 0.0 ? std::sqrt(sum_we2 / sum_w) : 0.0;
+  estimate.valid = true;
+  return estimate;
+}
+
+}  // namespace vservo::tracker
