@@ -1,5 +1,7 @@
-# host/tracker/: the model-based edge tracker of paper §3 (Moving Edges + virtual visual servoing).
+# host/tracker/: the model-based edge tracker (paper §3) and what it starts from: .cao models, pose
+# files, the initial pose from 2D–3D correspondences. One source a line, so parallel additions merge.
 add_library(vservo_tracker STATIC
+  src/cao_model.cpp
   src/edge_tracker.cpp
   src/model_drawing.cpp
   src/model_edges.cpp
@@ -13,5 +15,5 @@ add_library(vservo_tracker STATIC
 )
 add_library(vservo::tracker ALIAS vservo_tracker)
 target_include_directories(vservo_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vservo_tracker PUBLIC vservo::host vservo::common opencv_core opencv_imgproc)
+target_link_libraries(vservo_tracker PUBLIC vservo::common vservo::host Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d)
 vservo_warnings(vservo_tracker)
