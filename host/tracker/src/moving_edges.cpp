@@ -43,9 +43,12 @@ MovingEdgeMatch search_moving_edge(const cv::Mat& gray, const MovingEdgeMasks& m
   const int mask = masks.index_of(std::atan2(site.normal.y(), site.normal.x()), sign);
   const int h = masks.half();
   const int reach = parameters.range + 1;
+  // One pixel per step along the dominant axis of the normal, so that candidates are distinct
+  // pixels (unit steps along a diagonal normal round twice to the same pixel).
+  const Eigen::Vector2d step = site.normal / site.normal.cwiseAbs().maxCoeff();
   std::array<Candidate, kMaxCandidates> candidates;
   for (int s = -reach; s <= reach; ++s) {
-    const Eigen::Vector2d p = site.pixel + s * site.normal;
+    const Eigen::Vector2d p = site.pixel + s * step;
     const int u = static_cast<int>(std::lround(p.x()));
     const int v = static_cast<int>(std::lround(p.y()));
     Candidate& c = candidates[static_cast<std::size_t>(s + reach)];

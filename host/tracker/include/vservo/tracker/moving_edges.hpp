@@ -1,5 +1,5 @@
 // The Moving Edges search at one site (Bouthemy 1989; Comport et al. 2006, §3.1): scan ±range
-// pixels along the normal of the projected model edge, convolve the oriented mask at each
+// one-pixel steps (along the dominant axis) along the normal of the projected model edge, convolve the oriented mask at each
 // candidate pixel, keep the candidate whose normalised contrast passes the threshold and, when the
 // site had a contrast in the previous frame, stays within [1 − μ1, 1 + μ2] of it. Among those the
 // strongest wins (ViSP prefers the contrast closest to the previous one, which moves the match
