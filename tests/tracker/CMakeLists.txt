@@ -5,3 +5,7 @@ vservo_add_test(point_line_feature_test point_line_feature_test.cpp LABEL unit L
 vservo_add_test(edge_tracker_test edge_tracker_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(robust_weights_test robust_weights_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(moving_edges_test moving_edges_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(visible_edges_test visible_edges_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(tracker_parameters_test tracker_parameters_test.cpp LABEL unit LIBS vservo::tracker)
+target_compile_definitions(tracker_parameters_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+vservo_add_test(pose_estimator_test pose_estimator_test.cpp LABEL unit LIBS vservo::tracker)

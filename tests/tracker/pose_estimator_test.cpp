@@ -1,0 +1,85 @@
+// Robust VVS on exact synthetic observations: convergence from a perturbed pose, and the same pose
+// when 30% of the measurements are outliers.
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "rendered_box.hpp"
+#include "vservo/tracker/model_edges.hpp"
+#include "vservo/tracker/pose_estimator.hpp"
+
+using namespace vservo;
+using namespace vservo::tracker;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Points every 2 cm along the 9 visible edges of a box seen from a corner, projected exactly, with
+// Gaussian image noise of `noise_px`.
+std::vector<LineObservation> box_observations(const Pose<double>& cMo, double noise_px, std::mt19937& rng) {
+  const ModelGeometry g = build_model_geometry(test::box_model(0.12, 0.10, 0.08));
+  std::normal_distribution<double> noise(0.0, noise_px / 600.0);
+  std::vector<LineObservation> observations;
+  for (const ModelEdge& e : g.edges) {
+    for (double t = 0.05; t < 1.0; t += 0.05) {
+      const Eigen::Vector3d p = cMo * (e.first + t * (e.second - e.first));
+      observations.push_back({e.first, e.second, p.x() / p.z() + noise(rng), p.y() / p.z() + noise(rng)});
+    }
+  }
+  return observations;
+}
+
+const Pose<double> kTruth = test::make_pose(0.02, -0.01, 0.5, 0.6, 0.5, 0.2);
+
+}  // namespace
+
+TEST_CASE("vvs_converges_to_the_true_pose_from_a_perturbed_one") {
+  std::mt19937 rng(1);
+  const auto observations = box_observations(kTruth, 0.0, rng);
+  const Pose<double> start = test::make_pose(0.01, 0.01, 0.02, 0.03, -0.02, 0.02) * kTruth;
+  const PoseEstimate e = estimate_pose(observations, start, PoseEstimatorSettings{});
+  REQUIRE(e.valid);
+  REQUIRE(e.converged);
+  // Exact data: Gauss–Newton converges quadratically to the exact pose up to round-off.
+  REQUIRE(test::translation_error(e.cMo, kTruth) < 1e-9);
+  REQUIRE(test::rotation_error(e.cMo, kTruth) < 1e-9);
+  REQUIRE(e.inliers == static_cast<int>(observations.size()));
+}
+
+TEST_CASE("vvs_pose_is_unchanged_by_30_percent_outliers") {
+  std::mt19937 rng(2);
+  auto observations = box_observations(kTruth, 0.2, rng);
+  const PoseEstimate clean = estimate_pose(observations, kTruth, PoseEstimatorSettings{});
+  // Move every third-and-a-bit site (30%) 3 to 7 pixels off its edge, as a wrong Moving Edge would.
+  std::uniform_real_distribution<double> offset(3.0 / 600.0, 7.0 / 600.0);
+  std::bernoulli_distribution side(0.5);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < observations.size(); i += 1) {
+    if (i % 10 >= 3) continue;
+    observations[i].x += side(rng) ? offset(rng) : -offset(rng);
+    observations[i].y += side(rng) ? offset(rng) : -offset(rng);
+    ++moved;
+  }
+  REQUIRE(moved * 10 >= observations.size() * 3);
+  const Pose<double> start = test::make_pose(0.003, -0.002, 0.005, 0.01, 0.0, -0.01) * kTruth;
+  PoseEstimatorSettings settings;
+  settings.sigma_floor = 0.5 / 600.0;
+  const PoseEstimate robust = estimate_pose(observations, start, settings);
+  REQUIRE(robust.valid);
+  // The bounds on the sequences (2 mm, 0.5°) hold here against the truth and the clean fit.
+  REQUIRE(test::translation_error(robust.cMo, kTruth) < 0.002);
+  REQUIRE(test::rotation_error(robust.cMo, kTruth) < 0.5 * kPi / 180);
+  REQUIRE(test::translation_error(robust.cMo, clean.cMo) < 0.002);
+  // Least squares without weights would be pulled off: the robust fit must do far better than it.
+  settings.sigma_floor = 1.0;  // c = 4.7 rad: every weight ≈ 1, plain least squares
+  const PoseEstimate plain = estimate_pose(observations, start, settings);
+  REQUIRE(test::translation_error(plain.cMo, kTruth) > 2.0 * test::translation_error(robust.cMo, kTruth));
+}
+
+TEST_CASE("vvs_refuses_too_few_observations") {
+  std::mt19937 rng(3);
+  auto observations = box_observations(kTruth, 0.0, rng);
+  observations.resize(5);
+  REQUIRE_FALSE(estimate_pose(observations, kTruth, PoseEstimatorSettings{}).valid);
+}

@@ -1,0 +1,73 @@
+// The tracker's YAML parameter file: defaults, every key, and the errors.
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "vservo/tracker/tracker_parameters.hpp"
+
+using namespace vservo::tracker;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = std::string(VSERVO_TEST_TMP) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("defaults_are_visps_moving_edge_defaults") {
+  const TrackerParameters p;
+  REQUIRE(p.mask_size == 5);
+  REQUIRE(p.mask_count == 180);
+  REQUIRE(p.range == 4);
+  REQUIRE(p.mu1 == 0.5);
+  REQUIRE(p.mu2 == 0.5);
+  REQUIRE(p.sample_step == 10);
+  REQUIRE_NOTHROW(validate(p));
+}
+
+TEST_CASE("every_key_is_read_and_absent_keys_keep_their_default") {
+  const std::string path = write_file("all_keys.yaml",
+                                      "%YAML:1.0\n---\nmask_size: 7\nmask_count: 90\nrange: 7\nthreshold: 15.5\n"
+                                      "mu1: 0.4\nmu2: 0.6\nsample_step: 4\nangle_appear_deg: 65\n"
+                                      "angle_disappear_deg: 75\nnear_clip: 0.05\nfar_clip: 3\n");
+  const TrackerParameters p = load_tracker_parameters(path);
+  REQUIRE(p.mask_size == 7);
+  REQUIRE(p.mask_count == 90);
+  REQUIRE(p.range == 7);
+  REQUIRE(p.threshold == 15.5);
+  REQUIRE(p.mu1 == 0.4);
+  REQUIRE(p.mu2 == 0.6);
+  REQUIRE(p.sample_step == 4);
+  REQUIRE(p.angle_appear_deg == 65.0);
+  REQUIRE(p.angle_disappear_deg == 75.0);
+  REQUIRE(p.near_clip == 0.05);
+  REQUIRE(p.far_clip == 3.0);
+  const TrackerParameters q = load_tracker_parameters(write_file("some_keys.yaml", "%YAML:1.0\n---\nrange: 9\n"));
+  REQUIRE(q.range == 9);
+  REQUIRE(q.sample_step == TrackerParameters{}.sample_step);
+}
+
+TEST_CASE("unknown_key_is_an_error_naming_it") {
+  const std::string path = write_file("unknown.yaml", "%YAML:1.0\n---\nrange: 7\nsample_stepp: 4\n");
+  REQUIRE_THROWS_WITH(load_tracker_parameters(path), Catch::Contains("unknown key 'sample_stepp'"));
+}
+
+TEST_CASE("invalid_values_are_errors") {
+  REQUIRE_THROWS_AS(load_tracker_parameters(write_file("even.yaml", "%YAML:1.0\n---\nmask_size: 4\n")),
+                    TrackerParameterError);
+  REQUIRE_THROWS_AS(load_tracker_parameters(write_file("text.yaml", "%YAML:1.0\n---\nrange: wide\n")),
+                    TrackerParameterError);
+  REQUIRE_THROWS_AS(load_tracker_parameters(write_file("frac.yaml", "%YAML:1.0\n---\nsample_step: 2.5\n")),
+                    TrackerParameterError);
+  REQUIRE_THROWS_AS(
+      load_tracker_parameters(write_file("angles.yaml", "%YAML:1.0\n---\nangle_appear_deg: 80\nangle_disappear_deg: 70\n")),
+      TrackerParameterError);
+  REQUIRE_THROWS_AS(load_tracker_parameters(write_file("clip.yaml", "%YAML:1.0\n---\nnear_clip: 2\nfar_clip: 1\n")),
+                    TrackerParameterError);
+  REQUIRE_THROWS_AS(load_tracker_parameters(std::string(VSERVO_TEST_TMP) + "/missing.yaml"), TrackerParameterError);
+}
