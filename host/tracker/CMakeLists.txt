@@ -17,3 +17,7 @@ add_library(vservo::tracker ALIAS vservo_tracker)
 target_include_directories(vservo_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vservo_tracker PUBLIC vservo::common vservo::host Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d)
 vservo_warnings(vservo_tracker)
+
+add_executable(vs-track tools/vs_track.cpp)
+target_link_libraries(vs-track PRIVATE vservo::tracker opencv_imgcodecs opencv_highgui opencv_videoio)
+vservo_warnings(vs-track)

@@ -1,0 +1,218 @@
+// vs-track: the model-based edge tracker over an image sequence, offline. See --help and
+// docs/tracker.md.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/highgui.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "vservo/host/camera_intrinsics.hpp"
+#include "vservo/tracker/cao_model.hpp"
+#include "vservo/tracker/edge_tracker.hpp"
+#include "vservo/tracker/model_drawing.hpp"
+#include "vservo/tracker/tracker_parameters.hpp"
+
+namespace {
+
+using namespace vservo;
+using namespace vservo::tracker;
+
+constexpr const char* kHelp = R"(usage: vs-track --model M.cao --camera CAMERA.yaml --images PATTERN --init-pose P.pos
+                [--config PARAMS.yaml] [--out POSES.csv] [--display] [--video OUT.mp4]
+
+Tracks a known object in an image sequence with Moving Edges and robust virtual visual servoing.
+  --model M.cao        the object's model, ViSP .cao V1 format, metres
+  --camera CAMERA.yaml OpenCV calibration file (camera_matrix, image_width, image_height); the
+                       images must be undistorted
+  --images PATTERN     printf pattern of the frames, e.g. seq/image%04d.png, read from index 0
+                       (or 1 when 0 is missing) until the first missing index
+  --init-pose P.pos    the object's pose in the camera frame at the first frame:
+                       tx ty tz θux θuy θuz (metres, radians)
+  --config PARAMS.yaml tracker parameters (keys in docs/tracker.md; unknown keys are errors)
+  --out POSES.csv      one row per frame: frame,tx,ty,tz,tux,tuy,tuz,time_ms,sites,inliers,status
+  --display            show each frame with the tracked model (needs a DISPLAY)
+  --video OUT.mp4      write the frames with the tracked model drawn in green
+Prints a summary line: frames, lost frames, median and 90th-percentile tracking time.
+)";
+
+struct UsageError {
+  std::string message;
+};
+struct DataError {
+  std::string message;
+};
+
+struct Options {
+  std::string model, camera, images, init_pose, config, out, video;
+  bool display = false;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  const auto value = [&](int& i) -> std::string {
+    if (i + 1 >= argc) throw UsageError{std::string(argv[i]) + " needs a value"};
+    return argv[++i];
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      std::exit(0);
+    } else if (a == "--model") o.model = value(i);
+    else if (a == "--camera") o.camera = value(i);
+    else if (a == "--images") o.images = value(i);
+    else if (a == "--init-pose") o.init_pose = value(i);
+    else if (a == "--config") o.config = value(i);
+    else if (a == "--out") o.out = value(i);
+    else if (a == "--video") o.video = value(i);
+    else if (a == "--display") o.display = true;
+    else throw UsageError{"unknown option " + a};
+  }
+  if (o.model.empty() || o.camera.empty() || o.images.empty() || o.init_pose.empty()) {
+    throw UsageError{"--model, --camera, --images and --init-pose are required"};
+  }
+  return o;
+}
+
+// .pos: six numbers tx ty tz θux θuy θuz, blank-separated, nothing else but `#` comments.
+Pose<double> read_pose_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DataError{path + ": cannot open the pose file"};
+  std::string text, line;
+  while (std::getline(in, line)) text += line.substr(0, line.find('#')) + ' ';
+  std::istringstream numbers(text);
+  double v[6];
+  for (double& x : v) {
+    if (!(numbers >> x) || !std::isfinite(x)) throw DataError{path + ": expected six numbers tx ty tz tux tuy tuz"};
+  }
+  std::string extra;
+  if (numbers >> extra) throw DataError{path + ": more than six numbers"};
+  Pose<double> cMo = Pose<double>::Identity();
+  cMo.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  cMo.linear() = rotation_exp(Eigen::Vector3d(v[3], v[4], v[5]));
+  return cMo;
+}
+
+std::string frame_path(const std::string& pattern, int index) {
+  std::vector<char> buffer(pattern.size() + 64);
+  const int n = std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), index);
+  if (n < 0 || static_cast<std::size_t>(n) >= buffer.size()) throw UsageError{"bad --images pattern " + pattern};
+  return buffer.data();
+}
+
+int first_index(const std::string& pattern) {
+  for (int i : {0, 1}) {
+    std::ifstream probe(frame_path(pattern, i));
+    if (probe) return i;
+  }
+  throw DataError{"no image at " + frame_path(pattern, 0) + " or " + frame_path(pattern, 1)};
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)))];
+}
+
+struct Outputs {
+  std::ofstream csv;
+  cv::VideoWriter video;
+  bool display = false;
+};
+
+void open_outputs(const Options& o, const CameraIntrinsics& camera, Outputs& out) {
+  if (!o.out.empty()) {
+    out.csv.open(o.out);
+    if (!out.csv) throw DataError{o.out + ": cannot write"};
+    out.csv << "frame,tx,ty,tz,tux,tuy,tuz,time_ms,sites,inliers,status\n";
+  }
+  if (!o.video.empty()) {
+    out.video.open(o.video, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 25.0, cv::Size(camera.width, camera.height));
+    if (!out.video.isOpened()) throw DataError{o.video + ": cannot open the video writer"};
+  }
+  if (o.display) {
+    const char* display = std::getenv("DISPLAY");
+    out.display = display != nullptr && *display != '\0';
+    if (!out.display) std::fprintf(stderr, "vs-track: --display ignored: no DISPLAY (use --video to see the result)\n");
+  }
+}
+
+void write_row(std::ofstream& csv, int frame, const Pose<double>& cMo, double ms, const FrameQuality& q) {
+  const Eigen::Vector3d t = cMo.translation();
+  const Eigen::Vector3d r = theta_u(Eigen::Matrix3d(cMo.linear()));
+  char row[256];
+  std::snprintf(row, sizeof row, "%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.4f,%d,%d,%s\n", frame, t.x(), t.y(), t.z(), r.x(),
+                r.y(), r.z(), ms, q.sites, q.inliers, to_string(q.status));
+  csv << row;
+}
+
+void show(Outputs& out, const cv::Mat& gray, const EdgeTracker& tracker) {
+  if (!out.video.isOpened() && !out.display) return;
+  cv::Mat colour;
+  cv::cvtColor(gray, colour, cv::COLOR_GRAY2BGR);
+  draw_model(colour, tracker, cv::Scalar(0, 255, 0), false);
+  if (out.video.isOpened()) out.video.write(colour);
+  if (out.display) {
+    cv::imshow("vs-track", colour);
+    cv::waitKey(1);
+  }
+}
+
+int run(const Options& o) {
+  const CaoLoadResult loaded = load_cao_file(o.model);
+  if (!loaded.model) throw DataError{o.model + ": " + describe(loaded.error)};
+  const CameraIntrinsics camera = load_camera_intrinsics(o.camera);
+  const TrackerParameters parameters = o.config.empty() ? TrackerParameters{} : load_tracker_parameters(o.config);
+  EdgeTracker tracker(*loaded.model, camera, parameters);
+  tracker.initialise(read_pose_file(o.init_pose));
+  Outputs out;
+  open_outputs(o, camera, out);
+  std::vector<double> times;
+  int lost = 0;
+  for (int index = first_index(o.images);; ++index) {
+    const std::string path = frame_path(o.images, index);
+    if (!std::ifstream(path)) break;
+    const cv::Mat gray = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    if (gray.empty()) throw DataError{path + ": cannot read the image"};
+    if (gray.cols != camera.width || gray.rows != camera.height) throw DataError{path + ": not the camera's size"};
+    const auto start = std::chrono::steady_clock::now();
+    const FrameQuality q = tracker.track(gray);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    times.push_back(ms);
+    if (q.status != TrackingStatus::ok) ++lost;
+    if (out.csv.is_open()) write_row(out.csv, index, tracker.pose(), ms, q);
+    show(out, gray, tracker);
+  }
+  std::printf("vs-track: %zu frames, %d lost, median %.3f ms, p90 %.3f ms per frame\n", times.size(), lost,
+              percentile(times, 0.5), percentile(times, 0.9));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // vs-track reports its own errors, one line each; OpenCV's log would add a second.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  try {
+    return run(parse(argc, argv));
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "vs-track: %s (see --help)\n", e.message.c_str());
+    return 2;
+  } catch (const DataError& e) {
+    std::fprintf(stderr, "vs-track: %s\n", e.message.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vs-track: %s\n", e.what());
+  }
+  return 1;
+}
