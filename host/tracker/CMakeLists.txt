@@ -12,6 +12,9 @@ add_library(vservo_tracker STATIC
   src/robust_weights.cpp
   src/tracker_parameters.cpp
   src/visible_edges.cpp
+  src/correspondence_file.cpp
+  src/pose_file.cpp
+  src/pose_from_points.cpp
 )
 add_library(vservo::tracker ALIAS vservo_tracker)
 target_include_directories(vservo_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

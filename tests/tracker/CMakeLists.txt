@@ -9,3 +9,6 @@ vservo_add_test(visible_edges_test visible_edges_test.cpp LABEL unit LIBS vservo
 vservo_add_test(tracker_parameters_test tracker_parameters_test.cpp LABEL unit LIBS vservo::tracker)
 target_compile_definitions(tracker_parameters_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 vservo_add_test(pose_estimator_test pose_estimator_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(pose_file_test pose_file_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(correspondence_file_test correspondence_file_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(pose_from_points_test pose_from_points_test.cpp LABEL unit LIBS vservo::tracker)

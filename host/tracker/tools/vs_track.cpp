@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +20,7 @@
 #include "vservo/tracker/cao_model.hpp"
 #include "vservo/tracker/edge_tracker.hpp"
 #include "vservo/tracker/model_drawing.hpp"
+#include "vservo/tracker/pose_file.hpp"
 #include "vservo/tracker/tracker_parameters.hpp"
 
 namespace {
@@ -85,23 +85,10 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// .pos: six numbers tx ty tz θux θuy θuz, blank-separated, nothing else but `#` comments.
 Pose<double> read_pose_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw DataError{path + ": cannot open the pose file"};
-  std::string text, line;
-  while (std::getline(in, line)) text += line.substr(0, line.find('#')) + ' ';
-  std::istringstream numbers(text);
-  double v[6];
-  for (double& x : v) {
-    if (!(numbers >> x) || !std::isfinite(x)) throw DataError{path + ": expected six numbers tx ty tz tux tuy tuz"};
-  }
-  std::string extra;
-  if (numbers >> extra) throw DataError{path + ": more than six numbers"};
-  Pose<double> cMo = Pose<double>::Identity();
-  cMo.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  cMo.linear() = rotation_exp(Eigen::Vector3d(v[3], v[4], v[5]));
-  return cMo;
+  const PoseFileResult result = load_pose_file(path);
+  if (!result.pose) throw DataError{result.error};
+  return *result.pose;
 }
 
 std::string frame_path(const std::string& pattern, int index) {
