@@ -12,3 +12,10 @@ vservo_add_test(pose_estimator_test pose_estimator_test.cpp LABEL unit LIBS vser
 vservo_add_test(pose_file_test pose_file_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(correspondence_file_test correspondence_file_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(pose_from_points_test pose_from_points_test.cpp LABEL unit LIBS vservo::tracker)
+
+# vs-track as a user runs it, on a rendered box sequence written by a test helper.
+add_executable(write_box_sequence write_box_sequence.cpp)
+target_link_libraries(write_box_sequence PRIVATE vservo::tracker vservo_test_support opencv_imgcodecs)
+vservo_warnings(write_box_sequence)
+add_test(NAME vs_track_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vs_track_cli_test.py ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(vs_track_cli PROPERTIES LABELS tools)
