@@ -38,7 +38,9 @@ TEST_CASE("vvs_converges_to_the_true_pose_from_a_perturbed_one") {
   std::mt19937 rng(1);
   const auto observations = box_observations(kTruth, 0.0, rng);
   const Pose<double> start = test::make_pose(0.01, 0.01, 0.02, 0.03, -0.02, 0.02) * kTruth;
-  const PoseEstimate e = estimate_pose(observations, start, PoseEstimatorSettings{});
+  PoseEstimatorSettings settings;
+  settings.prior_translation = settings.prior_rotation = 0.0;  // plain Gauss–Newton: exact optimum
+  const PoseEstimate e = estimate_pose(observations, start, settings);
   REQUIRE(e.valid);
   REQUIRE(e.converged);
   // Exact data: Gauss–Newton converges quadratically to the exact pose up to round-off.
@@ -82,4 +84,39 @@ TEST_CASE("vvs_refuses_too_few_observations") {
   auto observations = box_observations(kTruth, 0.0, rng);
   observations.resize(5);
   REQUIRE_FALSE(estimate_pose(observations, kTruth, PoseEstimatorSettings{}).valid);
+}
+
+TEST_CASE("motion_prior_makes_an_underdetermined_fit_well_posed") {
+  std::mt19937 rng(4);
+  const auto all = box_observations(kTruth, 0.0, rng);
+  // Only the points of two edges: four constraints for six unknowns.
+  const ModelGeometry g = build_model_geometry(test::box_model(0.12, 0.10, 0.08));
+  std::vector<LineObservation> two_edges;
+  for (const LineObservation& o : all) {
+    if (o.a_o == g.edges[0].first && o.b_o == g.edges[0].second) two_edges.push_back(o);
+    if (o.a_o == g.edges[1].first && o.b_o == g.edges[1].second) two_edges.push_back(o);
+  }
+  REQUIRE(two_edges.size() >= 20);
+  const Pose<double> start = test::make_pose(0.002, -0.001, 0.003, 0.01, 0.0, -0.01) * kTruth;
+  const PoseEstimate with = estimate_pose(two_edges, start, PoseEstimatorSettings{});
+  REQUIRE(with.valid);
+  // The two lines are fitted: the prior, 1e-3 of the data weight, leaves distances of 2e-6
+  // (0.001 px) measured, bounded by 1e-5 (0.006 px)...
+  for (double r : with.residuals) REQUIRE(std::abs(r) < 1e-5);
+  // ... and the unseen directions stay where they started: the pose moves no further from the
+  // start than the truth is (a minimum-norm step, not a drift along the null space).
+  const double start_to_truth = test::translation_error(start, kTruth);
+  REQUIRE(test::translation_error(with.cMo, start) <= start_to_truth);
+}
+
+TEST_CASE("motion_prior_does_not_bias_a_well_seen_pose") {
+  std::mt19937 rng(6);
+  const auto observations = box_observations(kTruth, 0.0, rng);
+  const Pose<double> start = test::make_pose(0.005, 0.005, 0.01, 0.02, -0.01, 0.01) * kTruth;
+  const PoseEstimate e = estimate_pose(observations, start, PoseEstimatorSettings{});
+  REQUIRE(e.valid);
+  // The default prior (5 cm, 15°) weighs (σ/σ_prior)² ≈ 1e-3 against Σ w² LᵀL ≈ 1e2–1e3 per
+  // axis: its pull on a start 1 cm and 1° away is a few micrometres (1.3 µm measured) and 1e-5 rad.
+  REQUIRE(test::translation_error(e.cMo, kTruth) < 1e-5);
+  REQUIRE(test::rotation_error(e.cMo, kTruth) < 1e-4);
 }

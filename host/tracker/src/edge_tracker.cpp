@@ -22,6 +22,8 @@ Eigen::Vector2d project(const CameraIntrinsics& camera, const Eigen::Vector3d& p
 
 // Sites keep away from the ends of a visible segment, where the masks see the neighbouring edges.
 constexpr double kEndMarginPx = 4.0;
+// Frames a contrast is remembered without an inlier match (a third of a second at 30 Hz).
+constexpr int kContrastMemoryFrames = 10;
 
 }  // namespace
 
@@ -32,28 +34,48 @@ EdgeTracker::EdgeTracker(const CaoModel& model, const CameraIntrinsics& camera, 
       masks_(parameters.mask_size, parameters.mask_count) {
   validate(parameters_);
   estimator_.sigma_floor = 0.5 / camera.px;  // half a pixel: the ME's sub-pixel noise is below it
-  previous_by_edge_.resize(geometry_.edges.size());
+  memory_by_edge_.resize(geometry_.edges.size());
 }
 
 void EdgeTracker::initialise(const Pose<double>& cMo) {
   cMo_ = cMo;
   last_good_ = cMo;
   face_visible_.assign(geometry_.faces.size(), false);
-  for (auto& sites : previous_by_edge_) sites.clear();
+  for (auto& memory : memory_by_edge_) memory.clear();
   sites_.clear();
 }
 
-double EdgeTracker::previous_contrast(int edge, double t, double tolerance) const {
-  const auto& previous = previous_by_edge_[static_cast<std::size_t>(edge)];
-  const auto it = std::lower_bound(previous.begin(), previous.end(), t,
-                                   [](const TrackedSite& s, double value) { return s.t < value; });
-  double best = 0.0, best_distance = tolerance;
-  if (it != previous.end() && std::abs(it->t - t) <= best_distance) {
-    best = it->contrast;
+EdgeTracker::ContrastMemory EdgeTracker::remembered_contrast(int edge, double t, double tolerance) const {
+  const auto& memory = memory_by_edge_[static_cast<std::size_t>(edge)];
+  const auto it = std::lower_bound(memory.begin(), memory.end(), t,
+                                   [](const ContrastMemory& m, double value) { return m.t < value; });
+  ContrastMemory best{t, 0.0, 0};
+  double best_distance = tolerance;
+  if (it != memory.end() && std::abs(it->t - t) <= best_distance) {
+    best = *it;
     best_distance = std::abs(it->t - t);
   }
-  if (it != previous.begin() && std::abs(std::prev(it)->t - t) <= best_distance) best = std::prev(it)->contrast;
+  if (it != memory.begin() && std::abs(std::prev(it)->t - t) <= best_distance) best = *std::prev(it);
   return best;
+}
+
+// Inlier matches renew their point's contrast; the other sampled points keep theirs a while.
+void EdgeTracker::remember_contrasts(const std::vector<Sample>& samples, const std::vector<int>& match_of_sample,
+                                     const PoseEstimate& estimate, bool ok) {
+  for (auto& memory : memory_by_edge_) memory.clear();
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Sample& sample = samples[i];
+    auto& memory = memory_by_edge_[static_cast<std::size_t>(sample.edge)];
+    const int match = match_of_sample[i];
+    if (ok && match >= 0 && estimate.weights[static_cast<std::size_t>(match)] > 0.5) {
+      memory.push_back({sample.t, sites_[static_cast<std::size_t>(match)].contrast, 0});  // sites_ of this frame
+    } else if (sample.memory.contrast != 0.0 && sample.memory.age < kContrastMemoryFrames) {
+      memory.push_back({sample.t, sample.memory.contrast, sample.memory.age + 1});
+    }
+  }
+  for (auto& memory : memory_by_edge_) {
+    std::sort(memory.begin(), memory.end(), [](const ContrastMemory& l, const ContrastMemory& r) { return l.t < r.t; });
+  }
 }
 
 // Sites every sample_step pixels along the visible part of each visible edge, at the current
@@ -81,7 +103,7 @@ void EdgeTracker::sample_sites(std::vector<Sample>& samples) const {
       const Eigen::Vector3d point = pa + u * (pb - pa);
       if (point_is_hidden(faces, edge, point)) continue;
       const double t = segment.t0 + u * (segment.t1 - segment.t0);
-      samples.push_back({segment.edge, t, previous_contrast(segment.edge, t, tolerance_t), ia + s * direction, normal});
+      samples.push_back({segment.edge, t, remembered_contrast(segment.edge, t, tolerance_t), ia + s * direction, normal});
     }
   }
 }
@@ -100,44 +122,47 @@ FrameQuality EdgeTracker::grade(const PoseEstimate& estimate, int sampled) const
   return q;
 }
 
-FrameQuality EdgeTracker::track(const cv::Mat& gray) {
+EdgeTracker::Pass EdgeTracker::run_pass(const cv::Mat& gray) const {
+  Pass pass;
   const auto start = Clock::now();
-  update_face_visibility(geometry_, cMo_, parameters_, face_visible_);
-  std::vector<Sample> samples;
-  sample_sites(samples);
+  sample_sites(pass.samples);
   std::vector<LineObservation> observations;
-  std::vector<TrackedSite> found;
-  observations.reserve(samples.size());
-  for (const Sample& sample : samples) {
+  pass.match_of_sample.assign(pass.samples.size(), -1);
+  observations.reserve(pass.samples.size());
+  for (std::size_t i = 0; i < pass.samples.size(); ++i) {
+    const Sample& sample = pass.samples[i];
     const MovingEdgeMatch match =
-        search_moving_edge(gray, masks_, parameters_, {sample.pixel, sample.normal, sample.previous_contrast});
+        search_moving_edge(gray, masks_, parameters_, {sample.pixel, sample.normal, sample.memory.contrast});
     if (!match.found) continue;
     const ModelEdge& edge = geometry_.edges[static_cast<std::size_t>(sample.edge)];
     observations.push_back({edge.first, edge.second, camera_.normalised_x(match.pixel.x()),
                             camera_.normalised_y(match.pixel.y())});
-    found.push_back({sample.edge, sample.t, match.pixel, match.contrast, 0.0});
+    pass.match_of_sample[i] = static_cast<int>(pass.sites.size());
+    pass.sites.push_back({sample.edge, sample.t, match.pixel, match.contrast, 0.0});
   }
-  const double me_ms = milliseconds_since(start);
+  pass.moving_edges_ms = milliseconds_since(start);
   const auto pose_start = Clock::now();
-  const PoseEstimate estimate = estimate_pose(observations, cMo_, estimator_);
-  FrameQuality quality = grade(estimate, static_cast<int>(samples.size()));
-  quality.moving_edges_ms = me_ms;
-  quality.pose_ms = milliseconds_since(pose_start);
-  for (auto& sites : previous_by_edge_) sites.clear();
-  if (quality.status == TrackingStatus::ok) {
-    cMo_ = estimate.cMo;
+  pass.estimate = estimate_pose(observations, cMo_, estimator_);
+  pass.pose_ms = milliseconds_since(pose_start);
+  return pass;
+}
+
+FrameQuality EdgeTracker::track(const cv::Mat& gray) {
+  update_face_visibility(geometry_, cMo_, parameters_, face_visible_);
+  Pass pass = run_pass(gray);
+  FrameQuality quality = grade(pass.estimate, static_cast<int>(pass.samples.size()));
+  quality.moving_edges_ms = pass.moving_edges_ms;
+  quality.pose_ms = pass.pose_ms;
+  const bool ok = quality.status == TrackingStatus::ok;
+  if (ok) {
+    for (std::size_t i = 0; i < pass.sites.size(); ++i) pass.sites[i].weight = pass.estimate.weights[i];
+    cMo_ = pass.estimate.cMo;
     last_good_ = cMo_;
-    for (std::size_t i = 0; i < found.size(); ++i) {
-      found[i].weight = estimate.weights[i];
-      if (found[i].weight > 0.5) previous_by_edge_[static_cast<std::size_t>(found[i].edge)].push_back(found[i]);
-    }
-    for (auto& sites : previous_by_edge_) {
-      std::sort(sites.begin(), sites.end(), [](const TrackedSite& l, const TrackedSite& r) { return l.t < r.t; });
-    }
   } else {
-    cMo_ = last_good_;  // re-initialise: next frame starts from the last good pose, fresh contrasts
+    cMo_ = last_good_;  // re-initialise: the next frame starts again from the last good pose
   }
-  sites_ = std::move(found);
+  sites_ = std::move(pass.sites);
+  remember_contrasts(pass.samples, pass.match_of_sample, pass.estimate, ok);
   return quality;
 }
 

@@ -35,6 +35,15 @@ double parabola_peak(double x0, double y0, double x1, double y1, double x2, doub
   return peak < lo ? lo : (peak > hi ? hi : peak);
 }
 
+// A local maximum of |response| along the scan (a missing neighbour counts as zero).
+bool is_peak(const std::array<Candidate, kMaxCandidates>& c, int s) {
+  const auto magnitude = [&](int k) {
+    const double r = c[static_cast<std::size_t>(k)].response;
+    return std::isfinite(r) ? std::abs(r) : 0.0;
+  };
+  return magnitude(s) >= magnitude(s - 1) && magnitude(s) >= magnitude(s + 1);
+}
+
 }  // namespace
 
 MovingEdgeMatch search_moving_edge(const cv::Mat& gray, const MovingEdgeMasks& masks,
@@ -58,10 +67,16 @@ MovingEdgeMatch search_moving_edge(const cv::Mat& gray, const MovingEdgeMasks& m
   }
   MovingEdgeMatch match;
   int best = -1;
+  double best_score = 0.0;
   for (int s = 1; s < 2 * reach; ++s) {
     const double r = candidates[static_cast<std::size_t>(s)].response;
-    if (!passes(r, parameters, site.previous_contrast)) continue;
-    if (best < 0 || std::abs(r) > std::abs(candidates[static_cast<std::size_t>(best)].response)) best = s;
+    if (!passes(r, parameters, site.previous_contrast) || !is_peak(candidates, s)) continue;
+    // With a previous contrast the peak most like it wins, else the strongest.
+    const double score = site.previous_contrast != 0.0 ? -std::abs(1.0 - r / site.previous_contrast) : std::abs(r);
+    if (best < 0 || score > best_score) {
+      best = s;
+      best_score = score;
+    }
   }
   if (best < 0) return match;
   const Candidate& lo = candidates[static_cast<std::size_t>(best - 1)];

@@ -26,6 +26,19 @@ void linearise(const std::vector<LineObservation>& observations, const Pose<doub
   }
 }
 
+// Prior ½ Σ_k (ξ_k / σ_k)² σ² on the twist ξ travelled from the initial pose, in the units of the
+// data term ½ Σ w² e²: Hessian (σ/σ_k)² on the diagonal, gradient (σ/σ_k)² ξ_k.
+void add_motion_prior(const PoseEstimatorSettings& settings, double sigma, const Twist<double>& travelled,
+                      Eigen::Matrix<double, 6, 6>& h, Eigen::Matrix<double, 6, 1>& g) {
+  for (int k = 0; k < 6; ++k) {
+    const double prior = k < 3 ? settings.prior_translation : settings.prior_rotation;
+    if (prior <= 0.0) continue;
+    const double information = (sigma / prior) * (sigma / prior);
+    h(k, k) += information;
+    g[k] += information * travelled[k];
+  }
+}
+
 }  // namespace
 
 void observation_distances(const std::vector<LineObservation>& observations, const Pose<double>& cMo,
@@ -40,6 +53,7 @@ PoseEstimate estimate_pose(const std::vector<LineObservation>& observations, con
   if (observations.size() < kMinimumObservations) return estimate;
   std::vector<InteractionRow> rows;
   std::vector<double> scratch;
+  Twist<double> travelled = Twist<double>::Zero();  // Σ v: first-order twist from `initial`
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
     linearise(observations, estimate.cMo, estimate.residuals, &rows);
     estimate.sigma = tukey_weights(estimate.residuals, settings.sigma_floor, estimate.weights, scratch);
@@ -50,11 +64,13 @@ PoseEstimate estimate_pose(const std::vector<LineObservation>& observations, con
       h.noalias() += w2 * rows[i].transpose() * rows[i];
       g.noalias() += w2 * estimate.residuals[i] * rows[i].transpose();
     }
+    add_motion_prior(settings, estimate.sigma, travelled, h, g);
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(h);
-    if (solver.info() != Eigen::Success || !solver.isPositive() || h.diagonal().minCoeff() <= 0.0) return estimate;
+    if (solver.info() != Eigen::Success || h.diagonal().minCoeff() <= 0.0) return estimate;
     const Twist<double> v = -settings.gain * solver.solve(g);
     if (!v.allFinite()) return estimate;
     estimate.cMo = twist_exp(v).inverse() * estimate.cMo;
+    travelled += v;
     estimate.iterations = iteration + 1;
     if (v.norm() < settings.step_tolerance) {
       estimate.converged = true;

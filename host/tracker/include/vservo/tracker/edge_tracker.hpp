@@ -70,15 +70,35 @@ class EdgeTracker {
   PoseEstimatorSettings& estimator_settings() { return estimator_; }
 
  private:
+  // The contrast last measured at a point of an edge, kept for up to kContrastMemoryFrames frames
+  // while the point finds no inlier match, so that a weak edge whose match failed is not taken over
+  // by a strong neighbour (a silhouette, an occluder's border) as soon as it has no history.
+  struct ContrastMemory {
+    double t;
+    double contrast;
+    int age;
+  };
   struct Sample {
     int edge;
     double t;
-    double previous_contrast;
+    ContrastMemory memory;  // contrast 0 when none
     Eigen::Vector2d pixel;
     Eigen::Vector2d normal;
   };
+  // One search from the pose cMo_: sites, their Moving Edges, the robust pose.
+  struct Pass {
+    std::vector<Sample> samples;
+    std::vector<int> match_of_sample;  // index in `sites`, −1 when no edge was found
+    std::vector<TrackedSite> sites;
+    PoseEstimate estimate;
+    double moving_edges_ms = 0.0;
+    double pose_ms = 0.0;
+  };
+  Pass run_pass(const cv::Mat& gray) const;
   void sample_sites(std::vector<Sample>& samples) const;
-  double previous_contrast(int edge, double t, double tolerance) const;
+  ContrastMemory remembered_contrast(int edge, double t, double tolerance) const;
+  void remember_contrasts(const std::vector<Sample>& samples, const std::vector<int>& match_of_sample,
+                          const PoseEstimate& estimate, bool ok);
   FrameQuality grade(const PoseEstimate& estimate, int sampled) const;
 
   ModelGeometry geometry_;
@@ -91,7 +111,7 @@ class EdgeTracker {
   Pose<double> last_good_ = Pose<double>::Identity();
   std::vector<bool> face_visible_;
   std::vector<TrackedSite> sites_;
-  std::vector<std::vector<TrackedSite>> previous_by_edge_;  // sorted by t
+  std::vector<std::vector<ContrastMemory>> memory_by_edge_;  // per edge, sorted by t
 };
 
 }  // namespace vservo::tracker

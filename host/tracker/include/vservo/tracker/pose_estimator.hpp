@@ -30,6 +30,13 @@ struct PoseEstimatorSettings {
   double gain = 1.0;              // λ
   double step_tolerance = 1e-9;   // |v| (metres + radians) below which the loop stops
   double sigma_floor = 1.0 / 600.0;  // floor of the robust scale, normalised units (~1 pixel)
+  // Motion prior (0 disables; the defaults are weak): the pose is expected within about this much of `initial` — a
+  // Gaussian prior on the twist from the initial pose, of standard deviations prior_translation
+  // (metres) and prior_rotation (radians), against measurements of standard deviation `sigma`.
+  // It adds (σ/σ_prior)² to the diagonal of LᵀW²L, which decides only the directions the edges do
+  // not see (a face seen through a gap: three lines of a plane) and leaves the others to the data.
+  double prior_translation = 0.05;               // 5 cm
+  double prior_rotation = 15.0 * 3.14159265358979323846 / 180.0;  // 15°
 };
 
 struct PoseEstimate {

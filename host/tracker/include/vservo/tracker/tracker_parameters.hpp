@@ -16,8 +16,8 @@ struct TrackerParameters {
   double mu1 = 0.5;         // contrast may fall to (1 − μ1) of the previous frame's
   double mu2 = 0.5;         // contrast may rise to (1 + μ2) of the previous frame's
   int sample_step = 10;     // pixels between two sites along a projected edge
-  double angle_appear_deg = 89.0;     // a hidden face appears when its view angle drops below this
-  double angle_disappear_deg = 89.0;  // a visible face disappears when its view angle exceeds this
+  double angle_appear_deg = 90.0;     // a hidden face appears when its view angle drops below this
+  double angle_disappear_deg = 90.0;  // a visible face disappears when its view angle exceeds this
   double near_clip = 0.001;  // metres, in front of the camera
   double far_clip = 100.0;   // metres
 };
