@@ -14,9 +14,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Step edge through `point` with unit normal angle φ: `dark` on the −normal side, `bright` on the
-// +normal side, each pixel the exact area fraction (16×16 supersampled).
+// +normal side, each pixel its area fraction (16×16 supersampled), on a 48×48 image centred on (24, 24).
 cv::Mat step_image(double px, double py, double phi, double dark, double bright) {
-  cv::Mat image(120, 160, CV_8UC1);
+  cv::Mat image(48, 48, CV_8UC1);
   const double c = std::cos(phi), s = std::sin(phi);
   for (int v = 0; v < image.rows; ++v) {
     for (int u = 0; u < image.cols; ++u) {
@@ -44,7 +44,7 @@ TEST_CASE("moving_edge_finds_a_step_edge_to_a_tenth_of_a_pixel") {
   for (double phi = 0.0; phi < 2 * kPi; phi += 0.1) {
     for (double shift = -5.0; shift <= 5.0; shift += 0.35) {
       const Eigen::Vector2d normal(std::cos(phi), std::sin(phi));
-      const Eigen::Vector2d site(80.0, 60.0);
+      const Eigen::Vector2d site(24.0, 24.0);
       const Eigen::Vector2d edge = site + shift * normal;
       const cv::Mat image = step_image(edge.x(), edge.y(), phi, 60, 180);
       const MovingEdgeMatch m = search_moving_edge(image, masks, p, {site, normal, 0.0});
@@ -67,8 +67,8 @@ TEST_CASE("moving_edge_rejects_a_contrast_outside_mu_bounds_and_below_threshold"
   const MovingEdgeMasks masks(5, 180);
   TrackerParameters p;
   p.range = 5;
-  const Eigen::Vector2d site(80.0, 60.0), normal(1.0, 0.0);
-  const cv::Mat image = step_image(81.0, 60.0, 0.0, 100, 160);  // contrast about +60
+  const Eigen::Vector2d site(24.0, 24.0), normal(1.0, 0.0);
+  const cv::Mat image = step_image(25.0, 24.0, 0.0, 100, 160);  // contrast about +60
   REQUIRE(search_moving_edge(image, masks, p, {site, normal, 0.0}).found);
   REQUIRE(search_moving_edge(image, masks, p, {site, normal, 55.0}).found);     // ratio 1.1
   REQUIRE_FALSE(search_moving_edge(image, masks, p, {site, normal, -60.0}).found);  // opposite polarity
@@ -83,8 +83,8 @@ TEST_CASE("moving_edge_outside_the_range_is_not_found") {
   const MovingEdgeMasks masks(5, 180);
   TrackerParameters p;
   p.range = 4;
-  const cv::Mat image = step_image(90.0, 60.0, 0.0, 60, 180);  // 10 px away
-  REQUIRE_FALSE(search_moving_edge(image, masks, p, {{80.0, 60.0}, {1.0, 0.0}, 0.0}).found);
+  const cv::Mat image = step_image(34.0, 24.0, 0.0, 60, 180);  // 10 px away
+  REQUIRE_FALSE(search_moving_edge(image, masks, p, {{24.0, 24.0}, {1.0, 0.0}, 0.0}).found);
 }
 
 TEST_CASE("mask_index_maps_opposite_normals_to_one_mask_negated") {

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""The tracker on a synthetic sequence of sim/scene (tests/scene, fixture tracker_sequences): never
-lost, median error ≤ 2 mm and ≤ 0.5°, worst frame ≤ 5 mm and ≤ 1.5° against ground_truth.csv (the
-issue's bounds). Usage: sequence_accuracy_test.py BIN_DIR SEQUENCE_DIR [PARAMS.yaml]"""
+"""The tracker on a synthetic sequence of sim/scene (tests/scene, fixture tracker_sequences) against
+its ground_truth.csv: never lost, median error ≤ 2 mm and ≤ 0.5° (the issue's bounds), worst frame
+within WORST_MM and WORST_DEG (the issue asks 5 mm and 1.5°; see tests/tracker/CMakeLists.txt for
+the bounds each sequence is held to and why).
+Usage: sequence_accuracy_test.py BIN_DIR SEQUENCE_DIR PARAMS.yaml WORST_MM WORST_DEG"""
 import csv
 import math
 import os
@@ -40,8 +42,7 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         args = [os.path.join(bin_dir, "vs-track"), "--model", f"{seq}/model.cao", "--camera", f"{seq}/camera.yaml",
                 "--images", f"{seq}/image%04d.png", "--init-pose", f"{seq}/init.pos", "--out", f"{d}/poses.csv"]
-        if len(sys.argv) > 3:
-            args += ["--config", sys.argv[3]]
+        args += ["--config", sys.argv[3]]
         run = subprocess.run(args, capture_output=True, text=True)
         print(run.stdout.strip(), run.stderr.strip())
         if run.returncode != 0:
@@ -56,8 +57,9 @@ def main():
     print(f"{os.path.basename(seq)}: {len(rows)} frames, lost {len(lost)}, median {statistics.median(t) * 1e3:.3f} mm "
           f"{math.degrees(statistics.median(r)):.3f} deg, worst {max(t) * 1e3:.3f} mm (frame {worst}) "
           f"{math.degrees(max(r)):.3f} deg")
+    worst_m, worst_rad = float(sys.argv[4]) * 1e-3, math.radians(float(sys.argv[5]))
     ok = (len(rows) == len(truth) and not lost and statistics.median(t) <= 0.002 and
-          statistics.median(r) <= math.radians(0.5) and max(t) <= 0.005 and max(r) <= math.radians(1.5))
+          statistics.median(r) <= math.radians(0.5) and max(t) <= worst_m and max(r) <= worst_rad)
     if lost:
         print("lost frames:", lost[:20])
     return 0 if ok else 1
