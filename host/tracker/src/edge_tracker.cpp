@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "vservo/tracker/cylinder_limbs.hpp"
 #include "vservo/tracker/moving_edges.hpp"
 #include "vservo/tracker/visible_edges.hpp"
 
@@ -30,11 +31,12 @@ constexpr int kContrastMemoryFrames = 10;
 const char* to_string(TrackingStatus status) { return status == TrackingStatus::ok ? "ok" : "lost"; }
 
 EdgeTracker::EdgeTracker(const CaoModel& model, const CameraIntrinsics& camera, const TrackerParameters& parameters)
-    : geometry_(build_model_geometry(model)), camera_(camera), parameters_(parameters),
+    : geometry_(build_model_geometry(model)), cylinders_(model.cylinders), points_(model.points), camera_(camera),
+      parameters_(parameters),
       masks_(parameters.mask_size, parameters.mask_count) {
   validate(parameters_);
   estimator_.sigma_floor = 0.5 / camera.px;  // half a pixel: the ME's sub-pixel noise is below it
-  memory_by_edge_.resize(geometry_.edges.size());
+  memory_by_edge_.resize(geometry_.edges.size() + 2 * cylinders_.size());
 }
 
 void EdgeTracker::initialise(const Pose<double>& cMo) {
@@ -78,34 +80,80 @@ void EdgeTracker::remember_contrasts(const std::vector<Sample>& samples, const s
   }
 }
 
-// Sites every sample_step pixels along the visible part of each visible edge, at the current
-// pose, minus those the depth test hides behind another face.
+bool EdgeTracker::visible_limb(std::size_t c, int side, double margin, Eigen::Vector3d& a_c,
+                               Eigen::Vector3d& b_c) const {
+  const CaoCylinder& cylinder = cylinders_[c];
+  const CylinderLimb limb = cylinder_limb(cMo_ * points_[static_cast<std::size_t>(cylinder.axis_first)],
+                                          cMo_ * points_[static_cast<std::size_t>(cylinder.axis_second)],
+                                          cylinder.radius, side);
+  if (!limb.line.valid) return false;
+  double t0 = 0.0, t1 = 1.0;
+  if (!clip_segment(limb.first_c, limb.second_c, camera_, parameters_, margin, t0, t1)) return false;
+  a_c = limb.first_c + t0 * (limb.second_c - limb.first_c);
+  b_c = limb.first_c + t1 * (limb.second_c - limb.first_c);
+  return true;
+}
+
+// Sites every sample_step pixels along the image of a_c + t (b_c − a_c), t in [t0, t1] (camera
+// frame), minus those the depth test hides behind a face other than `owner`'s.
+void EdgeTracker::sample_segment(int feature, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t0,
+                                 double t1, const ModelEdge& owner, const std::vector<CameraFace>& faces,
+                                 std::vector<Sample>& samples) const {
+  const Eigen::Vector3d pa = a + t0 * (b - a), pb = a + t1 * (b - a);
+  const Eigen::Vector2d ia = project(camera_, pa), ib = project(camera_, pb);
+  const double length = (ib - ia).norm();
+  if (length < 2.0 * kEndMarginPx + 1.0) return;
+  const Eigen::Vector2d direction = (ib - ia) / length;
+  const Eigen::Vector2d normal(-direction.y(), direction.x());
+  const double tolerance_t = 0.5 * parameters_.sample_step / length * (t1 - t0);
+  for (double s = kEndMarginPx; s <= length - kEndMarginPx; s += parameters_.sample_step) {
+    // 3D point under the image point: 1/Z is affine along the image segment.
+    const double f = s / length;
+    const double u = f * pa.z() / ((1.0 - f) * pb.z() + f * pa.z());
+    if (point_is_hidden(faces, owner, pa + u * (pb - pa))) continue;
+    const double t = t0 + u * (t1 - t0);
+    samples.push_back({feature, t, remembered_contrast(feature, t, tolerance_t), ia + s * direction, normal});
+  }
+}
+
+// Sites along the visible parts of the visible edges and of the cylinders' limbs, at cMo_.
 void EdgeTracker::sample_sites(std::vector<Sample>& samples) const {
   samples.clear();
   const double margin = parameters_.mask_size / 2 + parameters_.range + 2;
-  const auto segments = visible_segments(geometry_, face_visible_, cMo_, camera_, parameters_, margin);
   const auto faces = faces_in_camera(geometry_, cMo_);
-  for (const VisibleSegment& segment : segments) {
+  for (const VisibleSegment& segment : visible_segments(geometry_, face_visible_, cMo_, camera_, parameters_, margin)) {
     const ModelEdge& edge = geometry_.edges[static_cast<std::size_t>(segment.edge)];
-    const Eigen::Vector3d a = cMo_ * edge.first;
-    const Eigen::Vector3d b = cMo_ * edge.second;
-    const Eigen::Vector3d pa = a + segment.t0 * (b - a), pb = a + segment.t1 * (b - a);
-    const Eigen::Vector2d ia = project(camera_, pa), ib = project(camera_, pb);
-    const double length = (ib - ia).norm();
-    if (length < 2.0 * kEndMarginPx + 1.0) continue;
-    const Eigen::Vector2d direction = (ib - ia) / length;
-    const Eigen::Vector2d normal(-direction.y(), direction.x());
-    const double tolerance_t = 0.5 * parameters_.sample_step / length * (segment.t1 - segment.t0);
-    for (double s = kEndMarginPx; s <= length - kEndMarginPx; s += parameters_.sample_step) {
-      // 3D point under the image point: 1/Z is affine along the image segment.
-      const double f = s / length;
-      const double u = f * pa.z() / ((1.0 - f) * pb.z() + f * pa.z());
-      const Eigen::Vector3d point = pa + u * (pb - pa);
-      if (point_is_hidden(faces, edge, point)) continue;
-      const double t = segment.t0 + u * (segment.t1 - segment.t0);
-      samples.push_back({segment.edge, t, remembered_contrast(segment.edge, t, tolerance_t), ia + s * direction, normal});
+    sample_segment(segment.edge, cMo_ * edge.first, cMo_ * edge.second, segment.t0, segment.t1, edge, faces, samples);
+  }
+  static const ModelEdge kNoFaces;
+  for (std::size_t c = 0; c < cylinders_.size(); ++c) {
+    for (int side = 0; side < 2; ++side) {
+      Eigen::Vector3d a, b;
+      if (!visible_limb(c, side, margin, a, b)) continue;
+      // t runs along the clipped limb here: the limb slides over the surface as the camera moves,
+      // so the clipped ends are as good a reference for the contrast memory as the axis ends.
+      const int feature = static_cast<int>(geometry_.edges.size() + 2 * c) + side;
+      sample_segment(feature, a, b, 0.0, 1.0, kNoFaces, faces, samples);
     }
   }
+}
+
+LineObservation EdgeTracker::observation_of(int feature, const Eigen::Vector2d& pixel) const {
+  LineObservation o;
+  o.x = camera_.normalised_x(pixel.x());
+  o.y = camera_.normalised_y(pixel.y());
+  const std::size_t edges = geometry_.edges.size();
+  if (static_cast<std::size_t>(feature) < edges) {
+    o.a_o = geometry_.edges[static_cast<std::size_t>(feature)].first;
+    o.b_o = geometry_.edges[static_cast<std::size_t>(feature)].second;
+    return o;
+  }
+  const std::size_t c = (static_cast<std::size_t>(feature) - edges) / 2;
+  o.a_o = points_[static_cast<std::size_t>(cylinders_[c].axis_first)];
+  o.b_o = points_[static_cast<std::size_t>(cylinders_[c].axis_second)];
+  o.radius = cylinders_[c].radius;
+  o.limb_side = static_cast<int>((static_cast<std::size_t>(feature) - edges) % 2);
+  return o;
 }
 
 FrameQuality EdgeTracker::grade(const PoseEstimate& estimate, int sampled) const {
@@ -134,9 +182,7 @@ EdgeTracker::Pass EdgeTracker::run_pass(const cv::Mat& gray) const {
     const MovingEdgeMatch match =
         search_moving_edge(gray, masks_, parameters_, {sample.pixel, sample.normal, sample.memory.contrast});
     if (!match.found) continue;
-    const ModelEdge& edge = geometry_.edges[static_cast<std::size_t>(sample.edge)];
-    observations.push_back({edge.first, edge.second, camera_.normalised_x(match.pixel.x()),
-                            camera_.normalised_y(match.pixel.y())});
+    observations.push_back(observation_of(sample.edge, match.pixel));
     pass.match_of_sample[i] = static_cast<int>(pass.sites.size());
     pass.sites.push_back({sample.edge, sample.t, match.pixel, match.contrast, 0.0});
   }

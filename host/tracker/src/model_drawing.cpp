@@ -39,6 +39,14 @@ void draw_model(cv::Mat& image, const EdgeTracker& tracker, const cv::Scalar& co
       cv::line(image, to_pixel(camera, p0) * 16.0, to_pixel(camera, p1) * 16.0, colour, 1, cv::LINE_AA, 4);
     }
   }
+  for (std::size_t c = 0; c < tracker.cylinder_count(); ++c) {
+    for (int side = 0; side < 2; ++side) {
+      Eigen::Vector3d a, b;
+      if (tracker.visible_limb(c, side, 0.0, a, b)) {
+        cv::line(image, to_pixel(camera, a) * 16.0, to_pixel(camera, b) * 16.0, colour, 1, cv::LINE_AA, 4);
+      }
+    }
+  }
   if (!with_sites) return;
   for (const TrackedSite& site : tracker.sites()) {
     const cv::Scalar site_colour = site.weight > 0.5 ? cv::Scalar(255, 128, 0) : cv::Scalar(0, 0, 255);

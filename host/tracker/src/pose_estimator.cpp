@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "vservo/tracker/cylinder_limbs.hpp"
 #include "vservo/tracker/point_line_feature.hpp"
 #include "vservo/tracker/robust_weights.hpp"
 
@@ -19,7 +20,8 @@ void linearise(const std::vector<LineObservation>& observations, const Pose<doub
   if (rows != nullptr) rows->resize(observations.size());
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const LineObservation& o = observations[i];
-    const ProjectedLine line = project_line(cMo * o.a_o, cMo * o.b_o);
+    const ProjectedLine line = o.limb_side < 0 ? project_line(cMo * o.a_o, cMo * o.b_o)
+                                               : cylinder_limb(cMo * o.a_o, cMo * o.b_o, o.radius, o.limb_side).line;
     const PointLineDistance d = point_line_distance(line, o.x, o.y);
     distances[i] = line.valid ? d.distance : 0.0;
     if (rows != nullptr) (*rows)[i] = line.valid ? d.row : InteractionRow::Zero();

@@ -90,28 +90,36 @@ void update_face_visibility(const ModelGeometry& geometry, const Pose<double>& c
   }
 }
 
+bool clip_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const CameraIntrinsics& camera,
+                  const TrackerParameters& parameters, double margin, double& t0, double& t1) {
+  if (!clip_depth(a, b, parameters.near_clip, parameters.far_clip, t0, t1)) return false;
+  const Eigen::Vector3d ca = a + t0 * (b - a);
+  const Eigen::Vector3d cb = a + t1 * (b - a);
+  const Eigen::Vector2d pa = project(camera, ca);
+  const Eigen::Vector2d pb = project(camera, cb);
+  const Eigen::Vector2d lo(margin, margin);
+  const Eigen::Vector2d hi(camera.width - 1 - margin, camera.height - 1 - margin);
+  double s0 = 0.0, s1 = 1.0;
+  if (!clip_rectangle(pa, pb - pa, lo, hi, s0, s1)) return false;
+  const double u0 = image_to_edge_parameter(s0, ca.z(), cb.z());
+  const double u1 = image_to_edge_parameter(s1, ca.z(), cb.z());
+  const double span = t1 - t0;
+  t1 = t0 + u1 * span;
+  t0 = t0 + u0 * span;
+  return t0 < t1;
+}
+
 std::vector<VisibleSegment> visible_segments(const ModelGeometry& geometry, const std::vector<bool>& face_visible,
                                              const Pose<double>& cMo, const CameraIntrinsics& camera,
                                              const TrackerParameters& parameters, double margin) {
   std::vector<VisibleSegment> segments;
-  const Eigen::Vector2d lo(margin, margin);
-  const Eigen::Vector2d hi(camera.width - 1 - margin, camera.height - 1 - margin);
   for (std::size_t e = 0; e < geometry.edges.size(); ++e) {
     const ModelEdge& edge = geometry.edges[e];
     if (!edge_faces_visible(edge, face_visible)) continue;
-    const Eigen::Vector3d a = cMo * edge.first;
-    const Eigen::Vector3d b = cMo * edge.second;
     double t0 = 0.0, t1 = 1.0;
-    if (!clip_depth(a, b, parameters.near_clip, parameters.far_clip, t0, t1)) continue;
-    const Eigen::Vector3d ca = a + t0 * (b - a);
-    const Eigen::Vector3d cb = a + t1 * (b - a);
-    const Eigen::Vector2d pa = project(camera, ca);
-    const Eigen::Vector2d pb = project(camera, cb);
-    double s0 = 0.0, s1 = 1.0;
-    if (!clip_rectangle(pa, pb - pa, lo, hi, s0, s1)) continue;
-    const double u0 = image_to_edge_parameter(s0, ca.z(), cb.z());
-    const double u1 = image_to_edge_parameter(s1, ca.z(), cb.z());
-    segments.push_back({static_cast<int>(e), t0 + u0 * (t1 - t0), t0 + u1 * (t1 - t0)});
+    if (clip_segment(cMo * edge.first, cMo * edge.second, camera, parameters, margin, t0, t1)) {
+      segments.push_back({static_cast<int>(e), t0, t1});
+    }
   }
   return segments;
 }

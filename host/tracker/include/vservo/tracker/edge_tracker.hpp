@@ -17,6 +17,7 @@
 #include "vservo/tracker/moving_edge_masks.hpp"
 #include "vservo/tracker/pose_estimator.hpp"
 #include "vservo/tracker/tracker_parameters.hpp"
+#include "vservo/tracker/visible_edges.hpp"
 
 namespace vservo::tracker {
 
@@ -45,7 +46,7 @@ struct FrameQuality {
 
 // A site of the current frame, for drawing and for the next frame's contrast test.
 struct TrackedSite {
-  int edge = 0;
+  int edge = 0;  // model edge, or edges + 2 c + side for a limb of cylinder c
   double t = 0.0;  // parameter along the edge, 0 at its first point
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // measured edge point
   double contrast = 0.0;
@@ -64,6 +65,9 @@ class EdgeTracker {
   const std::vector<TrackedSite>& sites() const { return sites_; }
   const ModelGeometry& geometry() const { return geometry_; }
   const std::vector<bool>& face_visibility() const { return face_visible_; }
+  // The limb `side` of cylinder `c` at the current pose, clipped; false when it is not seen.
+  bool visible_limb(std::size_t c, int side, double margin, Eigen::Vector3d& a_c, Eigen::Vector3d& b_c) const;
+  std::size_t cylinder_count() const { return cylinders_.size(); }
   const TrackerParameters& parameters() const { return parameters_; }
   const CameraIntrinsics& camera() const { return camera_; }
   FailureCriteria& failure_criteria() { return failure_; }
@@ -96,12 +100,17 @@ class EdgeTracker {
   };
   Pass run_pass(const cv::Mat& gray) const;
   void sample_sites(std::vector<Sample>& samples) const;
+  void sample_segment(int feature, const Eigen::Vector3d& a_c, const Eigen::Vector3d& b_c, double t0, double t1,
+                      const ModelEdge& owner, const std::vector<CameraFace>& faces, std::vector<Sample>& samples) const;
+  LineObservation observation_of(int feature, const Eigen::Vector2d& pixel) const;
   ContrastMemory remembered_contrast(int edge, double t, double tolerance) const;
   void remember_contrasts(const std::vector<Sample>& samples, const std::vector<int>& match_of_sample,
                           const PoseEstimate& estimate, bool ok);
   FrameQuality grade(const PoseEstimate& estimate, int sampled) const;
 
   ModelGeometry geometry_;
+  std::vector<CaoCylinder> cylinders_;  // their features follow the edges': edges + 2 c + side
+  std::vector<Eigen::Vector3d> points_;
   CameraIntrinsics camera_;
   TrackerParameters parameters_;
   MovingEdgeMasks masks_;

@@ -17,12 +17,15 @@
 namespace vservo::tracker {
 
 // A measured edge point (normalised coordinates) that must lie on the projection of the model
-// line through a_o and b_o (object frame).
+// line through a_o and b_o (object frame) or, when limb_side is 0 or 1, on that limb of the
+// cylinder of axis a_o → b_o and `radius` (cylinder_limbs).
 struct LineObservation {
   Eigen::Vector3d a_o = Eigen::Vector3d::Zero();
   Eigen::Vector3d b_o = Eigen::Vector3d::UnitX();
   double x = 0.0;
   double y = 0.0;
+  int limb_side = -1;
+  double radius = 0.0;
 };
 
 struct PoseEstimatorSettings {

@@ -32,6 +32,11 @@ struct VisibleSegment {
   double t1 = 1.0;
 };
 
+// Clips a + t (b − a) (camera frame), t in [t0, t1], to depths in [near_clip, far_clip] and its
+// projection to the image shrunk by `margin` pixels; false when nothing is left.
+bool clip_segment(const Eigen::Vector3d& a_c, const Eigen::Vector3d& b_c, const CameraIntrinsics& camera,
+                  const TrackerParameters& parameters, double margin, double& t0, double& t1);
+
 // Edges with at least one visible adjacent face (or none: free lines), clipped. Does not test
 // occlusion by other faces: see point_is_hidden.
 std::vector<VisibleSegment> visible_segments(const ModelGeometry& geometry, const std::vector<bool>& face_visible,
