@@ -79,3 +79,41 @@ TEST_CASE("tracker_survives_a_lighting_change_within_mu_bounds") {
   REQUIRE(worst(e.translation) <= 0.005);
   REQUIRE(worst(e.rotation) <= 1.5 * kPi / 180);
 }
+
+TEST_CASE("tracker_reports_a_blank_frame_lost_and_recovers_from_the_last_good_pose") {
+  const CaoModel model = test::box_model(0.12, 0.10, 0.08);
+  const CameraIntrinsics camera = test::test_camera();
+  TrackerParameters p;
+  p.sample_step = 4;
+  p.range = 7;
+  EdgeTracker tracker(model, camera, p);
+  tracker.initialise(trajectory(0));
+  for (int k = 0; k < 5; ++k) REQUIRE(tracker.track(test::render_model(model, trajectory(k), camera)).status == TrackingStatus::ok);
+  const Pose<double> good = tracker.pose();
+  // Three frames without the object (the camera covered): no edge to explain, so lost, and the
+  // pose stays the last good one.
+  const cv::Mat blank(camera.height, camera.width, CV_8UC1, cv::Scalar(90));
+  for (int k = 0; k < 3; ++k) {
+    const FrameQuality q = tracker.track(blank);
+    REQUIRE(q.status == TrackingStatus::lost);
+    REQUIRE(test::translation_error(tracker.pose(), good) == 0.0);
+  }
+  // The object is back, moved on by three frames (within the search range): tracking resumes.
+  for (int k = 8; k < 14; ++k) {
+    const FrameQuality q = tracker.track(test::render_model(model, trajectory(k), camera));
+    REQUIRE(q.status == TrackingStatus::ok);
+  }
+  REQUIRE(test::translation_error(tracker.pose(), trajectory(13)) < 0.002);
+  REQUIRE(test::rotation_error(tracker.pose(), trajectory(13)) < 0.5 * kPi / 180);
+}
+
+TEST_CASE("tracker_loses_a_frame_of_the_wrong_object") {
+  // A box 30% larger than the model: its edges are out of reach of most sites or inconsistent
+  // with one pose, so the frame must not pass as tracked.
+  const CaoModel model = test::box_model(0.12, 0.10, 0.08);
+  const CaoModel wrong = test::box_model(0.16, 0.13, 0.10);
+  const CameraIntrinsics camera = test::test_camera();
+  EdgeTracker tracker(model, camera, TrackerParameters{});
+  tracker.initialise(trajectory(0));
+  REQUIRE(tracker.track(test::render_model(wrong, trajectory(0), camera)).status == TrackingStatus::lost);
+}
