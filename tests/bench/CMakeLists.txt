@@ -6,3 +6,11 @@ vservo_warnings(vs-bench)
 add_test(NAME vs_bench_runs_and_prints_json_lines
   COMMAND ${Python3_EXECUTABLE} -c "import json,subprocess,sys; out=subprocess.run([sys.argv[1],'--quick'],check=True,capture_output=True,text=True).stdout.splitlines(); rows=[json.loads(l) for l in out]; assert len(rows)>=15, len(rows); assert all({'name','median','unit'}<=set(r) and r['median']>0 for r in rows)" $<TARGET_FILE:vs-bench>)
 set_tests_properties(vs_bench_runs_and_prints_json_lines PROPERTIES LABELS bench)
+
+# vs-track-bench: the edge tracker on the synthetic box sequence (docs/benchmarks.md, last section).
+add_executable(vs-track-bench vs_track_bench.cpp)
+target_link_libraries(vs-track-bench PRIVATE vservo::tracker vservo::sim_scene opencv_calib3d)
+vservo_warnings(vs-track-bench)
+add_test(NAME vs_track_bench_runs_and_prints_json_lines
+  COMMAND ${Python3_EXECUTABLE} -c "import json,subprocess,sys; out=subprocess.run([sys.argv[1],'--quick'],check=True,capture_output=True,text=True).stdout.splitlines(); rows=[json.loads(l) for l in out]; assert len(rows)==10, len(rows); assert all({'name','median','unit'}<=set(r) for r in rows)" $<TARGET_FILE:vs-track-bench>)
+set_tests_properties(vs_track_bench_runs_and_prints_json_lines PROPERTIES LABELS bench)

@@ -13,15 +13,23 @@ namespace {
 
 constexpr std::size_t kMinimumObservations = 6;
 
+bool same_line(const LineObservation& a, const LineObservation& b) {
+  return a.limb_side == b.limb_side && a.radius == b.radius && a.a_o == b.a_o && a.b_o == b.b_o;
+}
+
 // Distances and rows at cMo; rows of lines through the optical centre are zero (weight zero).
+// Consecutive observations of one model line (sites are sampled edge by edge) share its projection.
 void linearise(const std::vector<LineObservation>& observations, const Pose<double>& cMo,
                std::vector<double>& distances, std::vector<InteractionRow>* rows) {
   distances.resize(observations.size());
   if (rows != nullptr) rows->resize(observations.size());
+  ProjectedLine line;
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const LineObservation& o = observations[i];
-    const ProjectedLine line = o.limb_side < 0 ? project_line(cMo * o.a_o, cMo * o.b_o)
-                                               : cylinder_limb(cMo * o.a_o, cMo * o.b_o, o.radius, o.limb_side).line;
+    if (i == 0 || !same_line(o, observations[i - 1])) {
+      line = o.limb_side < 0 ? project_line(cMo * o.a_o, cMo * o.b_o)
+                             : cylinder_limb(cMo * o.a_o, cMo * o.b_o, o.radius, o.limb_side).line;
+    }
     const PointLineDistance d = point_line_distance(line, o.x, o.y);
     distances[i] = line.valid ? d.distance : 0.0;
     if (rows != nullptr) (*rows)[i] = line.valid ? d.row : InteractionRow::Zero();
