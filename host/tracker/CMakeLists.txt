@@ -2,6 +2,7 @@
 # files, the initial pose from 2D–3D correspondences. One source a line, so parallel additions merge.
 add_library(vservo_tracker STATIC
   src/cao_model.cpp
+  src/circle_ellipse_feature.cpp
   src/cylinder_limbs.cpp
   src/edge_tracker.cpp
   src/model_drawing.cpp

@@ -3,6 +3,7 @@ vservo_add_test(cao_model_test cao_model_test.cpp LABEL unit LIBS vservo::tracke
 target_compile_definitions(cao_model_test PRIVATE VSERVO_MODEL_DIR="${PROJECT_SOURCE_DIR}/tests/data/models")
 vservo_add_test(point_line_feature_test point_line_feature_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(cylinder_limbs_test cylinder_limbs_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(circle_ellipse_feature_test circle_ellipse_feature_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(edge_tracker_test edge_tracker_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(robust_weights_test robust_weights_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(moving_edges_test moving_edges_test.cpp LABEL unit LIBS vservo::tracker)
