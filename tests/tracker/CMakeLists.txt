@@ -25,7 +25,8 @@ set_tests_properties(vs_track_cli PROPERTIES LABELS tools)
 # Accuracy on the synthetic sequences of sim/scene (fixture tracker_sequences, label tracker).
 # Every sequence: never lost, median ≤ 2 mm and ≤ 0.5° (the issue's bounds, met with margin: 0.2–0.4
 # mm, 0.1–0.2°). Worst frame: the issue asks ≤ 5 mm and ≤ 1.5°; box_cylinder is held to exactly
-# that (measured 3.5 mm, 0.7°). vservo does NOT meet it on the other two; their bounds are the
+# that (measured 1.7 mm, 0.7°, with limbs and the cap circle). vservo does NOT meet it on the
+# other two; their bounds are the
 # measured worst (docs/tracker.md) plus about 30%, so that the tests catch regressions:
 #   box           2.2 mm, 2.0° — a grazing side face as the occluder arrives (frames 39–43, 97);
 #   nonconvex    49 mm, 7.5°   — with 30% occluded only three lines of one face keep contrast, a

@@ -17,10 +17,10 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Points every 2 cm along the 9 visible edges of a box seen from a corner, projected exactly, with
 // Gaussian image noise of `noise_px`.
-std::vector<LineObservation> box_observations(const Pose<double>& cMo, double noise_px, std::mt19937& rng) {
+std::vector<EdgeObservation> box_observations(const Pose<double>& cMo, double noise_px, std::mt19937& rng) {
   const ModelGeometry g = build_model_geometry(test::box_model(0.12, 0.10, 0.08));
   std::normal_distribution<double> noise(0.0, noise_px / 600.0);
-  std::vector<LineObservation> observations;
+  std::vector<EdgeObservation> observations;
   for (const ModelEdge& e : g.edges) {
     for (double t = 0.05; t < 1.0; t += 0.05) {
       const Eigen::Vector3d p = cMo * (e.first + t * (e.second - e.first));
@@ -91,8 +91,8 @@ TEST_CASE("motion_prior_makes_an_underdetermined_fit_well_posed") {
   const auto all = box_observations(kTruth, 0.0, rng);
   // Only the points of two edges: four constraints for six unknowns.
   const ModelGeometry g = build_model_geometry(test::box_model(0.12, 0.10, 0.08));
-  std::vector<LineObservation> two_edges;
-  for (const LineObservation& o : all) {
+  std::vector<EdgeObservation> two_edges;
+  for (const EdgeObservation& o : all) {
     if (o.a_o == g.edges[0].first && o.b_o == g.edges[0].second) two_edges.push_back(o);
     if (o.a_o == g.edges[1].first && o.b_o == g.edges[1].second) two_edges.push_back(o);
   }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "vservo/tracker/circle_ellipse_feature.hpp"
 #include "vservo/tracker/cylinder_limbs.hpp"
 #include "vservo/tracker/moving_edges.hpp"
 #include "vservo/tracker/visible_edges.hpp"
@@ -23,6 +24,7 @@ Eigen::Vector2d project(const CameraIntrinsics& camera, const Eigen::Vector3d& p
 
 // Sites keep away from the ends of a visible segment, where the masks see the neighbouring edges.
 constexpr double kEndMarginPx = 4.0;
+constexpr double kPi = 3.14159265358979323846;
 // Frames a contrast is remembered without an inlier match (a third of a second at 30 Hz).
 constexpr int kContrastMemoryFrames = 10;
 
@@ -36,7 +38,22 @@ EdgeTracker::EdgeTracker(const CaoModel& model, const CameraIntrinsics& camera, 
       masks_(parameters.mask_size, parameters.mask_count) {
   validate(parameters_);
   estimator_.sigma_floor = 0.5 / camera.px;  // half a pixel: the ME's sub-pixel noise is below it
-  memory_by_edge_.resize(geometry_.edges.size() + 2 * cylinders_.size());
+  for (const CaoCircle& c : model.circles) {
+    const Eigen::Vector3d centre = points_[static_cast<std::size_t>(c.centre)];
+    const Eigen::Vector3d normal = (points_[static_cast<std::size_t>(c.on_plane_first)] - centre)
+                                       .cross(points_[static_cast<std::size_t>(c.on_plane_second)] - centre);
+    if (normal.norm() < 1e-12 || !(c.radius > 0.0)) continue;  // no plane: nothing to track
+    ModelCircle circle{centre, normal.normalized(), c.radius, false, Eigen::Vector3d::Zero()};
+    for (const CaoCylinder& cylinder : cylinders_) {
+      const Eigen::Vector3d a = points_[static_cast<std::size_t>(cylinder.axis_first)];
+      const Eigen::Vector3d b = points_[static_cast<std::size_t>(cylinder.axis_second)];
+      if (std::abs(cylinder.radius - c.radius) > 1e-9 * c.radius) continue;
+      if ((centre - a).norm() < 1e-12) circle = {centre, circle.normal, c.radius, true, (a - b).normalized()};
+      if ((centre - b).norm() < 1e-12) circle = {centre, circle.normal, c.radius, true, (b - a).normalized()};
+    }
+    circles_.push_back(circle);
+  }
+  memory_by_edge_.resize(geometry_.edges.size() + 2 * cylinders_.size() + circles_.size());
 }
 
 void EdgeTracker::initialise(const Pose<double>& cMo) {
@@ -116,7 +133,56 @@ void EdgeTracker::sample_segment(int feature, const Eigen::Vector3d& a, const Ei
   }
 }
 
-// Sites along the visible parts of the visible edges and of the cylinders' limbs, at cMo_.
+std::vector<Eigen::Vector3d> EdgeTracker::visible_rim(std::size_t k, double margin, double step_px,
+                                                      const std::vector<CameraFace>& faces) const {
+  std::vector<Eigen::Vector3d> rim;
+  const ModelCircle& circle = circles_[k];
+  const Eigen::Vector3d camera_o = cMo_.inverse().translation();
+  if (circle.is_cap && (camera_o - circle.centre).dot(circle.outward) <= 0.0) return rim;
+  const Eigen::Vector3d centre_c = cMo_ * circle.centre;
+  if (centre_c.z() <= parameters_.near_clip) return rim;
+  const Eigen::Vector3d e1 = circle.normal.unitOrthogonal(), e2 = circle.normal.cross(e1);
+  const double perimeter_px = 2.0 * kPi * circle.radius * camera_.px / centre_c.z();
+  const int count = std::max(8, static_cast<int>(perimeter_px / step_px));
+  static const ModelEdge kNoFaces;
+  for (int j = 0; j < count; ++j) {
+    const double phi = 2.0 * kPi * j / count;
+    const Eigen::Vector3d p = cMo_ * (circle.centre + circle.radius * (std::cos(phi) * e1 + std::sin(phi) * e2));
+    if (p.z() < parameters_.near_clip || p.z() > parameters_.far_clip) continue;
+    const Eigen::Vector2d pixel = project(camera_, p);
+    if (pixel.x() < margin || pixel.y() < margin || pixel.x() > camera_.width - 1 - margin ||
+        pixel.y() > camera_.height - 1 - margin || point_is_hidden(faces, kNoFaces, p)) {
+      continue;
+    }
+    rim.push_back(p);
+  }
+  return rim;
+}
+
+// Sites every sample_step pixels around a circle's visible rim; the normal is the ellipse's
+// gradient, t the angle on the rim over 2π.
+void EdgeTracker::sample_circle(std::size_t k, double margin, const std::vector<CameraFace>& faces,
+                                std::vector<Sample>& samples) const {
+  const ModelCircle& circle = circles_[k];
+  const CircleInCamera in_camera{cMo_ * circle.centre, cMo_.linear() * circle.normal, circle.radius};
+  const int feature = static_cast<int>(geometry_.edges.size() + 2 * cylinders_.size() + k);
+  const Eigen::Vector3d e1_c = cMo_.linear() * circle.normal.unitOrthogonal();
+  const Eigen::Vector3d e2_c = in_camera.normal.cross(e1_c);
+  const std::vector<Eigen::Vector3d> rim = visible_rim(k, margin, parameters_.sample_step, faces);
+  const double tolerance_t = rim.empty() ? 0.0 : 0.5 / static_cast<double>(rim.size());
+  for (const Eigen::Vector3d& p : rim) {
+    const double x = p.x() / p.z(), y = p.y() / p.z();
+    const EllipseDistance d = point_ellipse_distance(in_camera, x, y);
+    if (!d.valid) continue;
+    const Eigen::Vector2d normal = Eigen::Vector2d(d.gradient.x() / camera_.px, d.gradient.y() / camera_.py).normalized();
+    const Eigen::Vector3d radial = p - in_camera.centre;
+    double t = std::atan2(radial.dot(e2_c), radial.dot(e1_c)) / (2.0 * kPi);
+    if (t < 0.0) t += 1.0;
+    samples.push_back({feature, t, remembered_contrast(feature, t, tolerance_t), project(camera_, p), normal});
+  }
+}
+
+// Sites along the visible parts of the visible edges, the cylinders' limbs and the circles, at cMo_.
 void EdgeTracker::sample_sites(std::vector<Sample>& samples) const {
   samples.clear();
   const double margin = parameters_.mask_size / 2 + parameters_.range + 2;
@@ -136,10 +202,11 @@ void EdgeTracker::sample_sites(std::vector<Sample>& samples) const {
       sample_segment(feature, a, b, 0.0, 1.0, kNoFaces, faces, samples);
     }
   }
+  for (std::size_t k = 0; k < circles_.size(); ++k) sample_circle(k, margin, faces, samples);
 }
 
-LineObservation EdgeTracker::observation_of(int feature, const Eigen::Vector2d& pixel) const {
-  LineObservation o;
+EdgeObservation EdgeTracker::observation_of(int feature, const Eigen::Vector2d& pixel) const {
+  EdgeObservation o;
   o.x = camera_.normalised_x(pixel.x());
   o.y = camera_.normalised_y(pixel.y());
   const std::size_t edges = geometry_.edges.size();
@@ -148,10 +215,20 @@ LineObservation EdgeTracker::observation_of(int feature, const Eigen::Vector2d& 
     o.b_o = geometry_.edges[static_cast<std::size_t>(feature)].second;
     return o;
   }
+  const std::size_t limbs = 2 * cylinders_.size();
+  if (static_cast<std::size_t>(feature) >= edges + limbs) {
+    const ModelCircle& circle = circles_[static_cast<std::size_t>(feature) - edges - limbs];
+    o.a_o = circle.centre;
+    o.b_o = circle.normal;
+    o.radius = circle.radius;
+    o.kind = EdgeKind::circle;
+    return o;
+  }
   const std::size_t c = (static_cast<std::size_t>(feature) - edges) / 2;
   o.a_o = points_[static_cast<std::size_t>(cylinders_[c].axis_first)];
   o.b_o = points_[static_cast<std::size_t>(cylinders_[c].axis_second)];
   o.radius = cylinders_[c].radius;
+  o.kind = EdgeKind::limb;
   o.limb_side = static_cast<int>((static_cast<std::size_t>(feature) - edges) % 2);
   return o;
 }
@@ -174,7 +251,7 @@ EdgeTracker::Pass EdgeTracker::run_pass(const cv::Mat& gray) const {
   Pass pass;
   const auto start = Clock::now();
   sample_sites(pass.samples);
-  std::vector<LineObservation> observations;
+  std::vector<EdgeObservation> observations;
   pass.match_of_sample.assign(pass.samples.size(), -1);
   observations.reserve(pass.samples.size());
   for (std::size_t i = 0; i < pass.samples.size(); ++i) {

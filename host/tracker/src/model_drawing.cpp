@@ -47,6 +47,11 @@ void draw_model(cv::Mat& image, const EdgeTracker& tracker, const cv::Scalar& co
       }
     }
   }
+  for (std::size_t k = 0; k < tracker.circle_count(); ++k) {
+    for (const Eigen::Vector3d& p : tracker.visible_rim(k, 0.0, kStepPx, faces)) {
+      cv::circle(image, to_pixel(camera, p) * 16.0, 8, colour, cv::FILLED, cv::LINE_AA, 4);  // a ½-px dot
+    }
+  }
   if (!with_sites) return;
   for (const TrackedSite& site : tracker.sites()) {
     const cv::Scalar site_colour = site.weight > 0.5 ? cv::Scalar(255, 128, 0) : cv::Scalar(0, 0, 255);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "vservo/tracker/circle_ellipse_feature.hpp"
 #include "vservo/tracker/cylinder_limbs.hpp"
 #include "vservo/tracker/point_line_feature.hpp"
 #include "vservo/tracker/robust_weights.hpp"
@@ -13,26 +14,36 @@ namespace {
 
 constexpr std::size_t kMinimumObservations = 6;
 
-bool same_line(const LineObservation& a, const LineObservation& b) {
-  return a.limb_side == b.limb_side && a.radius == b.radius && a.a_o == b.a_o && a.b_o == b.b_o;
+bool same_feature(const EdgeObservation& a, const EdgeObservation& b) {
+  return a.kind == b.kind && a.limb_side == b.limb_side && a.radius == b.radius && a.a_o == b.a_o && a.b_o == b.b_o;
 }
 
-// Distances and rows at cMo; rows of lines through the optical centre are zero (weight zero).
-// Consecutive observations of one model line (sites are sampled edge by edge) share its projection.
-void linearise(const std::vector<LineObservation>& observations, const Pose<double>& cMo,
+// Distances and rows at cMo; a feature without an image (a line through the optical centre, a
+// cylinder around it) gives zero (weight zero). Consecutive observations of one line or limb
+// (sites are sampled feature by feature) share its projection.
+void linearise(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,
                std::vector<double>& distances, std::vector<InteractionRow>* rows) {
   distances.resize(observations.size());
   if (rows != nullptr) rows->resize(observations.size());
   ProjectedLine line;
   for (std::size_t i = 0; i < observations.size(); ++i) {
-    const LineObservation& o = observations[i];
-    if (i == 0 || !same_line(o, observations[i - 1])) {
-      line = o.limb_side < 0 ? project_line(cMo * o.a_o, cMo * o.b_o)
-                             : cylinder_limb(cMo * o.a_o, cMo * o.b_o, o.radius, o.limb_side).line;
+    const EdgeObservation& o = observations[i];
+    bool valid = false;
+    PointLineDistance d;
+    if (o.kind == EdgeKind::circle) {
+      const EllipseDistance e = point_ellipse_distance({cMo * o.a_o, cMo.linear() * o.b_o, o.radius}, o.x, o.y);
+      valid = e.valid;
+      d = {e.distance, e.row};
+    } else {
+      if (i == 0 || !same_feature(o, observations[i - 1])) {
+        line = o.kind == EdgeKind::line ? project_line(cMo * o.a_o, cMo * o.b_o)
+                                        : cylinder_limb(cMo * o.a_o, cMo * o.b_o, o.radius, o.limb_side).line;
+      }
+      valid = line.valid;
+      d = point_line_distance(line, o.x, o.y);
     }
-    const PointLineDistance d = point_line_distance(line, o.x, o.y);
-    distances[i] = line.valid ? d.distance : 0.0;
-    if (rows != nullptr) (*rows)[i] = line.valid ? d.row : InteractionRow::Zero();
+    distances[i] = valid ? d.distance : 0.0;
+    if (rows != nullptr) (*rows)[i] = valid ? d.row : InteractionRow::Zero();
   }
 }
 
@@ -51,12 +62,12 @@ void add_motion_prior(const PoseEstimatorSettings& settings, double sigma, const
 
 }  // namespace
 
-void observation_distances(const std::vector<LineObservation>& observations, const Pose<double>& cMo,
+void observation_distances(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,
                            std::vector<double>& distances) {
   linearise(observations, cMo, distances, nullptr);
 }
 
-PoseEstimate estimate_pose(const std::vector<LineObservation>& observations, const Pose<double>& initial,
+PoseEstimate estimate_pose(const std::vector<EdgeObservation>& observations, const Pose<double>& initial,
                            const PoseEstimatorSettings& settings) {
   PoseEstimate estimate;
   estimate.cMo = initial;

@@ -68,6 +68,12 @@ class EdgeTracker {
   // The limb `side` of cylinder `c` at the current pose, clipped; false when it is not seen.
   bool visible_limb(std::size_t c, int side, double margin, Eigen::Vector3d& a_c, Eigen::Vector3d& b_c) const;
   std::size_t cylinder_count() const { return cylinders_.size(); }
+  // Points of circle k's rim seen at the current pose (not behind a face, not behind its
+  // cylinder), camera frame, about `step_px` apart in the image.
+  // `faces`: faces_in_camera at the current pose.
+  std::vector<Eigen::Vector3d> visible_rim(std::size_t k, double margin, double step_px,
+                                           const std::vector<CameraFace>& faces) const;
+  std::size_t circle_count() const { return circles_.size(); }
   const TrackerParameters& parameters() const { return parameters_; }
   const CameraIntrinsics& camera() const { return camera_; }
   FailureCriteria& failure_criteria() { return failure_; }
@@ -102,7 +108,7 @@ class EdgeTracker {
   void sample_sites(std::vector<Sample>& samples) const;
   void sample_segment(int feature, const Eigen::Vector3d& a_c, const Eigen::Vector3d& b_c, double t0, double t1,
                       const ModelEdge& owner, const std::vector<CameraFace>& faces, std::vector<Sample>& samples) const;
-  LineObservation observation_of(int feature, const Eigen::Vector2d& pixel) const;
+  EdgeObservation observation_of(int feature, const Eigen::Vector2d& pixel) const;
   ContrastMemory remembered_contrast(int edge, double t, double tolerance) const;
   void remember_contrasts(const std::vector<Sample>& samples, const std::vector<int>& match_of_sample,
                           const PoseEstimate& estimate, bool ok);
@@ -110,6 +116,19 @@ class EdgeTracker {
 
   ModelGeometry geometry_;
   std::vector<CaoCylinder> cylinders_;  // their features follow the edges': edges + 2 c + side
+  // A model circle in the object frame; a cylinder's cap is tracked only when seen from outside
+  // the cylinder (from inside, the body hides the far half of the rim). Features: edges +
+  // 2 cylinders + k.
+  struct ModelCircle {
+    Eigen::Vector3d centre;
+    Eigen::Vector3d normal;
+    double radius;
+    bool is_cap;
+    Eigen::Vector3d outward;  // for a cap: along the axis, away from the cylinder's body
+  };
+  std::vector<ModelCircle> circles_;
+  void sample_circle(std::size_t k, double margin, const std::vector<CameraFace>& faces,
+                     std::vector<Sample>& samples) const;
   std::vector<Eigen::Vector3d> points_;
   CameraIntrinsics camera_;
   TrackerParameters parameters_;

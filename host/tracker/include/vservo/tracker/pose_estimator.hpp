@@ -16,15 +16,20 @@
 
 namespace vservo::tracker {
 
-// A measured edge point (normalised coordinates) that must lie on the projection of the model
-// line through a_o and b_o (object frame) or, when limb_side is 0 or 1, on that limb of the
-// cylinder of axis a_o → b_o and `radius` (cylinder_limbs).
-struct LineObservation {
+// A measured edge point (normalised coordinates) that must lie on the image of a model feature
+// (object frame): for `line`, the line through a_o and b_o (point_line_feature); for `limb`, limb
+// `limb_side` (0 or 1) of the cylinder of axis a_o → b_o and `radius` (cylinder_limbs); for
+// `circle`, the ellipse of the circle of centre a_o, unit normal b_o and `radius`
+// (circle_ellipse_feature).
+enum class EdgeKind { line, limb, circle };
+
+struct EdgeObservation {
   Eigen::Vector3d a_o = Eigen::Vector3d::Zero();
   Eigen::Vector3d b_o = Eigen::Vector3d::UnitX();
   double x = 0.0;
   double y = 0.0;
-  int limb_side = -1;
+  EdgeKind kind = EdgeKind::line;
+  int limb_side = 0;
   double radius = 0.0;
 };
 
@@ -54,11 +59,11 @@ struct PoseEstimate {
   std::vector<double> residuals;
 };
 
-PoseEstimate estimate_pose(const std::vector<LineObservation>& observations, const Pose<double>& initial,
+PoseEstimate estimate_pose(const std::vector<EdgeObservation>& observations, const Pose<double>& initial,
                            const PoseEstimatorSettings& settings);
 
 // Distances (the error vector e) of the observations at a pose, for tests and diagnostics.
-void observation_distances(const std::vector<LineObservation>& observations, const Pose<double>& cMo,
+void observation_distances(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,
                            std::vector<double>& distances);
 
 }  // namespace vservo::tracker
