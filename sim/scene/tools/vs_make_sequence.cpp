@@ -1,8 +1,9 @@
 // vs-make-sequence: writes a synthetic model-tracking sequence (issue 7) — the frames of a textured
 // object moving over clutter, with occlusion, lighting change and noise — with its ground truth,
 // .cao model, camera file and initial pose.
-#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -65,6 +66,39 @@ struct Arguments {
   bool help = false;
 };
 
+// Applies option `arg` with its `value` to `args`; returns the empty string or what is wrong.
+std::string apply_option(const std::string& arg, const std::string& value, Arguments& args) {
+  long long n = 0;
+  if (arg == "--object") {
+    const auto object = vservo::sim::scene::parse_scene_object(value);
+    if (!object) return "--object: expected box, nonconvex or box_cylinder, got '" + value + "'";
+    args.options.object = *object;
+    args.object_given = true;
+  } else if (arg == "--frames") {
+    if (!parse_int(value, 1, 100000, n)) return "--frames: expected an integer in [1, 100000], got '" + value + "'";
+    args.options.frames = static_cast<int>(n);
+  } else if (arg == "--seed") {
+    if (!parse_int(value, 0, 1LL << 62, n)) return "--seed: expected a non-negative integer, got '" + value + "'";
+    args.options.seed = static_cast<std::uint64_t>(n);
+  } else if (arg == "--width" || arg == "--height") {
+    const bool width = arg == "--width";
+    if (!parse_int(value, width ? 64 : 48, 8192, n)) {
+      return arg + ": expected an integer in [" + (width ? "64" : "48") + ", 8192], got '" + value + "'";
+    }
+    (width ? args.options.width : args.options.height) = static_cast<int>(n);
+  } else {  // --noise
+    double sigma = 0.0;
+    if (!parse_double(value, sigma) || sigma < 0.0) return "--noise: expected a sigma >= 0, got '" + value + "'";
+    args.options.noise_sigma = sigma;
+  }
+  return "";
+}
+
+bool takes_value(const std::string& arg) {
+  return arg == "--object" || arg == "--frames" || arg == "--seed" || arg == "--width" || arg == "--height" ||
+         arg == "--noise";
+}
+
 // Parses argv into `args`; returns the empty string or what is wrong.
 std::string parse(int argc, char** argv, Arguments& args) {
   for (int k = 1; k < argc; ++k) {
@@ -73,46 +107,16 @@ std::string parse(int argc, char** argv, Arguments& args) {
       args.help = true;
       return "";
     }
-    if (arg == "--no-occlusion") {
-      args.options.occlusion = false;
-      continue;
-    }
-    if (arg == "--no-lighting") {
-      args.options.lighting = false;
-      continue;
-    }
-    const bool valued = arg == "--object" || arg == "--frames" || arg == "--seed" || arg == "--width" ||
-                        arg == "--height" || arg == "--noise";
-    if (valued && k + 1 >= argc) return arg + " needs a value";
-    if (!valued) {
-      if (!arg.empty() && arg[0] != '-' && args.dir.empty()) {
-        args.dir = arg;
-        continue;
-      }
-      return "unexpected argument '" + arg + "'";
-    }
-    const std::string value = argv[++k];
-    long long n = 0;
-    if (arg == "--object") {
-      const auto object = vservo::sim::scene::parse_scene_object(value);
-      if (!object) return "--object: expected box, nonconvex or box_cylinder, got '" + value + "'";
-      args.options.object = *object;
-      args.object_given = true;
-    } else if (arg == "--frames") {
-      if (!parse_int(value, 1, 100000, n)) return "--frames: expected an integer in [1, 100000], got '" + value + "'";
-      args.options.frames = static_cast<int>(n);
-    } else if (arg == "--seed") {
-      if (!parse_int(value, 0, 1LL << 62, n)) return "--seed: expected a non-negative integer, got '" + value + "'";
-      args.options.seed = static_cast<std::uint64_t>(n);
-    } else if (arg == "--width" || arg == "--height") {
-      if (!parse_int(value, arg == "--width" ? 64 : 48, 8192, n)) {
-        return arg + ": expected an integer in [" + (arg == "--width" ? "64" : "48") + ", 8192], got '" + value + "'";
-      }
-      (arg == "--width" ? args.options.width : args.options.height) = static_cast<int>(n);
+    if (arg == "--no-occlusion" || arg == "--no-lighting") {
+      (arg == "--no-occlusion" ? args.options.occlusion : args.options.lighting) = false;
+    } else if (takes_value(arg)) {
+      if (k + 1 >= argc) return arg + " needs a value";
+      const std::string error = apply_option(arg, argv[++k], args);
+      if (!error.empty()) return error;
+    } else if (!arg.empty() && arg[0] != '-' && args.dir.empty()) {
+      args.dir = arg;
     } else {
-      double sigma = 0.0;
-      if (!parse_double(value, sigma) || sigma < 0.0) return "--noise: expected a sigma >= 0, got '" + value + "'";
-      args.options.noise_sigma = sigma;
+      return "unexpected argument '" + arg + "'";
     }
   }
   if (args.dir.empty()) return "missing OUTDIR";
@@ -151,7 +155,8 @@ int run(const Arguments& args) {
   std::error_code ec;
   fs::create_directories(args.dir, ec);
   if (ec) throw std::runtime_error("cannot create " + args.dir + ": " + ec.message());
-  const auto start = std::chrono::steady_clock::now();
+  // Processor time, not wall time: the figure stays meaningful on a shared, loaded machine.
+  const std::clock_t start = std::clock();
   const vservo::sim::scene::SequenceGenerator generator(args.options);
   write_text(args.dir + "/model.cao", vservo::sim::scene::to_cao(generator.model()));
   vservo::save_camera_intrinsics(intrinsics_of(generator.camera()), args.dir + "/camera.yaml");
@@ -159,9 +164,9 @@ int run(const Arguments& args) {
   std::string csv = "frame,tx,ty,tz,tux,tuy,tuz,occluded_fraction\n";
   double render_seconds = 0.0;
   for (int k = 0; k < args.options.frames; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();
     const vservo::sim::scene::SequenceFrame frame = generator.render(k);
-    render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    render_seconds += static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     char name[32];
     std::snprintf(name, sizeof name, "/image%04d.png", k);
     if (!cv::imwrite(args.dir + name, frame.image)) throw std::runtime_error("cannot write " + args.dir + name);
@@ -170,8 +175,9 @@ int run(const Arguments& args) {
     csv += std::to_string(k) + "," + pose_fields(frame.cMo, ',') + fraction;
   }
   write_text(args.dir + "/ground_truth.csv", csv);
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("wrote %d frames of %s to %s: %.1f ms/frame rendering, %.1f ms/frame in all\n", args.options.frames,
+  const double total = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  std::printf("wrote %d frames of %s to %s: %.1f ms/frame rendering, %.1f ms/frame in all (processor time)\n",
+              args.options.frames,
               vservo::sim::scene::scene_object_name(args.options.object).c_str(), args.dir.c_str(),
               1e3 * render_seconds / args.options.frames, 1e3 * total / args.options.frames);
   return 0;
