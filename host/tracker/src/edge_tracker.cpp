@@ -259,7 +259,16 @@ EdgeTracker::Pass EdgeTracker::run_pass(const cv::Mat& gray) const {
     const MovingEdgeMatch match =
         search_moving_edge(gray, masks_, parameters_, {sample.pixel, sample.normal, sample.memory.contrast});
     if (!match.found) continue;
-    observations.push_back(observation_of(sample.edge, match.pixel));
+    EdgeObservation observation = observation_of(sample.edge, match.pixel);
+    if (match.has_second) {
+      observation.has_second = true;
+      observation.x2 = camera_.normalised_x(match.second_pixel.x());
+      observation.y2 = camera_.normalised_y(match.second_pixel.y());
+      pass.second_matches.push_back({match.second_pixel, match.second_contrast});
+    } else {
+      pass.second_matches.push_back({match.pixel, match.contrast});
+    }
+    observations.push_back(observation);
     pass.match_of_sample[i] = static_cast<int>(pass.sites.size());
     pass.sites.push_back({sample.edge, sample.t, match.pixel, match.contrast, 0.0});
   }
@@ -278,7 +287,13 @@ FrameQuality EdgeTracker::track(const cv::Mat& gray) {
   quality.pose_ms = pass.pose_ms;
   const bool ok = quality.status == TrackingStatus::ok;
   if (ok) {
-    for (std::size_t i = 0; i < pass.sites.size(); ++i) pass.sites[i].weight = pass.estimate.weights[i];
+    for (std::size_t i = 0; i < pass.sites.size(); ++i) {
+      pass.sites[i].weight = pass.estimate.weights[i];
+      if (pass.estimate.used_second[i] != 0) {  // the pose chose the runner-up: it is this site's edge
+        pass.sites[i].pixel = pass.second_matches[i].first;
+        pass.sites[i].contrast = pass.second_matches[i].second;
+      }
+    }
     cMo_ = pass.estimate.cMo;
     last_good_ = cMo_;
   } else {

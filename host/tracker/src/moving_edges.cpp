@@ -44,6 +44,16 @@ bool is_peak(const std::array<Candidate, kMaxCandidates>& c, int s) {
   return magnitude(s) >= magnitude(s - 1) && magnitude(s) >= magnitude(s + 1);
 }
 
+// Sub-pixel offset of peak `s` along the normal.
+double refined_offset(const std::array<Candidate, kMaxCandidates>& c, int s) {
+  const Candidate& lo = c[static_cast<std::size_t>(s - 1)];
+  const Candidate& mid = c[static_cast<std::size_t>(s)];
+  const Candidate& hi = c[static_cast<std::size_t>(s + 1)];
+  if (!std::isfinite(lo.response) || !std::isfinite(hi.response)) return mid.offset;
+  return parabola_peak(lo.offset, std::abs(lo.response), mid.offset, std::abs(mid.response), hi.offset,
+                       std::abs(hi.response));
+}
+
 }  // namespace
 
 MovingEdgeMatch search_moving_edge(const cv::Mat& gray, const MovingEdgeMasks& masks,
@@ -66,32 +76,33 @@ MovingEdgeMatch search_moving_edge(const cv::Mat& gray, const MovingEdgeMasks& m
     c.response = sign * masks.response(gray, mask, u, v);
   }
   MovingEdgeMatch match;
-  int best = -1;
-  double best_score = 0.0;
+  int best = -1, second = -1;
+  double best_score = 0.0, second_score = 0.0;
   for (int s = 1; s < 2 * reach; ++s) {
     const double r = candidates[static_cast<std::size_t>(s)].response;
     if (!passes(r, parameters, site.previous_contrast) || !is_peak(candidates, s)) continue;
     // With a previous contrast the peak most like it wins, else the strongest.
     const double score = site.previous_contrast != 0.0 ? -std::abs(1.0 - r / site.previous_contrast) : std::abs(r);
     if (best < 0 || score > best_score) {
+      second = best;
+      second_score = best_score;
       best = s;
       best_score = score;
+    } else if (second < 0 || score > second_score) {
+      second = s;
+      second_score = score;
     }
   }
   if (best < 0) return match;
-  const Candidate& lo = candidates[static_cast<std::size_t>(best - 1)];
-  const Candidate& mid = candidates[static_cast<std::size_t>(best)];
-  const Candidate& hi = candidates[static_cast<std::size_t>(best + 1)];
-  double offset = mid.offset;
-  if (std::isfinite(lo.response) && std::isfinite(hi.response) && std::abs(mid.response) >= std::abs(lo.response) &&
-      std::abs(mid.response) >= std::abs(hi.response)) {
-    offset = parabola_peak(lo.offset, std::abs(lo.response), mid.offset, std::abs(mid.response), hi.offset,
-                           std::abs(hi.response));
-  }
   match.found = true;
-  match.contrast = mid.response;
-  match.offset = offset;
-  match.pixel = site.pixel + offset * site.normal;
+  match.contrast = candidates[static_cast<std::size_t>(best)].response;
+  match.offset = refined_offset(candidates, best);
+  match.pixel = site.pixel + match.offset * site.normal;
+  if (second >= 0) {
+    match.has_second = true;
+    match.second_contrast = candidates[static_cast<std::size_t>(second)].response;
+    match.second_pixel = site.pixel + refined_offset(candidates, second) * site.normal;
+  }
   return match;
 }
 

@@ -18,29 +18,44 @@ bool same_feature(const EdgeObservation& a, const EdgeObservation& b) {
   return a.kind == b.kind && a.limb_side == b.limb_side && a.radius == b.radius && a.a_o == b.a_o && a.b_o == b.b_o;
 }
 
+PointLineDistance feature_distance(const EdgeObservation& o, const ProjectedLine& line, const Pose<double>& cMo,
+                                   double x, double y, bool& valid) {
+  if (o.kind == EdgeKind::circle) {
+    const EllipseDistance e = point_ellipse_distance({cMo * o.a_o, cMo.linear() * o.b_o, o.radius}, x, y);
+    valid = e.valid;
+    return {e.distance, e.row};
+  }
+  valid = line.valid;
+  return point_line_distance(line, x, y);
+}
+
 // Distances and rows at cMo; a feature without an image (a line through the optical centre, a
 // cylinder around it) gives zero (weight zero). Consecutive observations of one line or limb
-// (sites are sampled feature by feature) share its projection.
+// (sites are sampled feature by feature) share its projection. Of an observation's two points
+// the nearer one is used.
 void linearise(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,
-               std::vector<double>& distances, std::vector<InteractionRow>* rows) {
+               std::vector<double>& distances, std::vector<InteractionRow>* rows,
+               std::vector<unsigned char>& used_second) {
   distances.resize(observations.size());
+  used_second.assign(observations.size(), 0);
   if (rows != nullptr) rows->resize(observations.size());
   ProjectedLine line;
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const EdgeObservation& o = observations[i];
+    if (o.kind != EdgeKind::circle && (i == 0 || !same_feature(o, observations[i - 1]))) {
+      line = o.kind == EdgeKind::line ? project_line(cMo * o.a_o, cMo * o.b_o)
+                                      : cylinder_limb(cMo * o.a_o, cMo * o.b_o, o.radius, o.limb_side).line;
+    }
     bool valid = false;
-    PointLineDistance d;
-    if (o.kind == EdgeKind::circle) {
-      const EllipseDistance e = point_ellipse_distance({cMo * o.a_o, cMo.linear() * o.b_o, o.radius}, o.x, o.y);
-      valid = e.valid;
-      d = {e.distance, e.row};
-    } else {
-      if (i == 0 || !same_feature(o, observations[i - 1])) {
-        line = o.kind == EdgeKind::line ? project_line(cMo * o.a_o, cMo * o.b_o)
-                                        : cylinder_limb(cMo * o.a_o, cMo * o.b_o, o.radius, o.limb_side).line;
+    PointLineDistance d = feature_distance(o, line, cMo, o.x, o.y, valid);
+    if (o.has_second) {
+      bool valid2 = false;
+      const PointLineDistance d2 = feature_distance(o, line, cMo, o.x2, o.y2, valid2);
+      if (valid2 && (!valid || std::abs(d2.distance) < std::abs(d.distance))) {
+        d = d2;
+        valid = true;
+        used_second[i] = 1;
       }
-      valid = line.valid;
-      d = point_line_distance(line, o.x, o.y);
     }
     distances[i] = valid ? d.distance : 0.0;
     if (rows != nullptr) (*rows)[i] = valid ? d.row : InteractionRow::Zero();
@@ -64,7 +79,8 @@ void add_motion_prior(const PoseEstimatorSettings& settings, double sigma, const
 
 void observation_distances(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,
                            std::vector<double>& distances) {
-  linearise(observations, cMo, distances, nullptr);
+  std::vector<unsigned char> used_second;
+  linearise(observations, cMo, distances, nullptr, used_second);
 }
 
 PoseEstimate estimate_pose(const std::vector<EdgeObservation>& observations, const Pose<double>& initial,
@@ -76,7 +92,7 @@ PoseEstimate estimate_pose(const std::vector<EdgeObservation>& observations, con
   std::vector<double> scratch;
   Twist<double> travelled = Twist<double>::Zero();  // Σ v: first-order twist from `initial`
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
-    linearise(observations, estimate.cMo, estimate.residuals, &rows);
+    linearise(observations, estimate.cMo, estimate.residuals, &rows, estimate.used_second);
     estimate.sigma = tukey_weights(estimate.residuals, settings.sigma_floor, estimate.weights, scratch);
     Eigen::Matrix<double, 6, 6> h = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
@@ -98,7 +114,7 @@ PoseEstimate estimate_pose(const std::vector<EdgeObservation>& observations, con
       break;
     }
   }
-  linearise(observations, estimate.cMo, estimate.residuals, nullptr);
+  linearise(observations, estimate.cMo, estimate.residuals, nullptr, estimate.used_second);
   estimate.sigma = tukey_weights(estimate.residuals, settings.sigma_floor, estimate.weights, scratch);
   double sum_w = 0.0, sum_we2 = 0.0;
   estimate.inliers = 0;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -100,6 +101,7 @@ class EdgeTracker {
     std::vector<Sample> samples;
     std::vector<int> match_of_sample;  // index in `sites`, −1 when no edge was found
     std::vector<TrackedSite> sites;
+    std::vector<std::pair<Eigen::Vector2d, double>> second_matches;  // per site: runner-up pixel, contrast
     PoseEstimate estimate;
     double moving_edges_ms = 0.0;
     double pose_ms = 0.0;

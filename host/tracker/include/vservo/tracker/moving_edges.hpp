@@ -26,6 +26,11 @@ struct MovingEdgeMatch {
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // sub-pixel edge point on the site's normal
   double contrast = 0.0;                            // signed normalised contrast of the match
   double offset = 0.0;                              // along the normal from the site, pixels
+  // The runner-up peak, a second hypothesis for the pose estimate to choose from (Vacchetti,
+  // Lepetit, Fua 2004: multiple hypotheses per site in clutter).
+  bool has_second = false;
+  Eigen::Vector2d second_pixel = Eigen::Vector2d::Zero();
+  double second_contrast = 0.0;
 };
 
 MovingEdgeMatch search_moving_edge(const cv::Mat& gray, const MovingEdgeMasks& masks,

@@ -31,6 +31,11 @@ struct EdgeObservation {
   EdgeKind kind = EdgeKind::line;
   int limb_side = 0;
   double radius = 0.0;
+  // A second candidate point: each iteration uses whichever of the two is nearer the feature's
+  // image at the current pose (nearest-neighbour association).
+  bool has_second = false;
+  double x2 = 0.0;
+  double y2 = 0.0;
 };
 
 struct PoseEstimatorSettings {
@@ -57,6 +62,7 @@ struct PoseEstimate {
   int inliers = 0;            // observations with weight > 0.5
   std::vector<double> weights;
   std::vector<double> residuals;
+  std::vector<unsigned char> used_second;  // per observation: 1 when its second point was used
 };
 
 PoseEstimate estimate_pose(const std::vector<EdgeObservation>& observations, const Pose<double>& initial,
