@@ -117,3 +117,9 @@ TEST_CASE("tracker_loses_a_frame_of_the_wrong_object") {
   tracker.initialise(trajectory(0));
   REQUIRE(tracker.track(test::render_model(wrong, trajectory(0), camera)).status == TrackingStatus::lost);
 }
+
+TEST_CASE("tracker_refuses_invalid_parameters") {
+  TrackerParameters p;
+  p.mask_count = -3;  // would size the mask table negatively if it were built first
+  REQUIRE_THROWS_AS(EdgeTracker(test::box_model(0.1, 0.1, 0.1), test::test_camera(), p), TrackerParameterError);
+}

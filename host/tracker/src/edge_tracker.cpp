@@ -28,32 +28,39 @@ constexpr double kPi = 3.14159265358979323846;
 // Frames a contrast is remembered without an inlier match (a third of a second at 30 Hz).
 constexpr int kContrastMemoryFrames = 10;
 
+const TrackerParameters& validated(const TrackerParameters& parameters) {
+  validate(parameters);  // before the masks are built from them
+  return parameters;
+}
+
 }  // namespace
 
 const char* to_string(TrackingStatus status) { return status == TrackingStatus::ok ? "ok" : "lost"; }
 
 EdgeTracker::EdgeTracker(const CaoModel& model, const CameraIntrinsics& camera, const TrackerParameters& parameters)
     : geometry_(build_model_geometry(model)), cylinders_(model.cylinders), points_(model.points), camera_(camera),
-      parameters_(parameters),
-      masks_(parameters.mask_size, parameters.mask_count) {
-  validate(parameters_);
+      parameters_(validated(parameters)), masks_(parameters.mask_size, parameters.mask_count) {
   estimator_.sigma_floor = 0.5 / camera.px;  // half a pixel: the ME's sub-pixel noise is below it
-  for (const CaoCircle& c : model.circles) {
-    const Eigen::Vector3d centre = points_[static_cast<std::size_t>(c.centre)];
-    const Eigen::Vector3d normal = (points_[static_cast<std::size_t>(c.on_plane_first)] - centre)
-                                       .cross(points_[static_cast<std::size_t>(c.on_plane_second)] - centre);
-    if (normal.norm() < 1e-12 || !(c.radius > 0.0)) continue;  // no plane: nothing to track
-    ModelCircle circle{centre, normal.normalized(), c.radius, false, Eigen::Vector3d::Zero()};
-    for (const CaoCylinder& cylinder : cylinders_) {
-      const Eigen::Vector3d a = points_[static_cast<std::size_t>(cylinder.axis_first)];
-      const Eigen::Vector3d b = points_[static_cast<std::size_t>(cylinder.axis_second)];
-      if (std::abs(cylinder.radius - c.radius) > 1e-9 * c.radius) continue;
-      if ((centre - a).norm() < 1e-12) circle = {centre, circle.normal, c.radius, true, (a - b).normalized()};
-      if ((centre - b).norm() < 1e-12) circle = {centre, circle.normal, c.radius, true, (b - a).normalized()};
-    }
-    circles_.push_back(circle);
-  }
+  for (const CaoCircle& c : model.circles) add_circle(c);
   memory_by_edge_.resize(geometry_.edges.size() + 2 * cylinders_.size() + circles_.size());
+}
+
+// A circle's plane comes from its three points; it is a cylinder's cap when it is centred on an
+// end of the axis with the cylinder's radius.
+void EdgeTracker::add_circle(const CaoCircle& c) {
+  const Eigen::Vector3d centre = points_[static_cast<std::size_t>(c.centre)];
+  const Eigen::Vector3d normal = (points_[static_cast<std::size_t>(c.on_plane_first)] - centre)
+                                     .cross(points_[static_cast<std::size_t>(c.on_plane_second)] - centre);
+  if (normal.norm() < 1e-12 || !(c.radius > 0.0)) return;  // no plane: nothing to track
+  ModelCircle circle{centre, normal.normalized(), c.radius, false, Eigen::Vector3d::Zero()};
+  for (const CaoCylinder& cylinder : cylinders_) {
+    const Eigen::Vector3d a = points_[static_cast<std::size_t>(cylinder.axis_first)];
+    const Eigen::Vector3d b = points_[static_cast<std::size_t>(cylinder.axis_second)];
+    if (std::abs(cylinder.radius - c.radius) > 1e-9 * c.radius) continue;
+    if ((centre - a).norm() < 1e-12) circle = {centre, circle.normal, c.radius, true, (a - b).normalized()};
+    if ((centre - b).norm() < 1e-12) circle = {centre, circle.normal, c.radius, true, (b - a).normalized()};
+  }
+  circles_.push_back(circle);
 }
 
 void EdgeTracker::initialise(const Pose<double>& cMo) {

@@ -56,6 +56,7 @@ struct TrackedSite {
 
 class EdgeTracker {
  public:
+  // Throws TrackerParameterError for invalid parameters.
   EdgeTracker(const CaoModel& model, const CameraIntrinsics& camera, const TrackerParameters& parameters);
 
   void initialise(const Pose<double>& cMo);
@@ -129,6 +130,7 @@ class EdgeTracker {
     Eigen::Vector3d outward;  // for a cap: along the axis, away from the cylinder's body
   };
   std::vector<ModelCircle> circles_;
+  void add_circle(const CaoCircle& circle);
   void sample_circle(std::size_t k, double margin, const std::vector<CameraFace>& faces,
                      std::vector<Sample>& samples) const;
   std::vector<Eigen::Vector3d> points_;
