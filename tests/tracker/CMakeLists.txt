@@ -23,17 +23,16 @@ add_test(NAME vs_track_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(vs_track_cli PROPERTIES LABELS tools)
 
 # Accuracy on the synthetic sequences of sim/scene (fixture tracker_sequences, label tracker).
-# Every sequence: median ≤ 2 mm and ≤ 0.5° (the issue's bounds, met with margin: 0.1–0.3 mm,
-# 0.07–0.11°). Worst frame: the issue asks ≤ 5 mm and ≤ 1.5° and no frame lost; box_cylinder is
-# held to exactly that (measured 1.5 mm, 0.6°, with its limbs and cap circle). vservo does NOT
+# Every sequence: median ≤ 2 mm and ≤ 0.5° (the issue's bounds, met with margin: 0.09–0.21 mm,
+# 0.06–0.07°). Worst frame: the issue asks ≤ 5 mm and ≤ 1.5° and no frame lost; box_cylinder is
+# held to exactly that (measured 0.84 mm, 0.49°, with its limbs and cap circle). vservo does NOT
 # meet it on the other two, both during the occlusion phase; their bounds are the measured worst
 # (docs/tracker.md) plus about 30%, so that the tests catch regressions:
-#   box        14 mm, 15°, 1 frame lost — the occluder's border, next to a grazing side face, takes
-#              the face's edges; the drift is in rotation (translation stays within 3 mm), and the
-#              one frame that cannot be explained is reported lost;
-#   nonconvex  12 mm, 19° — with 30% occluded, three lines of one face keep most of the contrast,
-#              a pose the edges barely determine (the motion prior holds it).
-foreach(case "box;18;19;1" "box_cylinder;5;1.5;0" "nonconvex;15;25;0")
+#   box        13.7 mm, 14.7°, 1 frame lost — the occluder's border, next to a grazing side face,
+#              takes the face's edges; the drift is in rotation (translation stays within 3 mm
+#              but for the frame the tracker itself reports lost);
+#   nonconvex  1.15 mm (within the issue's 5 mm), 2.95° — as the occluder arrives.
+foreach(case "box;18;19;1" "box_cylinder;5;1.5;0" "nonconvex;1.5;3.9;0")
   list(GET case 0 object)
   list(GET case 1 worst_mm)
   list(GET case 2 worst_deg)

@@ -40,7 +40,9 @@ const char* to_string(TrackingStatus status) { return status == TrackingStatus::
 EdgeTracker::EdgeTracker(const CaoModel& model, const CameraIntrinsics& camera, const TrackerParameters& parameters)
     : geometry_(build_model_geometry(model)), cylinders_(model.cylinders), points_(model.points), camera_(camera),
       parameters_(validated(parameters)), masks_(parameters.mask_size, parameters.mask_count) {
-  estimator_.sigma_floor = 0.5 / camera.px;  // half a pixel: the ME's sub-pixel noise is below it
+  // 0.3 pixel: above the ME's sub-pixel error on clean edges (worst 0.12 px); on the sequences
+  // 0.25–0.3 px is best, 0.2 px loses the box, 0.35 px lets the nonconvex block drift (docs/tracker.md).
+  estimator_.sigma_floor = 0.3 / camera.px;
   for (const CaoCircle& c : model.circles) add_circle(c);
   memory_by_edge_.resize(geometry_.edges.size() + 2 * cylinders_.size() + circles_.size());
 }
