@@ -8,17 +8,11 @@ import sys
 import tempfile
 
 bin_dir = sys.argv[1]
-failures = []
-passed = []
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from cli_checks import CliChecks  # noqa: E402
 
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    (passed if condition else failures).append(what)
-
-
-def run(*args):
-    return subprocess.run([os.path.join(bin_dir, "vs-make-sequence"), *args], capture_output=True, text=True)
+cli = CliChecks(bin_dir, "vs-make-sequence")
+check, run = cli.check, cli.run
 
 
 def png_header(path):
@@ -91,5 +85,4 @@ with tempfile.TemporaryDirectory() as d:
     r = run("--help")
     check(r.returncode == 0 and "usage: vs-make-sequence" in r.stdout and "ground_truth.csv" in r.stdout, "--help")
 
-print(f"{len(passed)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+cli.finish()

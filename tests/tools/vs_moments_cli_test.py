@@ -8,17 +8,11 @@ import sys
 import tempfile
 
 bin_dir = sys.argv[1]
-failures = []
-passed = []
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_checks import CliChecks  # noqa: E402
 
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    (passed if condition else failures).append(what)
-
-
-def run(*args):
-    return subprocess.run([os.path.join(bin_dir, "vs-moments"), *args], capture_output=True, text=True)
+cli = CliChecks(bin_dir, "vs-moments")
+check, run = cli.check, cli.run
 
 
 with tempfile.TemporaryDirectory() as d:
@@ -98,5 +92,4 @@ with tempfile.TemporaryDirectory() as d:
     r = run("--help")
     check(r.returncode == 0 and "usage: vs-moments" in r.stdout, "--help")
 
-print(f"{len(passed)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+cli.finish()

@@ -10,17 +10,11 @@ import sys
 import tempfile
 
 bin_dir = sys.argv[1]
-failures = []
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from cli_checks import CliChecks  # noqa: E402
 
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
-
-
-def run(*args):
-    return subprocess.run([os.path.join(bin_dir, "vs-track"), *args], capture_output=True, text=True)
+cli = CliChecks(bin_dir, "vs-track")
+check, run = cli.check, cli.run
 
 
 def rotation_matrix(r):
@@ -82,5 +76,4 @@ with tempfile.TemporaryDirectory() as d:
     r = subprocess.run([os.path.join(bin_dir, "vs-track"), *base, "--display"], capture_output=True, text=True, env=env)
     check(r.returncode == 0 and "no DISPLAY" in r.stderr, "--display without a DISPLAY says so and still tracks")
 
-print(f"{len(failures)} failed")
-sys.exit(1 if failures else 0)
+cli.finish()
