@@ -34,6 +34,7 @@ TEST_CASE("catalogue_signals_fit_their_frames_without_overlap") {
     std::set<std::string> names;
     REQUIRE(m.signals[0].role == SignalRole::crc);
     REQUIRE(m.signals[1].role == SignalRole::counter);
+    if (m.multiplexed()) REQUIRE(m.signals[2].role == SignalRole::multiplexor);  // frame_codec.hpp relies on it
     REQUIRE(std::string(m.signals[0].name).find("CRC") != std::string::npos);
     REQUIRE(std::string(m.signals[1].name).find("Counter") != std::string::npos);
     for (int frame = 0; frame < m.frame_count; ++frame) {
@@ -52,6 +53,7 @@ TEST_CASE("catalogue_signals_fit_their_frames_without_overlap") {
         if (s.role == SignalRole::value) ++data_signals;
       }
       CHECK(data_signals > 0);
+      CHECK(data_signals <= 8);  // decode_frame's scratch list
     }
     for (int k = 0; k < m.signal_count; ++k) CHECK(names.insert(m.signals[k].name).second);
   }

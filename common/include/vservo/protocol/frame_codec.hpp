@@ -99,32 +99,34 @@ DecodedFrame<S> decode_frame(const MessageSpec& message, const CanFrame& frame, 
   if (out.status != FrameStatus::ok) return out;
 
   const std::uint64_t word = payload_word(frame.data);
-  for (std::uint8_t k = 0; k < message.signal_count; ++k) {
-    const SignalSpec& signal = message.signals[k];
-    if (signal.role == SignalRole::counter)
-      out.counter = static_cast<std::uint8_t>(read_bits(word, signal.start, signal.length));
-    if (signal.role == SignalRole::multiplexor)
-      out.frame_index = static_cast<int>(read_bits(word, signal.start, signal.length));
+  // Catalogue convention (message_catalogue_test): signal 1 is the counter, signal 2 the
+  // multiplexor of a multi-frame message.
+  out.counter = static_cast<std::uint8_t>(read_bits(word, message.signals[1].start, message.signals[1].length));
+  if (message.multiplexed()) {
+    out.frame_index = static_cast<int>(read_bits(word, message.signals[2].start, message.signals[2].length));
   }
   if (out.frame_index >= message.frame_count) {
     out.status = FrameStatus::bad_frame_index;
     return out;
   }
-  // Two passes so that nothing is written unless the whole frame is in range.
-  for (std::uint8_t k = 0; k < message.signal_count; ++k) {
+  // Decode into a scratch list first, so that nothing is written unless the whole frame is in range.
+  constexpr int kMaxSignalsPerFrame = 8;
+  std::uint8_t index[kMaxSignalsPerFrame] = {};
+  S decoded[kMaxSignalsPerFrame] = {};
+  int count = 0;
+  for (std::uint8_t k = 0; k < message.signal_count && count < kMaxSignalsPerFrame; ++k) {
     const SignalSpec& signal = message.signals[k];
     if (!carried_in(signal, message, out.frame_index)) continue;
-    if (decode_signal<S>(signal, read_bits(word, signal.start, signal.length)).status != SignalStatus::ok) {
+    const PhysicalSignal<S> value = decode_signal<S>(signal, read_bits(word, signal.start, signal.length));
+    if (value.status != SignalStatus::ok) {
       out.status = FrameStatus::out_of_range;
       return out;
     }
+    index[count] = k;
+    decoded[count] = value.value;
+    ++count;
   }
-  for (std::uint8_t k = 0; k < message.signal_count; ++k) {
-    const SignalSpec& signal = message.signals[k];
-    if (carried_in(signal, message, out.frame_index)) {
-      values[k] = decode_signal<S>(signal, read_bits(word, signal.start, signal.length)).value;
-    }
-  }
+  for (int k = 0; k < count; ++k) values[index[k]] = decoded[k];
   return out;
 }
 
