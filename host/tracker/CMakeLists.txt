@@ -4,6 +4,7 @@ add_library(vservo_tracker STATIC
   src/cao_model.cpp
   src/circle_ellipse_feature.cpp
   src/cylinder_limbs.cpp
+  src/edge_consistency.cpp
   src/edge_tracker.cpp
   src/model_drawing.cpp
   src/model_edges.cpp

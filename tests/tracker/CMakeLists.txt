@@ -4,6 +4,7 @@ target_compile_definitions(cao_model_test PRIVATE VSERVO_MODEL_DIR="${PROJECT_SO
 vservo_add_test(point_line_feature_test point_line_feature_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(cylinder_limbs_test cylinder_limbs_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(circle_ellipse_feature_test circle_ellipse_feature_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(edge_consistency_test edge_consistency_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(edge_tracker_test edge_tracker_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(robust_weights_test robust_weights_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(moving_edges_test moving_edges_test.cpp LABEL unit LIBS vservo::tracker)
@@ -24,15 +25,14 @@ set_tests_properties(vs_track_cli PROPERTIES LABELS tools)
 
 # Accuracy on the synthetic sequences of sim/scene (fixture tracker_sequences, label tracker).
 # Every sequence: median ≤ 2 mm and ≤ 0.5° (the issue's bounds, met with margin: 0.09–0.21 mm,
-# 0.06–0.07°). Worst frame: the issue asks ≤ 5 mm and ≤ 1.5° and no frame lost; box_cylinder is
-# held to exactly that (measured 0.84 mm, 0.49°, with its limbs and cap circle). vservo does NOT
-# meet it on the other two, both during the occlusion phase; their bounds are the measured worst
-# (docs/tracker.md) plus about 30%, so that the tests catch regressions:
-#   box        13.7 mm, 14.7°, 1 frame lost — the occluder's border, next to a grazing side face,
-#              takes the face's edges; the drift is in rotation (translation stays within 3 mm
-#              but for the frame the tracker itself reports lost);
-#   nonconvex  1.15 mm (within the issue's 5 mm), 2.95° — as the occluder arrives.
-foreach(case "box;18;19;1" "box_cylinder;5;1.5;0" "nonconvex;1.5;3.9;0")
+# 0.05–0.07°). Worst frame: the issue asks ≤ 5 mm and ≤ 1.5° and no frame lost; box and
+# box_cylinder are held to exactly that (measured 0.84 mm, 1.05° and 0.84 mm, 0.49°; the box's
+# occlusion drift is removed by the edge-level test, edge_consistency). vservo does NOT meet it on
+# the nonconvex block; its bounds are the measured worst (docs/tracker.md) plus about 30%, so that
+# the test catches regressions:
+#   nonconvex  1.15 mm (within the issue's 5 mm), 2.95° — as the occluder arrives, the edge beside
+#              the notch's inner wall, seen edge-on, slides onto the wall's far edge.
+foreach(case "box;5;1.5;0" "box_cylinder;5;1.5;0" "nonconvex;1.5;3.9;0")
   list(GET case 0 object)
   list(GET case 1 worst_mm)
   list(GET case 2 worst_deg)

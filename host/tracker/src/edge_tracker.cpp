@@ -6,6 +6,7 @@
 
 #include "vservo/tracker/circle_ellipse_feature.hpp"
 #include "vservo/tracker/cylinder_limbs.hpp"
+#include "vservo/tracker/edge_consistency.hpp"
 #include "vservo/tracker/moving_edges.hpp"
 #include "vservo/tracker/visible_edges.hpp"
 
@@ -27,6 +28,8 @@ constexpr double kEndMarginPx = 4.0;
 constexpr double kPi = 3.14159265358979323846;
 // Frames a contrast is remembered without an inlier match (a third of a second at 30 Hz).
 constexpr int kContrastMemoryFrames = 10;
+// Features the edge-level test may drop in one frame (a box shows 7–9 edges).
+constexpr int kMaxDroppedFeatures = 3;
 
 const TrackerParameters& validated(const TrackerParameters& parameters) {
   validate(parameters);  // before the masks are built from them
@@ -283,9 +286,57 @@ EdgeTracker::Pass EdgeTracker::run_pass(const cv::Mat& gray) const {
   }
   pass.moving_edges_ms = milliseconds_since(start);
   const auto pose_start = Clock::now();
-  pass.estimate = estimate_pose(observations, cMo_, estimator_);
+  pass.estimate = consistent_pose(observations, pass.sites);
   pass.pose_ms = milliseconds_since(pose_start);
   return pass;
+}
+
+// The robust pose, then the edge-level test (edge_consistency): while a feature's sites disagree
+// as a group with the pose the other features give, that feature is dropped for this frame and the
+// pose estimated again from the same start. Its sites keep weight 0 (outliers: their contrast is
+// not renewed). At most kMaxDroppedFeatures: the test needs most of the model to be right.
+PoseEstimate EdgeTracker::consistent_pose(const std::vector<EdgeObservation>& observations,
+                                          const std::vector<TrackedSite>& sites) const {
+  std::vector<std::size_t> kept(observations.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) kept[i] = i;
+  std::vector<EdgeObservation> subset = observations;
+  PoseEstimate estimate = estimate_pose(subset, cMo_, estimator_);
+  std::vector<int> features;
+  std::vector<double> positions;
+  for (int round = 0; round < kMaxDroppedFeatures && estimate.valid; ++round) {
+    features.clear();
+    positions.clear();
+    for (std::size_t i : kept) {
+      features.push_back(sites[i].edge);
+      positions.push_back(sites[i].t);
+    }
+    const FeatureInconsistency worst =
+        most_inconsistent_feature(subset, features, positions, estimate, estimator_, consistency_);
+    if (worst.feature < 0) break;
+    std::vector<std::size_t> next;
+    subset.clear();
+    for (std::size_t i : kept) {
+      if (sites[i].edge == worst.feature) continue;
+      next.push_back(i);
+      subset.push_back(observations[i]);
+    }
+    PoseEstimate retry = estimate_pose(subset, cMo_, estimator_);
+    if (!retry.valid) break;
+    kept = std::move(next);
+    estimate = std::move(retry);
+  }
+  if (kept.size() == observations.size()) return estimate;
+  // Back to one entry per observation, the dropped ones outliers.
+  PoseEstimate full = estimate;
+  observation_distances(observations, estimate.cMo, full.residuals);
+  full.weights.assign(observations.size(), 0.0);
+  full.used_second.assign(observations.size(), 0);
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    full.weights[kept[k]] = estimate.weights[k];
+    full.used_second[kept[k]] = estimate.used_second[k];
+    full.residuals[kept[k]] = estimate.residuals[k];
+  }
+  return full;
 }
 
 FrameQuality EdgeTracker::track(const cv::Mat& gray) {

@@ -66,16 +66,27 @@ void linearise(const std::vector<EdgeObservation>& observations, const Pose<doub
 // data term ½ Σ w² e²: Hessian (σ/σ_k)² on the diagonal, gradient (σ/σ_k)² ξ_k.
 void add_motion_prior(const PoseEstimatorSettings& settings, double sigma, const Twist<double>& travelled,
                       Eigen::Matrix<double, 6, 6>& h, Eigen::Matrix<double, 6, 1>& g) {
-  for (int k = 0; k < 6; ++k) {
-    const double prior = k < 3 ? settings.prior_translation : settings.prior_rotation;
-    if (prior <= 0.0) continue;
-    const double information = (sigma / prior) * (sigma / prior);
-    h(k, k) += information;
-    g[k] += information * travelled[k];
-  }
+  const Eigen::Matrix<double, 6, 1> information = motion_prior_information(settings, sigma);
+  h.diagonal() += information;
+  g += information.cwiseProduct(travelled);
 }
 
 }  // namespace
+
+Eigen::Matrix<double, 6, 1> motion_prior_information(const PoseEstimatorSettings& settings, double sigma) {
+  Eigen::Matrix<double, 6, 1> information = Eigen::Matrix<double, 6, 1>::Zero();
+  for (int k = 0; k < 6; ++k) {
+    const double prior = k < 3 ? settings.prior_translation : settings.prior_rotation;
+    if (prior > 0.0) information[k] = (sigma / prior) * (sigma / prior);
+  }
+  return information;
+}
+
+void observation_rows(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,
+                      std::vector<double>& distances, std::vector<InteractionRow>& rows) {
+  std::vector<unsigned char> used_second;
+  linearise(observations, cMo, distances, &rows, used_second);
+}
 
 void observation_distances(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,
                            std::vector<double>& distances) {

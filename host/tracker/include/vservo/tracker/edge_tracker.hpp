@@ -14,6 +14,7 @@
 #include "vservo/common/se3.hpp"
 #include "vservo/host/camera_intrinsics.hpp"
 #include "vservo/tracker/cao_model.hpp"
+#include "vservo/tracker/edge_consistency.hpp"
 #include "vservo/tracker/model_edges.hpp"
 #include "vservo/tracker/moving_edge_masks.hpp"
 #include "vservo/tracker/pose_estimator.hpp"
@@ -108,6 +109,8 @@ class EdgeTracker {
     double pose_ms = 0.0;
   };
   Pass run_pass(const cv::Mat& gray) const;
+  PoseEstimate consistent_pose(const std::vector<EdgeObservation>& observations,
+                               const std::vector<TrackedSite>& sites) const;
   void sample_sites(std::vector<Sample>& samples) const;
   void sample_segment(int feature, const Eigen::Vector3d& a_c, const Eigen::Vector3d& b_c, double t0, double t1,
                       const ModelEdge& owner, const std::vector<CameraFace>& faces, std::vector<Sample>& samples) const;
@@ -139,6 +142,7 @@ class EdgeTracker {
   MovingEdgeMasks masks_;
   FailureCriteria failure_;
   PoseEstimatorSettings estimator_;
+  EdgeConsistencySettings consistency_;
   Pose<double> cMo_ = Pose<double>::Identity();
   Pose<double> last_good_ = Pose<double>::Identity();
   std::vector<bool> face_visible_;

@@ -71,5 +71,11 @@ PoseEstimate estimate_pose(const std::vector<EdgeObservation>& observations, con
 // Distances (the error vector e) of the observations at a pose, for tests and diagnostics.
 void observation_distances(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,
                            std::vector<double>& distances);
+// Distances and their rows (∂e/∂v) at a pose, each from the nearer of an observation's two points.
+void observation_rows(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,
+                      std::vector<double>& distances, std::vector<Eigen::Matrix<double, 1, 6>>& rows);
+// The motion prior's information (σ/σ_k)² per twist component at measurement scale σ (0 where
+// the prior is disabled): what estimate_pose adds to the diagonal of LᵀW²L.
+Eigen::Matrix<double, 6, 1> motion_prior_information(const PoseEstimatorSettings& settings, double sigma);
 
 }  // namespace vservo::tracker
