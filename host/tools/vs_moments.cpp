@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -23,6 +22,10 @@
 #include "vservo/host/json_writer.hpp"
 #include "vservo/host/moment_overlay.hpp"
 #include "vservo/host/point_file.hpp"
+#include "vservo/host/tool_main.hpp"
+
+using vservo::host::DataError;
+using vservo::host::UsageError;
 
 namespace {
 
@@ -78,10 +81,6 @@ struct Options {
   std::string overlay;
   double gain = 0.5;
   InteractionModel interaction = InteractionModel::mean;
-};
-
-struct UsageError {
-  std::string message;
 };
 
 double parse_number(const std::string& text, const char* option) {
@@ -187,10 +186,6 @@ Options parse(int argc, char** argv) {
   }
   return o;
 }
-
-struct DataError {
-  std::string message;
-};
 
 struct Measurement {
   MomentSet<double> moments;
@@ -359,17 +354,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // vs-moments reports its own errors, one line each; OpenCV's log would add a second.
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-  try {
-    return run(parse(argc, argv));
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "vs-moments: %s (see --help)\n", e.message.c_str());
-    return 2;
-  } catch (const DataError& e) {
-    std::fprintf(stderr, "vs-moments: %s\n", e.message.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "vs-moments: %s\n", e.what());
-  }
-  return 1;
+  return vservo::host::run_tool("vs-moments", [&] { return run(parse(argc, argv)); });
 }

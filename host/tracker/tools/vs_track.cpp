@@ -10,7 +10,6 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
-#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -22,6 +21,10 @@
 #include "vservo/tracker/model_drawing.hpp"
 #include "vservo/tracker/pose_file.hpp"
 #include "vservo/tracker/tracker_parameters.hpp"
+#include "vservo/host/tool_main.hpp"
+
+using vservo::host::DataError;
+using vservo::host::UsageError;
 
 namespace {
 
@@ -45,13 +48,6 @@ Tracks a known object in an image sequence with Moving Edges and robust virtual 
   --video OUT.mp4      write the frames with the tracked model drawn in green
 Prints a summary line: frames, lost frames, median and 90th-percentile tracking time.
 )";
-
-struct UsageError {
-  std::string message;
-};
-struct DataError {
-  std::string message;
-};
 
 struct Options {
   std::string model, camera, images, init_pose, config, out, video;
@@ -189,17 +185,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // vs-track reports its own errors, one line each; OpenCV's log would add a second.
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-  try {
-    return run(parse(argc, argv));
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "vs-track: %s (see --help)\n", e.message.c_str());
-    return 2;
-  } catch (const DataError& e) {
-    std::fprintf(stderr, "vs-track: %s\n", e.message.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "vs-track: %s\n", e.what());
-  }
-  return 1;
+  return vservo::host::run_tool("vs-track", [&] { return run(parse(argc, argv)); });
 }

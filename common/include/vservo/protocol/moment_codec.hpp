@@ -3,7 +3,7 @@
 // Raw moments of order 6 span ten decades for an object of a tenth of the image, which no 24-bit
 // fixed-point field holds. So the sender transmits what is bounded instead:
 //   m00,   (xg, yg) = (m10, m01) / m00,   r² = (μ20 + μ02) / m00,   η_ij = μ_ij / (m00 r^(i+j)).
-// The η are scale-free (η20 + η02 = 1; for any compact object |η_ij| stays O(1)), so one fixed-point
+// The η carry no scale (η20 + η02 = 1; for any compact object |η_ij| stays O(1)), so one fixed-point
 // step is the same relative precision whatever the object's size; the receiver rebuilds
 // μ_ij = η_ij m00 r^(i+j) and the raw moments (centred_moments.hpp). Objects so spread that an η
 // leaves its field (e.g. two tiny blobs far apart) are refused by the encoder, not clipped.

@@ -1,0 +1,41 @@
+// The shared shape of vservo's command-line tools: errors as two exception types caught in one
+// place, each reported as one line "TOOL: message" — usage errors exit 2 (with a pointer to
+// --help), bad data, files or anything else exits 1 — and OpenCV's own log silenced so that it
+// does not add a second line.
+#pragma once
+
+#include <exception>
+#include <string>
+
+namespace vservo::host {
+
+// A bad command line: unknown option, missing or malformed value.
+struct UsageError {
+  std::string message;
+};
+
+// Input the tool cannot use: unreadable file, malformed content, an impossible computation.
+struct DataError {
+  std::string message;
+};
+
+int report_usage_error(const char* name, const UsageError& e);
+int report_data_error(const char* name, const std::string& message);
+void silence_opencv_log();
+
+// Runs body() and turns what it throws into the tool's one-line error and exit status.
+template <typename Body>
+int run_tool(const char* name, Body body) {
+  silence_opencv_log();
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    return report_usage_error(name, e);
+  } catch (const DataError& e) {
+    return report_data_error(name, e.message);
+  } catch (const std::exception& e) {
+    return report_data_error(name, e.what());
+  }
+}
+
+}  // namespace vservo::host
