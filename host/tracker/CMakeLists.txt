@@ -1,6 +1,7 @@
 # host/tracker/: the model-based edge tracker (paper §3) and what it starts from: .cao models, pose
 # files, the initial pose from 2D–3D correspondences. One source a line, so parallel additions merge.
 add_library(vservo_tracker STATIC
+  src/ambiguous_site.cpp
   src/cao_model.cpp
   src/circle_ellipse_feature.cpp
   src/cylinder_limbs.cpp

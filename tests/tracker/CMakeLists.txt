@@ -7,6 +7,7 @@ vservo_add_test(circle_ellipse_feature_test circle_ellipse_feature_test.cpp LABE
 vservo_add_test(edge_consistency_test edge_consistency_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(edge_tracker_test edge_tracker_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(robust_weights_test robust_weights_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(ambiguous_site_test ambiguous_site_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(moving_edges_test moving_edges_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(visible_edges_test visible_edges_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(tracker_parameters_test tracker_parameters_test.cpp LABEL unit LIBS vservo::tracker)
@@ -30,9 +31,11 @@ set_tests_properties(vs_track_cli PROPERTIES LABELS tools)
 # occlusion drift is removed by the edge-level test, edge_consistency). vservo does NOT meet it on
 # the nonconvex block; its bounds are the measured worst (docs/tracker.md) plus about 30%, so that
 # the test catches regressions:
-#   nonconvex  1.15 mm (within the issue's 5 mm), 2.95° — as the occluder arrives, the edge beside
-#              the notch's inner wall, seen edge-on, slides onto the wall's far edge.
-foreach(case "box;5;1.5;0" "box_cylinder;5;1.5;0" "nonconvex;1.5;3.9;0")
+#   nonconvex  1.24 mm (within the issue's 5 mm), 2.22° (frame 47, as the occluder arrives). The
+#              earlier worst, 2.95° at frame 63 (the edge beside the notch's inner wall, seen edge-on,
+#              sliding onto the wall's self-hidden far edge), is removed by dropping sites whose mask
+#              reaches a self-hidden edge (ambiguous_site); 2.9° here fails without it.
+foreach(case "box;5;1.5;0" "box_cylinder;5;1.5;0" "nonconvex;1.6;2.9;0")
   list(GET case 0 object)
   list(GET case 1 worst_mm)
   list(GET case 2 worst_deg)

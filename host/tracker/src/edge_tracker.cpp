@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "vservo/tracker/ambiguous_site.hpp"
 #include "vservo/tracker/circle_ellipse_feature.hpp"
 #include "vservo/tracker/cylinder_limbs.hpp"
 #include "vservo/tracker/edge_consistency.hpp"
@@ -127,7 +128,7 @@ bool EdgeTracker::visible_limb(std::size_t c, int side, double margin, Eigen::Ve
 // frame), minus those the depth test hides behind a face other than `owner`'s.
 void EdgeTracker::sample_segment(int feature, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t0,
                                  double t1, const ModelEdge& owner, const std::vector<CameraFace>& faces,
-                                 std::vector<Sample>& samples) const {
+                                 const std::vector<Eigen::Vector2d>& hidden_points, std::vector<Sample>& samples) const {
   const Eigen::Vector3d pa = a + t0 * (b - a), pb = a + t1 * (b - a);
   const Eigen::Vector2d ia = project(camera_, pa), ib = project(camera_, pb);
   const double length = (ib - ia).norm();
@@ -140,8 +141,12 @@ void EdgeTracker::sample_segment(int feature, const Eigen::Vector3d& a, const Ei
     const double f = s / length;
     const double u = f * pa.z() / ((1.0 - f) * pb.z() + f * pa.z());
     if (point_is_hidden(faces, owner, pa + u * (pb - pa))) continue;
+    const Eigen::Vector2d pixel = ia + s * direction;
+    if (site_is_ambiguous(pixel, direction, normal, hidden_points, ambiguity_distance_px(parameters_.mask_size))) {
+      continue;
+    }
     const double t = t0 + u * (t1 - t0);
-    samples.push_back({feature, t, remembered_contrast(feature, t, tolerance_t), ia + s * direction, normal});
+    samples.push_back({feature, t, remembered_contrast(feature, t, tolerance_t), pixel, normal});
   }
 }
 
@@ -194,14 +199,37 @@ void EdgeTracker::sample_circle(std::size_t k, double margin, const std::vector<
   }
 }
 
+// Image points, one a pixel, of the parts of candidate edges that the object itself hides.
+std::vector<Eigen::Vector2d> EdgeTracker::hidden_edge_points(const std::vector<VisibleSegment>& segments,
+                                                             const std::vector<CameraFace>& faces) const {
+  std::vector<Eigen::Vector2d> points;
+  for (const VisibleSegment& segment : segments) {
+    const ModelEdge& edge = geometry_.edges[static_cast<std::size_t>(segment.edge)];
+    const Eigen::Vector3d a = cMo_ * edge.first, b = cMo_ * edge.second;
+    const Eigen::Vector3d pa = a + segment.t0 * (b - a), pb = a + segment.t1 * (b - a);
+    const double length = (project(camera_, pb) - project(camera_, pa)).norm();
+    const int count = static_cast<int>(length) + 1;
+    for (int k = 0; k <= count; ++k) {
+      const double f = static_cast<double>(k) / count;
+      const double u = f * pa.z() / ((1.0 - f) * pb.z() + f * pa.z());
+      const Eigen::Vector3d p = pa + u * (pb - pa);
+      if (point_is_hidden(faces, edge, p)) points.push_back(project(camera_, p));
+    }
+  }
+  return points;
+}
+
 // Sites along the visible parts of the visible edges, the cylinders' limbs and the circles, at cMo_.
 void EdgeTracker::sample_sites(std::vector<Sample>& samples) const {
   samples.clear();
   const double margin = parameters_.mask_size / 2 + parameters_.range + 2;
   const auto faces = faces_in_camera(geometry_, cMo_);
-  for (const VisibleSegment& segment : visible_segments(geometry_, face_visible_, cMo_, camera_, parameters_, margin)) {
+  const std::vector<VisibleSegment> segments = visible_segments(geometry_, face_visible_, cMo_, camera_, parameters_, margin);
+  const std::vector<Eigen::Vector2d> hidden = hidden_edge_points(segments, faces);
+  for (const VisibleSegment& segment : segments) {
     const ModelEdge& edge = geometry_.edges[static_cast<std::size_t>(segment.edge)];
-    sample_segment(segment.edge, cMo_ * edge.first, cMo_ * edge.second, segment.t0, segment.t1, edge, faces, samples);
+    sample_segment(segment.edge, cMo_ * edge.first, cMo_ * edge.second, segment.t0, segment.t1, edge, faces, hidden,
+                   samples);
   }
   static const ModelEdge kNoFaces;
   for (std::size_t c = 0; c < cylinders_.size(); ++c) {
@@ -211,7 +239,7 @@ void EdgeTracker::sample_sites(std::vector<Sample>& samples) const {
       // t runs along the clipped limb here: the limb slides over the surface as the camera moves,
       // so the clipped ends are as good a reference for the contrast memory as the axis ends.
       const int feature = static_cast<int>(geometry_.edges.size() + 2 * c) + side;
-      sample_segment(feature, a, b, 0.0, 1.0, kNoFaces, faces, samples);
+      sample_segment(feature, a, b, 0.0, 1.0, kNoFaces, faces, hidden, samples);
     }
   }
   for (std::size_t k = 0; k < circles_.size(); ++k) sample_circle(k, margin, faces, samples);

@@ -113,7 +113,10 @@ class EdgeTracker {
                                const std::vector<TrackedSite>& sites) const;
   void sample_sites(std::vector<Sample>& samples) const;
   void sample_segment(int feature, const Eigen::Vector3d& a_c, const Eigen::Vector3d& b_c, double t0, double t1,
-                      const ModelEdge& owner, const std::vector<CameraFace>& faces, std::vector<Sample>& samples) const;
+                      const ModelEdge& owner, const std::vector<CameraFace>& faces,
+                      const std::vector<Eigen::Vector2d>& hidden_points, std::vector<Sample>& samples) const;
+  std::vector<Eigen::Vector2d> hidden_edge_points(const std::vector<VisibleSegment>& segments,
+                                                  const std::vector<CameraFace>& faces) const;
   EdgeObservation observation_of(int feature, const Eigen::Vector2d& pixel) const;
   ContrastMemory remembered_contrast(int edge, double t, double tolerance) const;
   void remember_contrasts(const std::vector<Sample>& samples, const std::vector<int>& match_of_sample,
