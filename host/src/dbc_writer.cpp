@@ -43,19 +43,27 @@ std::string signal_line(const MessageSpec& m, const SignalSpec& s) {
 
 using ValueTable = std::vector<std::pair<int, std::string>>;
 
+// Every value of a wire enumeration with its name.
+template <typename Enum>
+ValueTable enumeration(int maximum) {
+  ValueTable t;
+  for (int k = 0; k <= maximum; ++k) t.emplace_back(k, to_string(static_cast<Enum>(k)));
+  return t;
+}
+
 // Enumerations by signal name, from wire_enums.hpp.
 ValueTable value_table(const std::string& signal) {
   ValueTable t;
   if (signal == "CommandCode") {
-    t = {{0, "none"}, {1, "enable"}, {2, "disable"}, {3, "stop"}, {4, "clear fault"}};
+    t = enumeration<CommandCode>(kMaxCommandCode);
   } else if (signal == "SupervisorState") {
-    for (int k = 0; k <= kMaxSupervisorState; ++k) t.emplace_back(k, to_string(static_cast<SupervisorState>(k)));
+    t = enumeration<SupervisorState>(kMaxSupervisorState);
   } else if (signal == "ServoMode") {
-    t = {{0, "none"}, {1, "moments"}, {2, "pose"}};
+    t = enumeration<ServoMode>(kMaxServoMode);
   } else if (signal == "FaultCode") {
-    for (int k = 0; k <= kMaxFaultCode; ++k) t.emplace_back(k, to_string(static_cast<FaultCode>(k)));
+    t = enumeration<FaultCode>(kMaxFaultCode);
   } else if (signal == "TrackingState") {
-    t = {{0, "initialising"}, {1, "tracking"}, {2, "lost"}};
+    t = enumeration<TrackingState>(kMaxTrackingState);
   } else if (signal == "MomentKind") {
     t = {{kMomentKindDense, "dense region"}, {kMomentKindDiscrete, "discrete points"}};
   } else if (signal == "ObjectSymmetry") {

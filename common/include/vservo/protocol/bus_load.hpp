@@ -16,31 +16,23 @@ constexpr unsigned worst_case_frame_bits(unsigned data_bytes) {
 }
 static_assert(nominal_frame_bits(8) == 111 && worst_case_frame_bits(8) == 135, "DESIGN.md, CAN");
 
-// Messages sent once per control step in each mode; the others keep their own periods, and
-// on-event messages (commands, set-points) are not part of the steady load.
-constexpr bool sent_every_step(MessageIndex index, ServoMode mode) {
-  switch (index) {
-    case kMomentSample: return mode == ServoMode::moments;
-    case kObjectPose: return mode == ServoMode::pose;
-    case kCameraVelocity:
-    case kJointPosition: return true;
-    default: return false;
-  }
+// The messages with the control period are sent once per control step — the measurement of the
+// active mode, the commanded velocity, the joint positions; the other periodic messages keep
+// their own periods, and on-event messages (commands, set-points) are not part of the steady load.
+constexpr bool sent_in_mode(MessageIndex index, ServoMode mode) {
+  if (index == kMomentSample) return mode == ServoMode::moments;
+  if (index == kObjectPose) return mode == ServoMode::pose;
+  return true;
 }
 
 // Worst-case bits per second of steady traffic in `mode` at `rate_hz` control steps per second.
 constexpr double worst_case_bits_per_second(ServoMode mode, double rate_hz) {
   double bits = 0.0;
   for (int k = 0; k < kMessageCount; ++k) {
-    const auto index = static_cast<MessageIndex>(k);
     const MessageSpec& m = kMessages[k];
+    if (m.period_ms == 0 || !sent_in_mode(static_cast<MessageIndex>(k), mode)) continue;
     const double frame_bits = static_cast<double>(worst_case_frame_bits(m.length)) * m.frame_count;
-    if (sent_every_step(index, mode)) {
-      bits += frame_bits * rate_hz;
-    } else if (m.period_ms > 0 && index != kMomentSample && index != kObjectPose && index != kCameraVelocity &&
-               index != kJointPosition) {
-      bits += frame_bits * 1000.0 / m.period_ms;
-    }
+    bits += frame_bits * (m.period_ms == kControlPeriodMs ? rate_hz : 1000.0 / m.period_ms);
   }
   return bits;
 }

@@ -51,6 +51,35 @@ inline constexpr int kMaxTrackingState = 2;
 inline constexpr int kMomentKindDense = 0;
 inline constexpr int kMomentKindDiscrete = 1;
 
+constexpr const char* to_string(CommandCode code) {
+  switch (code) {
+    case CommandCode::none: return "none";
+    case CommandCode::enable: return "enable";
+    case CommandCode::disable: return "disable";
+    case CommandCode::stop: return "stop";
+    case CommandCode::clear_fault: return "clear fault";
+  }
+  return "unknown";
+}
+
+constexpr const char* to_string(ServoMode mode) {
+  switch (mode) {
+    case ServoMode::none: return "none";
+    case ServoMode::moments: return "moments";
+    case ServoMode::pose: return "pose";
+  }
+  return "unknown";
+}
+
+constexpr const char* to_string(TrackingState state) {
+  switch (state) {
+    case TrackingState::initialising: return "initialising";
+    case TrackingState::tracking: return "tracking";
+    case TrackingState::lost: return "lost";
+  }
+  return "unknown";
+}
+
 constexpr const char* to_string(SupervisorState state) {
   switch (state) {
     case SupervisorState::idle: return "idle";

@@ -290,7 +290,6 @@ class Controller {
 
   bool accept_measurement(std::uint64_t now) {
     last_measurement_us_ = now;
-    has_measurement_ = true;
     protocol::count(counters_.measurements);
     return true;
   }
@@ -310,8 +309,8 @@ class Controller {
       supervisor_.raise(protocol::FaultCode::invalid_measurement);
     invalid_measurement_ = false;
     if (supervisor_.motion_allowed()) {
-      const std::uint64_t since =
-          has_measurement_ && last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_ : watchdog_start_us_;
+      // The watchdog runs from the newer of the last measurement and the enable.
+      const std::uint64_t since = last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_ : watchdog_start_us_;
       const std::uint64_t limit = static_cast<std::uint64_t>(config_.watchdog_periods) * config_.period_us;
       if (now - since > limit) {
         protocol::count(counters_.stale_measurements);
@@ -471,7 +470,6 @@ class Controller {
 
   MomentSet<S> moments_{};
   protocol::PoseSample<S> pose_{};
-  bool has_measurement_ = false;
   bool invalid_measurement_ = false;
   std::uint64_t last_measurement_us_ = 0;
   std::uint64_t watchdog_start_us_ = 0;
