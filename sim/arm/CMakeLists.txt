@@ -4,6 +4,7 @@ add_library(vservo_sim_arm STATIC
   src/arm_kinematics.cpp
   src/arm_parameters.cpp
   src/camera_velocity_resolver.cpp
+  src/lockstep_arm.cpp
   src/simulated_arm.cpp)
 add_library(vservo::sim_arm ALIAS vservo_sim_arm)
 target_include_directories(vservo_sim_arm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -15,6 +15,8 @@ add_library(vservo_sil STATIC
   src/run_log.cpp
   src/run_plots.cpp
   src/run_summary.cpp
+  src/scenario_arm.cpp
+  src/scenario_settings.cpp
   src/simulated_tracker.cpp)
 add_library(vservo::sil ALIAS vservo_sil)
 target_link_libraries(vservo_sil PUBLIC vservo::scenario vservo::app vservo::host vservo::sim vservo::sim_arm

@@ -3,7 +3,8 @@
 #include <Eigen/SVD>
 #include <filesystem>
 
-#include "vservo/sim/arm/arm_parameters.hpp"
+#include "vservo/sil/scenario_arm.hpp"
+#include "vservo/sil/scenario_settings.hpp"
 
 namespace vservo::sil {
 
@@ -12,27 +13,9 @@ namespace {
 using protocol::CommandCode;
 using protocol::SupervisorState;
 
-constexpr double kDegree = M_PI / 180.0;
-
-sim::ArmParameters arm_parameters(const Scenario& s) {
-  if (s.arm.parameters == "viper850") return sim::viper850_parameters();
-  std::filesystem::path p(s.arm.parameters);
-  if (!p.is_absolute() && !std::filesystem::exists(p)) p = std::filesystem::path(s.source).parent_path() / p;
-  return sim::read_arm_parameters(p.string());
-}
-
-Eigen::Matrix<double, 6, 1> home_configuration(const Scenario& s, const sim::ArmParameters& arm) {
-  if (s.arm.has_home) return s.arm.home_deg * kDegree;
-  return arm.home;
-}
-
-app::ControllerConfig<double> controller_config(const Scenario& s, const sim::ArmParameters& arm) {
-  app::ControllerConfig<double> c;
-  c.period_us = static_cast<std::uint32_t>(s.controller.period_ms) * 1000U;
-  c.joint_lower = arm.joint_lower.cast<float>();
-  c.joint_upper = arm.joint_upper.cast<float>();
-  c.max_joint_speed = arm.max_joint_speed.cast<float>();
-  return c;
+sim::SimulatedArm make_arm(const Scenario& s) {
+  const ScenarioArm arm = scenario_arm(s);
+  return sim::SimulatedArm(arm.parameters, arm.home);
 }
 
 double rotation_angle(const Pose<double>& pose) { return theta_u(Eigen::Matrix3d(pose.linear())).norm(); }
@@ -49,11 +32,11 @@ ClosedLoop::ClosedLoop(const Scenario& scenario)
       bus_(clock_),
       controller_node_(bus_),
       host_node_(bus_),
-      arm_(arm_parameters(scenario_), home_configuration(scenario_, arm_parameters(scenario_))),
+      arm_(make_arm(scenario_)),
       link_(host_node_),
       tracker_(scenario_) {
   controller_ = std::make_unique<app::Controller<double>>(controller_node_, arm_, clock_,
-                                                          controller_config(scenario_, arm_.parameters()));
+                                                          scenario_controller_config(scenario_, arm_.parameters()));
   // The object is where the scenario's initial pose puts it in front of the camera at home.
   base_M_object_ = arm_.base_M_camera() * scenario_.initial_pose;
   desired_ = tracker_.measure_desired(scenario_.desired_pose, scenario_.desired_frames);
@@ -73,21 +56,8 @@ void ClosedLoop::exchange() {
 }
 
 void ClosedLoop::configure_controller() {
-  const ControllerSpec& c = scenario_.controller;
-  MomentServoSelection selection;
-  selection.centro_symmetric = c.centro_symmetric;
-  selection.interaction_model = c.interaction_model;
-  selection.first_invariant = c.first_invariant;
-  selection.second_invariant = c.second_invariant;
-  TargetSettings target;
-  target.desired_depth = scenario_.told_desired_depth();
-  target.convergence_threshold = c.convergence_threshold;
-  target.convergence_steps = c.convergence_steps;
-  check_link(link_.select(selection), "SelectMode");
-  check_link(link_.set_gain(c.gain_at_zero, c.gain_at_infinity, c.gain_slope), "SetGain");
-  check_link(link_.set_limits(c.max_linear_speed, c.max_angular_speed, c.max_condition_number), "SetLimits");
-  check_link(link_.set_target(target), "SetTarget");
-  check_link(link_.desired_moments(desired_.moments), "DesiredMoments");
+  const SettingsStatus settings = send_scenario_settings(link_, scenario_, desired_.moments);
+  if (!settings.ok()) throw SetupError(std::string("cannot send ") + settings.message + ": " + describe(settings.status));
   exchange();
   if (controller_->counters().commands_refused > 0) throw SetupError("the controller refused a setting or the desired moments");
   // The controller fixes s* and L* from the desired moments when it is enabled.

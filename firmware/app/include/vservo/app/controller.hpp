@@ -388,6 +388,12 @@ class Controller {
     SignalValues<S> v{};
     for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kVx + k)] = velocity_(k);
     send(message(kCameraVelocity), v, velocity_counter_);
+    // The newest joint state, read after the command: the step's own read (before the servo) is
+    // the same on a real arm, but an arm simulated in lockstep has moved by one period here, and
+    // the simulated camera must render the next image at that pose. A failed read keeps the last
+    // state (supervise() has already raised the fault).
+    hal::JointState newest;
+    if (arm_->read_joint_state(newest) == hal::ArmStatus::ok) joints_ = newest;
     v = {};
     for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kQ1 + k)] = static_cast<S>(joints_.position(k));
     send(message(kJointPosition), v, joint_position_counter_);
