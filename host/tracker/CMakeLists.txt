@@ -7,6 +7,7 @@ add_library(vservo_tracker STATIC
   src/cylinder_limbs.cpp
   src/edge_consistency.cpp
   src/edge_tracker.cpp
+  src/face_image_width.cpp
   src/model_drawing.cpp
   src/model_edges.cpp
   src/moving_edge_masks.cpp

@@ -8,6 +8,7 @@ vservo_add_test(edge_consistency_test edge_consistency_test.cpp LABEL unit LIBS 
 vservo_add_test(edge_tracker_test edge_tracker_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(robust_weights_test robust_weights_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(ambiguous_site_test ambiguous_site_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(face_image_width_test face_image_width_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(moving_edges_test moving_edges_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(visible_edges_test visible_edges_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(tracker_parameters_test tracker_parameters_test.cpp LABEL unit LIBS vservo::tracker)
@@ -25,17 +26,14 @@ add_test(NAME vs_track_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(vs_track_cli PROPERTIES LABELS tools)
 
 # Accuracy on the synthetic sequences of sim/scene (fixture tracker_sequences, label tracker).
-# Every sequence: median ≤ 2 mm and ≤ 0.5° (the issue's bounds, met with margin: 0.09–0.21 mm,
-# 0.05–0.07°). Worst frame: the issue asks ≤ 5 mm and ≤ 1.5° and no frame lost; box and
-# box_cylinder are held to exactly that (measured 0.84 mm, 1.05° and 0.84 mm, 0.49°; the box's
-# occlusion drift is removed by the edge-level test, edge_consistency). vservo does NOT meet it on
-# the nonconvex block; its bounds are the measured worst (docs/tracker.md) plus about 30%, so that
-# the test catches regressions:
-#   nonconvex  1.24 mm (within the issue's 5 mm), 2.22° (frame 47, as the occluder arrives). The
-#              earlier worst, 2.95° at frame 63 (the edge beside the notch's inner wall, seen edge-on,
-#              sliding onto the wall's self-hidden far edge), is removed by dropping sites whose mask
-#              reaches a self-hidden edge (ambiguous_site); 2.9° here fails without it.
-foreach(case "box;5;1.5;0" "box_cylinder;5;1.5;0" "nonconvex;1.6;2.9;0")
+# Every sequence is held to the issue's bounds: median ≤ 2 mm and ≤ 0.5° (met with margin:
+# 0.09–0.21 mm, 0.05–0.08°), worst frame ≤ 5 mm and ≤ 1.5°, no frame lost. Measured worst
+# (docs/tracker.md): box 0.84 mm, 1.05°; box_cylinder 0.84 mm, 0.49°; nonconvex 1.24 mm, 0.83°.
+# Each depends on a mechanism that the test fails without: the box on the edge-level test
+# (edge_consistency; 14.7° without it), the nonconvex block on not tracking sites whose mask reaches
+# a self-hidden edge (ambiguous_site; 2.95° at frame 63 without it) and on hiding faces thinner than
+# a pixel (face_image_width; 2.22° at frame 113 without it, as its inner wall turns edge-on).
+foreach(case "box;5;1.5;0" "box_cylinder;5;1.5;0" "nonconvex;5;1.5;0")
   list(GET case 0 object)
   list(GET case 1 worst_mm)
   list(GET case 2 worst_deg)

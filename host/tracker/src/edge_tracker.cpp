@@ -8,6 +8,7 @@
 #include "vservo/tracker/circle_ellipse_feature.hpp"
 #include "vservo/tracker/cylinder_limbs.hpp"
 #include "vservo/tracker/edge_consistency.hpp"
+#include "vservo/tracker/face_image_width.hpp"
 #include "vservo/tracker/moving_edges.hpp"
 #include "vservo/tracker/visible_edges.hpp"
 
@@ -381,6 +382,7 @@ PoseEstimate EdgeTracker::consistent_pose(const std::vector<EdgeObservation>& ob
 
 FrameQuality EdgeTracker::track(const cv::Mat& gray) {
   update_face_visibility(geometry_, cMo_, parameters_, face_visible_);
+  hide_thin_faces(geometry_, cMo_, camera_, kMinFaceWidthPx, face_visible_);
   Pass pass = run_pass(gray);
   FrameQuality quality = grade(pass.estimate, static_cast<int>(pass.samples.size()));
   quality.moving_edges_ms = pass.moving_edges_ms;
