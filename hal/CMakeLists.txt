@@ -15,7 +15,8 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_library(vservo_hal_linux STATIC
     socketcan/src/socketcan_bus.cpp
     candump/src/candump_log.cpp
-    candump/src/replay_bus.cpp)
+    candump/src/replay_bus.cpp
+    posix/src/stop_signal.cpp)
   add_library(vservo::hal_linux ALIAS vservo_hal_linux)
   target_include_directories(vservo_hal_linux PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/socketcan/include

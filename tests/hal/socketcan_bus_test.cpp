@@ -54,11 +54,17 @@ TEST_CASE("socketcan_frames_reach_another_socket_with_a_timestamp") {
   f.id = 0x123;
   f.length = 3;
   f.data = {1, 2, 3, 0, 0, 0, 0, 0};
+  const std::uint64_t before = clock.now_us();
   REQUIRE(a.send(f) == SendStatus::ok);
   ReceivedFrame r;
   REQUIRE(receive_within(b, r, 1000));
+  const std::uint64_t after = clock.now_us();
   CHECK(r.frame == f);
-  CHECK(r.timestamp_us > 0);
+  // On the controller's clock (CLOCK_MONOTONIC, the HAL's contract), not SO_TIMESTAMP's realtime:
+  // between the send and the receive, within the 1 µs the conversion rounds to and the
+  // microseconds the two clock reads of the conversion are apart.
+  CHECK(r.timestamp_us + 50 >= before);
+  CHECK(r.timestamp_us <= after + 50);
   ReceivedFrame none;
   CHECK_FALSE(a.receive(none));  // own frames are not echoed unless asked for
 }

@@ -12,8 +12,30 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 
 namespace vservo::hal {
+
+namespace {
+
+std::uint64_t clock_us(clockid_t id) {
+  timespec t{};
+  clock_gettime(id, &t);
+  return static_cast<std::uint64_t>(t.tv_sec) * 1000000U + static_cast<std::uint64_t>(t.tv_nsec) / 1000U;
+}
+
+// SO_TIMESTAMP stamps with CLOCK_REALTIME; the HAL's contract (and the controller's clock,
+// PosixClock) is CLOCK_MONOTONIC. The frame's age is the same on both clocks, so the stamp moves
+// by their present offset (a realtime step between the two reads shifts it by that step: rare,
+// and the controller clamps stamps from the future to the drain time).
+std::uint64_t monotonic_from_realtime_us(std::uint64_t realtime_us) {
+  const std::uint64_t real_now = clock_us(CLOCK_REALTIME);
+  const std::uint64_t mono_now = clock_us(CLOCK_MONOTONIC);
+  const std::uint64_t age = real_now > realtime_us ? real_now - realtime_us : 0U;
+  return mono_now > age ? mono_now - age : 0U;
+}
+
+}  // namespace
 
 SocketCanBus::~SocketCanBus() { close(); }
 
@@ -131,7 +153,8 @@ bool SocketCanBus::do_receive(ReceivedFrame& out) {
       if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
         timeval tv{};
         std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
-        out.timestamp_us = static_cast<std::uint64_t>(tv.tv_sec) * 1000000U + static_cast<std::uint64_t>(tv.tv_usec);
+        out.timestamp_us = monotonic_from_realtime_us(static_cast<std::uint64_t>(tv.tv_sec) * 1000000U +
+                                                      static_cast<std::uint64_t>(tv.tv_usec));
       }
     }
     return true;

@@ -139,10 +139,15 @@ Measurement SimulatedTracker::measure(const Pose<double>& cMo, int iteration) {
 }
 
 Measurement SimulatedTracker::measure_dense(const Pose<double>& cMo, int iteration) const {
-  Measurement m;
   sim::RenderStats stats;
-  m.image = render(cMo, iteration, &stats);
+  Measurement m = measure_image(render(cMo, iteration, &stats));
   m.visible_fraction = stats.projected_area > 0.0 ? stats.visible_area / stats.projected_area : 0.0;
+  return m;
+}
+
+Measurement SimulatedTracker::measure_image(const cv::Mat1b& image) const {
+  Measurement m;
+  m.image = image;
   const BinarizationSpec& b = scenario_->binarization;
   const ObjectPolarity polarity = b.dark_object ? ObjectPolarity::dark : ObjectPolarity::bright;
   if (b.graded) {
@@ -150,16 +155,18 @@ Measurement SimulatedTracker::measure_dense(const Pose<double>& cMo, int iterati
     m.threshold = graded.low;
     m.moments = graded_dense_moments(engine_, undistorted(m.image, scenario_->tracker_camera), graded);
     m.visible = m.moments(0, 0) > 0.0;
+    m.visible_fraction = m.visible ? 1.0 : 0.0;
     return m;
   }
   Binarization binarization;
   binarization.threshold = b.otsu ? otsu_threshold(m.image) : b.threshold;
-  binarization.polarity = b.dark_object ? ObjectPolarity::dark : ObjectPolarity::bright;
+  binarization.polarity = polarity;
   m.threshold = binarization.threshold;
   m.moments = scenario_->tracker_camera.has_distortion()
                   ? image_dense_moments(m.image, scenario_->tracker_camera, binarization)
                   : engine_.compute(m.image, binarization);
   m.visible = m.moments(0, 0) > 0.0;
+  m.visible_fraction = m.visible ? 1.0 : 0.0;
   return m;
 }
 

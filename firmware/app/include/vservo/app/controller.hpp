@@ -85,9 +85,18 @@ class Controller {
     bool fresh = false;
     hal::ReceivedFrame received;
     for (std::uint16_t k = 0; k < config_.max_frames_per_step && bus_->receive(received); ++k) {
-      fresh = route(received.frame, now) || fresh;
+      fresh = route(received.frame, arrival_time(received.timestamp_us, now)) || fresh;
     }
     return fresh;
+  }
+
+  // When a frame arrived, for the watchdog: the measurement's age counts from its arrival, not
+  // from the step that happened to drain it, so a fault comes at most W + 1/2 periods after the
+  // last measurement (plus one step) whatever the phase between tracker and controller. A backend
+  // that does not stamp (0) or stamps on another clock (a time after now) falls back to the drain
+  // time.
+  static std::uint64_t arrival_time(std::uint64_t stamped_us, std::uint64_t now) {
+    return stamped_us != 0 && stamped_us <= now ? stamped_us : now;
   }
 
   // Returns true when the frame completed a measurement of the active mode.
@@ -312,9 +321,12 @@ class Controller {
     invalid_measurement_ = false;
     if (supervisor_.motion_allowed()) {
       // The watchdog runs from the newer of the last measurement and the enable.
+      // Stale once W½ periods have passed: half a period of margin keeps a step that wakes a little
+      // late (or early) from deciding alone, so W silent periods are tolerated and the fault comes
+      // at the next step, on a real clock as in lockstep.
       const std::uint64_t since = last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_ : watchdog_start_us_;
-      const std::uint64_t limit = static_cast<std::uint64_t>(config_.watchdog_periods) * config_.period_us;
-      if (now - since > limit) {
+      const std::uint64_t limit_x2 = (2U * static_cast<std::uint64_t>(config_.watchdog_periods) + 1U) * config_.period_us;
+      if (2U * (now - since) >= limit_x2) {
         protocol::count(counters_.stale_measurements);
         supervisor_.raise(protocol::FaultCode::stale_measurement);
       }

@@ -37,6 +37,10 @@ class SimulatedTracker {
   // images taken at the desired pose (the noise of one image would bias s* for the whole run);
   // the image is the first one's.
   Measurement measure_desired(const Pose<double>& cdMo, int frames);
+  // The dense moments of an image from elsewhere (a real camera, a file): binarised and measured
+  // with the tracker's camera model as the simulated images are. visible_fraction is 1 when any
+  // object pixel is found (a real image says nothing of what is outside it).
+  Measurement measure_image(const cv::Mat1b& image) const;
   // The image alone, for pictures (initial, desired, final).
   cv::Mat1b render(const Pose<double>& cMo, int iteration, sim::RenderStats* stats = nullptr) const;
 

@@ -1,0 +1,78 @@
+#include "vservo/ports/linux/lockstep_bus.hpp"
+
+#include <poll.h>
+
+#include <chrono>
+
+#include "vservo/protocol/e2e_protection.hpp"
+#include "vservo/protocol/message_catalogue.hpp"
+
+namespace vservo::linux_port {
+
+StepTrigger trigger_of(const protocol::CanFrame& frame) {
+  if (!protocol::frame_crc_ok(frame)) return StepTrigger::none;
+  if (frame.id == protocol::id_of(protocol::kTrackingStatus)) return StepTrigger::measurement;
+  if (frame.id == protocol::id_of(protocol::kControllerCommand)) return StepTrigger::command;
+  return StepTrigger::none;
+}
+
+StepTrigger LockstepBus::wait_for_trigger(int timeout_ms) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  for (;;) {
+    const StepTrigger trigger = take_from_socket();
+    if (trigger != StepTrigger::none) return trigger;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    if (left <= 0 || poll_fd_ < 0) return StepTrigger::none;
+    pollfd fd{poll_fd_, POLLIN, 0};
+    // EINTR (a stop signal) returns to the caller's loop through the deadline check.
+    if (::poll(&fd, 1, static_cast<int>(left)) < 0) return StepTrigger::none;
+  }
+}
+
+StepTrigger LockstepBus::take_from_socket() {
+  hal::ReceivedFrame frame;
+  while (socket_->receive(frame)) {
+    const StepTrigger trigger = push_frame(frame);
+    if (trigger != StepTrigger::none) return trigger;
+  }
+  return StepTrigger::none;
+}
+
+bool LockstepBus::do_set_filters(const hal::CanFilter* filters, std::size_t count) {
+  if (!socket_->set_filters(filters, count)) return false;
+  for (std::size_t k = 0; k < count; ++k) filters_[k] = filters[k];
+  filter_count_ = count;
+  return true;
+}
+
+bool LockstepBus::accepted(std::uint16_t id) const {
+  if (filter_count_ == 0) return true;
+  for (std::size_t k = 0; k < filter_count_; ++k) {
+    if (filters_[k].accepts(id)) return true;
+  }
+  return false;
+}
+
+StepTrigger LockstepBus::push_frame(const hal::ReceivedFrame& frame) {
+  if (!accepted(frame.frame.id)) return StepTrigger::none;
+  if (size_ == kCapacity) {
+    ++mutable_counters().dropped;
+    return StepTrigger::none;
+  }
+  // Lockstep time is simulated: the socket's real-time stamp means nothing to the controller, whose
+  // watchdog then counts from the step that drains the frame.
+  queue_[(head_ + size_) % kCapacity] = hal::ReceivedFrame{frame.frame, 0};
+  ++size_;
+  return trigger_of(frame.frame);
+}
+
+bool LockstepBus::do_receive(hal::ReceivedFrame& out) {
+  if (size_ == 0) return false;
+  out = queue_[head_];
+  head_ = (head_ + 1) % kCapacity;
+  --size_;
+  return true;
+}
+
+}  // namespace vservo::linux_port

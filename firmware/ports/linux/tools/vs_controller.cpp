@@ -1,0 +1,113 @@
+// vs-controller: the controller firmware as a Linux process (issue 5): SocketCAN bus, simulated
+// arm, lockstep or free-running time. The tracker (vs-tracker) configures, enables and feeds it
+// over the bus; this process only servoes, publishes and supervises.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "vservo/host/tool_main.hpp"
+#include "vservo/ports/linux/controller_process.hpp"
+
+using vservo::host::UsageError;
+using vservo::linux_port::ControllerProcessOptions;
+using vservo::linux_port::TimeMode;
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: vs-controller [--can IFACE] [--mode lockstep|free] [--scenario FILE] [options]
+
+The controller application (firmware/app) on Linux: it listens on a SocketCAN interface for the
+tracker's settings, commands and measurements, servoes the simulated 6-DoF arm (sim/arm) and
+publishes its velocity, joint state, heartbeat and counters (docs/protocol.md). Motion starts only
+when the tracker sends enable; SIGINT or SIGTERM stops the arm and exits.
+
+options:
+  --can IFACE          CAN interface (default vcan0)
+  --mode MODE          lockstep: one step per tracker image, simulated time (default);
+                       free: one step per period on the real clock
+  --scenario FILE      take the arm, its home and the period from a scenario (scenarios/*.yaml);
+                       default: the Viper 850 at its ready configuration, 20 ms
+  --period-ms N        control period, 1..1000 ms (overrides the scenario's)
+  --max-steps N        exit after N steps (default: run until stopped)
+  --idle-timeout S     lockstep: exit when nothing arrives for S seconds (default: wait forever)
+  --log FILE           CSV of every step: state, fault, error norm, velocity, joints
+  --replay CAPTURE     no bus: replay a candump -l capture of a lockstep run into the controller
+                       (same --scenario) and check that it sends exactly the captured frames
+  --quiet              no log lines on stderr
+  -h, --help           this text
+
+exit status: 0 stopped by a signal or a limit (replay: identical frames), 1 cannot start
+             (interface, scenario, log file, capture), 2 bad usage, 3 replay: frames differ.
+)";
+
+long parse_integer(const std::string& option, const std::string& value, long low, long high) {
+  char* end = nullptr;
+  const long n = std::strtol(value.c_str(), &end, 10);
+  if (end == value.c_str() || *end != '\0' || n < low || n > high) {
+    throw UsageError{option + ": expected an integer in " + std::to_string(low) + ".." + std::to_string(high) +
+                     ", got '" + value + "'"};
+  }
+  return n;
+}
+
+double parse_seconds(const std::string& option, const std::string& value) {
+  char* end = nullptr;
+  const double s = std::strtod(value.c_str(), &end);
+  if (end == value.c_str() || *end != '\0' || !(s > 0.0) || s > 1e6) {
+    throw UsageError{option + ": expected seconds > 0, got '" + value + "'"};
+  }
+  return s;
+}
+
+ControllerProcessOptions parse(int argc, char** argv) {
+  ControllerProcessOptions o;
+  auto next = [&](int& k, const std::string& option) -> std::string {
+    if (k + 1 >= argc) throw UsageError{option + " needs a value"};
+    return argv[++k];
+  };
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if (arg == "-h" || arg == "--help") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else if (arg == "--can") {
+      o.interface = next(k, arg);
+    } else if (arg == "--mode") {
+      const std::string mode = next(k, arg);
+      if (mode == "lockstep") {
+        o.mode = TimeMode::lockstep;
+      } else if (mode == "free") {
+        o.mode = TimeMode::free_running;
+      } else {
+        throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
+      }
+    } else if (arg == "--scenario") {
+      o.scenario = next(k, arg);
+    } else if (arg == "--period-ms") {
+      o.period_ms = static_cast<int>(parse_integer(arg, next(k, arg), 1, 1000));
+    } else if (arg == "--max-steps") {
+      o.max_steps = static_cast<std::uint64_t>(parse_integer(arg, next(k, arg), 1, 1000000000L));
+    } else if (arg == "--idle-timeout") {
+      o.idle_timeout_s = parse_seconds(arg, next(k, arg));
+    } else if (arg == "--log") {
+      o.log_path = next(k, arg);
+    } else if (arg == "--replay") {
+      o.replay = next(k, arg);
+    } else if (arg == "--quiet") {
+      o.quiet = true;
+    } else {
+      throw UsageError{"unknown argument '" + arg + "'"};
+    }
+  }
+  if (o.interface.empty()) throw UsageError{"--can: the interface name is empty"};
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return vservo::host::run_tool("vs-controller", [&] {
+    vservo::linux_port::ControllerProcess process(parse(argc, argv));
+    return process.run();
+  });
+}

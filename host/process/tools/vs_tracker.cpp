@@ -1,0 +1,145 @@
+// vs-tracker: the host tracker as a process (issue 5). It measures images — rendered by the
+// scenario's simulated camera at the pose the controller's telemetry gives, or from files or a
+// camera — and sends their moments over SocketCAN to vs-controller, after configuring and
+// enabling it from the scenario.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "vservo/host/tool_main.hpp"
+#include "vservo/process/tracker_process.hpp"
+
+using vservo::host::DataError;
+using vservo::host::UsageError;
+using vservo::process::ImageSourceKind;
+using vservo::process::TrackerProcessOptions;
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: vs-tracker --scenario FILE [--can IFACE] [--mode lockstep|free] [options]
+
+The host tracker: it configures the controller (vs-controller, on the same CAN interface) from
+the scenario's controller section and the desired image, enables it, then measures one image per
+period and sends its moments, until the controller reports convergence (plus the scenario's extra
+iterations), a fault, or the iteration limit. It then disables the controller (zero velocity).
+
+Images (default: the scenario's simulated camera, rendered at the camera pose given by the
+controller's joint-state telemetry):
+  --images PATTERN     an image sequence, printf pattern (seq/image%04d.png)
+  --video FILE         a video file
+  --camera N           camera device N (OpenCV VideoCapture)
+  --camera-model FILE  intrinsics YAML of the real camera (default: the scenario's tracker camera)
+  --desired-image FILE the image taught at the desired pose (needed with a real source)
+
+options:
+  --can IFACE          CAN interface (default vcan0)
+  --mode MODE          lockstep: wait for the controller's step after each image (default);
+                       free: images at --rate on the real clock
+  --rate HZ            free-running image rate (default: one per control period)
+  --watchdog-periods N measurement watchdog told to the controller, 1..255 (default 3)
+  --timeout S          how long to wait for the controller (default 10 s)
+  --max-iterations N   override the scenario's run.max_iterations
+  --out DIR            write log.csv and summary.json there
+  --display            show the images: current moments in green, desired in blue
+  --record FILE        record those images as a video (mp4v)
+  --quiet              no log lines on stderr
+  -h, --help           this text
+
+exit status: 0 converged, 3 ran but did not converge, 1 cannot start (files, interface, no
+             controller answering), 2 bad usage.
+)";
+
+long parse_integer(const std::string& option, const std::string& value, long low, long high) {
+  char* end = nullptr;
+  const long n = std::strtol(value.c_str(), &end, 10);
+  if (end == value.c_str() || *end != '\0' || n < low || n > high) {
+    throw UsageError{option + ": expected an integer in " + std::to_string(low) + ".." + std::to_string(high) +
+                     ", got '" + value + "'"};
+  }
+  return n;
+}
+
+double parse_positive(const std::string& option, const std::string& value, double high) {
+  char* end = nullptr;
+  const double x = std::strtod(value.c_str(), &end);
+  if (end == value.c_str() || *end != '\0' || !(x > 0.0) || x > high) {
+    throw UsageError{option + ": expected a number in (0, " + std::to_string(high) + "], got '" + value + "'"};
+  }
+  return x;
+}
+
+void set_source(TrackerProcessOptions& o, ImageSourceKind kind, const std::string& path) {
+  if (o.source != ImageSourceKind::simulated) throw UsageError{"give one image source (--images, --video or --camera)"};
+  o.source = kind;
+  o.source_path = path;
+}
+
+TrackerProcessOptions parse(int argc, char** argv) {
+  TrackerProcessOptions o;
+  auto next = [&](int& k, const std::string& option) -> std::string {
+    if (k + 1 >= argc) throw UsageError{option + " needs a value"};
+    return argv[++k];
+  };
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if (arg == "-h" || arg == "--help") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else if (arg == "--scenario") {
+      o.scenario = next(k, arg);
+    } else if (arg == "--can") {
+      o.interface = next(k, arg);
+    } else if (arg == "--mode") {
+      const std::string mode = next(k, arg);
+      if (mode != "lockstep" && mode != "free") throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
+      o.lockstep = mode == "lockstep";
+    } else if (arg == "--images") {
+      set_source(o, ImageSourceKind::images, next(k, arg));
+    } else if (arg == "--video") {
+      set_source(o, ImageSourceKind::video, next(k, arg));
+    } else if (arg == "--camera") {
+      set_source(o, ImageSourceKind::camera, next(k, arg));
+    } else if (arg == "--camera-model") {
+      o.camera_model = next(k, arg);
+    } else if (arg == "--desired-image") {
+      o.desired_image = next(k, arg);
+    } else if (arg == "--rate") {
+      o.rate_hz = parse_positive(arg, next(k, arg), 1000.0);
+    } else if (arg == "--watchdog-periods") {
+      o.watchdog_periods = static_cast<int>(parse_integer(arg, next(k, arg), 1, 255));
+    } else if (arg == "--timeout") {
+      o.timeout_s = parse_positive(arg, next(k, arg), 3600.0);
+    } else if (arg == "--max-iterations") {
+      o.max_iterations = static_cast<int>(parse_integer(arg, next(k, arg), 1, 10000000));
+    } else if (arg == "--out") {
+      o.out = next(k, arg);
+    } else if (arg == "--display") {
+      o.display = true;
+    } else if (arg == "--record") {
+      o.video = next(k, arg);
+    } else if (arg == "--quiet") {
+      o.quiet = true;
+    } else {
+      throw UsageError{"unknown argument '" + arg + "'"};
+    }
+  }
+  if (o.scenario.empty()) throw UsageError{"give a scenario (--scenario FILE)"};
+  if (o.source != ImageSourceKind::simulated && o.desired_image.empty()) {
+    throw UsageError{"a real image source needs --desired-image FILE"};
+  }
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return vservo::host::run_tool("vs-tracker", [&] {
+    const TrackerProcessOptions options = parse(argc, argv);
+    try {
+      vservo::process::TrackerProcess process(options);
+      return process.run();
+    } catch (const std::runtime_error& e) {
+      throw DataError{e.what()};
+    }
+  });
+}

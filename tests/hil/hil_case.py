@@ -1,0 +1,170 @@
+#!/usr/bin/env python3
+"""One HIL case, run where vcan0 exists (natively or inside the QEMU VM, by tests/hil/with_vcan.sh):
+the controller and the tracker as two processes on vcan0, a `candump -L` capture of the bus, and
+whatever the case does to them (kill, inject). Writes everything into OUT; hil_test.py checks it.
+
+Usage: hil_case.py CASE BIN_DIR SCENARIO OUT
+  CASE: lockstep | free | kill | inject
+"""
+import os
+import random
+import signal
+import socket
+import struct
+import subprocess
+import sys
+import time
+
+PERIOD_MS = 20  # the free-running cases' period: 50 Hz, as the issue asks
+INJECTION_ROUNDS = 30
+
+
+def start(args, out, name):
+    err = open(os.path.join(out, name + ".err"), "w")
+    return subprocess.Popen(args, stdout=err, stderr=subprocess.STDOUT, text=True), err
+
+
+def wait_for_line(path, text, timeout_s):
+    """Waits until `text` appears in the file `path` (a process's log)."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if os.path.exists(path) and text in open(path).read():
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def wait_for_line_file(path, timeout_s):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline and not os.path.exists(path):
+        time.sleep(0.05)
+    return os.path.exists(path)
+
+
+def stop(process, sig=signal.SIGTERM, timeout_s=30):
+    if process.poll() is None:
+        process.send_signal(sig)
+    try:
+        return process.wait(timeout_s)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        return process.wait()
+
+
+def crc8_sae_j1850(data):
+    crc = 0xFF
+    for byte in data:
+        crc ^= byte
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
+    return crc ^ 0xFF
+
+
+def can_socket():
+    s = socket.socket(socket.AF_CAN, socket.SOCK_RAW, socket.CAN_RAW)
+    s.bind(("vcan0",))
+    return s
+
+
+def send(s, can_id, data):
+    s.send(struct.pack("=IB3x8s", can_id, len(data), bytes(data)))
+
+
+def inject(out):
+    """Frames a controller must count and ignore, sent while the run goes on, from a raw CAN
+    socket (cansend would fork a process per frame): MomentSample and TrackingStatus frames with a
+    CRC that is certainly wrong, MomentSample frames of the wrong length, frames on an identifier
+    nobody listens to (the kernel filter drops them), and the tracker's own enable command sent
+    again (captured at the start: a repeated counter, refused). Stops when OUT/stop-injecting
+    exists; writes what it sent into OUT/injected.txt."""
+    rng = random.Random(5)
+    s = can_socket()
+    listen = can_socket()
+    listen.setsockopt(socket.SOL_CAN_RAW, socket.CAN_RAW_FILTER, struct.pack("=II", 0x010, 0x7FF))
+    listen.settimeout(120)
+    open(os.path.join(out, "injector.ready"), "w").close()
+    can_id, length, data = struct.unpack("=IB3x8s", listen.recv(16))
+    enable = data[:length]
+    sent = {"bad_crc": 0, "wrong_length": 0, "replayed_enable": 0, "unlistened": 0}
+    # 30 rounds of 0.1 s: well inside the servo phase (~7 s for the point set at 50 Hz), so every
+    # replayed enable is a repeat of the last accepted command (the tracker's disable comes later).
+    for _ in range(INJECTION_ROUNDS):
+        if os.path.exists(os.path.join(out, "stop-injecting")):
+            break
+        for frame_id, n in ((0x100, 8), (0x120, 7)):
+            frame = [rng.randrange(256) for _ in range(n)]
+            frame[1] = rng.randrange(16) | (rng.randrange(15) << 4 if frame_id == 0x100 else 0)
+            frame[0] = crc8_sae_j1850([frame_id & 0xFF, frame_id >> 8] + frame[1:]) ^ 0x5A
+            send(s, frame_id, frame)
+            sent["bad_crc"] += 1
+        send(s, 0x100, [rng.randrange(256) for _ in range(5)])
+        sent["wrong_length"] += 1
+        send(s, 0x7AB, [rng.randrange(256) for _ in range(8)])
+        sent["unlistened"] += 1
+        send(s, 0x010, enable)
+        sent["replayed_enable"] += 1
+        time.sleep(0.1)
+    with open(os.path.join(out, "injected.txt"), "w") as f:
+        for k, v in sent.items():
+            f.write(f"{k} {v}\n")
+
+
+def main():
+    case, bin_dir, scenario, out = sys.argv[1:5]
+    os.makedirs(out, exist_ok=True)
+    capture = open(os.path.join(out, "capture.log"), "w")
+    candump = subprocess.Popen(["candump", "-L", "vcan0"], stdout=capture)
+    lockstep = case == "lockstep"
+    mode = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--period-ms", str(PERIOD_MS)]
+    controller, cerr = start([f"{bin_dir}/vs-controller", "--scenario", scenario, "--log", f"{out}/controller.csv"] + mode,
+                             out, "controller")
+    if not wait_for_line(f"{out}/controller.err", "listening on", 60):
+        print("hil_case: the controller did not start", file=sys.stderr)
+        return 1
+    tracker_args = [f"{bin_dir}/vs-tracker", "--scenario", scenario, "--out", f"{out}/tracker", "--timeout", "60"] + \
+                   (["--mode", "lockstep"] if lockstep else ["--mode", "free", "--rate", str(1000 // PERIOD_MS)])
+    if case == "kill":
+        tracker_args += ["--watchdog-periods", "1"]
+    injector = None
+    if case == "inject":
+        injector = subprocess.Popen([sys.executable, __file__, "--inject", out])
+        if not wait_for_line_file(f"{out}/injector.ready", 60):
+            print("hil_case: the injector did not start", file=sys.stderr)
+            return 1
+    tracker, terr = start(tracker_args, out, "tracker")
+    status = 0
+    if case == "kill":
+        # Kill the tracker mid-run, once the controller has been servoing for a second.
+        if not wait_for_line(f"{out}/tracker.err", "servoing", 60):
+            print("hil_case: the tracker never saw the controller servoing", file=sys.stderr)
+            status = 1
+        time.sleep(1.0)
+        tracker.send_signal(signal.SIGKILL)
+        tracker.wait()
+        time.sleep(1.0)
+    else:
+        try:
+            status = tracker.wait(1800)
+        except subprocess.TimeoutExpired:
+            tracker.kill()
+            status = 124
+    if injector:
+        open(os.path.join(out, "stop-injecting"), "w").close()
+        injector.wait(60)
+    time.sleep(0.2)
+    controller_status = stop(controller)
+    stop(candump, signal.SIGINT)
+    capture.close()
+    cerr.close()
+    terr.close()
+    with open(os.path.join(out, "status.txt"), "w") as f:
+        f.write(f"tracker {status}\ncontroller {controller_status}\n")
+    print(open(f"{out}/controller.err").read(), open(f"{out}/tracker.err").read(), sep="\n")
+    return 0 if controller_status == 0 and (status == 0 or case == "kill") else 1
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 3 and sys.argv[1] == "--inject":
+        inject(sys.argv[2])
+        sys.exit(0)
+    sys.exit(main())
