@@ -93,6 +93,42 @@ TEMPLATE_TEST_CASE("controller_enable_servo_converge_with_moments", "", double, 
   CHECK(rig.host.velocities > 0);
 }
 
+// The watchdog counts a measurement's age from its arrival on the bus (the backend's stamp), with
+// half a period of margin: W = 1 tolerates one silent step after a measurement that arrived just
+// before the step that drained it, but not after one that arrived half a period earlier — then
+// 1½ periods have passed at the first silent step. This bounds the reaction to the last
+// measurement by W + 1½ periods whatever the phase between tracker and controller (issue 5).
+TEST_CASE("controller_watchdog_counts_the_age_of_a_measurement_from_its_arrival") {
+  const std::uint64_t period_us = static_cast<std::uint64_t>(kDt * 1e6);
+  for (const bool early : {false, true}) {
+    Rig<double> rig;
+    rig.host.select_mode(ServoMode::moments);
+    rig.host.set_target(0.5, 1e-4, 10, 1);
+    rig.host.set_gain(2.0);
+    rig.host.desired_moments(test::image_polygon_moments(kDesired, rig.object));
+    rig.period(false);
+    rig.host.command(CommandCode::enable);
+    for (int k = 0; k < 5; ++k) rig.period();
+    REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+    // The last measurement: stamped at the drain (late) or half a period before it (early).
+    if (early) rig.clock.advance(period_us / 2);
+    rig.host.moments(test::image_polygon_moments(rig.arm.camera_to_object(), rig.object));
+    if (early) rig.clock.set(rig.clock.now_us() + period_us / 2);
+    rig.controller.step();
+    rig.clock.advance(period_us);
+    REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+    int silent = 0;
+    while (rig.controller.state() != protocol::SupervisorState::fault && silent < 5) {
+      rig.controller.step();
+      rig.clock.advance(period_us);
+      ++silent;
+    }
+    CAPTURE(early);
+    CHECK(silent == (early ? 1 : 2));
+    CHECK(rig.controller.fault() == FaultCode::stale_measurement);
+  }
+}
+
 TEST_CASE("controller_watchdog_faults_with_zero_velocity_and_clear_returns_to_idle") {
   Rig<double> rig;
   rig.configure_moments();

@@ -8,11 +8,13 @@ Usage: hil_case.py CASE BIN_DIR SCENARIO OUT
 """
 import os
 import random
+import shutil
 import signal
 import socket
 import struct
 import subprocess
 import sys
+import tempfile
 import time
 
 PERIOD_MS = 20  # the free-running cases' period: 50 Hz, as the issue asks
@@ -112,8 +114,12 @@ def inject(out):
 def main():
     case, bin_dir, scenario, out = sys.argv[1:5]
     os.makedirs(out, exist_ok=True)
-    capture = open(os.path.join(out, "capture.log"), "w")
-    candump = subprocess.Popen(["candump", "-L", "vcan0"], stdout=capture)
+    # The capture goes to a local file first (in the VM, OUT is a 9p share: each flush a round trip)
+    # from a candump with an 8 MiB socket buffer at a higher priority, so that it loses no frame
+    # when the guest's CPUs are busy; it is copied into OUT at the end.
+    local_capture = os.path.join(tempfile.mkdtemp(), "capture.log")
+    capture = open(local_capture, "w")
+    candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), "vcan0"], stdout=capture)
     lockstep = case == "lockstep"
     mode = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--period-ms", str(PERIOD_MS)]
     controller, cerr = start([f"{bin_dir}/vs-controller", "--scenario", scenario, "--log", f"{out}/controller.csv"] + mode,
@@ -155,6 +161,7 @@ def main():
     controller_status = stop(controller)
     stop(candump, signal.SIGINT)
     capture.close()
+    shutil.copyfile(local_capture, os.path.join(out, "capture.log"))
     cerr.close()
     terr.close()
     with open(os.path.join(out, "status.txt"), "w") as f:

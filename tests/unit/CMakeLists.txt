@@ -30,3 +30,4 @@ vservo_add_test(moment_codec_test moment_codec_test.cpp LABEL unit LIBS vservo::
 vservo_add_test(pose_servo_test pose_servo_test.cpp LABEL unit)
 vservo_add_test(supervisor_test supervisor_test.cpp LABEL unit)
 vservo_add_test(pose_codec_test pose_codec_test.cpp LABEL unit)
+vservo_add_test(controller_link_test controller_link_test.cpp LABEL unit LIBS vservo::link)

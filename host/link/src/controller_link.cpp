@@ -1,5 +1,7 @@
 #include "vservo/host/controller_link.hpp"
 
+#include <algorithm>
+
 #include "vservo/protocol/frame_codec.hpp"
 #include "vservo/protocol/moment_codec.hpp"
 #include "vservo/protocol/pose_codec.hpp"
@@ -135,8 +137,12 @@ LinkStatus ControllerLink::pose(const Pose<double>& cMo, double inlier_ratio, do
 LinkStatus ControllerLink::tracking(protocol::TrackingState state, int images, double time_ms) {
   SignalValues<double> v{};
   v[protocol::kTrackingState] = static_cast<double>(state);
-  v[protocol::kTrackingImages] = images;
-  v[protocol::kTrackingTime] = time_ms;
+  // Both are information for the operator, never a reason to drop the status: the image count
+  // wraps with its 16-bit field (a run of more than 65535 images) and a processing time beyond
+  // the field (655.35 ms, a stalled machine) is sent as its maximum.
+  const protocol::MessageSpec& spec = protocol::message(protocol::kTrackingStatus);
+  v[protocol::kTrackingImages] = static_cast<double>(images < 0 ? 0 : images % 65536);
+  v[protocol::kTrackingTime] = std::clamp(time_ms, 0.0, spec.signals[protocol::kTrackingTime].maximum);
   return send(protocol::kTrackingStatus, v);
 }
 

@@ -106,7 +106,7 @@ class Controller {
       case id_of(protocol::kMomentSample): return complete(moments_rx_, frame) && on_moment_sample(now);
       case id_of(protocol::kObjectPose): return complete(pose_rx_, frame) && on_pose_sample(now);
       case id_of(protocol::kControllerCommand):
-        if (complete(command_rx_, frame)) on_command(now);
+        if (complete(command_rx_, frame)) on_command();
         return false;
       case id_of(protocol::kSelectMode):
         if (complete(select_rx_, frame)) on_select_mode();
@@ -150,10 +150,10 @@ class Controller {
 
   void refuse() { protocol::count(counters_.commands_refused); }
 
-  void on_command(std::uint64_t now) {
+  void on_command() {
     const auto code = static_cast<CommandCode>(command_rx_.values()[protocol::kCommandCode]);
     switch (code) {
-      case CommandCode::enable: enable(now); break;
+      case CommandCode::enable: enable(); break;
       case CommandCode::disable: supervisor_.disable(); break;
       case CommandCode::stop:
         arm_->emergency_stop();
@@ -168,7 +168,7 @@ class Controller {
     }
   }
 
-  void enable(std::uint64_t now) {
+  void enable() {
     if (supervisor_.state() != SupervisorState::idle) {
       refuse();
       return;
@@ -182,7 +182,9 @@ class Controller {
       return;
     }
     supervisor_.enable();
-    watchdog_start_us_ = now;
+    // The grace period starts when servoing does: preparing the reference (select_invariants, 66
+    // SVDs) takes a while on a small target, and the tracker sends its first image only then.
+    watchdog_start_us_ = clock_->now_us();
     velocity_.setZero();
   }
 
@@ -326,7 +328,8 @@ class Controller {
       // at the next step, on a real clock as in lockstep.
       const std::uint64_t since = last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_ : watchdog_start_us_;
       const std::uint64_t limit_x2 = (2U * static_cast<std::uint64_t>(config_.watchdog_periods) + 1U) * config_.period_us;
-      if (2U * (now - since) >= limit_x2) {
+      const std::uint64_t age = now > since ? now - since : 0U;  // an enable in this very step starts after `now`
+      if (2U * age >= limit_x2) {
         protocol::count(counters_.stale_measurements);
         supervisor_.raise(protocol::FaultCode::stale_measurement);
       }

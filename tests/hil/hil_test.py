@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""A HIL test (label hil): one case of hil_case.py run where vcan0 exists (tests/hil/with_vcan.sh:
+natively, or inside the QEMU VM), then its outputs checked here, on the host.
+
+usage: hil_test.py CASE BIN_DIR SOURCE_DIR OUT_DIR
+  lockstep  §2.2.1 through vcan in lockstep: converges with the SIL run's final error; the capture
+            decodes completely against docs/vservo.dbc; replayed into the controller it gives
+            the captured frames bit for bit (and a capture with one frame removed does not)
+  free      the point set free-running at 50 Hz converges; the capture decodes completely
+  kill      the tracker is SIGKILLed mid-run: zero velocity and the stale-measurement fault on the
+            bus within 3 periods of its last frame
+  inject    frames with bad CRCs, wrong lengths and a replayed command injected during a free run
+            are counted exactly and ignored, and the run converges
+"""
+import json
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import capture_check  # noqa: E402
+
+PERIOD_S = 0.020  # hil_case.py's free-running period
+SCENARIOS = {"lockstep": "paper_2_2_1_complex_object.yaml", "free": "point_set.yaml", "kill": "point_set.yaml",
+             "inject": "point_set.yaml"}
+failures = []
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what)
+    if not condition:
+        failures.append(what)
+
+
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def controller_counters(out):
+    """The counters vs-controller prints when it stops."""
+    text = open(os.path.join(out, "controller.err")).read()
+    line = [l for l in text.splitlines() if "arm stopped after" in l][-1]
+    return {k.strip(): int(v) for v, k in ((m.group(2), m.group(1)) for m in re.finditer(r"([a-zA-Z ]+) (\d+)", line))
+            if k.strip()}
+
+
+def check_capture(out, dbc, complete=True):
+    frames, decoded = capture_check.decode(os.path.join(out, "capture.log"), dbc)
+    problems = decoded.problems()
+    if complete:
+        check(not any(problems.values()), f"capture: {len(frames)} frames all decode, CRC and counters right: {problems}")
+    return frames, decoded
+
+
+def lockstep(bin_dir, src, out, scenario, dbc):
+    sil_out = os.path.join(out, "sil")
+    subprocess.run([f"{bin_dir}/vs-sim", scenario, "--out", sil_out, "--no-plots", "--quiet"], check=False)
+    sil, hil = load_json(f"{sil_out}/summary.json"), load_json(f"{out}/tracker/summary.json")
+    check(hil["converged"], f"converged through vcan after {hil['iterations']} images ({hil['stop_reason']})")
+    # The two runs differ only by the wire's joint-position resolution (2^-20 rad per joint), through
+    # which the tracker computes its camera pose: a few µm per image against a final error of
+    # 0.2 mm set by the image noise. Measured: 0.004 mm, 0.0006°, the same iteration count; the
+    # bounds are ten times that.
+    dt = abs(hil["final_translation_error_mm"] - sil["final_translation_error_mm"])
+    dr = abs(hil["final_rotation_error_deg"] - sil["final_rotation_error_deg"])
+    check(dt <= 0.05 and dr <= 0.01 and abs(hil["iterations"] - sil["iterations"]) <= 5,
+          f"final error {hil['final_translation_error_mm']:.4f} mm {hil['final_rotation_error_deg']:.4f} deg "
+          f"against SIL {sil['final_translation_error_mm']:.4f} mm {sil['final_rotation_error_deg']:.4f} deg "
+          f"(|dt| {dt:.4f} <= 0.05 mm, |dr| {dr:.5f} <= 0.01 deg), {hil['iterations']} vs {sil['iterations']} iterations")
+    frames, decoded = check_capture(out, dbc)
+    check(len(decoded.samples.get("MomentSample", [])) == hil["iterations"],
+          f"one MomentSample per image on the bus ({len(decoded.samples.get('MomentSample', []))})")
+    capture = os.path.join(out, "capture.log")
+    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", capture, "--scenario", scenario, "--quiet"],
+                            capture_output=True, text=True)
+    print(replay.stderr.strip())
+    check(replay.returncode == 0, "replayed into the controller, the capture gives the captured frames bit for bit")
+    # The negative control: the replay check can fail. One measurement frame less changes the run.
+    lines = open(capture).read().splitlines()
+    cut = next(k for k, l in enumerate(lines) if " 100#" in l and k > len(lines) // 2)
+    altered = os.path.join(out, "capture_one_frame_removed.log")
+    with open(altered, "w") as f:
+        f.write("\n".join(lines[:cut] + lines[cut + 1:]) + "\n")
+    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", altered, "--scenario", scenario, "--quiet"],
+                            capture_output=True, text=True)
+    check(replay.returncode == 3, "a capture with one MomentSample frame removed does not replay identically")
+
+
+def free(bin_dir, src, out, scenario, dbc):
+    hil = load_json(f"{out}/tracker/summary.json")
+    check(hil["converged"], f"free-running at 50 Hz: converged after {hil['iterations']} images, "
+                            f"{hil['final_translation_error_mm']:.3f} mm {hil['final_rotation_error_deg']:.4f} deg")
+    frames, decoded = check_capture(out, dbc)
+    times = []
+    with open(f"{out}/tracker/log.csv") as f:
+        header = f.readline().strip().split(",")
+        column = header.index("image_time_s")
+        times = [float(line.split(",")[column]) for line in f]
+    latency = capture_check.servo_latencies(decoded, times)
+    if latency:
+        print(f"figure: image ready -> velocity on the bus: median {1e3 * statistics.median(latency):.1f} ms, "
+              f"p99 {1e3 * capture_check.percentile(latency, 99):.1f} ms over {len(latency)} images; "
+              f"bus load in the servo phase {100 * capture_check.servo_phase_load(frames, decoded):.1f} % "
+              f"(worst-case stuffing, 1 Mbit/s)")
+
+
+def kill(bin_dir, src, out, scenario, dbc):
+    frames, decoded = check_capture(out, dbc)
+    fault, zero, moving = capture_check.watchdog_reaction(frames, decoded)
+    check(moving, "the arm was commanded to move before the tracker was killed")
+    # W = 1 (vs-tracker --watchdog-periods 1): stale 1½ periods after the last measurement's
+    # arrival, raised at the next step, so at most 2½ periods + the step's own latency.
+    check(zero is not None and zero <= 3 * PERIOD_S,
+          f"zero velocity on the bus {1e3 * zero if zero is not None else float('nan'):.1f} ms after the tracker's "
+          f"last frame (<= {3e3 * PERIOD_S:.0f} ms, 3 periods)")
+    check(fault is not None and fault <= 3 * PERIOD_S,
+          f"stale-measurement fault on the bus {1e3 * fault if fault is not None else float('nan'):.1f} ms after it")
+
+
+def inject(bin_dir, src, out, scenario, dbc):
+    hil = load_json(f"{out}/tracker/summary.json")
+    check(hil["converged"], f"converged with injected frames after {hil['iterations']} images")
+    sent = dict(line.split() for line in open(f"{out}/injected.txt"))
+    counters = controller_counters(out)
+    print("injected", sent, "counted", counters)
+    check(counters.get("CRC errors") == int(sent["bad_crc"]), "every bad-CRC frame counted as a CRC error")
+    check(counters.get("wrong length") == int(sent["wrong_length"]), "every short frame counted as wrong length")
+    check(counters.get("counter repeats") == int(sent["replayed_enable"]), "every replayed enable counted as a repeat")
+    check(counters.get("refused") == 0 and counters.get("unknown ids") == 0,
+          "no replayed command acted on (none refused), the unlistened identifier filtered")
+
+
+def main():
+    case, bin_dir, src, out = sys.argv[1:5]
+    scenario = os.path.join(src, "scenarios", SCENARIOS[case])
+    dbc = os.path.join(src, "docs", "vservo.dbc")
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(out)
+    runner = os.path.join(src, "tests", "hil", "with_vcan.sh")
+    run = subprocess.run([runner, "--timeout", "1500", "--out", out, "--", sys.executable,
+                          os.path.join(src, "tests", "hil", "hil_case.py"), case, bin_dir, scenario, out])
+    if run.returncode == 125:
+        print("no CAN environment (with_vcan.sh exit 125)")
+        return 1
+    check(run.returncode == 0, f"hil_case.py {case} ran (exit {run.returncode})")
+    if run.returncode == 0:
+        globals()[case](bin_dir, src, out, scenario, dbc)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
