@@ -4,7 +4,7 @@ the controller and the tracker as two processes on vcan0, a `candump -L` capture
 whatever the case does to them (kill, inject). Writes everything into OUT; hil_test.py checks it.
 
 Usage: hil_case.py CASE BIN_DIR SCENARIO OUT
-  CASE: lockstep | free | kill | inject
+  CASE: lockstep | free | kill | inject | images
 """
 import os
 import random
@@ -120,7 +120,7 @@ def main():
     local_capture = os.path.join(tempfile.mkdtemp(), "capture.log")
     capture = open(local_capture, "w")
     candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), "vcan0"], stdout=capture)
-    lockstep = case == "lockstep"
+    lockstep = case in ("lockstep", "images")
     mode = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--period-ms", str(PERIOD_MS)]
     controller, cerr = start([f"{bin_dir}/vs-controller", "--scenario", scenario, "--log", f"{out}/controller.csv"] + mode,
                              out, "controller")
@@ -131,6 +131,8 @@ def main():
                    (["--mode", "lockstep"] if lockstep else ["--mode", "free", "--rate", str(1000 // PERIOD_MS)])
     if case == "kill":
         tracker_args += ["--watchdog-periods", "1"]
+    if case == "images":  # a real image source: the sequence hil_test.py wrote into OUT
+        tracker_args += ["--images", f"{out}/seq/image%04d.png", "--desired-image", f"{out}/desired.png"]
     injector = None
     if case == "inject":
         injector = subprocess.Popen([sys.executable, __file__, "--inject", out])
@@ -167,7 +169,8 @@ def main():
     with open(os.path.join(out, "status.txt"), "w") as f:
         f.write(f"tracker {status}\ncontroller {controller_status}\n")
     print(open(f"{out}/controller.err").read(), open(f"{out}/tracker.err").read(), sep="\n")
-    return 0 if controller_status == 0 and (status == 0 or case == "kill") else 1
+    expected = {"kill": (0, -9), "images": (3,)}.get(case, (0,))  # images: ends with its files, unconverged
+    return 0 if controller_status == 0 and status in expected else 1
 
 
 if __name__ == "__main__":

@@ -9,6 +9,9 @@ usage: hil_test.py CASE BIN_DIR SOURCE_DIR OUT_DIR
   free      the point set free-running at 50 Hz converges; the capture decodes completely
   kill      the tracker is SIGKILLed mid-run: zero velocity and the stale-measurement fault on the
             bus within 3 periods of its last frame
+  images    the tracker with a real image source (an image sequence and a desired image, written
+            here from the SIL run's pictures): every image measured and sent, and the velocity
+            the controller commands from the initial image is the SIL's first velocity (1 %)
   inject    frames with bad CRCs, wrong lengths and a replayed command injected during a free run
             are counted exactly and ignored, and the run converges
 """
@@ -25,7 +28,8 @@ import capture_check  # noqa: E402
 
 PERIOD_S = 0.020  # hil_case.py's free-running period
 SCENARIOS = {"lockstep": "paper_2_2_1_complex_object.yaml", "free": "point_set.yaml", "kill": "point_set.yaml",
-             "inject": "point_set.yaml"}
+             "inject": "point_set.yaml", "images": "paper_2_2_1_complex_object.yaml"}
+IMAGES = 10
 failures = []
 
 
@@ -134,12 +138,48 @@ def inject(bin_dir, src, out, scenario, dbc):
           "no replayed command acted on (none refused), the unlistened identifier filtered")
 
 
+def prepare_images(bin_dir, out, scenario):
+    """The SIL run's initial and desired images as a sequence for VideoCapture (CAP_IMAGES)."""
+    sil_out = os.path.join(out, "sil")
+    subprocess.run([f"{bin_dir}/vs-sim", scenario, "--out", sil_out, "--quiet", "--max-iterations", "1"], check=False)
+    os.makedirs(os.path.join(out, "seq"))
+    for k in range(IMAGES):
+        shutil.copyfile(os.path.join(sil_out, "initial.png"), os.path.join(out, "seq", f"image{k:04d}.png"))
+    shutil.copyfile(os.path.join(sil_out, "desired.png"), os.path.join(out, "desired.png"))
+
+
+def images(bin_dir, src, out, scenario, dbc):
+    hil = load_json(f"{out}/tracker/summary.json")
+    check(hil["iterations"] == IMAGES and hil["stop_reason"].startswith("end of images"),
+          f"all {IMAGES} images measured and sent ({hil['iterations']}, {hil['stop_reason']})")
+    frames, decoded = check_capture(out, dbc)
+    check(controller_counters(out).get("measurements") == IMAGES, f"the controller took {IMAGES} measurements")
+    with open(os.path.join(out, "sil", "log.csv")) as f:
+        header = f.readline().strip().split(",")
+        first = dict(zip(header, f.readline().strip().split(",")))
+    v_sil = [float(first[k]) for k in ("vx", "vy", "vz", "wx", "wy", "wz")]
+    keys = ("Vx", "Vy", "Vz", "Wx", "Wy", "Wz")
+    moving = [s for s in decoded.samples.get("CameraVelocity", []) if any(s["values"].get(k, 0.0) != 0.0 for k in keys)]
+    check(len(moving) == IMAGES, f"one velocity per image ({len(moving)})")
+    if moving:
+        v = [moving[0]["values"][k] for k in keys]
+        # The initial image is the SIL's own, so the moments are too; s* differs by the noise of one
+        # desired image against the SIL's average of 10 (about 1e-4 on each feature, against an
+        # initial error of 0.7): measured 0.13 % of the velocity; the bound is 1 %.
+        diff = max(abs(a - b) for a, b in zip(v, v_sil))
+        scale = max(abs(b) for b in v_sil)
+        check(diff <= 0.01 * scale, f"the first velocity from the image file {['%.4f' % x for x in v]} is the SIL's "
+                                    f"{['%.4f' % x for x in v_sil]} within 1 % ({diff:.2e})")
+
+
 def main():
     case, bin_dir, src, out = sys.argv[1:5]
     scenario = os.path.join(src, "scenarios", SCENARIOS[case])
     dbc = os.path.join(src, "docs", "vservo.dbc")
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
+    if case == "images":
+        prepare_images(bin_dir, out, scenario)
     runner = os.path.join(src, "tests", "hil", "with_vcan.sh")
     run = subprocess.run([runner, "--timeout", "1500", "--out", out, "--", sys.executable,
                           os.path.join(src, "tests", "hil", "hil_case.py"), case, bin_dir, scenario, out])

@@ -1,2 +1,7 @@
 # firmware/ports/linux: the lockstep bus of vs-controller (label unit).
 vservo_add_test(lockstep_bus_test lockstep_bus_test.cpp LABEL unit LIBS vservo::linux_port)
+
+# vs-controller and vs-tracker on a machine without CAN: usage, files, the interface (label tools).
+add_test(NAME vs_processes_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vs_processes_cli_test.py
+  ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/scenarios)
+set_tests_properties(vs_processes_cli PROPERTIES LABELS tools)

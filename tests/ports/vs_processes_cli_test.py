@@ -1,0 +1,81 @@
+"""vs-controller and vs-tracker as a user starts them, on a machine without CAN (this one): --help,
+usage errors (exit 2, the message names the option), bad files named (exit 1), and an interface
+that cannot be opened reported as such (exit 1) — after every file was read and checked, so a user
+learns of a bad file before a missing bus. With CAN, tests/hil runs them for real."""
+import os
+import struct
+import sys
+import tempfile
+import zlib
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tools"))
+from cli_checks import CliChecks  # noqa: E402
+
+bin_dir, scenario_dir = sys.argv[1], sys.argv[2]
+scenario = os.path.join(scenario_dir, "paper_2_2_1_complex_object.yaml")
+
+
+def write_png(path, width, height, pixel):
+    """An 8-bit grey PNG, written with zlib alone (no imaging library here)."""
+    rows = b"".join(b"\0" + bytes(pixel(x, y) for x in range(width)) for y in range(height))
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)) +
+                chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+
+
+c = CliChecks(bin_dir, "vs-controller")
+r = c.run("--help")
+c.check(r.returncode == 0 and "--mode" in r.stdout and "--replay" in r.stdout, "vs-controller --help: exit 0, options")
+for args, what in ((["--bogus"], "'--bogus'"), (["--mode", "sometimes"], "--mode"), (["--period-ms", "0"], "--period-ms"),
+                   (["--idle-timeout", "-1"], "--idle-timeout"), (["--can"], "--can needs a value")):
+    r = c.run(*args)
+    c.check(r.returncode == 2 and what in r.stderr, f"vs-controller {' '.join(args)}: exit 2 naming {what}")
+r = c.run("--scenario", "/nonexistent/scenario.yaml", "--can", "vcan0")
+c.check(r.returncode == 1 and "/nonexistent/scenario.yaml" in r.stderr, "vs-controller: a missing scenario named, exit 1")
+r = c.run("--scenario", scenario, "--can", "nosuchcan0")
+c.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
+        "vs-controller: an interface that cannot be opened reported, exit 1")
+with tempfile.TemporaryDirectory() as d:
+    bad = os.path.join(d, "capture.log")
+    with open(bad, "w") as f:
+        f.write("(1.000000) vcan0 123#00\nthis is not a candump line\n")
+    r = c.run("--replay", bad, "--scenario", scenario)
+    c.check(r.returncode == 1 and "capture.log:2" in r.stderr, "vs-controller --replay: a malformed capture names its line")
+    empty = os.path.join(d, "empty.log")
+    open(empty, "w").close()
+    r = c.run("--replay", empty, "--scenario", scenario, "--quiet")
+    c.check(r.returncode == 0 and "0 frames captured from the controller, 0 sent now: identical" in r.stderr,
+            "vs-controller --replay: an empty capture replays to nothing")
+
+t = CliChecks(bin_dir, "vs-tracker")
+t.passed, t.failures = c.passed, c.failures
+r = t.run("--help")
+t.check(r.returncode == 0 and "--images" in r.stdout and "--desired-image" in r.stdout, "vs-tracker --help: exit 0")
+for args, what in (([], "--scenario"), (["--scenario", scenario, "--mode", "x"], "--mode"),
+                   (["--scenario", scenario, "--rate", "-3"], "--rate"),
+                   (["--scenario", scenario, "--images", "seq/%04d.png"], "--desired-image"),
+                   (["--scenario", scenario, "--images", "a%d.png", "--video", "b.mp4", "--desired-image", "d.png"],
+                    "one image source"),
+                   (["--scenario", scenario, "--watchdog-periods", "0"], "--watchdog-periods")):
+    r = t.run(*args)
+    t.check(r.returncode == 2 and what in r.stderr, f"vs-tracker {' '.join(args)}: exit 2 naming {what}")
+r = t.run("--scenario", "/nonexistent/scenario.yaml")
+t.check(r.returncode == 1 and "/nonexistent/scenario.yaml" in r.stderr, "vs-tracker: a missing scenario named, exit 1")
+with tempfile.TemporaryDirectory() as d:
+    missing = os.path.join(d, "desired.png")
+    r = t.run("--scenario", scenario, "--images", os.path.join(d, "image%04d.png"), "--desired-image", missing)
+    t.check(r.returncode == 1 and "desired.png" in r.stderr, "vs-tracker: an unreadable desired image named, exit 1")
+    write_png(missing, 640, 480, lambda x, y: 220 if 250 < x < 390 and 180 < y < 300 else 30)
+    r = t.run("--scenario", scenario, "--images", os.path.join(d, "image%04d.png"), "--desired-image", missing)
+    t.check(r.returncode == 1 and "cannot open images" in r.stderr, "vs-tracker: an image sequence that is not there, exit 1")
+    write_png(os.path.join(d, "image0000.png"), 640, 480, lambda x, y: 220 if 260 < x < 400 and 170 < y < 290 else 30)
+    r = t.run("--scenario", scenario, "--images", os.path.join(d, "image%04d.png"), "--desired-image", missing,
+              "--can", "nosuchcan0")
+    t.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
+            "vs-tracker: files read and checked, then the interface reported, exit 1")
+r = t.run("--scenario", scenario, "--can", "nosuchcan0")
+t.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
+        "vs-tracker: the simulated camera's desired image taken, then the interface reported, exit 1")
+t.finish()
