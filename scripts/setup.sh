@@ -18,6 +18,10 @@ packages=(
   qemu-system-arm g++-aarch64-linux-gnu
   # static analysis (scripts/static-analysis.sh, docs/static-analysis.md)
   clang-tidy cppcheck
+  # the HIL tests (tests/hil, docs/hil.md): a VM with a real SocketCAN vcan0 where this kernel has no
+  # CAN — QEMU for x86-64, a busybox initramfs (cpio packs it, kmod's modinfo checks module
+  # dependencies, xz unpacks compressed modules) — and can-utils
+  qemu-system-x86 busybox-static cpio kmod xz-utils can-utils
 )
 
 if [ "$(id -u)" -ne 0 ]; then
@@ -31,8 +35,39 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages already installed"
-  exit 0
+else
+  echo "setup: installing ${missing[*]}"
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-echo "setup: installing ${missing[*]}"
-apt-get update -q
-apt-get install -y -q --no-install-recommends "${missing[@]}"
+
+# The HIL VM's kernel (tests/hil/with_vcan.sh): Debian's stock kernel, the version linux-image-amd64
+# depends on, downloaded and unpacked with dpkg -x into a cache. Nothing is installed: the host's
+# /boot and module tree stay as they are.
+vm_kernel_cache=/var/cache/vservo/vm-kernel
+kernel_package() {
+  apt-cache depends linux-image-amd64 2>/dev/null | awk '$1 == "Depends:" && $2 ~ /^linux-image-/ {print $2; exit}'
+}
+kernel_pkg=$(kernel_package)
+if [ -z "${kernel_pkg}" ]; then
+  apt-get update -q
+  kernel_pkg=$(kernel_package)
+fi
+[ -n "${kernel_pkg}" ] || { echo "setup: apt knows no linux-image-amd64: cannot fetch the HIL VM kernel" >&2; exit 1; }
+kernel_dir="${vm_kernel_cache}/${kernel_pkg#linux-image-}"
+if [ -f "${kernel_dir}/.complete" ]; then
+  echo "setup: HIL VM kernel ${kernel_pkg} already in ${kernel_dir}"
+else
+  echo "setup: fetching the HIL VM kernel ${kernel_pkg} into ${kernel_dir}"
+  work=$(mktemp -d)
+  trap 'rm -rf "${work}"' EXIT
+  # apt downloads as its sandbox user, who needs to own the directory.
+  chown _apt "${work}" 2>/dev/null || true
+  (cd "${work}" && apt-get download -q "${kernel_pkg}")
+  mkdir -p "${vm_kernel_cache}"
+  rm -rf "${kernel_dir}.partial"
+  dpkg -x "${work}/${kernel_pkg}"_*.deb "${kernel_dir}.partial"
+  dpkg-deb -f "${work}/${kernel_pkg}"_*.deb Package Version > "${kernel_dir}.partial/.complete"
+  rm -rf "${kernel_dir}"
+  mv "${kernel_dir}.partial" "${kernel_dir}"
+fi
