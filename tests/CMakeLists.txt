@@ -33,6 +33,7 @@ add_subdirectory(sim/planar)
 add_subdirectory(sim)
 add_subdirectory(sil)
 add_subdirectory(lint)
+add_subdirectory(hil)
 
 # The tools as a user runs them.
 add_test(NAME vs_moments_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/vs_moments_cli_test.py ${CMAKE_BINARY_DIR}/bin)

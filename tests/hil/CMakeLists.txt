@@ -1,0 +1,60 @@
+# Hardware-in-the-loop tests (label hil): separate processes over a real SocketCAN vcan0, natively
+# where the kernel has vcan, else in a QEMU VM (with_vcan.sh, docs/hil.md). TCG emulation is
+# CPU-bound, so every hil test runs alone (RUN_SERIAL).
+set(VSERVO_HIL AUTO CACHE STRING
+  "Register the HIL tests: ON, OFF, or AUTO (ON when with_vcan.sh finds vcan0, or qemu and the VM kernel)")
+set_property(CACHE VSERVO_HIL PROPERTY STRINGS AUTO ON OFF)
+
+set(VSERVO_WITH_VCAN ${CMAKE_CURRENT_SOURCE_DIR}/with_vcan.sh)
+
+# vservo_add_hil_test(NAME [TIMEOUT SECONDS] [RUNNER_OPTIONS opt...] COMMAND command [arg...])
+# Runs COMMAND through with_vcan.sh with the output directory ${CMAKE_CURRENT_BINARY_DIR}/NAME
+# (the VM can write only there and in /tmp). A no-op when the HIL tests are off.
+function(vservo_add_hil_test name)
+  cmake_parse_arguments(arg "" "TIMEOUT" "RUNNER_OPTIONS;COMMAND" ${ARGN})
+  if(NOT VSERVO_HIL_ENABLED)
+    return()
+  endif()
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 300)
+  endif()
+  add_test(NAME ${name} COMMAND ${VSERVO_WITH_VCAN} --timeout ${arg_TIMEOUT} ${arg_RUNNER_OPTIONS}
+    --out ${CMAKE_CURRENT_BINARY_DIR}/${name} -- ${arg_COMMAND})
+  # CTest's own limit only backs up the runner's, which fails with a clear message first.
+  math(EXPR ctest_timeout "${arg_TIMEOUT} + 60")
+  set_tests_properties(${name} PROPERTIES LABELS hil RUN_SERIAL ON TIMEOUT ${ctest_timeout})
+endfunction()
+
+execute_process(COMMAND ${VSERVO_WITH_VCAN} --check OUTPUT_VARIABLE hil_check ERROR_VARIABLE hil_check
+  RESULT_VARIABLE hil_check_status OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(VSERVO_HIL STREQUAL "AUTO")
+  if(hil_check_status EQUAL 0)
+    set(VSERVO_HIL_ENABLED ON)
+  else()
+    set(VSERVO_HIL_ENABLED OFF)
+  endif()
+else()
+  set(VSERVO_HIL_ENABLED ${VSERVO_HIL})
+endif()
+set(VSERVO_HIL_ENABLED ${VSERVO_HIL_ENABLED} PARENT_SCOPE)
+if(VSERVO_HIL_ENABLED)
+  message(STATUS "HIL tests (label hil) registered; with_vcan.sh --check: ${hil_check}")
+else()
+  message(STATUS "HIL tests (label hil) not registered: VSERVO_HIL=${VSERVO_HIL}; with_vcan.sh --check: ${hil_check}")
+endif()
+
+# The runner itself: a cansend/candump exchange reaches the host, and exit status, streams, working
+# directory and variables come back.
+if(VSERVO_HIL_ENABLED)
+  foreach(runner_test can_exchange exit_status)
+    add_test(NAME hil_runner_${runner_test} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runner_test.py
+      ${runner_test} ${VSERVO_WITH_VCAN} ${CMAKE_CURRENT_BINARY_DIR}/hil_runner_${runner_test} --timeout 240)
+    set_tests_properties(hil_runner_${runner_test} PROPERTIES LABELS hil RUN_SERIAL ON TIMEOUT 300)
+  endforeach()
+endif()
+
+# The SocketCAN backend's cases, which skip without vcan0, all in one VM boot; a skip fails here.
+vservo_add_hil_test(hil_socketcan_bus_test COMMAND $<TARGET_FILE:socketcan_bus_test> --use-colour no)
+if(VSERVO_HIL_ENABLED)
+  set_tests_properties(hil_socketcan_bus_test PROPERTIES FAIL_REGULAR_EXPRESSION "SKIPPED:|No tests ran")
+endif()

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""The HIL runner's own tests (tests/hil/with_vcan.sh, docs/hil.md), one behaviour per subcommand.
+
+usage: runner_test.py can_exchange|exit_status RUNNER OUT_DIR [RUNNER_OPTION...]
+
+can_exchange  frames sent with cansend on the runner's vcan0 reach candump, exactly and in order,
+              and the log candump writes into OUT_DIR is visible on the host.
+exit_status   a failing command's exit status (7) comes back; its stdout and stderr reach the
+              caller's stdout and stderr separately; it runs in the caller's working directory,
+              with the caller's variables, even when paths contain spaces and dots.
+"""
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+HERE = pathlib.Path(__file__).resolve().parent
+# can_exchange.sh sends these after its marker frame 7FF#, in this order.
+EXPECTED_FRAMES = ["123#DEADBEEF", "1F334455#0011223344556677", "000#", "321#R"]
+MARKER = "7FF#"
+
+
+def fail(message):
+    print(f"FAIL: {message}", file=sys.stderr)
+    sys.exit(1)
+
+
+def run(runner, options, command, cwd=None, env=None):
+    result = subprocess.run([runner, *options, "--", *command], cwd=cwd, env=env, capture_output=True, text=True)
+    sys.stdout.write(result.stdout)
+    sys.stderr.write(result.stderr)
+    return result
+
+
+def can_exchange(runner, out_dir, options):
+    result = run(runner, ["--out", str(out_dir), *options], [str(HERE / "can_exchange.sh"), str(out_dir)])
+    if result.returncode != 0:
+        fail(f"can_exchange.sh exited with {result.returncode}")
+    log = out_dir / "candump.log"
+    if not log.is_file():
+        fail(f"{log} does not exist on the host")
+    # candump -L: "(seconds.micros) vcan0 ID#DATA" per frame.
+    frames = []
+    for line in log.read_text().splitlines():
+        match = re.fullmatch(r"\(\d+\.\d{6}\) (\S+) (\S+)", line)
+        if not match:
+            fail(f"{log}: not a candump -L line: {line!r}")
+        if match.group(1) != "vcan0":
+            fail(f"{log}: frame on {match.group(1)}, not vcan0: {line!r}")
+        frames.append(match.group(2))
+    # The marker is sent until candump shows it, so it may appear more than once, and only first.
+    payload = [f for f in frames if f != MARKER]
+    if not frames or frames[0] != MARKER or payload != EXPECTED_FRAMES:
+        fail(f"candump logged {frames}, expected {MARKER} (one or more times) then {EXPECTED_FRAMES}")
+    print(f"ok: candump received {EXPECTED_FRAMES} after {len(frames) - len(payload)} marker frame(s)")
+
+
+def exit_status(runner, out_dir, options):
+    # Spaces and dots in both the output and the working directory: these reach the VM through the
+    # job script, never the kernel command line.
+    out = out_dir / "out dir.with dots"
+    cwd = out_dir / "work dir.d"
+    cwd.mkdir(parents=True, exist_ok=True)
+    env = dict(os.environ, VSERVO_RUNNER_PROBE="a value with spaces; and $dollars")
+    script = 'echo "to stdout"; echo "to stderr" >&2; pwd; echo "probe=$VSERVO_RUNNER_PROBE"; ' \
+             'echo written > "$1/file"; exit 7'
+    result = run(runner, ["--out", str(out), *options], ["sh", "-c", script, "sh", str(out)], cwd=cwd, env=env)
+    if result.returncode != 7:
+        fail(f"exit status {result.returncode}, expected the command's 7")
+    stdout_lines = result.stdout.splitlines()
+    expected_stdout = ["to stdout", str(cwd.resolve()), "probe=" + env["VSERVO_RUNNER_PROBE"]]
+    if stdout_lines != expected_stdout:
+        fail(f"stdout {stdout_lines}, expected exactly {expected_stdout}")
+    if "to stderr" not in result.stderr.splitlines():
+        fail("the command's stderr line did not reach stderr")
+    written = out / "file"
+    if not written.is_file() or written.read_text() != "written\n":
+        fail(f"{written}, written by the command, is not on the host with its content")
+    print("ok: exit status 7, stdout and stderr apart, working directory and variables passed")
+
+
+def main():
+    if len(sys.argv) < 4 or sys.argv[1] not in ("can_exchange", "exit_status"):
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
+    test, runner, out_dir, options = sys.argv[1], sys.argv[2], pathlib.Path(sys.argv[3]), sys.argv[4:]
+    out_dir.mkdir(parents=True, exist_ok=True)
+    {"can_exchange": can_exchange, "exit_status": exit_status}[test](runner, out_dir, options)
+
+
+if __name__ == "__main__":
+    main()
