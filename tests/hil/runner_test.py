@@ -84,7 +84,8 @@ def main():
     if len(sys.argv) < 4 or sys.argv[1] not in ("can_exchange", "exit_status"):
         print(__doc__, file=sys.stderr)
         sys.exit(2)
-    test, runner, out_dir, options = sys.argv[1], sys.argv[2], pathlib.Path(sys.argv[3]), sys.argv[4:]
+    test, options = sys.argv[1], sys.argv[4:]
+    runner, out_dir = str(pathlib.Path(sys.argv[2]).resolve()), pathlib.Path(sys.argv[3]).resolve()
     out_dir.mkdir(parents=True, exist_ok=True)
     {"can_exchange": can_exchange, "exit_status": exit_status}[test](runner, out_dir, options)
 

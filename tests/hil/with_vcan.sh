@@ -248,7 +248,8 @@ run_vm() {
   local status=0
   "${qemu[@]}" </dev/null 7>&- 8>&- &
   qemu_pid=$!
-  trap 'kill -TERM "${qemu_pid}" 2>/dev/null; wait; exit 130' INT TERM HUP
+  # Stopped from outside (CTest's timeout, ^C): stop the VM too, and let the relays drain.
+  trap 'kill -TERM "${qemu_pid}" 2>/dev/null; wait "${qemu_pid}"; exec 7>&- 8>&-; wait; exit 143' INT TERM HUP
   wait "${qemu_pid}" || status=$?
   exec 7>&- 8>&-
   wait "${relay_out}" "${relay_err}" || true
