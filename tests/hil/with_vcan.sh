@@ -114,8 +114,9 @@ vm_obstacle() {
     echo "qemu-system-x86_64 not found: run scripts/setup.sh (Debian package qemu-system-x86)"
     return
   }
-  [ -x /bin/busybox ] || {
-    echo "/bin/busybox not found: run scripts/setup.sh (Debian package busybox-static)"
+  # The initramfs has no libc: Debian's dynamically linked busybox package would not start there.
+  [ -x /bin/busybox ] && ! ldd /bin/busybox >/dev/null 2>&1 || {
+    echo "no statically linked /bin/busybox: run scripts/setup.sh (Debian package busybox-static)"
     return
   }
   command -v cpio >/dev/null || {
