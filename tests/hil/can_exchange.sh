@@ -24,7 +24,7 @@ last=${frames##* }
 tries=0
 until grep -q "vcan0 $last\$" "$log"; do
   tries=$((tries + 1))
-  [ $tries -le 100 ] || { echo "can_exchange: the last frame $last did not reach candump in 10 s" >&2; kill $dump; exit 1; }
+  [ $tries -le 100 ] || { echo "can_exchange: $last did not reach candump in 10 s" >&2; kill $dump; exit 1; }
   sleep 0.1
 done
 kill $dump

@@ -5,7 +5,8 @@ set -euo pipefail
 
 readonly no_environment=125 # no CAN environment could be made (bad usage, missing kernel, ...)
 readonly timed_out=124      # as coreutils timeout
-readonly here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)"
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)
+readonly here
 # The modules the VM's /init insmods (tests/hil/vm/init), dependencies first.
 readonly vm_modules=(can can-raw can-dev vcan virtio_ring virtio virtio_pci_modern_dev virtio_pci_legacy_dev
   virtio_pci netfs fscache 9pnet 9pnet_virtio 9p)
@@ -115,10 +116,10 @@ vm_obstacle() {
     return
   }
   # The initramfs has no libc: Debian's dynamically linked busybox package would not start there.
-  [ -x /bin/busybox ] && ! ldd /bin/busybox >/dev/null 2>&1 || {
+  if [ ! -x /bin/busybox ] || ldd /bin/busybox >/dev/null 2>&1; then
     echo "no statically linked /bin/busybox: run scripts/setup.sh (Debian package busybox-static)"
     return
-  }
+  fi
   command -v cpio >/dev/null || {
     echo "cpio not found: run scripts/setup.sh (Debian package cpio)"
     return
@@ -152,7 +153,8 @@ check_module_order() {
 initramfs() {
   local cache=${VSERVO_VM_CACHE_DIR:-}
   if [ -z "${cache}" ]; then
-    if [ -w /var/cache/vservo ]; then cache=/var/cache/vservo/initramfs; else cache=${XDG_CACHE_HOME:-${HOME}/.cache}/vservo/initramfs; fi
+    cache=${XDG_CACHE_HOME:-${HOME}/.cache}/vservo/initramfs
+    if [ -w /var/cache/vservo ]; then cache=/var/cache/vservo/initramfs; fi
   fi
   local files=("${here}/vm/init" /bin/busybox) m f
   for m in "${vm_modules[@]}"; do
@@ -200,7 +202,7 @@ write_job() {
     for name in "${passed_variables[@]}" "${extra_variables[@]}" $(compgen -e VSERVO_ || true); do
       [ -n "${!name+set}" ] && printf 'export %s=%q\n' "${name}" "${!name}"
     done
-    printf 'cd -- %q || { echo "vm: working directory %q is not visible in the VM (under /tmp or /run?)" >&2; exit 125; }\n' \
+    printf 'cd -- %q || { echo "vm: working directory %q is not visible in the VM (under /tmp?)" >&2; exit 125; }\n' \
       "${PWD}" "${PWD}"
     printf 'exec'
     printf ' %q' "${command[@]}"
@@ -324,7 +326,9 @@ fi
 [ $# -gt 0 ] || die "no COMMAND after -- (--help for usage)"
 command=("$@")
 [ -n "${out_dir}" ] || die "--out DIR is required"
-case "${out_dir}${PWD}" in *$'\n'*) die "the output directory and the working directory may not contain newlines" ;; esac
+case "${out_dir}${PWD}" in
+  *$'\n'*) die "the output directory and the working directory may not contain newlines" ;;
+esac
 mkdir -p -- "${out_dir}" || die "cannot create the output directory ${out_dir}"
 out_dir=$(cd -- "${out_dir}" && pwd -P)
 
