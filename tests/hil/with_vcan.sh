@@ -187,6 +187,8 @@ initramfs() {
     (cd "${tree}" && find . | cpio -o -H newc --quiet | gzip -1) >"${image}.$$"
     mv "${image}.$$" "${image}"
     rm -rf "${tree}"
+    # Images of older inputs for this kernel are of no further use.
+    find "${cache}" -maxdepth 1 -name "initramfs-${kver}-*.cpio.gz" ! -name "${image##*/}" -delete
   fi
   echo "${image}"
 }
