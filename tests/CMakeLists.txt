@@ -33,6 +33,7 @@ add_subdirectory(sim/planar)
 add_subdirectory(sim)
 add_subdirectory(sil)
 add_subdirectory(lint)
+add_subdirectory(ports)
 add_subdirectory(hil)
 
 # The tools as a user runs them.

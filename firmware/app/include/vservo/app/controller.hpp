@@ -85,9 +85,18 @@ class Controller {
     bool fresh = false;
     hal::ReceivedFrame received;
     for (std::uint16_t k = 0; k < config_.max_frames_per_step && bus_->receive(received); ++k) {
-      fresh = route(received.frame, now) || fresh;
+      fresh = route(received.frame, arrival_time(received.timestamp_us, now)) || fresh;
     }
     return fresh;
+  }
+
+  // When a frame arrived, for the watchdog: the measurement's age counts from its arrival, not
+  // from the step that happened to drain it, so a fault comes at most W + 1/2 periods after the
+  // last measurement (plus one step) whatever the phase between tracker and controller. A backend
+  // that does not stamp (0) or stamps on another clock (a time after now) falls back to the drain
+  // time.
+  static std::uint64_t arrival_time(std::uint64_t stamped_us, std::uint64_t now) {
+    return stamped_us != 0 && stamped_us <= now ? stamped_us : now;
   }
 
   // Returns true when the frame completed a measurement of the active mode.
@@ -97,7 +106,7 @@ class Controller {
       case id_of(protocol::kMomentSample): return complete(moments_rx_, frame) && on_moment_sample(now);
       case id_of(protocol::kObjectPose): return complete(pose_rx_, frame) && on_pose_sample(now);
       case id_of(protocol::kControllerCommand):
-        if (complete(command_rx_, frame)) on_command(now);
+        if (complete(command_rx_, frame)) on_command();
         return false;
       case id_of(protocol::kSelectMode):
         if (complete(select_rx_, frame)) on_select_mode();
@@ -141,10 +150,10 @@ class Controller {
 
   void refuse() { protocol::count(counters_.commands_refused); }
 
-  void on_command(std::uint64_t now) {
+  void on_command() {
     const auto code = static_cast<CommandCode>(command_rx_.values()[protocol::kCommandCode]);
     switch (code) {
-      case CommandCode::enable: enable(now); break;
+      case CommandCode::enable: enable(); break;
       case CommandCode::disable: supervisor_.disable(); break;
       case CommandCode::stop:
         arm_->emergency_stop();
@@ -159,7 +168,7 @@ class Controller {
     }
   }
 
-  void enable(std::uint64_t now) {
+  void enable() {
     if (supervisor_.state() != SupervisorState::idle) {
       refuse();
       return;
@@ -173,7 +182,9 @@ class Controller {
       return;
     }
     supervisor_.enable();
-    watchdog_start_us_ = now;
+    // The grace period starts when servoing does: preparing the reference (select_invariants, 66
+    // SVDs) takes a while on a small target, and the tracker sends its first image only then.
+    watchdog_start_us_ = clock_->now_us();
     velocity_.setZero();
   }
 
@@ -312,9 +323,13 @@ class Controller {
     invalid_measurement_ = false;
     if (supervisor_.motion_allowed()) {
       // The watchdog runs from the newer of the last measurement and the enable.
+      // Stale once W½ periods have passed: half a period of margin keeps a step that wakes a little
+      // late (or early) from deciding alone, so W silent periods are tolerated and the fault comes
+      // at the next step, on a real clock as in lockstep.
       const std::uint64_t since = last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_ : watchdog_start_us_;
-      const std::uint64_t limit = static_cast<std::uint64_t>(config_.watchdog_periods) * config_.period_us;
-      if (now - since > limit) {
+      const std::uint64_t limit_x2 = (2U * static_cast<std::uint64_t>(config_.watchdog_periods) + 1U) * config_.period_us;
+      const std::uint64_t age = now > since ? now - since : 0U;  // an enable in this very step starts after `now`
+      if (2U * age >= limit_x2) {
         protocol::count(counters_.stale_measurements);
         supervisor_.raise(protocol::FaultCode::stale_measurement);
       }
@@ -388,6 +403,12 @@ class Controller {
     SignalValues<S> v{};
     for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kVx + k)] = velocity_(k);
     send(message(kCameraVelocity), v, velocity_counter_);
+    // The newest joint state, read after the command: the step's own read (before the servo) is
+    // the same on a real arm, but an arm simulated in lockstep has moved by one period here, and
+    // the simulated camera must render the next image at that pose. A failed read keeps the last
+    // state (supervise() has already raised the fault).
+    hal::JointState newest;
+    if (arm_->read_joint_state(newest) == hal::ArmStatus::ok) joints_ = newest;
     v = {};
     for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kQ1 + k)] = static_cast<S>(joints_.position(k));
     send(message(kJointPosition), v, joint_position_counter_);
