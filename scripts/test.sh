@@ -19,7 +19,7 @@ ctest --preset release
 echo "== debug build (ASan + UBSan)"
 ./scripts/build.sh debug
 echo "== debug tests (ASan + UBSan)"
-ctest --preset debug -LE "bench|fuzz|lint"
+ctest --preset debug -LE "bench|fuzz|lint|^hil_processes$"
 echo "== Cortex-M7 image and target tests (QEMU mps2-an500)"
 cmake --preset cortex-m7
 cmake --build --preset cortex-m7

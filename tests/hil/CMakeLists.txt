@@ -58,3 +58,18 @@ vservo_add_hil_test(hil_socketcan_bus_test COMMAND $<TARGET_FILE:socketcan_bus_t
 if(VSERVO_HIL_ENABLED)
   set_tests_properties(hil_socketcan_bus_test PROPERTIES FAIL_REGULAR_EXPRESSION "SKIPPED:|No tests ran")
 endif()
+
+# The controller and the tracker as two processes over vcan0 (issue 5; hil_test.py runs the
+# runner itself, then checks the outputs on the host). Label hil_processes as well: the debug
+# stage leaves them out (ASan under TCG would take tens of minutes for the same coverage the
+# release stage gives; their code runs under ASan natively in the SIL and CLI tests).
+if(VSERVO_HIL_ENABLED)
+  foreach(case "lockstep;hil_lockstep_paper_2_2_1" "images;hil_image_sequence" "free;hil_free_running_50hz"
+               "kill;hil_tracker_killed" "inject;hil_injected_frames")
+    list(GET case 0 name)
+    list(GET case 1 test)
+    add_test(NAME ${test} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hil_test.py ${name}
+      ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})
+    set_tests_properties(${test} PROPERTIES LABELS "hil;hil_processes" RUN_SERIAL ON TIMEOUT 1000)
+  endforeach()
+endif()

@@ -181,7 +181,7 @@ def main():
     if case == "images":
         prepare_images(bin_dir, out, scenario)
     runner = os.path.join(src, "tests", "hil", "with_vcan.sh")
-    run = subprocess.run([runner, "--timeout", "1500", "--out", out, "--", sys.executable,
+    run = subprocess.run([runner, "--timeout", "900", "--out", out, "--", sys.executable,
                           os.path.join(src, "tests", "hil", "hil_case.py"), case, bin_dir, scenario, out])
     if run.returncode == 125:
         print("no CAN environment (with_vcan.sh exit 125)")
