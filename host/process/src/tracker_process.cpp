@@ -1,11 +1,10 @@
 #include "vservo/process/tracker_process.hpp"
 
 #include <poll.h>
-#include <time.h>
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -77,8 +76,8 @@ TrackerProcess::TrackerProcess(const TrackerProcessOptions& options)
     : options_(options),
       scenario_(load(options)),
       simulated_(scenario_),
-      kinematics_(sil::scenario_arm(scenario_).parameters) {
-  max_iterations_ = options_.max_iterations > 0 ? options_.max_iterations : scenario_.run.max_iterations;
+      kinematics_(sil::scenario_arm(scenario_).parameters),
+      max_iterations_(options_.max_iterations > 0 ? options_.max_iterations : scenario_.run.max_iterations) {
   if (options_.source == ImageSourceKind::simulated) {
     desired_ = simulated_.measure_desired(scenario_.desired_pose, scenario_.desired_frames);
     if (!desired_.visible || desired_.visible_fraction < 0.999) {
@@ -100,16 +99,6 @@ TrackerProcess::TrackerProcess(const TrackerProcessOptions& options)
 }
 
 TrackerProcess::~TrackerProcess() = default;
-
-void TrackerProcess::log(const char* format, ...) const {
-  if (options_.quiet) return;
-  std::va_list args;
-  va_start(args, format);
-  std::fputs("vs-tracker: ", stderr);
-  (void)std::vfprintf(stderr, format, args);
-  std::fputc('\n', stderr);
-  va_end(args);
-}
 
 // Waits up to timeout_s for telemetry; returns true once more than `joint_positions_after`
 // JointPosition samples have arrived (then also takes whatever else the step published).

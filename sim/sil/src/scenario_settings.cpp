@@ -1,5 +1,8 @@
 #include "vservo/sil/scenario_settings.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 namespace vservo::sil {
 
 SettingsStatus send_scenario_settings(ControllerLink& link, const Scenario& scenario, const MomentSet<double>& desired,
@@ -15,20 +18,20 @@ SettingsStatus send_scenario_settings(ControllerLink& link, const Scenario& scen
   target.convergence_threshold = c.convergence_threshold;
   target.convergence_steps = c.convergence_steps;
   target.watchdog_periods = watchdog_periods;
-  const struct {
-    const char* message;
+  struct Sent {
+    const char* message = "";
     LinkStatus status;
-  } sent[] = {
+  };
+  const Sent sent[] = {
       {"SelectMode", link.select(selection)},
       {"SetGain", link.set_gain(c.gain_at_zero, c.gain_at_infinity, c.gain_slope)},
       {"SetLimits", link.set_limits(c.max_linear_speed, c.max_angular_speed, c.max_condition_number)},
       {"SetTarget", link.set_target(target)},
       {"DesiredMoments", link.desired_moments(desired)},
   };
-  for (const auto& s : sent) {
-    if (!s.status.ok()) return {s.status, s.message};
-  }
-  return {};
+  const Sent* failed = std::find_if(std::begin(sent), std::end(sent), [](const Sent& s) { return !s.status.ok(); });
+  if (failed == std::end(sent)) return {};
+  return {failed->status, failed->message};
 }
 
 }  // namespace vservo::sil

@@ -70,15 +70,14 @@ ControllerProcess::ControllerProcess(const ControllerProcessOptions& options)
     controller_ = std::make_unique<app::Controller<double>>(socket_, arm_, posix_clock_, config);
   }
   if (!options_.log_path.empty()) {
-    log_ = std::fopen(options_.log_path.c_str(), "w");
-    if (log_ == nullptr) throw std::runtime_error(options_.log_path + ": cannot write the step log");
-    std::fputs("step,time_s,state,fault,error_norm,vx,vy,vz,wx,wy,wz,q1,q2,q3,q4,q5,q6\n", log_);
+    log_.open(options_.log_path);
+    if (!log_) throw std::runtime_error(options_.log_path + ": cannot write the step log");
+    log_ << "step,time_s,state,fault,error_norm,vx,vy,vz,wx,wy,wz,q1,q2,q3,q4,q5,q6\n";
+    log_.precision(9);
   }
 }
 
-ControllerProcess::~ControllerProcess() {
-  if (log_ != nullptr) (void)std::fclose(log_);
-}
+ControllerProcess::~ControllerProcess() = default;
 
 int ControllerProcess::run() {
   if (!options_.replay.empty()) return run_replay();
@@ -180,15 +179,14 @@ int ControllerProcess::compare_replay(const std::vector<protocol::CanFrame>& exp
 void ControllerProcess::after_step(std::uint64_t now_us) {
   ++steps_;
   log_state_change(now_us);
-  if (log_ == nullptr) return;
+  if (!log_.is_open()) return;
   const Twist<double>& v = controller_->velocity();
   const Eigen::Matrix<double, 6, 1>& q = arm_.joint_positions();
-  std::fprintf(log_, "%" PRIu64 ",%.6f,%s,%s,%.6e", steps_, static_cast<double>(now_us) * 1e-6,
-               protocol::to_string(controller_->state()), protocol::to_string(controller_->fault()),
-               controller_->error_norm());
-  for (int k = 0; k < 6; ++k) std::fprintf(log_, ",%.9g", v(k));
-  for (int k = 0; k < 6; ++k) std::fprintf(log_, ",%.9g", q(k));
-  std::fputc('\n', log_);
+  log_ << steps_ << ',' << static_cast<double>(now_us) * 1e-6 << ',' << protocol::to_string(controller_->state()) << ','
+       << protocol::to_string(controller_->fault()) << ',' << controller_->error_norm();
+  for (int k = 0; k < 6; ++k) log_ << ',' << v(k);
+  for (int k = 0; k < 6; ++k) log_ << ',' << q(k);
+  log_ << '\n';
 }
 
 void ControllerProcess::log_state_change(std::uint64_t now_us) {
@@ -208,7 +206,7 @@ void ControllerProcess::log_state_change(std::uint64_t now_us) {
 void ControllerProcess::shut_down(StopReason reason) {
   // The arm stops before the process goes: nothing keeps moving it once the loop has ended.
   arm_.emergency_stop();
-  if (log_ != nullptr) (void)std::fflush(log_);
+  if (log_.is_open()) log_.flush();
   if (options_.quiet) return;
   const app::ControllerCounters& c = controller_->counters();
   std::fprintf(stderr,

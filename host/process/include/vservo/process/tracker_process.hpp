@@ -12,6 +12,7 @@
 // Free-running: one image every 1/rate seconds at the newest joint state.
 #pragma once
 
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -56,7 +57,14 @@ class TrackerProcess {
   bool finished(const sil::IterationRecord& record);
   void show(const sil::Measurement& m);
   void write_outputs() const;
-  void log(const char* format, ...) const;
+  // One line "vs-tracker: …" on stderr unless quiet; `format` is always a literal of this class.
+  template <typename... Args>
+  void log(const char* format, Args... args) const {
+    if (options_.quiet) return;
+    std::fputs("vs-tracker: ", stderr);
+    std::fprintf(stderr, format, args...);  // NOLINT(cert-err33-c): a log line that fails is no reason to stop
+    std::fputc('\n', stderr);
+  }
 
   TrackerProcessOptions options_;
   sil::Scenario scenario_;

@@ -11,7 +11,7 @@
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,7 +80,7 @@ class ControllerProcess {
   hal::SimulatedClock simulated_clock_;
   hal::PosixClock posix_clock_;
   std::unique_ptr<app::Controller<double>> controller_;
-  std::FILE* log_ = nullptr;
+  std::ofstream log_;
   std::uint64_t steps_ = 0;
   protocol::SupervisorState logged_state_ = protocol::SupervisorState::idle;
   protocol::FaultCode logged_fault_ = protocol::FaultCode::none;
