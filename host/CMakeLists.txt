@@ -8,6 +8,7 @@ add_library(vservo_host STATIC
   src/point_file.cpp
   src/dense_moments.cpp
   src/dbc_writer.cpp
+  src/argument_reader.cpp
   src/tool_main.cpp
   src/graded_moments.cpp)
 add_library(vservo::host ALIAS vservo_host)

@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "vservo/host/argument_reader.hpp"
 #include "vservo/host/tool_main.hpp"
 #include "vservo/sil/closed_loop.hpp"
 #include "vservo/sil/run_log.hpp"
@@ -54,25 +55,16 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  auto next = [&](int& k, const char* option) -> std::string {
-    if (k + 1 >= argc) throw UsageError{std::string(option) + " needs a value"};
-    return argv[++k];
-  };
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
+  host::ArgumentReader args(argc, argv);
+  while (!args.done()) {
+    const std::string arg = args.next();
     if (arg == "-h" || arg == "--help") {
       std::fputs(kUsage, stdout);
       std::exit(0);
     } else if (arg == "--out") {
-      o.out = next(k, "--out");
+      o.out = args.value(arg);
     } else if (arg == "--max-iterations") {
-      const std::string v = next(k, "--max-iterations");
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || n < 1 || n > 10000000) {
-        throw UsageError{"--max-iterations: expected a positive integer, got '" + v + "'"};
-      }
-      o.max_iterations = static_cast<int>(n);
+      o.max_iterations = static_cast<int>(args.integer(arg, 1, 10000000));
     } else if (arg == "--no-plots") {
       o.plots = false;
     } else if (arg == "--quiet") {

@@ -17,6 +17,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from dbc_check import crc8_sae_j1850  # noqa: E402
+
 PERIOD_MS = 20  # the free-running cases' period: 50 Hz, as the issue asks
 INJECTION_ROUNDS = 30
 
@@ -53,15 +56,6 @@ def stop(process, sig=signal.SIGTERM, timeout_s=30):
         return process.wait()
 
 
-def crc8_sae_j1850(data):
-    crc = 0xFF
-    for byte in data:
-        crc ^= byte
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
-    return crc ^ 0xFF
-
-
 def can_socket():
     s = socket.socket(socket.AF_CAN, socket.SOCK_RAW, socket.CAN_RAW)
     s.bind(("vcan0",))
@@ -87,10 +81,10 @@ def inject(out):
     open(os.path.join(out, "injector.ready"), "w").close()
     can_id, length, data = struct.unpack("=IB3x8s", listen.recv(16))
     enable = data[:length]
-    sent = {"bad_crc": 0, "wrong_length": 0, "replayed_enable": 0, "unlistened": 0}
+    sent = {"bad_crc": 0, "wrong_length": 0, "replayed_enable": 0, "unlistened": 0, "cansend": 0}
     # 30 rounds of 0.1 s: well inside the servo phase (~7 s for the point set at 50 Hz), so every
     # replayed enable is a repeat of the last accepted command (the tracker's disable comes later).
-    for _ in range(INJECTION_ROUNDS):
+    for round_index in range(INJECTION_ROUNDS):
         if os.path.exists(os.path.join(out, "stop-injecting")):
             break
         for frame_id, n in ((0x100, 8), (0x120, 7)):
@@ -105,6 +99,14 @@ def inject(out):
         sent["unlistened"] += 1
         send(s, 0x010, enable)
         sent["replayed_enable"] += 1
+        if round_index % 6 == 0:
+            # Every sixth round one more bad-CRC TrackingStatus, from can-utils' cansend as an operator
+            # would type it (one process each: ~50 ms in the VM, so not for the bulk of the frames).
+            frame = [0x00, rng.randrange(16), 1, 0, 0, 0, 0]
+            frame[0] = crc8_sae_j1850([0x20, 0x01] + frame[1:]) ^ 0xA5
+            subprocess.run(["cansend", "vcan0", "120#" + bytes(frame).hex().upper()], check=True)
+            sent["bad_crc"] += 1
+            sent["cansend"] += 1
         time.sleep(0.1)
     with open(os.path.join(out, "injected.txt"), "w") as f:
         for k, v in sent.items():
@@ -131,8 +133,9 @@ def main():
                    (["--mode", "lockstep"] if lockstep else ["--mode", "free", "--rate", str(1000 // PERIOD_MS)])
     if case == "kill":
         tracker_args += ["--watchdog-periods", "1"]
-    if case == "images":  # a real image source: the sequence hil_test.py wrote into OUT
-        tracker_args += ["--images", f"{out}/seq/image%04d.png", "--desired-image", f"{out}/desired.png"]
+    if case == "images":  # a real image source: the sequence hil_test.py wrote into OUT, recorded
+        tracker_args += ["--images", f"{out}/seq/image%04d.png", "--desired-image", f"{out}/desired.png",
+                         "--record", f"{out}/tracker.mp4"]
     injector = None
     if case == "inject":
         injector = subprocess.Popen([sys.executable, __file__, "--inject", out])

@@ -131,6 +131,7 @@ def inject(bin_dir, src, out, scenario, dbc):
     sent = dict(line.split() for line in open(f"{out}/injected.txt"))
     counters = controller_counters(out)
     print("injected", sent, "counted", counters)
+    check(int(sent["cansend"]) > 0, f"{sent['cansend']} of the frames sent with cansend")
     check(counters.get("CRC errors") == int(sent["bad_crc"]), "every bad-CRC frame counted as a CRC error")
     check(counters.get("wrong length") == int(sent["wrong_length"]), "every short frame counted as wrong length")
     check(counters.get("counter repeats") == int(sent["replayed_enable"]), "every replayed enable counted as a repeat")
@@ -154,6 +155,11 @@ def images(bin_dir, src, out, scenario, dbc):
           f"all {IMAGES} images measured and sent ({hil['iterations']}, {hil['stop_reason']})")
     frames, decoded = check_capture(out, dbc)
     check(controller_counters(out).get("measurements") == IMAGES, f"the controller took {IMAGES} measurements")
+    # --record: an MP4 (ISO base media file: an 'ftyp' box first) holding the frames drawn.
+    video = os.path.join(out, "tracker.mp4")
+    head = open(video, "rb").read(12) if os.path.exists(video) else b""
+    check(head[4:8] == b"ftyp" and os.path.getsize(video) > 10000,
+          f"--record wrote an MP4 of the images ({os.path.getsize(video) if head else 0} bytes)")
     with open(os.path.join(out, "sil", "log.csv")) as f:
         header = f.readline().strip().split(",")
         first = dict(zip(header, f.readline().strip().split(",")))

@@ -6,9 +6,11 @@
 #include <cstdlib>
 #include <string>
 
+#include "vservo/host/argument_reader.hpp"
 #include "vservo/host/tool_main.hpp"
 #include "vservo/process/tracker_process.hpp"
 
+using vservo::host::ArgumentReader;
 using vservo::host::DataError;
 using vservo::host::UsageError;
 using vservo::process::ImageSourceKind;
@@ -49,25 +51,6 @@ exit status: 0 converged, 3 ran but did not converge, 1 cannot start (files, int
              controller answering), 2 bad usage.
 )";
 
-long parse_integer(const std::string& option, const std::string& value, long low, long high) {
-  char* end = nullptr;
-  const long n = std::strtol(value.c_str(), &end, 10);
-  if (end == value.c_str() || *end != '\0' || n < low || n > high) {
-    throw UsageError{option + ": expected an integer in " + std::to_string(low) + ".." + std::to_string(high) +
-                     ", got '" + value + "'"};
-  }
-  return n;
-}
-
-double parse_positive(const std::string& option, const std::string& value, double high) {
-  char* end = nullptr;
-  const double x = std::strtod(value.c_str(), &end);
-  if (end == value.c_str() || *end != '\0' || !(x > 0.0) || x > high) {
-    throw UsageError{option + ": expected a number in (0, " + std::to_string(high) + "], got '" + value + "'"};
-  }
-  return x;
-}
-
 void set_source(TrackerProcessOptions& o, ImageSourceKind kind, const std::string& path) {
   if (o.source != ImageSourceKind::simulated) throw UsageError{"give one image source (--images, --video or --camera)"};
   o.source = kind;
@@ -76,47 +59,44 @@ void set_source(TrackerProcessOptions& o, ImageSourceKind kind, const std::strin
 
 TrackerProcessOptions parse(int argc, char** argv) {
   TrackerProcessOptions o;
-  auto next = [&](int& k, const std::string& option) -> std::string {
-    if (k + 1 >= argc) throw UsageError{option + " needs a value"};
-    return argv[++k];
-  };
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
+  ArgumentReader args(argc, argv);
+  while (!args.done()) {
+    const std::string arg = args.next();
     if (arg == "-h" || arg == "--help") {
       std::fputs(kUsage, stdout);
       std::exit(0);
     } else if (arg == "--scenario") {
-      o.scenario = next(k, arg);
+      o.scenario = args.value(arg);
     } else if (arg == "--can") {
-      o.interface = next(k, arg);
+      o.interface = args.value(arg);
     } else if (arg == "--mode") {
-      const std::string mode = next(k, arg);
+      const std::string mode = args.value(arg);
       if (mode != "lockstep" && mode != "free") throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
       o.lockstep = mode == "lockstep";
     } else if (arg == "--images") {
-      set_source(o, ImageSourceKind::images, next(k, arg));
+      set_source(o, ImageSourceKind::images, args.value(arg));
     } else if (arg == "--video") {
-      set_source(o, ImageSourceKind::video, next(k, arg));
+      set_source(o, ImageSourceKind::video, args.value(arg));
     } else if (arg == "--camera") {
-      set_source(o, ImageSourceKind::camera, next(k, arg));
+      set_source(o, ImageSourceKind::camera, args.value(arg));
     } else if (arg == "--camera-model") {
-      o.camera_model = next(k, arg);
+      o.camera_model = args.value(arg);
     } else if (arg == "--desired-image") {
-      o.desired_image = next(k, arg);
+      o.desired_image = args.value(arg);
     } else if (arg == "--rate") {
-      o.rate_hz = parse_positive(arg, next(k, arg), 1000.0);
+      o.rate_hz = args.number(arg, 0.0, 1000.0);
     } else if (arg == "--watchdog-periods") {
-      o.watchdog_periods = static_cast<int>(parse_integer(arg, next(k, arg), 1, 255));
+      o.watchdog_periods = static_cast<int>(args.integer(arg, 1, 255));
     } else if (arg == "--timeout") {
-      o.timeout_s = parse_positive(arg, next(k, arg), 3600.0);
+      o.timeout_s = args.number(arg, 0.0, 3600.0);
     } else if (arg == "--max-iterations") {
-      o.max_iterations = static_cast<int>(parse_integer(arg, next(k, arg), 1, 10000000));
+      o.max_iterations = static_cast<int>(args.integer(arg, 1, 10000000));
     } else if (arg == "--out") {
-      o.out = next(k, arg);
+      o.out = args.value(arg);
     } else if (arg == "--display") {
       o.display = true;
     } else if (arg == "--record") {
-      o.video = next(k, arg);
+      o.video = args.value(arg);
     } else if (arg == "--quiet") {
       o.quiet = true;
     } else {

@@ -5,9 +5,11 @@
 #include <cstdlib>
 #include <string>
 
+#include "vservo/host/argument_reader.hpp"
 #include "vservo/host/tool_main.hpp"
 #include "vservo/ports/linux/controller_process.hpp"
 
+using vservo::host::ArgumentReader;
 using vservo::host::UsageError;
 using vservo::linux_port::ControllerProcessOptions;
 using vservo::linux_port::TimeMode;
@@ -40,59 +42,32 @@ exit status: 0 stopped by a signal or a limit (replay: identical frames), 1 cann
              (interface, scenario, log file, capture), 2 bad usage, 3 replay: frames differ.
 )";
 
-long parse_integer(const std::string& option, const std::string& value, long low, long high) {
-  char* end = nullptr;
-  const long n = std::strtol(value.c_str(), &end, 10);
-  if (end == value.c_str() || *end != '\0' || n < low || n > high) {
-    throw UsageError{option + ": expected an integer in " + std::to_string(low) + ".." + std::to_string(high) +
-                     ", got '" + value + "'"};
-  }
-  return n;
-}
-
-double parse_seconds(const std::string& option, const std::string& value) {
-  char* end = nullptr;
-  const double s = std::strtod(value.c_str(), &end);
-  if (end == value.c_str() || *end != '\0' || !(s > 0.0) || s > 1e6) {
-    throw UsageError{option + ": expected seconds > 0, got '" + value + "'"};
-  }
-  return s;
-}
-
 ControllerProcessOptions parse(int argc, char** argv) {
   ControllerProcessOptions o;
-  auto next = [&](int& k, const std::string& option) -> std::string {
-    if (k + 1 >= argc) throw UsageError{option + " needs a value"};
-    return argv[++k];
-  };
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
+  ArgumentReader args(argc, argv);
+  while (!args.done()) {
+    const std::string arg = args.next();
     if (arg == "-h" || arg == "--help") {
       std::fputs(kUsage, stdout);
       std::exit(0);
     } else if (arg == "--can") {
-      o.interface = next(k, arg);
+      o.interface = args.value(arg);
     } else if (arg == "--mode") {
-      const std::string mode = next(k, arg);
-      if (mode == "lockstep") {
-        o.mode = TimeMode::lockstep;
-      } else if (mode == "free") {
-        o.mode = TimeMode::free_running;
-      } else {
-        throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
-      }
+      const std::string mode = args.value(arg);
+      if (mode != "lockstep" && mode != "free") throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
+      o.mode = mode == "lockstep" ? TimeMode::lockstep : TimeMode::free_running;
     } else if (arg == "--scenario") {
-      o.scenario = next(k, arg);
+      o.scenario = args.value(arg);
     } else if (arg == "--period-ms") {
-      o.period_ms = static_cast<int>(parse_integer(arg, next(k, arg), 1, 1000));
+      o.period_ms = static_cast<int>(args.integer(arg, 1, 1000));
     } else if (arg == "--max-steps") {
-      o.max_steps = static_cast<std::uint64_t>(parse_integer(arg, next(k, arg), 1, 1000000000L));
+      o.max_steps = static_cast<std::uint64_t>(args.integer(arg, 1, 1000000000L));
     } else if (arg == "--idle-timeout") {
-      o.idle_timeout_s = parse_seconds(arg, next(k, arg));
+      o.idle_timeout_s = args.number(arg, 0.0, 1e6);
     } else if (arg == "--log") {
-      o.log_path = next(k, arg);
+      o.log_path = args.value(arg);
     } else if (arg == "--replay") {
-      o.replay = next(k, arg);
+      o.replay = args.value(arg);
     } else if (arg == "--quiet") {
       o.quiet = true;
     } else {
