@@ -116,10 +116,11 @@ def inject(out):
 def main():
     case, bin_dir, scenario, out = sys.argv[1:5]
     os.makedirs(out, exist_ok=True)
-    # The capture goes to a local file first (in the VM, OUT is a 9p share: each flush a round trip)
+    # The capture goes to a local file first, in /dev/shm (in the VM, OUT and /tmp are 9p shares:
+    # each flush a round trip)
     # from a candump with an 8 MiB socket buffer at a higher priority, so that it loses no frame
     # when the guest's CPUs are busy; it is copied into OUT at the end.
-    local_capture = os.path.join(tempfile.mkdtemp(), "capture.log")
+    local_capture = os.path.join(tempfile.mkdtemp(dir="/dev/shm" if os.path.isdir("/dev/shm") else None), "capture.log")
     capture = open(local_capture, "w")
     candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), "vcan0"], stdout=capture)
     lockstep = case in ("lockstep", "images")

@@ -28,7 +28,8 @@ Runs COMMAND with a working, up SocketCAN interface vcan0 and exits with its exi
   --env NAME   also pass the variable NAME into the VM (PATH, HOME, LANG, LC_*, TZ, PYTHONPATH,
                LD_LIBRARY_PATH, *SAN_OPTIONS and VSERVO_* always are)
   --out DIR    output directory, created if needed; in the VM the one directory COMMAND can write
-               to besides /tmp (the host root is read-only there), mounted at the same path
+               to besides the host's /tmp (the rest of the host root is read-only there), mounted
+               at the same path
   --check      say which environment would be used, or why none can be made; change nothing
 Exit status: COMMAND's; 124 on timeout; 125 when no CAN environment can be made.
 Environment: VSERVO_VM_KERNEL_DIR (an unpacked kernel package, default the newest under
@@ -204,7 +205,7 @@ write_job() {
     for name in "${passed_variables[@]}" "${extra_variables[@]}" $(compgen -e VSERVO_ || true); do
       [ -n "${!name+set}" ] && printf 'export %s=%q\n' "${name}" "${!name}"
     done
-    printf 'cd -- %q || { echo "vm: working directory %q is not visible in the VM (under /tmp?)" >&2; exit 125; }\n' \
+    printf 'cd -- %q || { echo "vm: working directory %q is not visible in the VM" >&2; exit 125; }\n' \
       "${PWD}" "${PWD}"
     printf 'exec'
     printf ' %q' "${command[@]}"
@@ -248,7 +249,8 @@ run_vm() {
     -chardev "file,id=stdout,path=${relay_dir}/stdout" -serial chardev:stdout
     -chardev "file,id=stderr,path=${relay_dir}/stderr" -serial chardev:stderr
     -virtfs local,path=/,mount_tag=hostroot,security_model=none,readonly=on,multidevs=remap
-    -virtfs "local,path=${out_dir//,/,,},mount_tag=out,security_model=none,multidevs=remap")
+    -virtfs "local,path=${out_dir//,/,,},mount_tag=out,security_model=none,multidevs=remap"
+    -virtfs local,path=/tmp,mount_tag=hosttmp,security_model=none,multidevs=remap)
   if [ "${timeout_s}" -gt 0 ]; then qemu=(timeout -k 10 "${timeout_s}" "${qemu[@]}"); fi
   local status=0
   "${qemu[@]}" </dev/null 7>&- 8>&- &
