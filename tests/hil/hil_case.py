@@ -75,11 +75,17 @@ def inject(out):
     exists; writes what it sent into OUT/injected.txt."""
     rng = random.Random(5)
     s = can_socket()
-    listen = can_socket()
+    # The filter is set before the bind: a socket bound first receives everything (the controller's
+    # heartbeats) until the filter is in place, and one such frame replayed as the "enable" would
+    # be counted as a wrong length, not as a repeat. The identifier is checked all the same.
+    listen = socket.socket(socket.AF_CAN, socket.SOCK_RAW, socket.CAN_RAW)
     listen.setsockopt(socket.SOL_CAN_RAW, socket.CAN_RAW_FILTER, struct.pack("=II", 0x010, 0x7FF))
+    listen.bind(("vcan0",))
     listen.settimeout(120)
     open(os.path.join(out, "injector.ready"), "w").close()
-    can_id, length, data = struct.unpack("=IB3x8s", listen.recv(16))
+    can_id = None
+    while can_id != 0x010:
+        can_id, length, data = struct.unpack("=IB3x8s", listen.recv(16))
     enable = data[:length]
     sent = {"bad_crc": 0, "wrong_length": 0, "replayed_enable": 0, "unlistened": 0, "cansend": 0}
     # 30 rounds of 0.1 s: well inside the servo phase (~7 s for the point set at 50 Hz), so every
