@@ -12,20 +12,35 @@ target_include_directories(vservo_hal INTERFACE
 target_link_libraries(vservo_hal INTERFACE vservo::common)
 
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  # The POSIX process: stop signals, the monotonic clock, the command line and the tools' exit
+  # status; no CAN (the host's image tools use it too).
+  add_library(vservo_hal_posix STATIC
+    posix/src/argument_reader.cpp
+    posix/src/stop_signal.cpp
+    posix/src/tool_main.cpp)
+  add_library(vservo::hal_posix ALIAS vservo_hal_posix)
+  target_include_directories(vservo_hal_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/posix/include)
+  target_link_libraries(vservo_hal_posix PUBLIC vservo::hal)
+  vservo_warnings(vservo_hal_posix)
+
+  # The Linux CAN backends: SocketCAN, candump logs and their replay.
   add_library(vservo_hal_linux STATIC
     socketcan/src/socketcan_bus.cpp
     candump/src/candump_log.cpp
-    candump/src/replay_bus.cpp
-    posix/src/stop_signal.cpp)
+    candump/src/replay_bus.cpp)
   add_library(vservo::hal_linux ALIAS vservo_hal_linux)
   target_include_directories(vservo_hal_linux PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/socketcan/include
-    ${CMAKE_CURRENT_SOURCE_DIR}/candump/include
-    ${CMAKE_CURRENT_SOURCE_DIR}/posix/include)
-  target_link_libraries(vservo_hal_linux PUBLIC vservo::hal)
+    ${CMAKE_CURRENT_SOURCE_DIR}/candump/include)
+  target_link_libraries(vservo_hal_linux PUBLIC vservo::hal_posix)
   vservo_warnings(vservo_hal_linux)
 
   add_library(vservo_hal_header_only_backends OBJECT src/header_only_backends.cpp)
   target_link_libraries(vservo_hal_header_only_backends PRIVATE vservo::hal_linux)
   vservo_warnings(vservo_hal_header_only_backends)
+endif()
+
+# The simulated arm, SITL's Arm backend (vs-controller, the one-process SIL loop).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND VSERVO_BUILD_HOST)
+  add_subdirectory(simulated_arm)
 endif()

@@ -1,4 +1,4 @@
-# sim/: what the simulated world needs — planar objects, rendering, the arm (sim/arm/).
+# sim/: what the simulated world needs — planar objects, 3D scenes, rendering, the closed loop.
 add_library(vservo_sim STATIC
   src/polygon_rasterizer.cpp)
 add_library(vservo::sim ALIAS vservo_sim)
@@ -11,10 +11,9 @@ target_link_libraries(vs-make-sample PRIVATE vservo::sim vservo::host opencv_img
 vservo_warnings(vs-make-sample)
 add_subdirectory(scene)
 add_subdirectory(planar)
-add_subdirectory(arm)
 
 # The closed loop of issue 4 (docs/scenarios.md): scenarios, simulated tracker, vs-sim.
 add_subdirectory(sil)
 add_executable(vs-sim tools/vs_sim.cpp)
-target_link_libraries(vs-sim PRIVATE vservo::sil)
+target_link_libraries(vs-sim PRIVATE vservo::sil vservo::hal_posix)
 vservo_warnings(vs-sim)

@@ -12,7 +12,7 @@
 #include "vservo/protocol/message_frames.hpp"
 #include "vservo/protocol/wire_enums.hpp"
 
-namespace vservo::host {
+namespace vservo {
 
 namespace {
 
@@ -184,4 +184,4 @@ std::string example_log() {
   return out;
 }
 
-}  // namespace vservo::host
+}  // namespace vservo

@@ -23,15 +23,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (argc == 2 && std::strcmp(argv[1], "--bus-load") == 0) {
-    std::fputs(vservo::host::bus_load_table().c_str(), stdout);
+    std::fputs(vservo::bus_load_table().c_str(), stdout);
     return 0;
   }
   if (argc == 2 && std::strcmp(argv[1], "--markdown") == 0) {
-    std::fputs(vservo::host::catalogue_markdown().c_str(), stdout);
+    std::fputs(vservo::catalogue_markdown().c_str(), stdout);
     return 0;
   }
   if (argc == 2 && std::strcmp(argv[1], "--example-log") == 0) {
-    std::fputs(vservo::host::example_log().c_str(), stdout);
+    std::fputs(vservo::example_log().c_str(), stdout);
     return 0;
   }
   if (argc != 1) {
@@ -39,6 +39,6 @@ int main(int argc, char** argv) {
     usage(stderr);
     return 2;
   }
-  std::fputs(vservo::host::catalogue_dbc().c_str(), stdout);
+  std::fputs(vservo::catalogue_dbc().c_str(), stdout);
   return 0;
 }

@@ -22,10 +22,11 @@
 #include "vservo/host/json_writer.hpp"
 #include "vservo/host/moment_overlay.hpp"
 #include "vservo/host/point_file.hpp"
-#include "vservo/host/tool_main.hpp"
+#include "vservo/hal/tool_main.hpp"
+#include "vservo/host/opencv_log.hpp"
 
-using vservo::host::DataError;
-using vservo::host::UsageError;
+using vservo::hal::DataError;
+using vservo::hal::UsageError;
 
 namespace {
 
@@ -357,5 +358,6 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vservo::host::run_tool("vs-moments", [&] { return run(parse(argc, argv)); });
+  vservo::silence_opencv_log();
+  return vservo::hal::run_tool("vs-moments", [&] { return run(parse(argc, argv)); });
 }

@@ -19,6 +19,6 @@ add_library(vservo_sil STATIC
   src/scenario_settings.cpp
   src/simulated_tracker.cpp)
 add_library(vservo::sil ALIAS vservo_sil)
-target_link_libraries(vservo_sil PUBLIC vservo::scenario vservo::app vservo::host vservo::sim vservo::sim_arm
+target_link_libraries(vservo_sil PUBLIC vservo::scenario vservo::app vservo::host vservo::sim vservo::hal_simulated_arm
   vservo::sim_planar vservo::plot opencv_imgcodecs)
 vservo_warnings(vservo_sil)

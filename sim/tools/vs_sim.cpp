@@ -10,15 +10,16 @@
 
 #include <unistd.h>
 
-#include "vservo/host/argument_reader.hpp"
-#include "vservo/host/tool_main.hpp"
+#include "vservo/hal/argument_reader.hpp"
+#include "vservo/hal/tool_main.hpp"
+#include "vservo/host/opencv_log.hpp"
 #include "vservo/sil/closed_loop.hpp"
 #include "vservo/sil/run_log.hpp"
 #include "vservo/sil/run_plots.hpp"
 #include "vservo/sil/scenario_file.hpp"
 
-using vservo::host::DataError;
-using vservo::host::UsageError;
+using vservo::hal::DataError;
+using vservo::hal::UsageError;
 
 namespace {
 
@@ -55,7 +56,7 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  host::ArgumentReader args(argc, argv);
+  hal::ArgumentReader args(argc, argv);
   while (!args.done()) {
     const std::string arg = args.next();
     if (arg == "-h" || arg == "--help") {
@@ -145,5 +146,6 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vservo::host::run_tool("vs-sim", [&] { return run(parse(argc, argv)); });
+  vservo::silence_opencv_log();
+  return vservo::hal::run_tool("vs-sim", [&] { return run(parse(argc, argv)); });
 }

@@ -17,7 +17,7 @@ set_tests_properties(vs_track_bench_runs_and_prints_json_lines PROPERTIES LABELS
 
 # vs-arm-bench: the simulated arm (docs/benchmarks.md, "The simulated arm").
 add_executable(vs-arm-bench vs_arm_bench.cpp)
-target_link_libraries(vs-arm-bench PRIVATE vservo::sim_arm)
+target_link_libraries(vs-arm-bench PRIVATE vservo::hal_simulated_arm)
 vservo_warnings(vs-arm-bench)
 add_test(NAME vs_arm_bench_runs_and_prints_json_lines
   COMMAND ${Python3_EXECUTABLE} -c "import json,subprocess,sys; out=subprocess.run([sys.argv[1],'--quick'],check=True,capture_output=True,text=True).stdout.splitlines(); rows=[json.loads(l) for l in out]; assert len(rows)==3, len(rows); assert all({'name','median','unit'}<=set(r) and r['median']>0 for r in rows)" $<TARGET_FILE:vs-arm-bench>)

@@ -8,12 +8,12 @@
 #include <functional>
 #include <vector>
 
-#include "vservo/sim/arm/simulated_arm.hpp"
+#include "vservo/hal/simulated_arm.hpp"
 
 namespace {
 
 using namespace vservo;
-using namespace vservo::sim;
+using namespace vservo::hal;
 using Clock = std::chrono::steady_clock;
 
 int g_samples = 41;

@@ -10,3 +10,12 @@ catch_discover_tests(socketcan_bus_test TEST_PREFIX "socketcan_bus_test:"
 # SLCAN (the Cortex-M image's bus): codec and device behaviour, on the host.
 vservo_add_test(slcan_codec_test slcan_codec_test.cpp LABEL unit LIBS vservo::hal)
 vservo_add_test(slcan_bus_test slcan_bus_test.cpp LABEL unit LIBS vservo::hal)
+
+# The simulated arm backend (hal/simulated_arm): kinematics against finite differences and closed
+# forms, the camera-twist resolver, the arm behind the HAL, and its parameter file.
+vservo_add_test(arm_kinematics_test arm_kinematics_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
+vservo_add_test(camera_velocity_resolver_test camera_velocity_resolver_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
+vservo_add_test(simulated_arm_test simulated_arm_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
+vservo_add_test(arm_parameters_test arm_parameters_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
+target_compile_definitions(arm_parameters_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+vservo_add_test(lockstep_arm_test lockstep_arm_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)

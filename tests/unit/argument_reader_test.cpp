@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "vservo/host/argument_reader.hpp"
-#include "vservo/host/tool_main.hpp"
+#include "vservo/hal/argument_reader.hpp"
+#include "vservo/hal/tool_main.hpp"
 
-using vservo::host::ArgumentReader;
-using vservo::host::UsageError;
+using vservo::hal::ArgumentReader;
+using vservo::hal::UsageError;
 
 namespace {
 

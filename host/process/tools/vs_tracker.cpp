@@ -6,13 +6,14 @@
 #include <cstdlib>
 #include <string>
 
-#include "vservo/host/argument_reader.hpp"
-#include "vservo/host/tool_main.hpp"
+#include "vservo/hal/argument_reader.hpp"
+#include "vservo/hal/tool_main.hpp"
+#include "vservo/host/opencv_log.hpp"
 #include "vservo/process/tracker_process.hpp"
 
-using vservo::host::ArgumentReader;
-using vservo::host::DataError;
-using vservo::host::UsageError;
+using vservo::hal::ArgumentReader;
+using vservo::hal::DataError;
+using vservo::hal::UsageError;
 using vservo::process::ImageSourceKind;
 using vservo::process::TrackerProcessOptions;
 
@@ -113,7 +114,8 @@ TrackerProcessOptions parse(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vservo::host::run_tool("vs-tracker", [&] {
+  vservo::silence_opencv_log();
+  return vservo::hal::run_tool("vs-tracker", [&] {
     const TrackerProcessOptions options = parse(argc, argv);
     try {
       vservo::process::TrackerProcess process(options);

@@ -21,10 +21,11 @@
 #include "vservo/tracker/model_drawing.hpp"
 #include "vservo/tracker/pose_file.hpp"
 #include "vservo/tracker/tracker_parameters.hpp"
-#include "vservo/host/tool_main.hpp"
+#include "vservo/hal/tool_main.hpp"
+#include "vservo/host/opencv_log.hpp"
 
-using vservo::host::DataError;
-using vservo::host::UsageError;
+using vservo::hal::DataError;
+using vservo::hal::UsageError;
 
 namespace {
 
@@ -185,5 +186,6 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vservo::host::run_tool("vs-track", [&] { return run(parse(argc, argv)); });
+  vservo::silence_opencv_log();
+  return vservo::hal::run_tool("vs-track", [&] { return run(parse(argc, argv)); });
 }

@@ -13,9 +13,9 @@ namespace {
 using protocol::CommandCode;
 using protocol::SupervisorState;
 
-sim::SimulatedArm make_arm(const Scenario& s) {
+hal::SimulatedArm make_arm(const Scenario& s) {
   const ScenarioArm arm = scenario_arm(s);
-  return sim::SimulatedArm(arm.parameters, arm.home);
+  return hal::SimulatedArm(arm.parameters, arm.home);
 }
 
 double rotation_angle(const Pose<double>& pose) { return theta_u(Eigen::Matrix3d(pose.linear())).norm(); }

@@ -5,12 +5,12 @@
 #include <cstdlib>
 #include <string>
 
-#include "vservo/host/argument_reader.hpp"
-#include "vservo/host/tool_main.hpp"
+#include "vservo/hal/argument_reader.hpp"
+#include "vservo/hal/tool_main.hpp"
 #include "vservo/ports/linux/controller_process.hpp"
 
-using vservo::host::ArgumentReader;
-using vservo::host::UsageError;
+using vservo::hal::ArgumentReader;
+using vservo::hal::UsageError;
 using vservo::linux_port::ControllerProcessOptions;
 using vservo::linux_port::TimeMode;
 
@@ -81,7 +81,7 @@ ControllerProcessOptions parse(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vservo::host::run_tool("vs-controller", [&] {
+  return vservo::hal::run_tool("vs-controller", [&] {
     vservo::linux_port::ControllerProcess process(parse(argc, argv));
     return process.run();
   });

@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace vservo::host {
+namespace vservo {
 
 std::string catalogue_dbc();
 
@@ -21,4 +21,4 @@ std::string catalogue_markdown();
 // own decoder.
 std::string example_log();
 
-}  // namespace vservo::host
+}  // namespace vservo

@@ -26,7 +26,7 @@
 #include "vservo/sil/run_summary.hpp"
 #include "vservo/sil/scenario.hpp"
 #include "vservo/sil/simulated_tracker.hpp"
-#include "vservo/sim/arm/arm_kinematics.hpp"
+#include "vservo/hal/arm_kinematics.hpp"
 
 namespace vservo::process {
 
@@ -69,7 +69,7 @@ class TrackerProcess {
   TrackerProcessOptions options_;
   sil::Scenario scenario_;
   sil::SimulatedTracker simulated_;
-  sim::ArmKinematics kinematics_;
+  hal::ArmKinematics kinematics_;
   std::unique_ptr<VideoSource> video_;
   hal::SocketCanBus bus_;
   std::unique_ptr<ControllerLink> link_;

@@ -19,7 +19,7 @@
 #include "vservo/sil/run_summary.hpp"
 #include "vservo/sil/scenario.hpp"
 #include "vservo/sil/simulated_tracker.hpp"
-#include "vservo/sim/arm/simulated_arm.hpp"
+#include "vservo/hal/simulated_arm.hpp"
 
 namespace vservo::sil {
 
@@ -65,7 +65,7 @@ class ClosedLoop {
   hal::LoopbackBus bus_;
   hal::LoopbackNode controller_node_;
   hal::LoopbackNode host_node_;
-  sim::SimulatedArm arm_;
+  hal::SimulatedArm arm_;
   std::unique_ptr<app::Controller<double>> controller_;
   ControllerLink link_;
   SimulatedTracker tracker_;

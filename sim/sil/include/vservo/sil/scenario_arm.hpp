@@ -6,21 +6,21 @@
 
 #include "vservo/app/controller_config.hpp"
 #include "vservo/sil/scenario.hpp"
-#include "vservo/sim/arm/arm_parameters.hpp"
+#include "vservo/hal/arm_parameters.hpp"
 
 namespace vservo::sil {
 
 struct ScenarioArm {
-  sim::ArmParameters parameters;
+  hal::ArmParameters parameters;
   Eigen::Matrix<double, 6, 1> home;  // rad: the scenario's arm.home_deg, else the parameters' home
 };
 
 // Reads arm.parameters ("viper850" or a YAML file, relative to the scenario's folder when it is not
-// found as given); throws sim::ArmParameterError naming the file and field.
+// found as given); throws hal::ArmParameterError naming the file and field.
 ScenarioArm scenario_arm(const Scenario& scenario);
 
 // The controller's own configuration for the scenario: its period and the arm's joint limits.
 // Everything else the host sends over the bus (send_scenario_settings).
-app::ControllerConfig<double> scenario_controller_config(const Scenario& scenario, const sim::ArmParameters& arm);
+app::ControllerConfig<double> scenario_controller_config(const Scenario& scenario, const hal::ArmParameters& arm);
 
 }  // namespace vservo::sil

@@ -24,8 +24,8 @@
 #include "vservo/ports/linux/recording_bus.hpp"
 #include "vservo/sil/scenario.hpp"
 #include "vservo/sil/scenario_arm.hpp"
-#include "vservo/sim/arm/lockstep_arm.hpp"
-#include "vservo/sim/arm/simulated_arm.hpp"
+#include "vservo/hal/lockstep_arm.hpp"
+#include "vservo/hal/simulated_arm.hpp"
 
 namespace vservo::linux_port {
 
@@ -75,8 +75,8 @@ class ControllerProcess {
   hal::SocketCanBus socket_;
   RecordingBus recording_bus_;
   std::unique_ptr<LockstepBus> lockstep_bus_;
-  sim::SimulatedArm arm_;
-  sim::LockstepArm lockstep_arm_;
+  hal::SimulatedArm arm_;
+  hal::LockstepArm lockstep_arm_;
   hal::SimulatedClock simulated_clock_;
   hal::PosixClock posix_clock_;
   std::unique_ptr<app::Controller<double>> controller_;

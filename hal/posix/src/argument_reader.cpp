@@ -1,11 +1,11 @@
-#include "vservo/host/argument_reader.hpp"
+#include "vservo/hal/argument_reader.hpp"
 
 #include <cmath>
 #include <cstdlib>
 
-#include "vservo/host/tool_main.hpp"
+#include "vservo/hal/tool_main.hpp"
 
-namespace vservo::host {
+namespace vservo::hal {
 
 std::string ArgumentReader::value(const std::string& option) {
   if (done()) throw UsageError{option + " needs a value"};
@@ -34,4 +34,4 @@ double ArgumentReader::number(const std::string& option, double low, double high
   return x;
 }
 
-}  // namespace vservo::host
+}  // namespace vservo::hal

@@ -11,10 +11,10 @@
 #pragma once
 
 #include "vservo/common/se3.hpp"
-#include "vservo/sim/arm/arm_kinematics.hpp"
-#include "vservo/sim/arm/arm_parameters.hpp"
+#include "vservo/hal/arm_kinematics.hpp"
+#include "vservo/hal/arm_parameters.hpp"
 
-namespace vservo::sim {
+namespace vservo::hal {
 
 enum class ResolverStatus {
   ok,
@@ -59,4 +59,4 @@ class CameraVelocityResolver {
   double singular_tolerance_;
 };
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal

@@ -7,10 +7,10 @@
 #include <catch2/catch.hpp>
 
 #include "vservo/common/se3.hpp"
-#include "vservo/sim/arm/arm_kinematics.hpp"
+#include "vservo/hal/arm_kinematics.hpp"
 
 using namespace vservo;
-using namespace vservo::sim;
+using namespace vservo::hal;
 
 namespace {
 

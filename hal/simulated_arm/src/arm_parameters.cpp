@@ -1,4 +1,4 @@
-#include "vservo/sim/arm/arm_parameters.hpp"
+#include "vservo/hal/arm_parameters.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <opencv2/core.hpp>
 
-namespace vservo::sim {
+namespace vservo::hal {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -238,4 +238,4 @@ void write_arm_parameters(const ArmParameters& p, const std::string& path) {
   file << "max_integration_step" << p.max_integration_step;
 }
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal

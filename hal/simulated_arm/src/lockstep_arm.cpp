@@ -1,9 +1,9 @@
-#include "vservo/sim/arm/lockstep_arm.hpp"
+#include "vservo/hal/lockstep_arm.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace vservo::sim {
+namespace vservo::hal {
 
 LockstepArm::LockstepArm(SimulatedArm& arm, double period_s) : arm_(&arm), period_s_(period_s) {
   if (!(period_s > 0.0) || !std::isfinite(period_s)) throw std::invalid_argument("lockstep period must be > 0 s");
@@ -29,4 +29,4 @@ hal::ArmStatus LockstepArm::do_command_joint_velocity(const hal::JointVector& ve
   return run_granted(arm_->command_joint_velocity(velocity));
 }
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal

@@ -9,9 +9,9 @@
 #pragma once
 
 #include "vservo/hal/arm.hpp"
-#include "vservo/sim/arm/simulated_arm.hpp"
+#include "vservo/hal/simulated_arm.hpp"
 
-namespace vservo::sim {
+namespace vservo::hal {
 
 class LockstepArm final : public hal::Arm {
  public:
@@ -40,4 +40,4 @@ class LockstepArm final : public hal::Arm {
   bool granted_ = false;
 };
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal

@@ -6,10 +6,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "vservo/sim/arm/arm_parameters.hpp"
+#include "vservo/hal/arm_parameters.hpp"
 
 using namespace vservo;
-using namespace vservo::sim;
+using namespace vservo::hal;
 
 namespace {
 

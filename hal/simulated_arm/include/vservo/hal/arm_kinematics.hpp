@@ -6,9 +6,9 @@
 #include <array>
 
 #include "vservo/common/se3.hpp"
-#include "vservo/sim/arm/arm_parameters.hpp"
+#include "vservo/hal/arm_parameters.hpp"
 
-namespace vservo::sim {
+namespace vservo::hal {
 
 class ArmKinematics {
  public:
@@ -39,4 +39,4 @@ class ArmKinematics {
 // A_i: the transform of frame i in frame i−1 for the joint position q.
 Pose<double> dh_transform(const DhJoint& joint, double q);
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal

@@ -19,11 +19,11 @@
 
 #include "vservo/common/se3.hpp"
 #include "vservo/hal/arm.hpp"
-#include "vservo/sim/arm/arm_kinematics.hpp"
-#include "vservo/sim/arm/arm_parameters.hpp"
-#include "vservo/sim/arm/camera_velocity_resolver.hpp"
+#include "vservo/hal/arm_kinematics.hpp"
+#include "vservo/hal/arm_parameters.hpp"
+#include "vservo/hal/camera_velocity_resolver.hpp"
 
-namespace vservo::sim {
+namespace vservo::hal {
 
 class SimulatedArm final : public hal::Arm {
  public:
@@ -73,4 +73,4 @@ class SimulatedArm final : public hal::Arm {
   bool limit_reached_ = false;
 };
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal

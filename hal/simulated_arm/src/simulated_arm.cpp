@@ -1,11 +1,11 @@
-#include "vservo/sim/arm/simulated_arm.hpp"
+#include "vservo/hal/simulated_arm.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace vservo::sim {
+namespace vservo::hal {
 namespace {
 
 constexpr double kMaxSubSteps = 1e7;  // 10⁴ s at 1 ms: far beyond any test, and an int
@@ -151,4 +151,4 @@ void SimulatedArm::advance(double dt) {
   }
 }
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal

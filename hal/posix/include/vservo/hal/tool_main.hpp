@@ -1,13 +1,13 @@
 // The shared shape of vservo's command-line tools: errors as two exception types caught in one
 // place, each reported as one line "TOOL: message" — usage errors exit 2 (with a pointer to
-// --help), bad data, files or anything else exits 1 — and OpenCV's own log silenced so that it
-// does not add a second line.
+// --help), bad data, files or anything else exits 1. The command-line side of a process, shared by
+// the controller's Linux port and the host tools (as ArduPilot's SITL HAL reads its command line).
 #pragma once
 
 #include <stdexcept>
 #include <string>
 
-namespace vservo::host {
+namespace vservo::hal {
 
 // A bad command line: unknown option, missing or malformed value.
 struct UsageError : std::runtime_error {
@@ -21,12 +21,10 @@ struct DataError : std::runtime_error {
 
 int report_usage_error(const char* name, const UsageError& e);
 int report_data_error(const char* name, const std::string& message);
-void silence_opencv_log();
 
 // Runs body() and turns what it throws into the tool's one-line error and exit status.
 template <typename Body>
 int run_tool(const char* name, Body body) {
-  silence_opencv_log();
   try {
     return body();
   } catch (const UsageError& e) {
@@ -38,4 +36,4 @@ int run_tool(const char* name, Body body) {
   }
 }
 
-}  // namespace vservo::host
+}  // namespace vservo::hal

@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace vservo::host {
+namespace vservo::hal {
 
 class ArgumentReader {
  public:
@@ -27,4 +27,4 @@ class ArgumentReader {
   int next_ = 1;
 };
 
-}  // namespace vservo::host
+}  // namespace vservo::hal

@@ -6,10 +6,10 @@
 #include <Eigen/SVD>
 #include <catch2/catch.hpp>
 
-#include "vservo/sim/arm/camera_velocity_resolver.hpp"
+#include "vservo/hal/camera_velocity_resolver.hpp"
 
 using namespace vservo;
-using namespace vservo::sim;
+using namespace vservo::hal;
 
 namespace {
 

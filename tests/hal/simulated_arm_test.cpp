@@ -7,10 +7,10 @@
 #include <catch2/catch.hpp>
 
 #include "vservo/common/se3.hpp"
-#include "vservo/sim/arm/simulated_arm.hpp"
+#include "vservo/hal/simulated_arm.hpp"
 
 using namespace vservo;
-using namespace vservo::sim;
+using namespace vservo::hal;
 using hal::ArmStatus;
 
 namespace {

@@ -1,11 +1,11 @@
-#include "vservo/sim/arm/camera_velocity_resolver.hpp"
+#include "vservo/hal/camera_velocity_resolver.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/SVD>
 
-namespace vservo::sim {
+namespace vservo::hal {
 
 double twist_saturation_scale(const Twist<double>& twist, double max_translation, double max_rotation) {
   const double v = twist.head<3>().norm();
@@ -68,4 +68,4 @@ ResolvedVelocity CameraVelocityResolver::resolve(const Vector6d& q, const Twist<
   return out;
 }
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal

@@ -12,7 +12,7 @@
 
 #include "vservo/common/se3.hpp"
 
-namespace vservo::sim {
+namespace vservo::hal {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
@@ -56,7 +56,7 @@ class ArmParameterError : public std::runtime_error {
 };
 
 // The Viper 850-like arm of ViSP (vpViper, vpSimulatorViper850) with its Marlin camera's hand-eye
-// transform; the same values as sim/arm/viper850.yaml.
+// transform; the same values as hal/simulated_arm/viper850.yaml.
 ArmParameters viper850_parameters();
 
 // ViSP's rest position of the simulated Viper 850 with the wrist bent by 60° instead of 90°, the
@@ -72,4 +72,4 @@ ArmParameters read_arm_parameters(const std::string& path);
 // Writes the fields read_arm_parameters reads (angles in degrees, full double precision).
 void write_arm_parameters(const ArmParameters& parameters, const std::string& path);
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal

@@ -1,11 +1,11 @@
-// LockstepArm (sim/arm): a granted period is integrated inside the command that follows the grant,
+// LockstepArm (hal/simulated_arm): a granted period is integrated inside the command that follows the grant,
 // so the joint state read after the command is the pose one period later — exactly what
 // SimulatedArm::advance(period) gives; commands outside a grant move nothing; a grant no command
 // used is integrated at end_period().
 #include <catch2/catch.hpp>
 
-#include "vservo/sim/arm/arm_parameters.hpp"
-#include "vservo/sim/arm/lockstep_arm.hpp"
+#include "vservo/hal/arm_parameters.hpp"
+#include "vservo/hal/lockstep_arm.hpp"
 
 using namespace vservo;
 
@@ -22,10 +22,10 @@ hal::CameraTwist twist() {
 }  // namespace
 
 TEST_CASE("lockstep_arm_runs_a_granted_period_inside_the_command") {
-  const sim::ArmParameters p = sim::viper850_parameters();
-  sim::SimulatedArm reference(p, p.home);
-  sim::SimulatedArm inner(p, p.home);
-  sim::LockstepArm arm(inner, kPeriod);
+  const hal::ArmParameters p = hal::viper850_parameters();
+  hal::SimulatedArm reference(p, p.home);
+  hal::SimulatedArm inner(p, p.home);
+  hal::LockstepArm arm(inner, kPeriod);
   REQUIRE(reference.enable() == hal::ArmStatus::ok);
   REQUIRE(arm.enable() == hal::ArmStatus::ok);
   REQUIRE(reference.command_camera_velocity(twist()) == hal::ArmStatus::ok);
@@ -43,9 +43,9 @@ TEST_CASE("lockstep_arm_runs_a_granted_period_inside_the_command") {
 }
 
 TEST_CASE("lockstep_arm_moves_only_in_granted_periods") {
-  const sim::ArmParameters p = sim::viper850_parameters();
-  sim::SimulatedArm inner(p, p.home);
-  sim::LockstepArm arm(inner, kPeriod);
+  const hal::ArmParameters p = hal::viper850_parameters();
+  hal::SimulatedArm inner(p, p.home);
+  hal::LockstepArm arm(inner, kPeriod);
   REQUIRE(arm.enable() == hal::ArmStatus::ok);
   REQUIRE(arm.command_camera_velocity(twist()) == hal::ArmStatus::ok);  // no grant: held, not run
   CHECK((inner.joint_positions() - p.home).cwiseAbs().maxCoeff() == 0.0);
@@ -55,8 +55,8 @@ TEST_CASE("lockstep_arm_moves_only_in_granted_periods") {
 }
 
 TEST_CASE("lockstep_arm_refuses_a_period_that_is_not_positive") {
-  const sim::ArmParameters p = sim::viper850_parameters();
-  sim::SimulatedArm inner(p, p.home);
-  CHECK_THROWS_AS(sim::LockstepArm(inner, 0.0), std::invalid_argument);
-  CHECK_THROWS_AS(sim::LockstepArm(inner, -0.01), std::invalid_argument);
+  const hal::ArmParameters p = hal::viper850_parameters();
+  hal::SimulatedArm inner(p, p.home);
+  CHECK_THROWS_AS(hal::LockstepArm(inner, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(hal::LockstepArm(inner, -0.01), std::invalid_argument);
 }

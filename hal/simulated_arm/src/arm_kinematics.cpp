@@ -1,8 +1,8 @@
-#include "vservo/sim/arm/arm_kinematics.hpp"
+#include "vservo/hal/arm_kinematics.hpp"
 
 #include <cmath>
 
-namespace vservo::sim {
+namespace vservo::hal {
 
 Pose<double> dh_transform(const DhJoint& joint, double q) {
   const double theta = q + joint.theta_offset;
@@ -59,4 +59,4 @@ Matrix6d ArmKinematics::camera_jacobian(const Vector6d& q) const {
   return jacobian;
 }
 
-}  // namespace vservo::sim
+}  // namespace vservo::hal
