@@ -1,12 +1,14 @@
 # host/: the tracker side (OpenCV allowed): image moments, camera models, tools.
 add_library(vservo_host STATIC
   src/camera_intrinsics.cpp
+  src/camera_section.cpp
   src/fast_point_moments.cpp
   src/image_moments.cpp
   src/json_writer.cpp
   src/moment_overlay.cpp
   src/point_file.cpp
   src/dense_moments.cpp
+  src/field_reader.cpp
   src/opencv_log.cpp
   src/graded_moments.cpp)
 add_library(vservo::host ALIAS vservo_host)
@@ -23,4 +25,7 @@ vservo_warnings(vservo_dbc)
 
 add_subdirectory(plot)
 add_subdirectory(tracker)
+add_subdirectory(source)
+add_subdirectory(measurement)
+add_subdirectory(runner)
 add_subdirectory(tools)

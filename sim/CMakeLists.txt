@@ -12,8 +12,8 @@ vservo_warnings(vs-make-sample)
 add_subdirectory(scene)
 add_subdirectory(planar)
 
-# The closed loop of issue 4 (docs/scenarios.md): scenarios, simulated tracker, vs-sim.
+# The closed loop (docs/scenarios.md): scenarios, the simulated camera, vs-sim.
 add_subdirectory(sil)
 add_executable(vs-sim tools/vs_sim.cpp)
-target_link_libraries(vs-sim PRIVATE vservo::sil vservo::hal_posix)
+target_link_libraries(vs-sim PRIVATE vservo::sil vservo::process vservo::hal_posix)
 vservo_warnings(vs-sim)

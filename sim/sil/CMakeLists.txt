@@ -1,24 +1,22 @@
-# sim/sil: the one-process closed loop. vservo_scenario reads scenario files; vservo_sil is the
-# simulated tracker, the runner, its log, summary and plots, linking the real controller
-# application with the simulated world.
+# sim/sil: the simulated world of a scenario for the host's pipeline. vservo_scenario reads scenario
+# files; vservo_sil is the simulated camera (an image source), the in-process controller (a
+# controller connection: the real controller application on a loopback bus with the simulated arm)
+# and the one-process closed loop that joins them with the host's measurement and run loop.
 add_library(vservo_scenario STATIC
-  src/field_reader.cpp
   src/scenario.cpp
   src/scenario_file.cpp)
 add_library(vservo::scenario ALIAS vservo_scenario)
 target_include_directories(vservo_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vservo_scenario PUBLIC vservo::host opencv_core)
+target_link_libraries(vservo_scenario PUBLIC vservo::host vservo::measurement vservo::runner opencv_core)
 vservo_warnings(vservo_scenario)
 
 add_library(vservo_sil STATIC
   src/closed_loop.cpp
-  src/run_log.cpp
-  src/run_plots.cpp
-  src/run_summary.cpp
+  src/in_process_controller.cpp
   src/scenario_arm.cpp
-  src/scenario_settings.cpp
-  src/simulated_tracker.cpp)
+  src/simulated_camera.cpp
+  src/telemetry_camera_pose.cpp)
 add_library(vservo::sil ALIAS vservo_sil)
-target_link_libraries(vservo_sil PUBLIC vservo::scenario vservo::app vservo::host vservo::sim vservo::hal_simulated_arm
-  vservo::sim_planar vservo::plot opencv_imgcodecs)
+target_link_libraries(vservo_sil PUBLIC vservo::scenario vservo::app vservo::runner vservo::measurement vservo::source
+  vservo::host vservo::sim vservo::hal_simulated_arm vservo::sim_planar opencv_imgcodecs)
 vservo_warnings(vservo_sil)

@@ -1,11 +1,11 @@
-// vs-sim: one closed-loop experiment of a scenario file in simulation (SIL, one process,
-// lockstep): the simulated tracker renders and measures, the real controller application servoes
-// over the loopback CAN bus, the simulated arm moves. Writes the log, the plots and summary.json.
+// vs-sim: one closed-loop experiment of a scenario file in simulation: the simulated camera renders
+// and the host's measurement measures, the real controller application servoes, the simulated arm
+// moves — in one process over a loopback CAN bus (SIL, lockstep), or with --can against
+// vs-controller over SocketCAN, the camera then rendered at the pose the controller's joint
+// telemetry gives. Writes the log, the plots, summary.json and the scenario's tracker settings.
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <fstream>
-#include <iostream>
 #include <string>
 
 #include <unistd.h>
@@ -13,10 +13,12 @@
 #include "vservo/hal/argument_reader.hpp"
 #include "vservo/hal/tool_main.hpp"
 #include "vservo/host/opencv_log.hpp"
+#include "vservo/process/socketcan_connection.hpp"
+#include "vservo/process/tracker_settings.hpp"
+#include "vservo/runner/run_outputs.hpp"
 #include "vservo/sil/closed_loop.hpp"
-#include "vservo/sil/run_log.hpp"
-#include "vservo/sil/run_plots.hpp"
 #include "vservo/sil/scenario_file.hpp"
+#include "vservo/sil/telemetry_camera_pose.hpp"
 
 using vservo::hal::DataError;
 using vservo::hal::UsageError;
@@ -25,21 +27,31 @@ namespace {
 
 using namespace vservo;
 
-constexpr const char* kUsage = R"(usage: vs-sim SCENARIO.yaml [--out DIR] [options]
+constexpr const char* kUsage = R"(usage: vs-sim SCENARIO.yaml [--out DIR] [--can IFACE [--mode lockstep|free]] [options]
 
 Runs the closed loop of a scenario (scenarios/*.yaml, docs/scenarios.md) in simulation: each
 control period the camera image is rendered from the simulated arm's pose, its moments are sent
 over a loopback CAN bus to the controller application, which commands the arm. Stops when the
 controller reports convergence (or at a fault, or at the iteration limit).
 
-Writes into DIR: log.csv (one line per iteration), summary.json, feature_errors.png,
-camera_velocity.png, trajectory.png and the images desired.png, initial.png, final.png.
+With --can the controller is vs-controller on a SocketCAN interface (its simulated arm, docs/hil.md):
+the image is rendered at the camera pose its joint-state telemetry gives, and the measurements go
+over that bus, in lockstep (one image per controller step) or free-running on the real clock.
+
+Writes into DIR: log.csv (one line per iteration), summary.json, feature_errors.png (in one process),
+camera_velocity.png, trajectory.png, the images desired.png, initial.png, final.png and, for a
+dense-moment scenario, tracker.yaml: its tracker settings, for vs-tracker on real images.
 
 options:
   --out DIR             output folder, created if needed (default: sim-out/<scenario name>)
   --max-iterations N    override the scenario's run.max_iterations
-  --no-plots            write only log.csv and summary.json
+  --no-plots            write only log.csv, summary.json and tracker.yaml
   --quiet               no progress line
+  --can IFACE           run against vs-controller on this CAN interface
+  --mode MODE           with --can: lockstep (default) or free
+  --rate HZ             with --can --mode free: image rate (default: one per control period)
+  --watchdog-periods N  with --can: measurement watchdog told to the controller (default 3)
+  --timeout S           with --can: how long to wait for the controller (default 10 s)
   -h, --help            this text
 
 exit status: 0 converged, 3 ran but did not converge (fault or iteration limit),
@@ -52,6 +64,9 @@ struct Options {
   int max_iterations = 0;
   bool plots = true;
   bool quiet = false;
+  bool over_can = false;
+  process::SocketCanOptions bus;
+  double rate_hz = 0.0;
 };
 
 Options parse(int argc, char** argv) {
@@ -70,6 +85,19 @@ Options parse(int argc, char** argv) {
       o.plots = false;
     } else if (arg == "--quiet") {
       o.quiet = true;
+    } else if (arg == "--can") {
+      o.over_can = true;
+      o.bus.interface = args.value(arg);
+    } else if (arg == "--mode") {
+      const std::string mode = args.value(arg);
+      if (mode != "lockstep" && mode != "free") throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
+      o.bus.lockstep = mode == "lockstep";
+    } else if (arg == "--rate") {
+      o.rate_hz = args.number(arg, 0.0, 1000.0);
+    } else if (arg == "--watchdog-periods") {
+      o.bus.watchdog_periods = static_cast<int>(args.integer(arg, 1, 255));
+    } else if (arg == "--timeout") {
+      o.bus.timeout_s = args.number(arg, 0.0, 3600.0);
     } else if (!arg.empty() && arg[0] == '-') {
       throw UsageError{"unknown option '" + arg + "'"};
     } else if (o.scenario.empty()) {
@@ -80,6 +108,8 @@ Options parse(int argc, char** argv) {
   }
   if (o.scenario.empty()) throw UsageError{"give a SCENARIO.yaml"};
   if (o.out.empty()) o.out = "sim-out/" + std::filesystem::path(o.scenario).stem().string();
+  o.bus.quiet = o.quiet;
+  o.bus.log_name = "vs-sim";
   return o;
 }
 
@@ -88,7 +118,7 @@ class Progress {
  public:
   Progress(bool quiet, int max_iterations)
       : quiet_(quiet), terminal_(isatty(STDERR_FILENO) == 1), max_(max_iterations) {}
-  void operator()(const sil::IterationRecord& r) const {
+  void operator()(const runner::IterationRecord& r) const {
     if (quiet_ || (!terminal_ && r.iteration % 25 != 0)) return;
     std::fprintf(stderr, "%siteration %d/%d  |s-s*| %.2e  |v| %.3f m/s  |w| %.1f deg/s  error %.1f mm %.2f deg  %s%s",
                  terminal_ ? "\r" : "", r.iteration, max_, r.error_norm, r.velocity.head<3>().norm(),
@@ -106,11 +136,86 @@ class Progress {
   int max_;
 };
 
-void write_text(const std::string& path, const std::function<void(std::ostream&)>& body) {
+// The scenario's tracker settings, as vs-tracker reads them: what to run on real images after
+// trying a setup in simulation.
+void write_tracker_settings(const sil::Scenario& scenario, const std::string& dir) {
+  if (scenario.measurement != sil::MeasurementKind::dense) return;
+  process::TrackerSettings t;
+  t.camera = scenario.tracker_camera;
+  t.binarization = scenario.binarization;
+  t.controller = scenario.controller;
+  t.controller.desired_depth = scenario.told_desired_depth();
+  t.run = scenario.run;
+  const std::string path = (std::filesystem::path(dir) / "tracker.yaml").string();
   std::ofstream out(path);
+  process::write_tracker_settings(t, "vs-tracker settings of the scenario " + scenario.name + " (" + scenario.source + ")", out);
   if (!out) throw DataError{path + ": cannot write"};
-  body(out);
-  if (!out) throw DataError{path + ": write failed"};
+}
+
+void report(const Options& o, const runner::RunSummary& summary) {
+  if (o.quiet) return;
+  std::fprintf(stderr, "vs-sim: %s after %d iterations (%s): error %.3f mm, %.4f deg; peak %.3f m/s, %.1f deg/s\n",
+               summary.converged ? "converged" : "did not converge", summary.iterations, summary.stop_reason.c_str(),
+               summary.final_translation_error_mm, summary.final_rotation_error_deg, summary.peak_translation_speed_m_s,
+               summary.peak_rotation_speed_deg_s);
+  std::fprintf(stderr, "vs-sim: log, summary.json%s in %s\n", o.plots ? " and plots" : "", o.out.c_str());
+}
+
+// In one process: the SIL closed loop.
+int run_in_process(const Options& o, const sil::Scenario& scenario) {
+  sil::ClosedLoop loop(scenario);
+  if (!o.quiet) std::fprintf(stderr, "vs-sim: %s\n", scenario.name.c_str());
+  Progress progress(o.quiet, scenario.run.max_iterations);
+  loop.run([&](const runner::IterationRecord& r) { progress(r); });
+  progress.finish();
+  const runner::RunSummary summary = loop.summary();
+  runner::write_run_outputs(o.out, loop.records(), summary, loop.pictures(), o.plots);
+  write_tracker_settings(scenario, o.out);
+  report(o, summary);
+  return summary.converged ? 0 : 3;
+}
+
+// Against vs-controller over SocketCAN: the camera at the pose the joint telemetry gives.
+int run_over_can(const Options& o, const sil::Scenario& scenario) {
+  process::SocketCanOptions bus = o.bus;
+  bus.frame_period_s = o.rate_hz > 0.0 ? 1.0 / o.rate_hz : scenario.controller.period_ms * 1e-3;
+  process::SocketCanConnection controller(bus);
+  sil::TelemetryCameraPose pose(scenario, controller.link());
+  sil::SimulatedCamera camera(scenario, [&pose] { return pose(); });
+  const std::unique_ptr<measurement::Measurement> measurement = sil::scenario_measurement(scenario, camera.point_count());
+  sil::DesiredImages desired_images(camera, scenario.desired_pose);
+  const runner::TaughtReference desired = runner::teach_desired(*measurement, desired_images, scenario.desired_frames);
+  if (desired.min_visible_fraction.value_or(1.0) < 0.999) {
+    throw DataError{"the object is not entirely in the scenario's desired image"};
+  }
+  controller.start(scenario.controller, scenario.told_desired_depth(), desired.observation);
+  runner::RunLoopSettings settings;
+  settings.run = scenario.run;
+  settings.period_s = scenario.controller.period_ms * 1e-3;
+  settings.desired_cMo = scenario.desired_pose;
+  runner::RunLoop loop(camera, *measurement, controller, settings);
+  Progress progress(o.quiet, scenario.run.max_iterations);
+  loop.run([&](const runner::IterationRecord& r) { progress(r); });
+  progress.finish();
+  const runner::RunSummary summary = loop.summary(scenario.name);
+  runner::RunPictures pictures;
+  pictures.title = scenario.name;
+  pictures.names = runner::FeatureNames{"xn", "yn", "an", "i1", "i2", "alpha"};
+  pictures.desired_image = camera.render(scenario.desired_pose, -1);
+  if (!loop.records().empty()) {
+    pictures.initial_image = camera.render(loop.records().front().cMo, 0);
+    pictures.final_image = camera.render(loop.records().back().cMo, loop.records().back().iteration);
+  }
+  for (const auto& polygon : camera.scene().object.polygons) {
+    std::vector<Eigen::Vector3d> outline;
+    for (const Eigen::Vector2d& v : polygon) outline.emplace_back(v.x(), v.y(), 0.0);
+    pictures.object_outlines.push_back(outline);
+  }
+  pictures.desired_cMo = scenario.desired_pose;
+  runner::write_run_outputs(o.out, loop.records(), summary, pictures, o.plots);
+  write_tracker_settings(scenario, o.out);
+  report(o, summary);
+  return summary.converged ? 0 : 3;
 }
 
 int run(const Options& o) {
@@ -119,28 +224,7 @@ int run(const Options& o) {
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw DataError{o.out + ": cannot create the output folder: " + ec.message()};
-
-  sil::ClosedLoop loop(scenario);
-  if (!o.quiet) std::fprintf(stderr, "vs-sim: %s\n", scenario.name.c_str());
-  Progress progress(o.quiet, scenario.run.max_iterations);
-  loop.run([&](const sil::IterationRecord& r) { progress(r); });
-  progress.finish();
-
-  const std::filesystem::path dir(o.out);
-  write_text((dir / "log.csv").string(),
-             [&](std::ostream& out) { sil::write_run_csv(loop.records(), loop.feature_config(), out); });
-  const sil::RunSummary summary = loop.summary();
-  write_text((dir / "summary.json").string(), [&](std::ostream& out) { sil::write_summary_json(summary, out); });
-  if (o.plots) sil::write_run_plots(loop, o.out);
-
-  if (!o.quiet) {
-    std::fprintf(stderr, "vs-sim: %s after %d iterations (%s): error %.3f mm, %.4f deg; peak %.3f m/s, %.1f deg/s\n",
-                 summary.converged ? "converged" : "did not converge", summary.iterations, summary.stop_reason.c_str(),
-                 summary.final_translation_error_mm, summary.final_rotation_error_deg,
-                 summary.peak_translation_speed_m_s, summary.peak_rotation_speed_deg_s);
-    std::fprintf(stderr, "vs-sim: log, summary.json%s in %s\n", o.plots ? " and plots" : "", o.out.c_str());
-  }
-  return summary.converged ? 0 : 3;
+  return o.over_can ? run_over_can(o, scenario) : run_in_process(o, scenario);
 }
 
 }  // namespace

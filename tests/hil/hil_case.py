@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """One HIL case, run where vcan0 exists (natively or inside the QEMU VM, by tests/hil/with_vcan.sh):
-the controller and the tracker as two processes on vcan0, a `candump -L` capture of the bus, and
-whatever the case does to them (kill, inject). Writes everything into OUT; hil_test.py checks it.
+the controller (vs-controller) and the tracker as two processes on vcan0 — vs-sim --can, the simulated
+camera at the pose of the controller's telemetry, or vs-tracker on image files — a `candump -L`
+capture of the bus, and whatever the case does to them (kill, inject). Writes everything into OUT; hil_test.py checks it.
 
 Usage: hil_case.py CASE BIN_DIR SCENARIO OUT
   CASE: lockstep | free | kill | inject | images
@@ -136,13 +137,19 @@ def main():
     if not wait_for_line(f"{out}/controller.err", "listening on", 60):
         print("hil_case: the controller did not start", file=sys.stderr)
         return 1
-    tracker_args = [f"{bin_dir}/vs-tracker", "--scenario", scenario, "--out", f"{out}/tracker", "--timeout", "60"] + \
-                   (["--mode", "lockstep"] if lockstep else ["--mode", "free", "--rate", str(1000 // PERIOD_MS)])
+    timing = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--rate", str(1000 // PERIOD_MS)]
+    if case == "images":
+        # A real image source: the sequence hil_test.py wrote into OUT, with the tracker settings
+        # vs-sim wrote for the scenario, recorded.
+        tracker_args = [f"{bin_dir}/vs-tracker", "--settings", f"{out}/sil/tracker.yaml", "--images",
+                        f"{out}/seq/image%04d.png", "--desired-image", f"{out}/desired.png", "--record",
+                        f"{out}/tracker.mp4"]
+    else:
+        # The simulated camera, rendered at the pose of the controller's joint telemetry.
+        tracker_args = [f"{bin_dir}/vs-sim", scenario, "--can", "vcan0", "--no-plots"]
+    tracker_args += ["--out", f"{out}/tracker", "--timeout", "60"] + timing
     if case == "kill":
         tracker_args += ["--watchdog-periods", "1"]
-    if case == "images":  # a real image source: the sequence hil_test.py wrote into OUT, recorded
-        tracker_args += ["--images", f"{out}/seq/image%04d.png", "--desired-image", f"{out}/desired.png",
-                         "--record", f"{out}/tracker.mp4"]
     injector = None
     if case == "inject":
         injector = subprocess.Popen([sys.executable, __file__, "--inject", out])

@@ -20,3 +20,10 @@ set_tests_properties(static_analysis lint_probe PROPERTIES LABELS lint
   ENVIRONMENT "CLANG_TIDY=${VSERVO_CLANG_TIDY};CPPCHECK=${VSERVO_CPPCHECK}")
 # clang-tidy over the Eigen- and OpenCV-heavy sources takes minutes on two cores.
 set_tests_properties(static_analysis PROPERTIES TIMEOUT 2400 PROCESSORS 2)
+
+# The dependency rule and one namespace per include folder (docs/architecture.md): the tree holds
+# them, and the checker reports each rule broken on purpose in a scratch tree.
+add_test(NAME architecture_rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.py
+  ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
+add_test(NAME architecture_rules_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.py --self-test)
+set_tests_properties(architecture_rules architecture_rules_self_test PROPERTIES LABELS "lint;unit")

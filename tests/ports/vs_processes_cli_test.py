@@ -1,4 +1,4 @@
-"""vs-controller and vs-tracker as a user starts them, on a machine without CAN (this one): --help,
+"""vs-controller, vs-tracker and vs-sim --can as a user starts them, on a machine without CAN (this one): --help,
 usage errors (exit 2, the message names the option), bad files named (exit 1), and an interface
 that cannot be opened reported as such (exit 1) — after every file was read and checked, so a user
 learns of a bad file before a missing bus. With CAN, tests/hil runs them for real."""
@@ -52,30 +52,52 @@ with tempfile.TemporaryDirectory() as d:
 t = CliChecks(bin_dir, "vs-tracker")
 t.passed, t.failures = c.passed, c.failures
 r = t.run("--help")
-t.check(r.returncode == 0 and "--images" in r.stdout and "--desired-image" in r.stdout, "vs-tracker --help: exit 0")
-for args, what in (([], "--scenario"), (["--scenario", scenario, "--mode", "x"], "--mode"),
-                   (["--scenario", scenario, "--rate", "-3"], "--rate"),
-                   (["--scenario", scenario, "--images", "seq/%04d.png"], "--desired-image"),
-                   (["--scenario", scenario, "--images", "a%d.png", "--video", "b.mp4", "--desired-image", "d.png"],
-                    "one image source"),
-                   (["--scenario", scenario, "--watchdog-periods", "0"], "--watchdog-periods")):
-    r = t.run(*args)
-    t.check(r.returncode == 2 and what in r.stderr, f"vs-tracker {' '.join(args)}: exit 2 naming {what}")
-r = t.run("--scenario", "/nonexistent/scenario.yaml")
-t.check(r.returncode == 1 and "/nonexistent/scenario.yaml" in r.stderr, "vs-tracker: a missing scenario named, exit 1")
+t.check(r.returncode == 0 and "--images" in r.stdout and "--desired-image" in r.stdout and "--settings" in r.stdout,
+        "vs-tracker --help: exit 0")
 with tempfile.TemporaryDirectory() as d:
+    settings = os.path.join(d, "tracker.yaml")
+    with open(settings, "w") as f:
+        f.write("%YAML:1.0\n---\ncamera: { px: 600, py: 600, u0: 319.5, v0: 239.5, width: 640, height: 480 }\n"
+                "measurement: dense\ncontroller: { desired_depth: 0.5, first_invariant: c6, second_invariant: c7 }\n")
+    images = os.path.join(d, "image%04d.png")
+    for args, what in (([], "--settings"), (["--settings", settings], "image source"),
+                       (["--settings", settings, "--images", images, "--mode", "x"], "--mode"),
+                       (["--settings", settings, "--images", images, "--rate", "-3"], "--rate"),
+                       (["--settings", settings, "--images", images], "--desired-image"),
+                       (["--settings", settings, "--images", "a%d.png", "--video", "b.mp4"], "one image source"),
+                       (["--settings", settings, "--images", images, "--watchdog-periods", "0"], "--watchdog-periods"),
+                       (["--scenario", settings], "'--scenario'")):
+        r = t.run(*args)
+        t.check(r.returncode == 2 and what in r.stderr, f"vs-tracker {' '.join(args)}: exit 2 naming {what}")
     missing = os.path.join(d, "desired.png")
-    r = t.run("--scenario", scenario, "--images", os.path.join(d, "image%04d.png"), "--desired-image", missing)
+    r = t.run("--settings", "/nonexistent/tracker.yaml", "--images", images, "--desired-image", missing)
+    t.check(r.returncode == 1 and "/nonexistent/tracker.yaml" in r.stderr, "vs-tracker: a missing settings file named, exit 1")
+    for text, field in (("controller: { desired_depth: 0.5, gain: -1 }\n", "controller.gain"),
+                        ("controller: { gain: 1 }\n", "controller.desired_depth"),
+                        ("measurement: points\ncontroller: { desired_depth: 0.5 }\n", "measurement"),
+                        ("measurement: pose\n", "pose.model"),
+                        ("controller: { desired_depth: 0.5 }\ncolour: red\n", "colour")):
+        bad = os.path.join(d, "bad.yaml")
+        with open(bad, "w") as f:
+            f.write("%YAML:1.0\n---\n" + text)
+        r = t.run("--settings", bad, "--images", images, "--desired-image", missing)
+        t.check(r.returncode == 1 and "bad.yaml: " + field in r.stderr, f"vs-tracker: a bad settings file names {field}, exit 1")
+    r = t.run("--settings", settings, "--images", images, "--desired-image", missing)
     t.check(r.returncode == 1 and "desired.png" in r.stderr, "vs-tracker: an unreadable desired image named, exit 1")
     write_png(missing, 640, 480, lambda x, y: 220 if 250 < x < 390 and 180 < y < 300 else 30)
-    r = t.run("--scenario", scenario, "--images", os.path.join(d, "image%04d.png"), "--desired-image", missing)
+    r = t.run("--settings", settings, "--images", images, "--desired-image", missing)
     t.check(r.returncode == 1 and "cannot open images" in r.stderr, "vs-tracker: an image sequence that is not there, exit 1")
     write_png(os.path.join(d, "image0000.png"), 640, 480, lambda x, y: 220 if 260 < x < 400 and 170 < y < 290 else 30)
-    r = t.run("--scenario", scenario, "--images", os.path.join(d, "image%04d.png"), "--desired-image", missing,
-              "--can", "nosuchcan0")
+    r = t.run("--settings", settings, "--images", images, "--desired-image", missing, "--can", "nosuchcan0")
     t.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
             "vs-tracker: files read and checked, then the interface reported, exit 1")
-r = t.run("--scenario", scenario, "--can", "nosuchcan0")
-t.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
-        "vs-tracker: the simulated camera's desired image taken, then the interface reported, exit 1")
-t.finish()
+
+s = CliChecks(bin_dir, "vs-sim")
+s.passed, s.failures = t.passed, t.failures
+with tempfile.TemporaryDirectory() as d:
+    r = s.run(scenario, "--can", "nosuchcan0", "--quiet", "--out", d)
+    s.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
+            "vs-sim --can: the scenario read, then the interface reported, exit 1")
+r = s.run(scenario, "--mode", "sometimes")
+s.check(r.returncode == 2 and "--mode" in r.stderr, "vs-sim --mode sometimes: exit 2 naming --mode")
+s.finish()

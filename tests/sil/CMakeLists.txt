@@ -9,5 +9,5 @@ add_test(NAME vs_sim_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DI
   ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties(vs_sim_cli PROPERTIES LABELS tools)
 
-vservo_add_test(simulated_tracker_test simulated_tracker_test.cpp LABEL sil LIBS vservo::sil)
-target_compile_definitions(simulated_tracker_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+vservo_add_test(simulated_camera_test simulated_camera_test.cpp LABEL sil LIBS vservo::sil)
+target_compile_definitions(simulated_camera_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

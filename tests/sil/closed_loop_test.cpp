@@ -39,7 +39,7 @@ std::unique_ptr<sil::ClosedLoop> run(const std::string& file) {
 double noise_band(const sil::ClosedLoop& loop) { return loop.scenario().controller.convergence_threshold; }
 
 // Largest increase of ‖s − s*‖ from one iteration to the next, from iteration `from` on.
-double largest_increase(const std::vector<sil::IterationRecord>& r, std::size_t from) {
+double largest_increase(const std::vector<runner::IterationRecord>& r, std::size_t from) {
   double worst = 0.0;
   for (std::size_t k = from + 1; k < r.size(); ++k) worst = std::max(worst, r[k].error_norm - r[k - 1].error_norm);
   return worst;
@@ -47,10 +47,10 @@ double largest_increase(const std::vector<sil::IterationRecord>& r, std::size_t 
 
 // Sign changes of feature i's error, counting only excursions beyond ±band (an oscillation
 // crosses zero and comes back; an exponential decrease crosses it at most once, if at all).
-int sign_changes(const std::vector<sil::IterationRecord>& r, int feature, double band) {
+int sign_changes(const std::vector<runner::IterationRecord>& r, int feature, double band) {
   int changes = 0;
   int last_sign = 0;
-  for (const sil::IterationRecord& x : r) {
+  for (const runner::IterationRecord& x : r) {
     const double e = x.error(feature);
     const int sign = e > band ? 1 : (e < -band ? -1 : 0);
     if (sign != 0 && last_sign != 0 && sign != last_sign) ++changes;
@@ -62,7 +62,7 @@ int sign_changes(const std::vector<sil::IterationRecord>& r, int feature, double
 void check_run(const Expectation& x) {
   const std::unique_ptr<sil::ClosedLoop> run_of_file = run(x.file);
   const sil::ClosedLoop& loop = *run_of_file;
-  const sil::RunSummary s = loop.summary();
+  const runner::RunSummary s = loop.summary();
   INFO(x.file << ": " << s.stop_reason << " after " << s.iterations << " iterations, error "
               << s.final_translation_error_mm << " mm " << s.final_rotation_error_deg << " deg, invariants "
               << s.invariants << ", peak " << s.peak_translation_speed_m_s << " m/s " << s.peak_rotation_speed_deg_s
@@ -75,7 +75,7 @@ void check_run(const Expectation& x) {
   // The controller's saturation holds: no component above its limit (0.2 m/s, 0.7 rad/s by
   // default; the whole twist is scaled, so the norm may reach √3 times the limit).
   double peak_v = 0.0, peak_w = 0.0;
-  for (const sil::IterationRecord& r : loop.records()) {
+  for (const runner::IterationRecord& r : loop.records()) {
     peak_v = std::max(peak_v, r.velocity.head<3>().cwiseAbs().maxCoeff());
     peak_w = std::max(peak_w, r.velocity.tail<3>().cwiseAbs().maxCoeff());
   }

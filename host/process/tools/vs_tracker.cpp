@@ -1,49 +1,67 @@
-// vs-tracker: the host tracker as a process (issue 5). It measures images — rendered by the
-// scenario's simulated camera at the pose the controller's telemetry gives, or from files or a
-// camera — and sends their moments over SocketCAN to vs-controller, after configuring and
-// enabling it from the scenario.
+// vs-tracker: the host tracker as a process. It measures real images — an image sequence, a video
+// or a camera — and sends their moments or the tracked pose over SocketCAN to vs-controller, after
+// configuring and enabling it from its settings file (docs/tracker-process.md).
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "vservo/hal/argument_reader.hpp"
 #include "vservo/hal/tool_main.hpp"
 #include "vservo/host/opencv_log.hpp"
-#include "vservo/process/tracker_process.hpp"
+#include "vservo/measurement/dense_moment_measurement.hpp"
+#include "vservo/measurement/model_pose_measurement.hpp"
+#include "vservo/process/frame_display.hpp"
+#include "vservo/process/socketcan_connection.hpp"
+#include "vservo/process/tracker_settings.hpp"
+#include "vservo/runner/run_loop.hpp"
+#include "vservo/runner/run_outputs.hpp"
+#include "vservo/source/video_source.hpp"
+#include "vservo/tracker/cao_model.hpp"
+#include "vservo/tracker/pose_file.hpp"
+#include "vservo/tracker/tracker_parameters.hpp"
 
 using vservo::hal::ArgumentReader;
 using vservo::hal::DataError;
 using vservo::hal::UsageError;
-using vservo::process::ImageSourceKind;
-using vservo::process::TrackerProcessOptions;
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: vs-tracker --scenario FILE [--can IFACE] [--mode lockstep|free] [options]
+using namespace vservo;
 
-The host tracker: it configures the controller (vs-controller, on the same CAN interface) from
-the scenario's controller section and the desired image, enables it, then measures one image per
-period and sends its moments, until the controller reports convergence (plus the scenario's extra
-iterations), a fault, or the iteration limit. It then disables the controller (zero velocity).
+constexpr const char* kUsage = R"(usage: vs-tracker --settings FILE (--images PATTERN | --video FILE | --camera N) [options]
 
-Images (default: the scenario's simulated camera, rendered at the camera pose given by the
-controller's joint-state telemetry):
-  --images PATTERN     an image sequence, printf pattern (seq/image%04d.png)
+The host tracker on real images: it configures the controller (vs-controller, on the same CAN
+interface) from its settings file — the servo, the limits, the reference (the moments of the
+desired image, or the desired pose of a .cao model) — enables it, then measures one image per
+period and sends its moments or the tracked pose, until the controller reports convergence (plus
+the settings' extra iterations), a fault, the iteration limit or the end of the images. It then
+disables the controller (zero velocity). For simulated images over CAN, see vs-sim --can.
+
+images:
+  --images PATTERN     an image sequence, printf pattern with one integer (seq/image%04d.png)
   --video FILE         a video file
   --camera N           camera device N (OpenCV VideoCapture)
-  --camera-model FILE  intrinsics YAML of the real camera (default: the scenario's tracker camera)
-  --desired-image FILE the image taught at the desired pose (needed with a real source)
+  --camera-model FILE  intrinsics YAML of the camera (OpenCV calibration format; default: the
+                       settings' camera section)
+  --desired-image FILE the image taught at the desired pose (dense moments)
 
 options:
+  --settings FILE      the tracker's settings (measurement, camera, controller, run; vs-sim writes
+                       tracker.yaml for every dense-moment scenario it runs)
   --can IFACE          CAN interface (default vcan0)
   --mode MODE          lockstep: wait for the controller's step after each image (default);
                        free: images at --rate on the real clock
   --rate HZ            free-running image rate (default: one per control period)
   --watchdog-periods N measurement watchdog told to the controller, 1..255 (default 3)
   --timeout S          how long to wait for the controller (default 10 s)
-  --max-iterations N   override the scenario's run.max_iterations
-  --out DIR            write log.csv and summary.json there
-  --display            show the images: current moments in green, desired in blue
+  --max-iterations N   override the settings' run.max_iterations
+  --out DIR            write log.csv, summary.json and the plots there
+  --no-plots           with --out: only log.csv and summary.json
+  --display            show the images: current moments in green, desired in blue (or the model)
   --record FILE        record those images as a video (mp4v)
   --quiet              no log lines on stderr
   -h, --help           this text
@@ -52,63 +70,177 @@ exit status: 0 converged, 3 ran but did not converge, 1 cannot start (files, int
              controller answering), 2 bad usage.
 )";
 
-void set_source(TrackerProcessOptions& o, ImageSourceKind kind, const std::string& path) {
-  if (o.source != ImageSourceKind::simulated) throw UsageError{"give one image source (--images, --video or --camera)"};
+struct Options {
+  std::string settings;
+  process::SocketCanOptions bus;
+  source::VideoKind source = source::VideoKind::images;
+  std::string source_path;
+  std::string camera_model;
+  std::string desired_image;
+  double rate_hz = 0.0;
+  int max_iterations = 0;
+  std::string out;
+  bool plots = true;
+  bool display = false;
+  std::string video;
+};
+
+void set_source(Options& o, source::VideoKind kind, const std::string& path) {
+  if (!o.source_path.empty()) throw UsageError{"give one image source (--images, --video or --camera)"};
   o.source = kind;
   o.source_path = path;
 }
 
-TrackerProcessOptions parse(int argc, char** argv) {
-  TrackerProcessOptions o;
+void read_option(Options& o, ArgumentReader& args, const std::string& arg) {
+  if (arg == "--settings") {
+    o.settings = args.value(arg);
+  } else if (arg == "--can") {
+    o.bus.interface = args.value(arg);
+  } else if (arg == "--mode") {
+    const std::string mode = args.value(arg);
+    if (mode != "lockstep" && mode != "free") throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
+    o.bus.lockstep = mode == "lockstep";
+  } else if (arg == "--images") {
+    set_source(o, source::VideoKind::images, args.value(arg));
+  } else if (arg == "--video") {
+    set_source(o, source::VideoKind::video, args.value(arg));
+  } else if (arg == "--camera") {
+    set_source(o, source::VideoKind::camera, args.value(arg));
+  } else if (arg == "--camera-model") {
+    o.camera_model = args.value(arg);
+  } else if (arg == "--desired-image") {
+    o.desired_image = args.value(arg);
+  } else if (arg == "--rate") {
+    o.rate_hz = args.number(arg, 0.0, 1000.0);
+  } else if (arg == "--watchdog-periods") {
+    o.bus.watchdog_periods = static_cast<int>(args.integer(arg, 1, 255));
+  } else if (arg == "--timeout") {
+    o.bus.timeout_s = args.number(arg, 0.0, 3600.0);
+  } else if (arg == "--max-iterations") {
+    o.max_iterations = static_cast<int>(args.integer(arg, 1, 10000000));
+  } else if (arg == "--out") {
+    o.out = args.value(arg);
+  } else if (arg == "--no-plots") {
+    o.plots = false;
+  } else if (arg == "--display") {
+    o.display = true;
+  } else if (arg == "--record") {
+    o.video = args.value(arg);
+  } else if (arg == "--quiet") {
+    o.bus.quiet = true;
+  } else {
+    throw UsageError{"unknown argument '" + arg + "'"};
+  }
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
   ArgumentReader args(argc, argv);
   while (!args.done()) {
     const std::string arg = args.next();
     if (arg == "-h" || arg == "--help") {
       std::fputs(kUsage, stdout);
       std::exit(0);
-    } else if (arg == "--scenario") {
-      o.scenario = args.value(arg);
-    } else if (arg == "--can") {
-      o.interface = args.value(arg);
-    } else if (arg == "--mode") {
-      const std::string mode = args.value(arg);
-      if (mode != "lockstep" && mode != "free") throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
-      o.lockstep = mode == "lockstep";
-    } else if (arg == "--images") {
-      set_source(o, ImageSourceKind::images, args.value(arg));
-    } else if (arg == "--video") {
-      set_source(o, ImageSourceKind::video, args.value(arg));
-    } else if (arg == "--camera") {
-      set_source(o, ImageSourceKind::camera, args.value(arg));
-    } else if (arg == "--camera-model") {
-      o.camera_model = args.value(arg);
-    } else if (arg == "--desired-image") {
-      o.desired_image = args.value(arg);
-    } else if (arg == "--rate") {
-      o.rate_hz = args.number(arg, 0.0, 1000.0);
-    } else if (arg == "--watchdog-periods") {
-      o.watchdog_periods = static_cast<int>(args.integer(arg, 1, 255));
-    } else if (arg == "--timeout") {
-      o.timeout_s = args.number(arg, 0.0, 3600.0);
-    } else if (arg == "--max-iterations") {
-      o.max_iterations = static_cast<int>(args.integer(arg, 1, 10000000));
-    } else if (arg == "--out") {
-      o.out = args.value(arg);
-    } else if (arg == "--display") {
-      o.display = true;
-    } else if (arg == "--record") {
-      o.video = args.value(arg);
-    } else if (arg == "--quiet") {
-      o.quiet = true;
-    } else {
-      throw UsageError{"unknown argument '" + arg + "'"};
     }
+    read_option(o, args, arg);
   }
-  if (o.scenario.empty()) throw UsageError{"give a scenario (--scenario FILE)"};
-  if (o.source != ImageSourceKind::simulated && o.desired_image.empty()) {
-    throw UsageError{"a real image source needs --desired-image FILE"};
-  }
+  if (o.settings.empty()) throw UsageError{"give the tracker's settings (--settings FILE)"};
+  if (o.source_path.empty()) throw UsageError{"give an image source (--images, --video or --camera)"};
   return o;
+}
+
+Pose<double> read_pose(const std::string& path) {
+  const tracker::PoseFileResult result = tracker::load_pose_file(path);
+  if (!result.pose) throw DataError{result.error};
+  return *result.pose;
+}
+
+// The measurement the settings ask for and the reference it gives at the desired pose.
+struct Measuring {
+  std::unique_ptr<measurement::Measurement> measurement;
+  measurement::Observation desired;
+  cv::Mat1b desired_image;
+  const measurement::ModelPoseMeasurement* model = nullptr;  // for drawing
+};
+
+Measuring dense_measuring(const Options& o, const process::TrackerSettings& s) {
+  if (o.desired_image.empty()) throw UsageError{"dense moments need the desired image (--desired-image FILE)"};
+  Measuring m;
+  auto dense = std::make_unique<measurement::DenseMomentMeasurement>(s.camera, s.binarization);
+  m.desired_image = cv::imread(o.desired_image, cv::IMREAD_GRAYSCALE);
+  if (m.desired_image.empty()) throw DataError{o.desired_image + ": cannot read the desired image"};
+  m.desired = dense->measure_image(m.desired_image);
+  if (!m.desired.valid) throw DataError{o.desired_image + ": no object in the desired image"};
+  m.measurement = std::move(dense);
+  return m;
+}
+
+Measuring pose_measuring(const process::TrackerSettings& s) {
+  const tracker::CaoLoadResult loaded = tracker::load_cao_file(s.pose.model);
+  if (!loaded.model) throw DataError{s.pose.model + ": " + tracker::describe(loaded.error)};
+  const tracker::TrackerParameters parameters =
+      s.pose.parameters.empty() ? tracker::TrackerParameters{} : tracker::load_tracker_parameters(s.pose.parameters);
+  Measuring m;
+  auto pose = std::make_unique<measurement::ModelPoseMeasurement>(*loaded.model, s.camera, parameters,
+                                                                  read_pose(s.pose.initial_pose));
+  m.model = pose.get();
+  m.desired.kind = measurement::ObservationKind::pose;
+  m.desired.valid = true;
+  m.desired.cMo = read_pose(s.pose.desired_pose);
+  m.measurement = std::move(pose);
+  return m;
+}
+
+void log_progress(const Options& o, const runner::IterationRecord& r) {
+  if (o.bus.quiet || r.iteration % 25 != 0) return;
+  std::fprintf(stderr, "vs-tracker: image %d: |s-s*| %.4f  |v| %.3f m/s  |w| %.1f deg/s  measured in %.1f ms  %s\n",
+               r.iteration, r.error_norm, r.velocity.head<3>().norm(), r.velocity.tail<3>().norm() * 180.0 / M_PI,
+               r.measure_ms, protocol::to_string(r.state));
+}
+
+int run(const Options& o) {
+  process::TrackerSettings s = process::load_tracker_settings(o.settings);
+  if (!o.camera_model.empty()) s.camera = load_camera_intrinsics(o.camera_model);
+  if (o.max_iterations > 0) s.run.max_iterations = o.max_iterations;
+  Measuring m = s.measurement == process::TrackerMeasurement::dense ? dense_measuring(o, s) : pose_measuring(s);
+  const double period_s = s.controller.period_ms * 1e-3;
+  const double frame_period_s = o.rate_hz > 0.0 ? 1.0 / o.rate_hz : period_s;
+  process::FrameDisplay display(o.display, o.video, 1.0 / frame_period_s, s.camera, m.desired);
+  source::VideoSource images(o.source, o.source_path);
+  // Every file is checked before the bus is opened: a user learns of a bad file before a missing bus.
+  process::SocketCanOptions bus = o.bus;
+  bus.frame_period_s = frame_period_s;
+  process::SocketCanConnection controller(bus);
+  const double desired_depth =
+      s.controller.desired_depth > 0.0 ? s.controller.desired_depth : m.desired.cMo.translation().z();
+  controller.start(s.controller, desired_depth, m.desired);
+
+  runner::RunLoopSettings loop_settings;
+  loop_settings.run = s.run;
+  loop_settings.period_s = period_s;
+  runner::RunLoop loop(images, *m.measurement, controller, loop_settings);
+  loop.set_frame_observer([&](const source::Frame& f, const measurement::Observation& obs, const runner::IterationRecord&) {
+    display.show(f, obs, m.model);
+  });
+  loop.run([&](const runner::IterationRecord& r) { log_progress(o, r); });
+
+  const runner::RunSummary summary = loop.summary(s.file);
+  if (!o.bus.quiet) {
+    std::fprintf(stderr, "vs-tracker: %s after %d images (%s); peak %.3f m/s, %.1f deg/s; median %.2f ms per image\n",
+                 summary.converged ? "converged" : "did not converge", summary.iterations, summary.stop_reason.c_str(),
+                 summary.peak_translation_speed_m_s, summary.peak_rotation_speed_deg_s, summary.median_measure_ms);
+  }
+  if (!o.out.empty()) {
+    runner::RunPictures pictures;
+    pictures.title = s.file;
+    pictures.names = s.measurement == process::TrackerMeasurement::pose ? runner::pose_feature_names()
+                                                                        : runner::FeatureNames{"xn", "yn", "an", "i1", "i2", "alpha"};
+    pictures.desired_image = m.desired_image;
+    pictures.initial_image = loop.first_image();
+    pictures.final_image = loop.last_image();
+    runner::write_run_outputs(o.out, loop.records(), summary, pictures, o.plots);
+  }
+  return summary.converged ? 0 : 3;
 }
 
 }  // namespace
@@ -116,10 +248,11 @@ TrackerProcessOptions parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   vservo::silence_opencv_log();
   return vservo::hal::run_tool("vs-tracker", [&] {
-    const TrackerProcessOptions options = parse(argc, argv);
+    const Options options = parse(argc, argv);
     try {
-      vservo::process::TrackerProcess process(options);
-      return process.run();
+      return run(options);
+    } catch (const UsageError&) {
+      throw;
     } catch (const std::runtime_error& e) {
       throw DataError{e.what()};
     }

@@ -2,13 +2,12 @@
 
 #include <cmath>
 
-#include "vservo/sil/field_reader.hpp"
+#include "vservo/host/camera_section.hpp"
+#include "vservo/host/field_reader.hpp"
 
 namespace vservo::sil {
 
 namespace {
-
-constexpr double kHuge = 1e9;
 
 Pose<double> read_pose(FieldReader& r, const std::string& key) {
   if (!r.has(key)) r.fail(key, "is required: [tx, ty, tz, θux, θuy, θuz] in metres and degrees");
@@ -43,46 +42,6 @@ ObjectSpec read_object(FieldReader r) {
   o.grey = r.number("grey", o.grey, 0.0, 255.0);
   r.finish();
   return o;
-}
-
-CameraIntrinsics read_camera(FieldReader r, const CameraIntrinsics& fallback) {
-  CameraIntrinsics c = fallback;
-  c.width = r.integer("width", c.width, 16, 8192);
-  c.height = r.integer("height", c.height, 16, 8192);
-  c.px = r.number("px", c.px, 1.0, kHuge);
-  c.py = r.number("py", c.py, 1.0, kHuge);
-  c.u0 = r.number("u0", c.u0, -kHuge, kHuge);
-  c.v0 = r.number("v0", c.v0, -kHuge, kHuge);
-  const std::vector<double> d = r.number_list("distortion", 4, 5);
-  if (!d.empty()) c.distortion = d;
-  // Deliberate calibration errors relative to the values above (paper §2.2.2).
-  const double focal_scale = r.number("focal_scale", 1.0, 0.1, 10.0);
-  c.px *= focal_scale;
-  c.py *= focal_scale;
-  const std::array<double, 2> shift = r.numbers<2>("principal_point_shift", {0.0, 0.0});
-  c.u0 += shift[0];
-  c.v0 += shift[1];
-  r.finish();
-  return c;
-}
-
-BinarizationSpec read_binarization(FieldReader r) {
-  BinarizationSpec b;
-  b.graded = r.choice("mode", 0, {"graded", "binary"}) == 0;
-  if (r.has("threshold")) {
-    const cv::FileNode n = r.node("threshold");
-    if (n.isString() && n.string() == "otsu") {
-      b.otsu = true;
-    } else if (n.isInt()) {
-      b.otsu = false;
-      b.threshold = r.integer("threshold", 127, 0, 254);
-    } else {
-      r.fail("threshold", "must be otsu or an integer in [0, 254]");
-    }
-  }
-  b.dark_object = r.choice("polarity", 0, {"bright", "dark"}) == 1;
-  r.finish();
-  return b;
 }
 
 LightingPhase read_lighting(FieldReader r, int min_iteration) {
@@ -141,33 +100,6 @@ void read_scene(FieldReader r, Scenario& s) {
   r.finish();
 }
 
-ControllerSpec read_controller(FieldReader r) {
-  ControllerSpec c;
-  c.desired_depth = r.number("desired_depth", 0.0, 0.0, 100.0);
-  c.gain_at_zero = r.number("gain", c.gain_at_zero, 1e-3, 60.0);
-  c.gain_at_infinity = c.gain_at_zero;
-  c.gain_at_zero = r.number("gain_at_zero", c.gain_at_zero, 1e-3, 60.0);
-  c.gain_at_infinity = r.number("gain_at_infinity", c.gain_at_infinity, 1e-3, 60.0);
-  c.gain_slope = r.number("gain_slope", 0.0, 0.0, 600.0);
-  c.max_linear_speed = r.number("max_linear_speed", c.max_linear_speed, 1e-3, 6.0);
-  c.max_angular_speed = r.number("max_angular_speed", c.max_angular_speed, 1e-3, 6.0);
-  c.max_condition_number = r.number("max_condition_number", c.max_condition_number, 1.0, 65000.0);
-  c.interaction_model = r.choice("interaction", c.interaction_model, {"desired", "current", "mean"});
-  c.centro_symmetric = r.boolean("centro_symmetric", false);
-  const std::vector<std::string> invariants = {"auto", "c1", "c2", "c3", "c4", "c5",  "c6", "c7",
-                                               "c8",   "c9", "c10", "sx", "sy", "px", "py"};
-  c.first_invariant = r.choice("first_invariant", 0, invariants);
-  c.second_invariant = r.choice("second_invariant", 0, invariants);
-  if ((c.first_invariant == 0) != (c.second_invariant == 0)) {
-    r.fail("second_invariant", "give both invariants or neither (auto)");
-  }
-  c.convergence_threshold = r.number("convergence_threshold", c.convergence_threshold, 0.0, 0.6);
-  c.convergence_steps = r.integer("convergence_steps", c.convergence_steps, 1, 255);
-  c.period_ms = r.integer("period_ms", c.period_ms, 1, 1000);
-  r.finish();
-  return c;
-}
-
 ArmSpec read_arm(FieldReader r) {
   ArmSpec a;
   a.parameters = r.text("parameters", a.parameters);
@@ -182,9 +114,7 @@ ArmSpec read_arm(FieldReader r) {
 
 RunSpec read_run(FieldReader r) {
   RunSpec run;
-  run.max_iterations = r.integer("max_iterations", run.max_iterations, 1, 1000000);
-  run.stop_when_converged = r.boolean("stop_when_converged", run.stop_when_converged);
-  run.extra_iterations = r.integer("extra_iterations", 0, 0, 1000000);
+  static_cast<runner::RunSettings&>(run) = runner::read_run_settings(r);
   run.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
   r.finish();
   return run;
@@ -217,13 +147,13 @@ Scenario load_scenario(const std::string& path) {
   s.object = read_object(top.child("object"));
   s.measurement = static_cast<MeasurementKind>(top.choice("measurement", 0, {"dense", "points"}));
   s.points = read_points_spec(top.child("points"));
-  s.camera = read_camera(top.child("camera"), CameraIntrinsics{});
-  s.tracker_camera = read_camera(top.child("tracker_camera"), s.camera);
-  s.binarization = read_binarization(top.child("binarization"));
+  s.camera = read_camera_section(top.child("camera"), CameraIntrinsics{});
+  s.tracker_camera = read_camera_section(top.child("tracker_camera"), s.camera);
+  s.binarization = measurement::read_binarization_settings(top.child("binarization"));
   s.desired_pose = read_pose(top, "desired_pose");
   s.initial_pose = read_pose(top, "initial_pose");
   read_scene(top.child("scene"), s);
-  s.controller = read_controller(top.child("controller"));
+  s.controller = runner::read_servo_settings(top.child("controller"));
   s.arm = read_arm(top.child("arm"));
   s.run = read_run(top.child("run"));
   top.finish();

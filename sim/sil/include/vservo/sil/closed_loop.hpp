@@ -1,9 +1,9 @@
-// The software-in-the-loop closed loop of one scenario, in one process and in lockstep (DESIGN.md,
-// "Process topology"): each period the simulated tracker measures the image of the true camera
-// pose and sends it over the loopback CAN bus; the real controller application (firmware/app)
-// steps once, commanding the simulated arm through the HAL; the arm moves for one period of
-// simulated time. The host side speaks the protocol through ControllerLink, exactly as the
-// separate host process does, so nothing here shortcuts the wire.
+// The software-in-the-loop closed loop of one scenario, in one process and in lockstep
+// (docs/architecture.md, "Host data flow"): the host's run loop takes each image from the simulated
+// camera at the true camera pose, measures it with the host's own measurement (dense or discrete
+// moments, in the tracker's possibly wrong camera model) and sends it over the loopback CAN bus to
+// the real controller application, which steps once, commanding the simulated arm; the arm moves
+// for one period of simulated time.
 #pragma once
 
 #include <functional>
@@ -11,15 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "vservo/app/controller.hpp"
-#include "vservo/hal/loopback_bus.hpp"
-#include "vservo/hal/simulated_clock.hpp"
-#include "vservo/host/controller_link.hpp"
-#include "vservo/sil/iteration_record.hpp"
-#include "vservo/sil/run_summary.hpp"
-#include "vservo/sil/scenario.hpp"
-#include "vservo/sil/simulated_tracker.hpp"
 #include "vservo/hal/simulated_arm.hpp"
+#include "vservo/measurement/measurement.hpp"
+#include "vservo/runner/run_loop.hpp"
+#include "vservo/runner/run_plots.hpp"
+#include "vservo/sil/in_process_controller.hpp"
+#include "vservo/sil/scenario.hpp"
+#include "vservo/sil/simulated_camera.hpp"
 
 namespace vservo::sil {
 
@@ -33,7 +31,7 @@ class SetupError : public std::runtime_error {
 class ClosedLoop {
  public:
   // Builds the world: the arm at its home configuration, the object placed so that the camera
-  // sees it from the scenario's initial pose; measures the desired image; configures and enables
+  // sees it from the scenario's initial pose; teaches the desired image; configures and enables
   // the controller over the bus. Throws SetupError when that fails.
   explicit ClosedLoop(const Scenario& scenario);
   ~ClosedLoop();
@@ -41,41 +39,36 @@ class ClosedLoop {
   ClosedLoop& operator=(const ClosedLoop&) = delete;
 
   // One period; false once the run is over (converged, fault, or iteration limit).
-  bool step();
+  bool step() { return loop_->step(); }
   // Runs to the end; `progress` (may be empty) is called after every iteration.
-  void run(const std::function<void(const IterationRecord&)>& progress = {});
+  void run(const std::function<void(const runner::IterationRecord&)>& progress = {}) { loop_->run(progress); }
 
-  const std::vector<IterationRecord>& records() const { return records_; }
-  RunSummary summary() const;
+  const std::vector<runner::IterationRecord>& records() const { return loop_->records(); }
+  runner::RunSummary summary() const;
+  // The run's pictures: desired, initial and final images, and the object for the trajectory.
+  runner::RunPictures pictures() const;
 
   const Scenario& scenario() const { return scenario_; }
   const FeatureConfig& feature_config() const;
-  Pose<double> camera_to_object() const;    // the true cMo now
+  Pose<double> camera_to_object() const;  // the true cMo now
   Pose<double> base_to_object() const { return base_M_object_; }
-  Pose<double> base_to_camera() const;
-  const Measurement& desired_measurement() const { return desired_; }
-  SimulatedTracker& tracker() { return tracker_; }
+  Pose<double> base_to_camera() const { return arm_.base_M_camera(); }
+  const runner::TaughtReference& desired() const { return desired_; }
+  SimulatedCamera& camera() { return camera_; }
 
  private:
-  void configure_controller();
-  void exchange();  // one controller step and the telemetry it publishes
-
   Scenario scenario_;
-  hal::SimulatedClock clock_;
-  hal::LoopbackBus bus_;
-  hal::LoopbackNode controller_node_;
-  hal::LoopbackNode host_node_;
   hal::SimulatedArm arm_;
-  std::unique_ptr<app::Controller<double>> controller_;
-  ControllerLink link_;
-  SimulatedTracker tracker_;
   Pose<double> base_M_object_;
-  Measurement desired_;
-  std::vector<IterationRecord> records_;
-  int iteration_ = 0;
-  int converged_at_ = -1;  // iteration at which the controller first reported convergence
-  bool finished_ = false;
-  std::string stop_reason_;
+  SimulatedCamera camera_;
+  std::unique_ptr<measurement::Measurement> measurement_;
+  InProcessController controller_;
+  runner::TaughtReference desired_;
+  std::unique_ptr<runner::RunLoop> loop_;
 };
+
+// The host's measurement of a scenario: dense moments of the image or discrete moments of the
+// tracked points, in the tracker's camera model.
+std::unique_ptr<measurement::Measurement> scenario_measurement(const Scenario& scenario, std::size_t point_count);
 
 }  // namespace vservo::sil

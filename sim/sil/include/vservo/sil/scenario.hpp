@@ -13,6 +13,8 @@
 
 #include "vservo/common/se3.hpp"
 #include "vservo/host/camera_intrinsics.hpp"
+#include "vservo/measurement/binarization_settings.hpp"
+#include "vservo/runner/servo_settings.hpp"
 
 namespace vservo::sil {
 
@@ -57,41 +59,18 @@ struct OccluderSpec {
   int to_iteration = -1;
 };
 
-struct BinarizationSpec {
-  bool graded = true;  // sub-pixel moments from the boundary's grey levels (host/graded_moments.hpp)
-  bool otsu = true;    // binary mode: Otsu's threshold per image; otherwise `threshold`
-  int threshold = 127;
-  bool dark_object = false;
-};
-
-struct ControllerSpec {
-  double desired_depth = 0.0;  // Ẑ*, metres, what the controller is told; 0: the true Z* of the desired pose
-  double gain_at_zero = 1.0;   // λ(0), 1/s
-  double gain_at_infinity = 1.0;
-  double gain_slope = 0.0;
-  double max_linear_speed = 0.2;   // m/s
-  double max_angular_speed = 0.7;  // rad/s
-  double max_condition_number = 1000.0;
-  int interaction_model = 2;  // 0 L*, 1 L, 2 their mean
-  bool centro_symmetric = false;
-  int first_invariant = 0;  // 0 automatic
-  int second_invariant = 0;
-  double convergence_threshold = 1e-4;
-  int convergence_steps = 10;
-  int period_ms = 20;  // one image and one control step per period (the paper's 50 Hz)
-};
+// The host's sections of a scenario, read as a tracker's settings file reads them.
+using BinarizationSpec = measurement::BinarizationSettings;
+using ControllerSpec = runner::ServoSettings;
 
 struct ArmSpec {
-  std::string parameters = "viper850";  // built-in name or a parameters file (sim/arm/viper850.yaml)
+  std::string parameters = "viper850";  // built-in name or a parameters file (hal/simulated_arm/viper850.yaml)
   bool has_home = false;                // false: the arm's ready configuration
   Eigen::Matrix<double, 6, 1> home_deg = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
-struct RunSpec {
-  int max_iterations = 800;
-  bool stop_when_converged = true;
-  int extra_iterations = 0;  // iterations run on after convergence is reported
-  std::uint64_t seed = 1;
+struct RunSpec : runner::RunSettings {
+  std::uint64_t seed = 1;  // of the image noise and the point tracker's noise
 };
 
 struct Scenario {

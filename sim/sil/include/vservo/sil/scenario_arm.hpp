@@ -1,5 +1,5 @@
 // What a scenario says about the arm and the controller, resolved once for every process that runs
-// it: the one-process SIL loop, and vs-controller / vs-tracker over CAN (issue 5).
+// it: the one-process SIL loop and vs-sim over CAN (which renders from the joint telemetry).
 #pragma once
 
 #include <Eigen/Core>
@@ -20,7 +20,7 @@ struct ScenarioArm {
 ScenarioArm scenario_arm(const Scenario& scenario);
 
 // The controller's own configuration for the scenario: its period and the arm's joint limits.
-// Everything else the host sends over the bus (send_scenario_settings).
+// Everything else the host sends over the bus (runner::send_servo_settings).
 app::ControllerConfig<double> scenario_controller_config(const Scenario& scenario, const hal::ArmParameters& arm);
 
 }  // namespace vservo::sil

@@ -6,15 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "vservo/host/field_reader.hpp"
 #include "vservo/sil/scenario.hpp"
 
 namespace vservo::sil {
 
-// what() reads "FILE: FIELD: problem", e.g. "a.yaml: controller.gain_at_zero: must be > 0, got -1".
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// A scenario file that cannot be used; what() names the file and the field (host/field_reader.hpp).
+using ScenarioError = SettingsError;
 
 Scenario load_scenario(const std::string& path);
 

@@ -1,0 +1,134 @@
+#include "vservo/process/socketcan_connection.hpp"
+
+#include <poll.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <stdexcept>
+
+#include "vservo/hal/stop_signal.hpp"
+#include "vservo/runner/servo_settings_sender.hpp"
+
+namespace vservo::process {
+
+namespace {
+
+using protocol::CommandCode;
+using protocol::SupervisorState;
+
+constexpr double kStartRetryS = 2.0;  // an enable that got no answer is sent again after this long
+
+double monotonic_s() {
+  timespec t{};
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+void sleep_until_monotonic(double t_s) {
+  timespec t{};
+  t.tv_sec = static_cast<time_t>(t_s);
+  t.tv_nsec = static_cast<long>((t_s - static_cast<double>(t.tv_sec)) * 1e9);
+  (void)clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr);  // EINTR: the loop sees the stop signal
+}
+
+}  // namespace
+
+SocketCanConnection::SocketCanConnection(const SocketCanOptions& options) : options_(options) {
+  if (!bus_.open(options_.interface)) {
+    throw std::runtime_error("cannot open CAN interface " + options_.interface + ": " + bus_.error());
+  }
+  link_ = std::make_unique<ControllerLink>(bus_);
+  hal::install_stop_handlers();
+}
+
+SocketCanConnection::~SocketCanConnection() = default;
+
+// Waits up to timeout_s for telemetry; returns true once more than `joint_positions_after`
+// JointPosition samples have arrived (then also takes whatever else the step published).
+bool SocketCanConnection::wait_for_telemetry(int joint_positions_after, double timeout_s) {
+  const double deadline = monotonic_s() + timeout_s;
+  for (;;) {
+    link_->poll();
+    if (link_->telemetry().joint_positions > joint_positions_after) {
+      link_->poll();
+      return true;
+    }
+    const double left = deadline - monotonic_s();
+    if (left <= 0.0 || hal::stop_requested()) return false;
+    pollfd fd{bus_.native_handle(), POLLIN, 0};
+    (void)::poll(&fd, 1, static_cast<int>(std::ceil(std::min(left, 0.05) * 1e3)));
+  }
+}
+
+void SocketCanConnection::start(const runner::ServoSettings& settings, double desired_depth,
+                                const measurement::Observation& desired) {
+  const double deadline = monotonic_s() + options_.timeout_s;
+  while (monotonic_s() < deadline && !hal::stop_requested()) {
+    const runner::SettingsStatus sent =
+        runner::send_servo_settings(*link_, settings, desired_depth, desired, options_.watchdog_periods);
+    if (!sent.ok()) throw runner::StartError(std::string("cannot send ") + sent.message + ": " + describe(sent.status));
+    const LinkStatus enable = link_->command(CommandCode::enable);
+    if (!enable.ok()) throw runner::StartError(std::string("cannot send enable: ") + describe(enable));
+    const double retry = std::min(deadline, monotonic_s() + kStartRetryS);
+    while (monotonic_s() < retry && !hal::stop_requested()) {
+      wait_for_telemetry(link_->telemetry().joint_positions, retry - monotonic_s());
+      const ControllerTelemetry& t = link_->telemetry();
+      if (t.heartbeats > 0 && t.state == SupervisorState::servoing && t.joint_positions > 0) {
+        log("controller on %s servoing (%s)", options_.interface.c_str(), options_.lockstep ? "lockstep" : "free-running");
+        logged_state_ = t.state;
+        next_frame_s_ = monotonic_s();
+        return;
+      }
+      if (t.heartbeats > 0 && t.state == SupervisorState::fault) {
+        throw runner::StartError(std::string("the controller refused to start: ") + protocol::to_string(t.fault));
+      }
+    }
+  }
+  if (hal::stop_requested()) throw runner::StartError("stopped by a signal while starting");
+  throw runner::StartError("no controller answered on " + options_.interface + " within " +
+                           std::to_string(options_.timeout_s) + " s (is vs-controller running there?)");
+}
+
+bool SocketCanConnection::before_image() {
+  if (hal::stop_requested()) return false;
+  if (!options_.lockstep) {
+    sleep_until_monotonic(next_frame_s_);
+    next_frame_s_ = std::max(next_frame_s_ + options_.frame_period_s, monotonic_s());  // late frames do not bunch up
+    link_->poll();
+  }
+  return !hal::stop_requested();
+}
+
+void SocketCanConnection::note_image(runner::IterationRecord& r) {
+  r.joints = link_->telemetry().joint_position;
+  answered_ = link_->telemetry().joint_positions;
+}
+
+bool SocketCanConnection::after_image() {
+  if (!options_.lockstep) return true;
+  if (wait_for_telemetry(answered_, options_.timeout_s)) return true;
+  stop_reason_ = hal::stop_requested() ? "stop signal" : "the controller stopped answering";
+  return false;
+}
+
+void SocketCanConnection::note_step(runner::IterationRecord& r) {
+  const ControllerTelemetry& t = link_->telemetry();
+  r.state = t.state;
+  r.fault = t.fault;
+  r.error_norm = t.error_norm;
+  r.velocity = t.camera_velocity;
+  if (r.state != logged_state_) {
+    log("image %d: controller %s -> %s%s%s", r.iteration, protocol::to_string(logged_state_),
+        protocol::to_string(r.state), r.fault != protocol::FaultCode::none ? ", fault: " : "",
+        r.fault != protocol::FaultCode::none ? protocol::to_string(r.fault) : "");
+    logged_state_ = r.state;
+  }
+}
+
+void SocketCanConnection::finish() {
+  // Whatever ended the run, the controller is left idle: zero velocity, nothing moving.
+  (void)link_->command(CommandCode::disable);
+}
+
+}  // namespace vservo::process

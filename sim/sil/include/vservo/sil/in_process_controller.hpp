@@ -1,0 +1,46 @@
+// The controller application in the same process as the host, on a loopback CAN bus, in lockstep
+// simulated time (DESIGN.md's SITL shape, one process): each image's frames go over the bus, the
+// controller steps once, commanding the simulated arm through the HAL, and the arm moves for one
+// period. The host side reaches it only through the protocol (link()), so nothing shortcuts the
+// wire; what a separate process could not tell (the feature errors) is read from the object.
+#pragma once
+
+#include <memory>
+
+#include "vservo/app/controller.hpp"
+#include "vservo/hal/loopback_bus.hpp"
+#include "vservo/hal/simulated_arm.hpp"
+#include "vservo/hal/simulated_clock.hpp"
+#include "vservo/runner/controller_connection.hpp"
+
+namespace vservo::sil {
+
+class InProcessController final : public runner::ControllerConnection {
+ public:
+  InProcessController(hal::SimulatedArm& arm, const app::ControllerConfig<double>& config);
+  ~InProcessController() override;
+
+  ControllerLink& link() override { return link_; }
+  void start(const runner::ServoSettings& settings, double desired_depth,
+             const measurement::Observation& desired) override;
+  void note_image(runner::IterationRecord& record) override;
+  bool after_image() override;
+  void note_step(runner::IterationRecord& record) override;
+  void finish() override {}
+
+  const app::Controller<double>& controller() const { return *controller_; }
+
+ private:
+  void exchange();  // one controller step and the telemetry it publishes
+
+  hal::SimulatedArm* arm_;
+  std::uint32_t period_us_;
+  hal::SimulatedClock clock_;
+  hal::LoopbackBus bus_;
+  hal::LoopbackNode controller_node_;
+  hal::LoopbackNode host_node_;
+  std::unique_ptr<app::Controller<double>> controller_;
+  ControllerLink link_;
+};
+
+}  // namespace vservo::sil

@@ -1,0 +1,72 @@
+// The simulated image source of a scenario: what the camera sees of the planar scene from a camera
+// pose, as frames for the host's pipeline. For dense moments it renders the image (lighting phase,
+// occluders and sensor noise of the iteration); for discrete moments it acts as a point tracker, the
+// object's points projected with Gaussian tracking noise (paper §2.3), points outside the image
+// lost. Each frame carries the ground truth a simulator knows (the pose, the visible fraction).
+#pragma once
+
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vservo/sil/scenario.hpp"
+#include "vservo/sim/planar/planar_renderer.hpp"
+#include "vservo/sim/planar/planar_scene.hpp"
+#include "vservo/source/image_source.hpp"
+
+namespace vservo::sil {
+
+// Where the camera is when the next image is taken: cMo.
+using CameraPoseProvider = std::function<Pose<double>()>;
+
+class SimulatedCamera final : public source::ImageSource {
+ public:
+  // `pose`: asked once per next(); may be empty when only frame_at() is used.
+  SimulatedCamera(const Scenario& scenario, CameraPoseProvider pose);
+
+  // The frame of servo iteration k ≥ 0 at the provider's pose (k counts the calls).
+  bool next(source::Frame& frame) override;
+  std::string description() const override;
+
+  // The frame at cMo for iteration k ≥ 0; k < 0: desired image number −1 − k, under the desired
+  // lighting.
+  source::Frame frame_at(const Pose<double>& cMo, int iteration);
+  // The image alone, for pictures (initial, desired, final), whatever is measured.
+  cv::Mat1b render(const Pose<double>& cMo, int iteration, sim::RenderStats* stats = nullptr) const;
+
+  const sim::PlanarScene& scene() const { return scene_; }
+  std::size_t point_count() const { return points_.size(); }
+
+ private:
+  sim::PlanarScene scene_at(int iteration) const;
+  std::vector<cv::Point2d> tracked_points(const Pose<double>& cMo, double& visible_fraction);
+
+  const Scenario* scenario_;
+  CameraPoseProvider pose_;
+  sim::PlanarScene scene_;
+  std::vector<Eigen::Vector2d> points_;  // object frame, the points measurement's set
+  sim::PlanarRenderer renderer_;
+  std::mt19937_64 rng_;
+  int iteration_ = 0;
+};
+
+// The images an operator takes at the desired pose c*Mo to teach the reference: desired image
+// j = 0, 1, … of the camera, each with its own noise.
+class DesiredImages final : public source::ImageSource {
+ public:
+  DesiredImages(SimulatedCamera& camera, const Pose<double>& cdMo) : camera_(&camera), cdMo_(cdMo) {}
+  bool next(source::Frame& frame) override;
+  std::string description() const override { return "the simulated camera at the desired pose"; }
+
+ private:
+  SimulatedCamera* camera_;
+  Pose<double> cdMo_;
+  int taken_ = 0;
+};
+
+// The planar object a scenario describes (complex shape, rectangle, ellipse, polygon, bitmap).
+sim::PlanarObject make_object(const ObjectSpec& spec, const std::string& scenario_file);
+sim::SimCamera sim_camera(const CameraIntrinsics& camera);
+
+}  // namespace vservo::sil
