@@ -1,5 +1,6 @@
 # sim/scene/: textured 3D models rendered exactly over clutter, with occluders, lighting changes and
-# noise — the synthetic sequences of the model-based edge tracker (issue 7).
+# noise — the synthetic sequences of the model-based edge tracker, and the simulated camera of a 3D
+# object as an image source.
 add_library(vservo_sim_scene STATIC
   src/cao_writer.cpp
   src/clutter_background.cpp
@@ -12,12 +13,13 @@ add_library(vservo_sim_scene STATIC
   src/pixel_coverage.cpp
   src/pixel_sample_pattern.cpp
   src/ray_surfaces.cpp
+  src/scene_camera.cpp
   src/sequence_generator.cpp
   src/texture.cpp
   src/trajectory.cpp)
 add_library(vservo::sim_scene ALIAS vservo_sim_scene)
 target_include_directories(vservo_sim_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vservo_sim_scene PUBLIC vservo::common Eigen3::Eigen opencv_core PRIVATE opencv_imgproc)
+target_link_libraries(vservo_sim_scene PUBLIC vservo::common vservo::source Eigen3::Eigen opencv_core PRIVATE opencv_imgproc)
 vservo_warnings(vservo_sim_scene)
 # Rendering is millions of small fixed-size Eigen operations per frame, which at -O0 run ~30x slower
 # than inlined: a Debug (ASan + UBSan) build still optimises this library lightly, so the sequence

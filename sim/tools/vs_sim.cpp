@@ -170,7 +170,6 @@ int run_in_process(const Options& o, const sil::Scenario& scenario) {
   progress.finish();
   const runner::RunSummary summary = loop.summary();
   runner::write_run_outputs(o.out, loop.records(), summary, loop.pictures(), o.plots);
-  write_tracker_settings(scenario, o.out);
   report(o, summary);
   return summary.converged ? 0 : 3;
 }
@@ -213,17 +212,18 @@ int run_over_can(const Options& o, const sil::Scenario& scenario) {
   }
   pictures.desired_cMo = scenario.desired_pose;
   runner::write_run_outputs(o.out, loop.records(), summary, pictures, o.plots);
-  write_tracker_settings(scenario, o.out);
   report(o, summary);
   return summary.converged ? 0 : 3;
 }
 
 int run(const Options& o) {
   sil::Scenario scenario = sil::load_scenario(o.scenario);
-  if (o.max_iterations > 0) scenario.run.max_iterations = o.max_iterations;
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw DataError{o.out + ": cannot create the output folder: " + ec.message()};
+  // The scenario's own settings, not this run's overrides: what a real run of it should use.
+  write_tracker_settings(scenario, o.out);
+  if (o.max_iterations > 0) scenario.run.max_iterations = o.max_iterations;
   return o.over_can ? run_over_can(o, scenario) : run_in_process(o, scenario);
 }
 

@@ -251,6 +251,10 @@ run_vm() {
     -virtfs local,path=/,mount_tag=hostroot,security_model=none,readonly=on,multidevs=remap
     -virtfs "local,path=${out_dir//,/,,},mount_tag=out,security_model=none,multidevs=remap"
     -virtfs local,path=/tmp,mount_tag=hosttmp,security_model=none,multidevs=remap)
+  # The guest's clocks are real time: a vCPU thread that the host deschedules makes the free-running
+  # cases miss their deadlines. As root the VM runs at a higher priority than the build jobs and
+  # test processes around it, so those cases hold on a loaded machine too.
+  if [ "$(id -u)" -eq 0 ]; then qemu=(nice -n -15 "${qemu[@]}"); fi
   if [ "${timeout_s}" -gt 0 ]; then qemu=(timeout -k 10 "${timeout_s}" "${qemu[@]}"); fi
   local status=0
   "${qemu[@]}" </dev/null 7>&- 8>&- &

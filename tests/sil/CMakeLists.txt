@@ -11,3 +11,5 @@ set_tests_properties(vs_sim_cli PROPERTIES LABELS tools)
 
 vservo_add_test(simulated_camera_test simulated_camera_test.cpp LABEL sil LIBS vservo::sil)
 target_compile_definitions(simulated_camera_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+vservo_add_test(in_process_controller_test in_process_controller_test.cpp LABEL sil LIBS vservo::sil)

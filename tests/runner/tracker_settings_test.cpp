@@ -1,0 +1,87 @@
+// vs-tracker's settings file: what write_tracker_settings writes (vs-sim's tracker.yaml) reads back
+// into the same settings, and a settings file that cannot work says which field is wrong.
+#include <fstream>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "vservo/process/tracker_settings.hpp"
+
+using namespace vservo;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = std::string(VSERVO_TEST_TMP) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("tracker_settings_read_back_what_was_written") {
+  process::TrackerSettings s;
+  s.camera.px = 750.125;
+  s.camera.u0 = 299.5;
+  s.camera.distortion = {0.01, -0.002, 0.0, 0.0};
+  s.binarization.graded = false;
+  s.binarization.otsu = false;
+  s.binarization.threshold = 101;
+  s.binarization.dark_object = true;
+  s.controller.desired_depth = 0.8;
+  s.controller.gain_at_zero = 1.7;
+  s.controller.gain_at_infinity = 0.3;
+  s.controller.gain_slope = 12.0;
+  s.controller.max_linear_speed = 0.25;
+  s.controller.max_angular_speed = 1.6;
+  s.controller.interaction_model = 0;
+  s.controller.first_invariant = 6;
+  s.controller.second_invariant = 7;
+  s.controller.convergence_threshold = 3e-4;
+  s.controller.period_ms = 10;
+  s.run.max_iterations = 1234;
+  s.run.extra_iterations = 50;
+  std::ostringstream text;
+  process::write_tracker_settings(s, "a test", text);
+  const process::TrackerSettings r = process::load_tracker_settings(write_file("round_trip.yaml", text.str()));
+  CHECK(r.camera.px == s.camera.px);
+  CHECK(r.camera.u0 == s.camera.u0);
+  CHECK(r.camera.distortion == s.camera.distortion);
+  CHECK_FALSE(r.binarization.graded);
+  CHECK_FALSE(r.binarization.otsu);
+  CHECK(r.binarization.threshold == 101);
+  CHECK(r.binarization.dark_object);
+  CHECK(r.controller.desired_depth == 0.8);
+  CHECK(r.controller.gain_at_zero == 1.7);
+  CHECK(r.controller.gain_at_infinity == 0.3);
+  CHECK(r.controller.gain_slope == 12.0);
+  CHECK(r.controller.max_linear_speed == 0.25);
+  CHECK(r.controller.max_angular_speed == 1.6);
+  CHECK(r.controller.interaction_model == 0);
+  CHECK(r.controller.first_invariant == 6);
+  CHECK(r.controller.second_invariant == 7);
+  CHECK(r.controller.convergence_threshold == 3e-4);
+  CHECK(r.controller.period_ms == 10);
+  CHECK(r.run.max_iterations == 1234);
+  CHECK(r.run.extra_iterations == 50);
+  CHECK(r.measurement == process::TrackerMeasurement::dense);
+}
+
+TEST_CASE("tracker_settings_errors_name_the_file_and_the_field") {
+  const auto error_of = [](const std::string& text) {
+    try {
+      process::load_tracker_settings(write_file("bad.yaml", "%YAML:1.0\n---\n" + text));
+    } catch (const SettingsError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of("controller: { gain: 1 }\n"), Catch::Contains("bad.yaml: controller.desired_depth: is required"));
+  CHECK_THAT(error_of("controller: { desired_depth: 0.5, gain: 0 }\n"), Catch::Contains("controller.gain: must be in"));
+  CHECK_THAT(error_of("measurement: pose\n"), Catch::Contains("pose.model: is required"));
+  CHECK_THAT(error_of("measurement: points\ncontroller: { desired_depth: 0.5 }\n"), Catch::Contains("measurement: points"));
+  CHECK_THAT(error_of("controller: { desired_depth: 0.5 }\nrun: { max_iteration: 3 }\n"),
+             Catch::Contains("run.max_iteration: unknown field"));
+  CHECK_THAT(error_of("controller: { desired_depth: 0.5, first_invariant: c6 }\n"),
+             Catch::Contains("controller.second_invariant: give both"));
+}
