@@ -9,7 +9,7 @@ add_library(vservo_process STATIC
   src/tracker_settings.cpp)
 add_library(vservo::process ALIAS vservo_process)
 target_include_directories(vservo_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vservo_process PUBLIC vservo::runner vservo::measurement vservo::source vservo::hal_linux
+target_link_libraries(vservo_process PUBLIC vservo::runner vservo::measurement vservo::source vservo::hal_linux vservo::hal_posix
   opencv_videoio opencv_highgui)
 vservo_warnings(vservo_process)
 

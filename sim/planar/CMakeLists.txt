@@ -1,6 +1,6 @@
 # sim/planar/: planar objects of any shape (polygons, bitmaps) seen by a simulated pinhole camera
 # with distortion, rendered with exact area coverage — the images of the closed-loop moment servo
-# (issue 4, paper §2.2).
+# (paper §2.2).
 add_library(vservo_sim_planar STATIC
   src/coverage_accumulator.cpp
   src/object_outline.cpp

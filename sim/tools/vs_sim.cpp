@@ -66,7 +66,6 @@ struct Options {
   bool quiet = false;
   bool over_can = false;
   process::SocketCanOptions bus;
-  double rate_hz = 0.0;
 };
 
 Options parse(int argc, char** argv) {
@@ -85,19 +84,8 @@ Options parse(int argc, char** argv) {
       o.plots = false;
     } else if (arg == "--quiet") {
       o.quiet = true;
-    } else if (arg == "--can") {
-      o.over_can = true;
-      o.bus.interface = args.value(arg);
-    } else if (arg == "--mode") {
-      const std::string mode = args.value(arg);
-      if (mode != "lockstep" && mode != "free") throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
-      o.bus.lockstep = mode == "lockstep";
-    } else if (arg == "--rate") {
-      o.rate_hz = args.number(arg, 0.0, 1000.0);
-    } else if (arg == "--watchdog-periods") {
-      o.bus.watchdog_periods = static_cast<int>(args.integer(arg, 1, 255));
-    } else if (arg == "--timeout") {
-      o.bus.timeout_s = args.number(arg, 0.0, 3600.0);
+    } else if (process::read_socketcan_option(args, arg, o.bus)) {
+      o.over_can = o.over_can || arg == "--can";
     } else if (!arg.empty() && arg[0] == '-') {
       throw UsageError{"unknown option '" + arg + "'"};
     } else if (o.scenario.empty()) {
@@ -177,7 +165,7 @@ int run_in_process(const Options& o, const sil::Scenario& scenario) {
 // Against vs-controller over SocketCAN: the camera at the pose the joint telemetry gives.
 int run_over_can(const Options& o, const sil::Scenario& scenario) {
   process::SocketCanOptions bus = o.bus;
-  bus.frame_period_s = o.rate_hz > 0.0 ? 1.0 / o.rate_hz : scenario.controller.period_ms * 1e-3;
+  bus.frame_period_s = o.bus.rate_hz > 0.0 ? 1.0 / o.bus.rate_hz : scenario.controller.period_ms * 1e-3;
   process::SocketCanConnection controller(bus);
   sil::TelemetryCameraPose pose(scenario, controller.link());
   sil::SimulatedCamera camera(scenario, [&pose] { return pose(); });

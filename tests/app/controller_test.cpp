@@ -86,7 +86,7 @@ TEMPLATE_TEST_CASE("controller_enable_servo_converge_with_moments", "", double, 
   INFO("converged after " << periods << " periods");
   REQUIRE(periods > 0);
   CHECK(rig.host.heartbeat_state == protocol::SupervisorState::converged);
-  // 10 steps below ‖e‖ = 1e-4: the pose is within the paper-like targets of issue 4.
+  // 10 steps below ‖e‖ = 1e-4: the pose is within the closed loop's targets (1 mm, 0.1°).
   CHECK(translation_error(rig.arm.camera_to_object(), kDesired) < 1e-3);
   CHECK(rotation_error_deg(rig.arm.camera_to_object(), kDesired) < 0.1);
   CHECK(rig.controller.counters().rx.crc_errors == 0);
@@ -97,7 +97,7 @@ TEMPLATE_TEST_CASE("controller_enable_servo_converge_with_moments", "", double, 
 // half a period of margin: W = 1 tolerates one silent step after a measurement that arrived just
 // before the step that drained it, but not after one that arrived half a period earlier — then
 // 1½ periods have passed at the first silent step. This bounds the reaction to the last
-// measurement by W + 1½ periods whatever the phase between tracker and controller (issue 5).
+// measurement by W + 1½ periods whatever the phase between tracker and controller.
 TEST_CASE("controller_watchdog_counts_the_age_of_a_measurement_from_its_arrival") {
   const std::uint64_t period_us = static_cast<std::uint64_t>(kDt * 1e6);
   for (const bool early : {false, true}) {

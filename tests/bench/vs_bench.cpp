@@ -252,7 +252,7 @@ class StillArm final : public vservo::hal::Arm {
   bool enabled_ = false;
 };
 
-// One full controller step (issue 3's figure): drain and decode the 15 frames of a moment sample
+// One full controller step (docs/benchmarks.md, "The controller step"): drain and decode the 15 frames of a moment sample
 // from the loopback bus, features and the current-pose L (L̂ = mean of L* and L), pseudo-inverse,
 // control law, saturation, arm command, encode and send the telemetry (5 frames).
 template <typename S>

@@ -59,7 +59,7 @@ if(VSERVO_HIL_ENABLED)
   set_tests_properties(hil_socketcan_bus_test PROPERTIES FAIL_REGULAR_EXPRESSION "SKIPPED:|No tests ran")
 endif()
 
-# The controller and the tracker as two processes over vcan0 (issue 5; hil_test.py runs the
+# The controller and the tracker as two processes over vcan0 (hil_test.py runs the
 # runner itself, then checks the outputs on the host). Label hil_processes as well: the debug
 # stage leaves them out (ASan under TCG would take tens of minutes for the same coverage the
 # release stage gives; their code runs under ASan natively in the SIL and CLI tests).

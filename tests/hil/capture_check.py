@@ -15,7 +15,7 @@ from dbc_check import crc8_sae_j1850, parse_dbc, physical  # noqa: E402
 
 LINE = re.compile(r"\((\d+\.\d+)\) (\w+) ([0-9A-Fa-f]{3})#([0-9A-Fa-f]*)$")
 # Bits of a classic standard frame of n data bytes on the wire, worst-case bit stuffing
-# (docs/protocol.md, DESIGN.md: 111 nominal and 135 worst case for 8 bytes).
+# (docs/protocol.md: 111 nominal and 135 worst case for 8 bytes).
 def frame_bits_worst(n):
     nominal = 47 + 8 * n
     stuffable = 34 + 8 * n

@@ -1,4 +1,4 @@
-// The closed loop of issue 4 (SIL, one process, lockstep): each shipped scenario runs through the
+// The closed loop (SIL, one process, lockstep): each shipped scenario runs through the
 // real controller application, the CAN protocol on the loopback bus and the simulated arm, and
 // must converge within its iteration budget, to its final pose accuracy, with ‖s − s*‖ decreasing
 // monotonically (up to the measurement noise) after the first iterations.

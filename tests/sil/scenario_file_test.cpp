@@ -70,7 +70,7 @@ TEST_CASE("every_shipped_scenario_parses") {
 TEST_CASE("paper_2_2_1_scenario_has_a_very_large_displacement") {
   const sil::Scenario s = load_scenario(kScenarios + "/paper_2_2_1_complex_object.yaml");
   const Pose<double> d = displacement(s);
-  // Issue 4: at least 15 cm and 45°, of which at least 25° out of the image plane.
+  // Paper §2.2.1's "very large" displacement: at least 15 cm and 45°, of which at least 25° out of the image plane.
   CHECK(d.translation().norm() >= 0.15);
   CHECK(angle_deg(d.linear()) >= 45.0);
   CHECK(optical_axis_tilt_deg(d) >= 25.0);

@@ -88,7 +88,7 @@ TEST_CASE("catalogue_ranges_are_representable_in_their_fields") {
 #include "vservo/protocol/bus_load.hpp"
 
 TEST_CASE("worst_case_bus_load_stays_under_30_percent_at_100_hz") {
-  // DESIGN.md: an 8-byte standard frame is 111 bits nominal, 135 with worst-case stuffing.
+  // docs/protocol.md: an 8-byte standard frame is 111 bits nominal, 135 with worst-case stuffing.
   CHECK(worst_case_frame_bits(8) == 135);
   CHECK(worst_case_frame_bits(0) == 55);
   // Moment servo at 100 Hz: 15 + 2 + 3 frames a step, plus the periodic telemetry.

@@ -84,7 +84,7 @@ TEST_CASE("moment_sample_round_trip_keeps_the_features_far_below_measurement_noi
 
 TEST_CASE("moment_sample_quantisation_shifts_the_converged_pose_by_far_less_than_the_target") {
   // The servo drives the received features to s*, so a wire error Δs becomes a pose bias of about
-  // L*⁺ Δs at convergence. The closed-loop target (issue 4) is 1 mm and 0.1°; the wire must stay
+  // L*⁺ Δs at convergence. The closed-loop target is 1 mm and 0.1°; the wire must stay
   // ten times below — 100 µm and 0.01° — at every pose of the test set, tilts up to 0.5 rad
   // included (measured: 36 µm and 0.004° worst, from the fifth-order invariant c10; the image
   // measurement of the invariants themselves is some 100 times noisier than the wire).

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "vservo/hal/stop_signal.hpp"
+#include "vservo/hal/tool_main.hpp"
 #include "vservo/runner/servo_settings_sender.hpp"
 
 namespace vservo::process {
@@ -33,6 +34,27 @@ void sleep_until_monotonic(double t_s) {
 }
 
 }  // namespace
+
+bool read_socketcan_option(hal::ArgumentReader& args, const std::string& arg, SocketCanOptions& o) {
+  if (arg == "--can") {
+    o.interface = args.value(arg);
+  } else if (arg == "--mode") {
+    const std::string mode = args.value(arg);
+    if (mode != "lockstep" && mode != "free") {
+      throw hal::UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
+    }
+    o.lockstep = mode == "lockstep";
+  } else if (arg == "--rate") {
+    o.rate_hz = args.number(arg, 0.0, 1000.0);
+  } else if (arg == "--watchdog-periods") {
+    o.watchdog_periods = static_cast<int>(args.integer(arg, 1, 255));
+  } else if (arg == "--timeout") {
+    o.timeout_s = args.number(arg, 0.0, 3600.0);
+  } else {
+    return false;
+  }
+  return true;
+}
 
 SocketCanConnection::SocketCanConnection(const SocketCanOptions& options) : options_(options) {
   if (!bus_.open(options_.interface)) {

@@ -77,7 +77,6 @@ struct Options {
   std::string source_path;
   std::string camera_model;
   std::string desired_image;
-  double rate_hz = 0.0;
   int max_iterations = 0;
   std::string out;
   bool plots = true;
@@ -94,12 +93,8 @@ void set_source(Options& o, source::VideoKind kind, const std::string& path) {
 void read_option(Options& o, ArgumentReader& args, const std::string& arg) {
   if (arg == "--settings") {
     o.settings = args.value(arg);
-  } else if (arg == "--can") {
-    o.bus.interface = args.value(arg);
-  } else if (arg == "--mode") {
-    const std::string mode = args.value(arg);
-    if (mode != "lockstep" && mode != "free") throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
-    o.bus.lockstep = mode == "lockstep";
+  } else if (process::read_socketcan_option(args, arg, o.bus)) {
+    return;
   } else if (arg == "--images") {
     set_source(o, source::VideoKind::images, args.value(arg));
   } else if (arg == "--video") {
@@ -110,12 +105,6 @@ void read_option(Options& o, ArgumentReader& args, const std::string& arg) {
     o.camera_model = args.value(arg);
   } else if (arg == "--desired-image") {
     o.desired_image = args.value(arg);
-  } else if (arg == "--rate") {
-    o.rate_hz = args.number(arg, 0.0, 1000.0);
-  } else if (arg == "--watchdog-periods") {
-    o.bus.watchdog_periods = static_cast<int>(args.integer(arg, 1, 255));
-  } else if (arg == "--timeout") {
-    o.bus.timeout_s = args.number(arg, 0.0, 3600.0);
   } else if (arg == "--max-iterations") {
     o.max_iterations = static_cast<int>(args.integer(arg, 1, 10000000));
   } else if (arg == "--out") {
@@ -204,7 +193,7 @@ int run(const Options& o) {
   if (o.max_iterations > 0) s.run.max_iterations = o.max_iterations;
   Measuring m = s.measurement == process::TrackerMeasurement::dense ? dense_measuring(o, s) : pose_measuring(s);
   const double period_s = s.controller.period_ms * 1e-3;
-  const double frame_period_s = o.rate_hz > 0.0 ? 1.0 / o.rate_hz : period_s;
+  const double frame_period_s = o.bus.rate_hz > 0.0 ? 1.0 / o.bus.rate_hz : period_s;
   process::FrameDisplay display(o.display, o.video, 1.0 / frame_period_s, s.camera, m.desired);
   source::VideoSource images(o.source, o.source_path);
   // Every file is checked before the bus is opened: a user learns of a bad file before a missing bus.

@@ -1,4 +1,4 @@
-// vs-make-sequence: writes a synthetic model-tracking sequence (issue 7) — the frames of a textured
+// vs-make-sequence: writes a synthetic model-tracking sequence — the frames of a textured
 // object moving over clutter, with occlusion, lighting change and noise — with its ground truth,
 // .cao model, camera file and initial pose.
 #include <cmath>

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "vservo/hal/argument_reader.hpp"
 #include "vservo/hal/socketcan_bus.hpp"
 #include "vservo/runner/controller_connection.hpp"
 
@@ -23,7 +24,13 @@ struct SocketCanOptions {
   int watchdog_periods = 3;      // told to the controller (SetTarget)
   bool quiet = false;            // no log lines on stderr
   const char* log_name = "vs-tracker";  // the prefix of the log lines
+  double rate_hz = 0.0;          // free-running image rate asked for; 0: one image per control period
 };
+
+// Reads one of the bus options every host tool shares — --can IFACE, --mode lockstep|free,
+// --rate HZ, --watchdog-periods N, --timeout S — into `options`; false when `arg` is none of them.
+// Throws hal::UsageError for a bad value.
+bool read_socketcan_option(hal::ArgumentReader& args, const std::string& arg, SocketCanOptions& options);
 
 class SocketCanConnection final : public runner::ControllerConnection {
  public:

@@ -1,5 +1,5 @@
 // The controller application in the same process as the host, on a loopback CAN bus, in lockstep
-// simulated time (DESIGN.md's SITL shape, one process): each image's frames go over the bus, the
+// simulated time (the SITL shape of docs/architecture.md, in one process): each image's frames go over the bus, the
 // controller steps once, commanding the simulated arm through the HAL, and the arm moves for one
 // period. The host side reaches it only through the protocol (link()), so nothing shortcuts the
 // wire; what a separate process could not tell (the feature errors) is read from the object.

@@ -1,4 +1,4 @@
-// The three objects of the tracker's synthetic sequences (issue 7): a box, a non-convex L-shaped
+// The three objects of the tracker's synthetic sequences: a box, a non-convex L-shaped
 // block whose own parts hide some of its edges, and a box carrying a cylinder.
 #pragma once
 

@@ -1,4 +1,4 @@
-// A synthetic tracking sequence (issue 7): the textured object moving along its trajectory over
+// A synthetic tracking sequence: the textured object moving along its trajectory over
 // the cluttered background, with an occlusion phase (a board slides in until it covers 30 % of the
 // object's projected area, holds, and leaves), a lighting change phase, and Gaussian image noise.
 // Frames are rendered on demand and depend only on the options (the same seed gives the same bytes).
