@@ -14,6 +14,7 @@ add_library(vservo_sil STATIC
   src/closed_loop.cpp
   src/in_process_controller.cpp
   src/scenario_arm.cpp
+  src/scenario_pictures.cpp
   src/simulated_camera.cpp
   src/telemetry_camera_pose.cpp)
 add_library(vservo::sil ALIAS vservo_sil)

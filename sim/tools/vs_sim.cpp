@@ -18,6 +18,7 @@
 #include "vservo/runner/run_outputs.hpp"
 #include "vservo/sil/closed_loop.hpp"
 #include "vservo/sil/scenario_file.hpp"
+#include "vservo/sil/scenario_pictures.hpp"
 #include "vservo/sil/telemetry_camera_pose.hpp"
 
 using vservo::hal::DataError;
@@ -185,20 +186,9 @@ int run_over_can(const Options& o, const sil::Scenario& scenario) {
   loop.run([&](const runner::IterationRecord& r) { progress(r); });
   progress.finish();
   const runner::RunSummary summary = loop.summary(scenario.name);
-  runner::RunPictures pictures;
-  pictures.title = scenario.name;
-  pictures.names = runner::FeatureNames{"xn", "yn", "an", "i1", "i2", "alpha"};
-  pictures.desired_image = camera.render(scenario.desired_pose, -1);
-  if (!loop.records().empty()) {
-    pictures.initial_image = camera.render(loop.records().front().cMo, 0);
-    pictures.final_image = camera.render(loop.records().back().cMo, loop.records().back().iteration);
-  }
-  for (const auto& polygon : camera.scene().object.polygons) {
-    std::vector<Eigen::Vector3d> outline;
-    for (const Eigen::Vector2d& v : polygon) outline.emplace_back(v.x(), v.y(), 0.0);
-    pictures.object_outlines.push_back(outline);
-  }
-  pictures.desired_cMo = scenario.desired_pose;
+  const Pose<double> final_cMo = loop.records().empty() ? scenario.initial_pose : loop.records().back().cMo;
+  const runner::RunPictures pictures = sil::scenario_pictures(
+      scenario, camera, loop.records(), runner::FeatureNames{"xn", "yn", "an", "i1", "i2", "alpha"}, final_cMo);
   runner::write_run_outputs(o.out, loop.records(), summary, pictures, o.plots);
   report(o, summary);
   return summary.converged ? 0 : 3;

@@ -64,8 +64,6 @@ SocketCanConnection::SocketCanConnection(const SocketCanOptions& options) : opti
   hal::install_stop_handlers();
 }
 
-SocketCanConnection::~SocketCanConnection() = default;
-
 // Waits up to timeout_s for telemetry; returns true once more than `joint_positions_after`
 // JointPosition samples have arrived (then also takes whatever else the step published).
 bool SocketCanConnection::wait_for_telemetry(int joint_positions_after, double timeout_s) {

@@ -5,8 +5,9 @@
 
 namespace vservo::runner {
 
-SettingsStatus send_servo_settings(ControllerLink& link, const ServoSettings& c, double desired_depth,
+SettingsStatus send_servo_settings(ControllerLink& link, const ServoSettings& settings, double desired_depth,
                                    const measurement::Observation& desired, int watchdog_periods) {
+  const ServoSettings& c = settings;
   const bool pose = desired.kind == measurement::ObservationKind::pose;
   MomentServoSelection selection;
   selection.mode = pose ? protocol::ServoMode::pose : protocol::ServoMode::moments;

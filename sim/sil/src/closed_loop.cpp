@@ -7,6 +7,7 @@
 #include "vservo/measurement/point_moment_measurement.hpp"
 #include "vservo/runner/run_log.hpp"
 #include "vservo/sil/scenario_arm.hpp"
+#include "vservo/sil/scenario_pictures.hpp"
 
 namespace vservo::sil {
 
@@ -78,21 +79,10 @@ runner::RunSummary ClosedLoop::summary() const {
 }
 
 runner::RunPictures ClosedLoop::pictures() const {
-  runner::RunPictures p;
-  p.title = scenario_.name;
-  p.names = runner::feature_names(feature_config());
-  p.desired_image = desired_.image.empty() ? camera_.render(scenario_.desired_pose, -1) : desired_.image;
-  if (!records().empty()) {
-    p.initial_image = camera_.render(records().front().cMo, 0);
-    p.final_image = camera_.render(camera_to_object(), records().back().iteration);
-  }
-  for (const auto& polygon : camera_.scene().object.polygons) {
-    std::vector<Eigen::Vector3d> outline;
-    outline.reserve(polygon.size());
-    for (const Eigen::Vector2d& v : polygon) outline.emplace_back(v.x(), v.y(), 0.0);
-    p.object_outlines.push_back(outline);
-  }
-  p.desired_cMo = scenario_.desired_pose;
+  runner::RunPictures p = scenario_pictures(scenario_, camera_, records(), runner::feature_names(feature_config()),
+                                            camera_to_object());
+  // The taught reference's own first image (the pictures' one has other noise).
+  if (!desired_.image.empty()) p.desired_image = desired_.image;
   return p;
 }
 

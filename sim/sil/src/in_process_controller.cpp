@@ -27,8 +27,6 @@ InProcessController::InProcessController(hal::SimulatedArm& arm, const app::Cont
       controller_(std::make_unique<app::Controller<double>>(controller_node_, arm, clock_, config)),
       link_(host_node_) {}
 
-InProcessController::~InProcessController() = default;
-
 void InProcessController::exchange() {
   controller_->step();
   link_.poll();

@@ -112,12 +112,10 @@ ArmSpec read_arm(FieldReader r) {
   return a;
 }
 
-RunSpec read_run(FieldReader r) {
-  RunSpec run;
-  static_cast<runner::RunSettings&>(run) = runner::read_run_settings(r);
-  run.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
+void read_run(FieldReader r, Scenario& s) {
+  s.run = runner::read_run_settings(r);
+  s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
   r.finish();
-  return run;
 }
 
 PointsSpec read_points_spec(FieldReader r) {
@@ -155,7 +153,7 @@ Scenario load_scenario(const std::string& path) {
   read_scene(top.child("scene"), s);
   s.controller = runner::read_servo_settings(top.child("controller"));
   s.arm = read_arm(top.child("arm"));
-  s.run = read_run(top.child("run"));
+  read_run(top.child("run"), s);
   top.finish();
   if (s.object.shape == ShapeKind::bitmap && s.measurement == MeasurementKind::points && s.points.points.empty()) {
     throw ScenarioError(path + ": points.points: is required when a bitmap object is measured as points");

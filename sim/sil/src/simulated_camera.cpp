@@ -78,11 +78,11 @@ SimulatedCamera::SimulatedCamera(const Scenario& scenario, CameraPoseProvider po
       pose_(std::move(pose)),
       points_(scenario.points.points),
       renderer_(sim_camera(scenario.camera)),
-      rng_(scenario.run.seed) {
+      rng_(scenario.seed) {
   scene_.object = make_object(scenario.object, scenario.source);
   scene_.background = scenario.background;
   scene_.noise_sigma = scenario.noise_sigma;
-  scene_.noise_seed = scenario.run.seed;
+  scene_.noise_seed = scenario.seed;
   if (points_.empty() && !scene_.object.polygons.empty()) points_ = scene_.object.polygons.front();
 }
 

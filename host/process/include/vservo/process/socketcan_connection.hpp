@@ -36,7 +36,6 @@ class SocketCanConnection final : public runner::ControllerConnection {
  public:
   // Opens the interface; throws std::runtime_error saying why it cannot.
   explicit SocketCanConnection(const SocketCanOptions& options);
-  ~SocketCanConnection() override;
 
   ControllerLink& link() override { return *link_; }
   void start(const runner::ServoSettings& settings, double desired_depth,

@@ -18,7 +18,6 @@ namespace vservo::sil {
 class InProcessController final : public runner::ControllerConnection {
  public:
   InProcessController(hal::SimulatedArm& arm, const app::ControllerConfig<double>& config);
-  ~InProcessController() override;
 
   ControllerLink& link() override { return link_; }
   void start(const runner::ServoSettings& settings, double desired_depth,

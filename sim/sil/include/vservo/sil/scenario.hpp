@@ -69,10 +69,6 @@ struct ArmSpec {
   Eigen::Matrix<double, 6, 1> home_deg = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
-struct RunSpec : runner::RunSettings {
-  std::uint64_t seed = 1;  // of the image noise and the point tracker's noise
-};
-
 struct Scenario {
   std::string name;
   std::string description;
@@ -98,7 +94,8 @@ struct Scenario {
 
   ControllerSpec controller;
   ArmSpec arm;
-  RunSpec run;
+  runner::RunSettings run;
+  std::uint64_t seed = 1;  // of the image noise and the point tracker's noise (the file's run.seed)
 
   // Ẑ* as the controller is told it.
   double told_desired_depth() const;
