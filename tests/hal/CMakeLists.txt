@@ -10,6 +10,8 @@ catch_discover_tests(socketcan_bus_test TEST_PREFIX "socketcan_bus_test:"
 # SLCAN (the Cortex-M image's bus): codec and device behaviour, on the host.
 vservo_add_test(slcan_codec_test slcan_codec_test.cpp LABEL unit LIBS vservo::hal)
 vservo_add_test(slcan_bus_test slcan_bus_test.cpp LABEL unit LIBS vservo::hal)
+# The acceptance filters, the same cases over every backend that runs without a CAN interface.
+vservo_add_test(can_filter_test can_filter_test.cpp LABEL unit LIBS vservo::hal_linux vservo::linux_port)
 
 # The simulated arm backend (hal/simulated_arm): kinematics against finite differences and closed
 # forms, the camera-twist resolver, the arm behind the HAL, and its parameter file.

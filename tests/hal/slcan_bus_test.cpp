@@ -4,36 +4,16 @@
 // cannot carry and counts it.
 #include <catch2/catch.hpp>
 
-#include <deque>
 #include <string>
 
+#include "scripted_serial_port.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 #include "vservo/hal/slcan_bus.hpp"
 
 using namespace vservo::hal;
+using vservo::test::ScriptedPort;
 
 namespace {
-struct ScriptedPort final : SerialPort {
-  std::deque<std::uint8_t> rx;
-  std::string tx;
-  bool fail_writes = false;
-  void type(const std::string& text) { rx.insert(rx.end(), text.begin(), text.end()); }
-  std::string take() { return std::exchange(tx, std::string()); }
-
- private:
-  bool do_read(std::uint8_t& byte) override {
-    if (rx.empty()) return false;
-    byte = rx.front();
-    rx.pop_front();
-    return true;
-  }
-  bool do_write(const std::uint8_t* bytes, std::size_t count) override {
-    if (fail_writes) return false;
-    tx.append(reinterpret_cast<const char*>(bytes), count);
-    return true;
-  }
-};
-
 struct Rig {
   SimulatedClock clock{5000};
   ScriptedPort port;

@@ -21,19 +21,9 @@ SendStatus ReplayBus::do_send(const CanFrame& frame) {
 }
 
 bool ReplayBus::do_receive(ReceivedFrame& out) {
-  while (!finished() && next_due_us() <= clock_->now_us()) {
-    const ReceivedFrame& recorded = frames_[next_];
-    out = ReceivedFrame{recorded.frame, next_due_us()};
-    ++next_;
-    bool accepted = filters_.empty();
-    for (const CanFilter& f : filters_) accepted = accepted || f.accepts(out.frame.id);
-    if (accepted) return true;
-  }
-  return false;
-}
-
-bool ReplayBus::do_set_filters(const CanFilter* filters, std::size_t count) {
-  filters_.assign(filters, filters + count);
+  if (finished() || next_due_us() > clock_->now_us()) return false;
+  out = ReceivedFrame{frames_[next_].frame, next_due_us()};
+  ++next_;
   return true;
 }
 

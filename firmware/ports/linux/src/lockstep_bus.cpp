@@ -39,23 +39,8 @@ StepTrigger LockstepBus::take_from_socket() {
   return StepTrigger::none;
 }
 
-bool LockstepBus::do_set_filters(const hal::CanFilter* filters, std::size_t count) {
-  if (!socket_->set_filters(filters, count)) return false;
-  for (std::size_t k = 0; k < count; ++k) filters_[k] = filters[k];
-  filter_count_ = count;
-  return true;
-}
-
-bool LockstepBus::accepted(std::uint16_t id) const {
-  if (filter_count_ == 0) return true;
-  for (std::size_t k = 0; k < filter_count_; ++k) {
-    if (filters_[k].accepts(id)) return true;
-  }
-  return false;
-}
-
 StepTrigger LockstepBus::push_frame(const hal::ReceivedFrame& frame) {
-  if (!accepted(frame.frame.id)) return StepTrigger::none;
+  if (!accepts(frame.frame.id)) return StepTrigger::none;
   if (size_ == kCapacity) {
     ++mutable_counters().dropped;
     return StepTrigger::none;

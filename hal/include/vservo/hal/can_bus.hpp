@@ -1,8 +1,10 @@
-// The CAN controller as the firmware sees it (DESIGN.md, "hal/"): non-blocking send, receive with
-// a timestamp, acceptance filters, error state. Public methods are non-virtual and do the checks
-// and counting once; backends implement the private do_… hooks (Pigweed's facade pattern).
+// The CAN controller as the firmware sees it (hal/README.md): non-blocking send, receive with a
+// timestamp, acceptance filters, error state. Public methods are non-virtual and do the checks,
+// the filtering and the counting once; backends implement the private do_… hooks (Pigweed's
+// facade pattern).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -77,17 +79,39 @@ class CanBus {
   }
 
   // The oldest pending frame that passed the filters; false when there is none (never blocks).
+  // A frame the filters refuse is never returned, even one a backend had taken before the filters
+  // changed or one a kernel delivered from before its filter was set: it is skipped.
   bool receive(ReceivedFrame& out) {
-    if (!do_receive(out)) return false;
-    ++counters_.received;
-    return true;
+    ReceivedFrame pending;
+    while (do_receive(pending)) {
+      if (!accepts(pending.frame.id)) continue;
+      out = pending;
+      ++counters_.received;
+      return true;
+    }
+    return false;
   }
 
   // Replaces the acceptance filters; no filter accepts everything. False (filters unchanged) for
   // more than kMaxCanFilters or when the backend refuses.
   bool set_filters(const CanFilter* filters, std::size_t count) {
     if (count > kMaxCanFilters || (count > 0 && filters == nullptr)) return false;
-    return do_set_filters(filters, count);
+    // The backend first, so that its refusal leaves the filters in force unchanged.
+    if (!do_set_filters(filters, count)) return false;
+    for (std::size_t k = 0; k < count; ++k) filters_[k] = filters[k];
+    filter_count_ = count;
+    return true;
+  }
+
+  // Whether the filters in force accept a frame with this identifier. Backends that queue frames
+  // call it before queuing, so that an unwanted frame takes no queue space (as with a hardware
+  // filter); receive() applies it to every frame it returns.
+  bool accepts(std::uint16_t id) const {
+    if (filter_count_ == 0) return true;
+    for (std::size_t k = 0; k < filter_count_; ++k) {
+      if (filters_[k].accepts(id)) return true;
+    }
+    return false;
   }
 
   BusState state() const { return do_state(); }
@@ -100,10 +124,14 @@ class CanBus {
  private:
   virtual SendStatus do_send(const CanFrame& frame) = 0;
   virtual bool do_receive(ReceivedFrame& out) = 0;
-  virtual bool do_set_filters(const CanFilter* filters, std::size_t count) = 0;
+  // Programs the filters into the hardware or the kernel (SocketCAN's CAN_RAW_FILTER) where there
+  // is one; false when it refuses them. The base class keeps and applies them in any case.
+  virtual bool do_set_filters(const CanFilter* /*filters*/, std::size_t /*count*/) { return true; }
   virtual BusState do_state() const = 0;
 
   BusCounters counters_;
+  std::array<CanFilter, kMaxCanFilters> filters_{};
+  std::size_t filter_count_ = 0;
 };
 
 }  // namespace vservo::hal

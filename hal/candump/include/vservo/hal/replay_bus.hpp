@@ -15,7 +15,7 @@ namespace vservo::hal {
 class ReplayBus final : public CanBus {
  public:
   // Replays `frames` (in timestamp order) with the first one due at clock time `start_us`; the
-  // acceptance filters apply as on a real bus.
+  // acceptance filters apply as on a real bus (CanBus::receive skips what they refuse).
   ReplayBus(std::vector<ReceivedFrame> frames, const Clock& clock, std::uint64_t start_us);
 
   bool finished() const { return next_ >= frames_.size(); }
@@ -26,7 +26,6 @@ class ReplayBus final : public CanBus {
  private:
   SendStatus do_send(const CanFrame& frame) override;
   bool do_receive(ReceivedFrame& out) override;
-  bool do_set_filters(const CanFilter* filters, std::size_t count) override;
   BusState do_state() const override { return BusState::error_active; }
 
   std::vector<ReceivedFrame> frames_;
@@ -34,7 +33,6 @@ class ReplayBus final : public CanBus {
   std::uint64_t start_us_;
   std::uint64_t first_timestamp_us_ = 0;
   std::size_t next_ = 0;
-  std::vector<CanFilter> filters_;
   std::vector<CanFrame> sent_;
 };
 

@@ -80,14 +80,9 @@ class LoopbackNode final : public CanBus {
     return true;
   }
 
-  bool do_set_filters(const CanFilter* filters, std::size_t count) override {
-    for (std::size_t k = 0; k < count; ++k) filters_[k] = filters[k];
-    filter_count_ = count;
-    return true;
-  }
-
   BusState do_state() const override { return state_; }
 
+  // As a controller's hardware filter: a refused frame takes no place in the queue.
   void deliver(const CanFrame& frame, std::uint64_t timestamp_us) {
     if (!accepts(frame.id)) return;
     if (count_ == kQueueDepth) {
@@ -98,22 +93,12 @@ class LoopbackNode final : public CanBus {
     ++count_;
   }
 
-  bool accepts(std::uint16_t id) const {
-    if (filter_count_ == 0) return true;
-    for (std::size_t k = 0; k < filter_count_; ++k) {
-      if (filters_[k].accepts(id)) return true;
-    }
-    return false;
-  }
-
   LoopbackBus* bus_;
   bool attached_ = false;
   BusState state_ = BusState::error_active;
   std::array<ReceivedFrame, kQueueDepth> queue_{};
   std::size_t head_ = 0;
   std::size_t count_ = 0;
-  std::array<CanFilter, kMaxCanFilters> filters_{};
-  std::size_t filter_count_ = 0;
 };
 
 inline bool LoopbackBus::attach(LoopbackNode* node) {

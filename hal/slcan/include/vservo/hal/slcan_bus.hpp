@@ -52,12 +52,6 @@ class SlcanBus final : public CanBus {
     return false;
   }
 
-  bool do_set_filters(const CanFilter* filters, std::size_t count) override {
-    for (std::size_t k = 0; k < count; ++k) filters_[k] = filters[k];
-    filter_count_ = count;
-    return true;
-  }
-
   BusState do_state() const override { return BusState::error_active; }
 
   // True when the line was a frame for this node (then in `out`).
@@ -84,14 +78,6 @@ class SlcanBus final : public CanBus {
       case LineKind::invalid: return refuse();
     }
     return refuse();
-  }
-
-  bool accepts(std::uint16_t id) const {
-    if (filter_count_ == 0) return true;
-    for (std::size_t k = 0; k < filter_count_; ++k) {
-      if (filters_[k].accepts(id)) return true;
-    }
-    return false;
   }
 
   // A command allowed only in one channel state (O when closed, C when open, S when closed).
@@ -125,8 +111,6 @@ class SlcanBus final : public CanBus {
   SerialPort* port_;
   const Clock* clock_;
   slcan::LineAssembler assembler_;
-  CanFilter filters_[kMaxCanFilters]{};
-  std::size_t filter_count_ = 0;
   bool open_ = false;
   std::uint8_t bitrate_code_ = 6;  // 500 kbit/s, the protocol's nominal rate
   SlcanCounters slcan_;

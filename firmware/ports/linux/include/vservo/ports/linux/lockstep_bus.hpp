@@ -37,16 +37,17 @@ class LockstepBus final : public hal::CanBus {
  private:
   hal::SendStatus do_send(const protocol::CanFrame& frame) override { return socket_->send(frame); }
   bool do_receive(hal::ReceivedFrame& out) override;
-  // The filters are kept here too: a replayed frame passes the same acceptance test as a live one.
-  bool do_set_filters(const hal::CanFilter* filters, std::size_t count) override;
-  bool accepted(std::uint16_t id) const;
+  // The socket gets the filters too (the kernel then drops what the controller does not want); the
+  // base class applies them to pushed frames as well, so a replayed frame passes the same
+  // acceptance test as a live one.
+  bool do_set_filters(const hal::CanFilter* filters, std::size_t count) override {
+    return socket_->set_filters(filters, count);
+  }
   hal::BusState do_state() const override { return socket_->state(); }
 
   StepTrigger take_from_socket();
   hal::CanBus* socket_;
   int poll_fd_;
-  std::array<hal::CanFilter, hal::kMaxCanFilters> filters_{};
-  std::size_t filter_count_ = 0;
   std::array<hal::ReceivedFrame, kCapacity> queue_{};
   std::size_t head_ = 0;
   std::size_t size_ = 0;
