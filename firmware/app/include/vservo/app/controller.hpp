@@ -14,7 +14,10 @@
 // exceptions; every failure is a fault code, a refusal counter or both.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "vservo/app/controller_config.hpp"
 #include "vservo/app/controller_counters.hpp"
@@ -43,16 +46,7 @@ class Controller {
         clock_(&clock),
         config_(config),
         config_valid_(config_.valid()),
-        command_rx_(protocol::message(protocol::kControllerCommand), 1),
-        select_rx_(protocol::message(protocol::kSelectMode), 1),
-        gain_rx_(protocol::message(protocol::kSetGain), 1),
-        limits_rx_(protocol::message(protocol::kSetLimits), 1),
-        target_rx_(protocol::message(protocol::kSetTarget), 1),
-        desired_moments_rx_(protocol::message(protocol::kDesiredMoments), 1),
-        desired_pose_rx_(protocol::message(protocol::kDesiredPose), 1),
-        moments_rx_(protocol::message(protocol::kMomentSample), config.max_counter_delta),
-        pose_rx_(protocol::message(protocol::kObjectPose), config.max_counter_delta),
-        tracking_rx_(protocol::message(protocol::kTrackingStatus), config.max_counter_delta) {
+        receivers_(make_receivers(config.max_counter_delta, std::make_index_sequence<kReceivedCount>{})) {
     if (!config_valid_) supervisor_.raise(protocol::FaultCode::not_configured);
     if (config_.install_filters) install_filters();
   }
@@ -99,59 +93,55 @@ class Controller {
     return stamped_us != 0 && stamped_us <= now ? stamped_us : now;
   }
 
-  // Returns true when the frame completed a measurement of the active mode.
-  bool route(const protocol::CanFrame& frame, std::uint64_t now) {
-    using protocol::id_of;
-    switch (frame.id) {
-      case id_of(protocol::kMomentSample): return complete(moments_rx_, frame) && on_moment_sample(now);
-      case id_of(protocol::kObjectPose): return complete(pose_rx_, frame) && on_pose_sample(now);
-      case id_of(protocol::kControllerCommand):
-        if (complete(command_rx_, frame)) on_command();
-        return false;
-      case id_of(protocol::kSelectMode):
-        if (complete(select_rx_, frame)) on_select_mode();
-        return false;
-      case id_of(protocol::kSetGain):
-        if (complete(gain_rx_, frame)) on_set_gain();
-        return false;
-      case id_of(protocol::kSetLimits):
-        if (complete(limits_rx_, frame)) on_set_limits();
-        return false;
-      case id_of(protocol::kSetTarget):
-        if (complete(target_rx_, frame)) on_set_target();
-        return false;
-      case id_of(protocol::kDesiredMoments):
-        if (complete(desired_moments_rx_, frame)) on_desired_moments();
-        return false;
-      case id_of(protocol::kDesiredPose):
-        if (complete(desired_pose_rx_, frame)) on_desired_pose();
-        return false;
-      case id_of(protocol::kTrackingStatus):
-        if (complete(tracking_rx_, frame)) on_tracking_status();
-        return false;
-      default: protocol::count(counters_.rx.unknown_id); return false;
-    }
+  // Returns true when the frame completed a measurement of the active mode. Out of line: the
+  // image's stack report gives the receive path by this name (tests/target/CMakeLists.txt).
+  [[gnu::noinline]] bool route(const protocol::CanFrame& frame, std::uint64_t now) {
+    return route_to(frame, now, std::make_index_sequence<kReceivedCount>{});
   }
 
-  bool complete(protocol::SampleAssembler<S>& receiver, const protocol::CanFrame& frame) {
-    return receiver.accept(frame, counters_.rx) == protocol::SampleEvent::complete;
+  // The table unrolled at compile time, one identifier test per received message, so that every
+  // handler is a direct call: no call through a pointer, and the image's stack has a static bound
+  // (docs/target.md).
+  template <std::size_t... K>
+  bool route_to(const protocol::CanFrame& frame, std::uint64_t now, std::index_sequence<K...> /*k*/) {
+    bool fresh = false;
+    const bool known = ((frame.id == protocol::id_of(kReceived[K].message) && feed<K>(frame, now, fresh)) || ...);
+    if (!known) protocol::count(counters_.rx.unknown_id);
+    return fresh;
+  }
+
+  // Feeds a frame of received message K to its assembler and a complete sample to its handler;
+  // true (the frame was K's) in every case.
+  template <std::size_t K>
+  bool feed(const protocol::CanFrame& frame, std::uint64_t now, bool& fresh) {
+    if (receivers_[K].accept(frame, counters_.rx) == protocol::SampleEvent::complete) {
+      constexpr Handler handle = kReceived[K].handle;
+      fresh = (this->*handle)(receivers_[K].values(), now);
+    }
+    return true;
   }
 
   void install_filters() {
-    using namespace protocol;
-    constexpr std::uint16_t ids[] = {id_of(kControllerCommand), id_of(kSelectMode),   id_of(kSetGain),
-                                     id_of(kSetLimits),         id_of(kSetTarget),    id_of(kDesiredMoments),
-                                     id_of(kDesiredPose),       id_of(kMomentSample), id_of(kObjectPose),
-                                     id_of(kTrackingStatus)};
-    hal::CanFilter filters[sizeof(ids) / sizeof(ids[0])]{};
-    for (std::size_t k = 0; k < sizeof(ids) / sizeof(ids[0]); ++k) filters[k] = {ids[k], protocol::kMaxStandardId};
-    bus_->set_filters(filters, sizeof(ids) / sizeof(ids[0]));
+    std::array<hal::CanFilter, kReceivedCount> filters{};
+    for (std::size_t k = 0; k < kReceivedCount; ++k) {
+      filters[k] = {protocol::id_of(kReceived[k].message), protocol::kMaxStandardId};
+    }
+    bus_->set_filters(filters.data(), filters.size());
+  }
+
+  // A cleared fault starts the measurement streams afresh: their next samples are accepted as the
+  // new counter references (docs/protocol.md, "Receiving").
+  void reset_measurement_streams() {
+    for (std::size_t k = 0; k < kReceivedCount; ++k) {
+      if (kReceived[k].stream == Stream::measurement) receivers_[k].reset();
+    }
   }
 
   void refuse() { protocol::count(counters_.commands_refused); }
 
-  void on_command() {
-    const auto code = static_cast<CommandCode>(command_rx_.values()[protocol::kCommandCode]);
+  // --- the handlers of complete samples: true when a measurement of the active mode came ------
+  bool on_command(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
+    const auto code = static_cast<CommandCode>(v[protocol::kCommandCode]);
     switch (code) {
       case CommandCode::enable: enable(); break;
       case CommandCode::disable: supervisor_.disable(); break;
@@ -161,11 +151,11 @@ class Controller {
         break;
       case CommandCode::clear_fault:
         if (!config_valid_ || !supervisor_.clear_fault()) refuse();
-        moments_rx_.reset();
-        pose_rx_.reset();
+        reset_measurement_streams();
         break;
       case CommandCode::none: refuse(); break;
     }
+    return false;
   }
 
   void enable() {
@@ -201,8 +191,7 @@ class Controller {
 
   bool settings_locked() const { return supervisor_.motion_allowed(); }
 
-  void on_select_mode() {
-    const protocol::SignalValues<S>& v = select_rx_.values();
+  bool on_select_mode(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
     const auto requested = static_cast<ServoMode>(v[protocol::kSelectServoMode]);
     const int first = static_cast<int>(v[protocol::kSelectFirstInvariant]);
     const int second = static_cast<int>(v[protocol::kSelectSecondInvariant]);
@@ -210,7 +199,7 @@ class Controller {
     if (settings_locked() || requested == ServoMode::none ||
         (!automatic && (first == 0 || second == 0 || first == second))) {
       refuse();
-      return;
+      return false;
     }
     mode_ = requested;
     config_.moments.symmetry =
@@ -221,72 +210,75 @@ class Controller {
       config_.moments.first = static_cast<Invariant>(first - 1);
       config_.moments.second = static_cast<Invariant>(second - 1);
     }
+    return false;
   }
 
-  void on_set_gain() {
-    const protocol::SignalValues<S>& v = gain_rx_.values();
+  bool on_set_gain(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
     const AdaptiveGain<S> gain{v[protocol::kGainZero], v[protocol::kGainInfinity], v[protocol::kGainSlope]};
     if (!gain.valid()) {
       refuse();
-      return;
+      return false;
     }
     config_.law.gain = gain;
+    return false;
   }
 
-  void on_set_limits() {
-    const protocol::SignalValues<S>& v = limits_rx_.values();
+  bool on_set_limits(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
     const VelocityLimits<S> limits{v[protocol::kMaxLinearSpeed], v[protocol::kMaxAngularSpeed]};
     const S condition = v[protocol::kMaxCondition];
     if (!limits.valid() || !(condition >= S(1))) {
       refuse();
-      return;
+      return false;
     }
     config_.law.limits = limits;
     config_.law.max_condition_number = condition;
+    return false;
   }
 
-  void on_set_target() {
-    const protocol::SignalValues<S>& v = target_rx_.values();
+  bool on_set_target(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
     const S depth = v[protocol::kTargetDepth];
     const S steps = v[protocol::kTargetSteps];
     const S watchdog = v[protocol::kTargetWatchdog];
     if (settings_locked() || !(depth > S(0)) || !(steps >= S(1)) || !(watchdog >= S(1))) {
       refuse();
-      return;
+      return false;
     }
     config_.desired_depth = depth;
     config_.convergence_threshold = v[protocol::kTargetThreshold];
     config_.convergence_steps = static_cast<std::uint8_t>(steps);
     config_.watchdog_periods = static_cast<std::uint8_t>(watchdog);
+    return false;
   }
 
-  void on_desired_moments() {
+  bool on_desired_moments(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
     if (settings_locked()) {
       refuse();
-      return;
+      return false;
     }
-    const protocol::DecodedMoments<S> decoded = protocol::moments_from_signal_values(desired_moments_rx_.values());
+    const protocol::DecodedMoments<S> decoded = protocol::moments_from_signal_values(v);
     has_desired_moments_ = decoded.valid;
     if (!decoded.valid) {
       refuse();
-      return;
+      return false;
     }
     desired_moments_ = decoded.moments;
+    return false;
   }
 
-  void on_desired_pose() {
+  bool on_desired_pose(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
     if (settings_locked()) {
       refuse();
-      return;
+      return false;
     }
-    desired_pose_ = protocol::pose_from_signal_values(desired_pose_rx_.values());
+    desired_pose_ = protocol::pose_from_signal_values(v);
     has_desired_pose_ = pose_is_valid(desired_pose_.translation, desired_pose_.theta_u);
     if (!has_desired_pose_) refuse();
+    return false;
   }
 
-  bool on_moment_sample(std::uint64_t now) {
+  bool on_moment_sample(const protocol::SignalValues<S>& v, std::uint64_t now) {
     if (mode_ != ServoMode::moments) return false;
-    const protocol::DecodedMoments<S> decoded = protocol::moments_from_signal_values(moments_rx_.values());
+    const protocol::DecodedMoments<S> decoded = protocol::moments_from_signal_values(v);
     if (!decoded.valid) {
       invalid_measurement_ = true;
       return false;
@@ -295,9 +287,9 @@ class Controller {
     return accept_measurement(now);
   }
 
-  bool on_pose_sample(std::uint64_t now) {
+  bool on_pose_sample(const protocol::SignalValues<S>& v, std::uint64_t now) {
     if (mode_ != ServoMode::pose) return false;
-    pose_ = protocol::pose_from_signal_values(pose_rx_.values());
+    pose_ = protocol::pose_from_signal_values(v);
     return accept_measurement(now);
   }
 
@@ -307,12 +299,61 @@ class Controller {
     return true;
   }
 
-  void on_tracking_status() {
-    const auto tracking =
-        static_cast<protocol::TrackingState>(static_cast<int>(tracking_rx_.values()[protocol::kTrackingState]));
+  bool on_tracking_status(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
+    const auto tracking = static_cast<protocol::TrackingState>(static_cast<int>(v[protocol::kTrackingState]));
     if (tracking == protocol::TrackingState::lost && supervisor_.motion_allowed()) {
       supervisor_.raise(protocol::FaultCode::tracking_lost);
     }
+    return false;
+  }
+
+  // --- the messages the controller receives, once: each has its SampleAssembler (receivers_[k]),
+  // its acceptance filter and the handler of its complete samples, all from this table -----------
+  enum class Stream : std::uint8_t {
+    setting,      // commands and set-points, on event: no lost sample tolerated
+    measurement,  // every image: up to max_counter_delta, restarted when a fault is cleared
+    status,       // the tracker's state: up to max_counter_delta
+  };
+  using Handler = bool (Controller::*)(const protocol::SignalValues<S>&, std::uint64_t);
+  struct Received {
+    protocol::MessageIndex message;
+    Stream stream;
+    Handler handle;
+  };
+  static constexpr Received kReceived[] = {
+      {protocol::kControllerCommand, Stream::setting, &Controller::on_command},
+      {protocol::kSelectMode, Stream::setting, &Controller::on_select_mode},
+      {protocol::kSetGain, Stream::setting, &Controller::on_set_gain},
+      {protocol::kSetLimits, Stream::setting, &Controller::on_set_limits},
+      {protocol::kSetTarget, Stream::setting, &Controller::on_set_target},
+      {protocol::kDesiredMoments, Stream::setting, &Controller::on_desired_moments},
+      {protocol::kDesiredPose, Stream::setting, &Controller::on_desired_pose},
+      {protocol::kMomentSample, Stream::measurement, &Controller::on_moment_sample},
+      {protocol::kObjectPose, Stream::measurement, &Controller::on_pose_sample},
+      {protocol::kTrackingStatus, Stream::status, &Controller::on_tracking_status},
+  };
+  static constexpr std::size_t kReceivedCount = sizeof(kReceived) / sizeof(kReceived[0]);
+  static_assert(kReceivedCount <= hal::kMaxCanFilters, "one acceptance filter per received message");
+
+  static constexpr bool received_by_controller() {
+    // NOLINTNEXTLINE(readability-use-anyofallof): std::all_of is constexpr only from C++20
+    for (const Received& r : kReceived) {
+      if (protocol::message(r.message).receiver != protocol::Node::controller) return false;
+    }
+    return true;
+  }
+  static_assert(received_by_controller(), "the table lists what the catalogue sends to the controller");
+
+  // The E2E counter step a receiver tolerates (AUTOSAR's MaxDeltaCounter).
+  static constexpr std::uint8_t counter_delta(Stream stream, std::uint8_t max_counter_delta) {
+    return stream == Stream::setting ? std::uint8_t{1} : max_counter_delta;
+  }
+
+  template <std::size_t... K>
+  static std::array<protocol::SampleAssembler<S>, kReceivedCount> make_receivers(std::uint8_t max_counter_delta,
+                                                                                 std::index_sequence<K...> /*k*/) {
+    return {{protocol::SampleAssembler<S>(protocol::message(kReceived[K].message),
+                                          counter_delta(kReceived[K].stream, max_counter_delta))...}};
   }
 
   // --- 2. supervise -------------------------------------------------------------------------
@@ -483,8 +524,7 @@ class Controller {
   Supervisor supervisor_;
   ControllerCounters counters_;
 
-  protocol::SampleAssembler<S> command_rx_, select_rx_, gain_rx_, limits_rx_, target_rx_, desired_moments_rx_,
-      desired_pose_rx_, moments_rx_, pose_rx_, tracking_rx_;
+  std::array<protocol::SampleAssembler<S>, kReceivedCount> receivers_;
 
   ServoMode mode_ = ServoMode::none;
   MomentServo<S> moment_servo_;
