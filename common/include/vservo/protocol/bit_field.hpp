@@ -12,11 +12,6 @@ namespace vservo::protocol {
 
 using Payload = std::array<std::uint8_t, kMaxClassicLength>;
 
-// Whether [start, start + length) lies inside an 8-byte payload and fits 64 bits.
-constexpr bool bit_field_fits(unsigned start, unsigned length) {
-  return length >= 1 && length <= 64 && start + length <= 8U * kMaxClassicLength;
-}
-
 // The payload as one little-endian 64-bit word: payload bit n is word bit n.
 constexpr std::uint64_t payload_word(const Payload& payload) {
   std::uint64_t word = 0;

@@ -63,16 +63,10 @@ class AliveCounterMonitor {
   // Forget the reference, e.g. after a watchdog expiry: the next sample is `initial` again.
   constexpr void reset() { has_last_ = false; }
 
-  constexpr std::uint8_t max_delta() const { return max_delta_; }
-
  private:
   std::uint8_t max_delta_;
   std::uint8_t last_ = 0;
   bool has_last_ = false;
 };
-
-constexpr bool accepted(CounterCheck check) {
-  return check == CounterCheck::initial || check == CounterCheck::ok || check == CounterCheck::ok_some_lost;
-}
 
 }  // namespace vservo::protocol

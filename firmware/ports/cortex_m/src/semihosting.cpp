@@ -7,7 +7,6 @@ namespace {
 enum Operation : std::uint32_t {
   kSysWritec = 0x03,
   kSysWrite0 = 0x04,
-  kSysClock = 0x10,
   kSysExitExtended = 0x20,
 };
 // ADP_Stopped_ApplicationExit: the "normal exit" reason; the subcode is the exit status.
@@ -31,7 +30,5 @@ void semihost_exit(int status) {
   call(kSysExitExtended, block);
   for (;;) __asm__ volatile("wfi");  // unreachable under QEMU; on a probe without a debugger, halt
 }
-
-std::int32_t semihost_clock_cs() { return call(kSysClock, nullptr); }
 
 }  // namespace vservo::port

@@ -14,7 +14,5 @@ void semihost_write(const char* text);
 void semihost_put(char c);
 // Ends the program; QEMU exits with `status` (SYS_EXIT_EXTENDED, ADP_Stopped_ApplicationExit).
 [[noreturn]] void semihost_exit(int status);
-// Elapsed time in centiseconds since the program started (SYS_CLOCK), for coarse host-side timing.
-std::int32_t semihost_clock_cs();
 
 }  // namespace vservo::port

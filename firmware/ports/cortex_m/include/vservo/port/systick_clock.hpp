@@ -20,7 +20,6 @@ class SysTickClock final : public hal::Clock {
   // Raw SysTick ticks since start (core clock cycles at the resolution of one tick), for
   // benchmarks: under QEMU -icount shift=0 one tick is 1e9 / core_hz instructions.
   std::uint64_t ticks() const;
-  std::uint32_t ticks_per_ms() const { return reload_ + 1; }
 
  private:
   std::uint64_t do_now_us() const override;
