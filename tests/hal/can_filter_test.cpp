@@ -72,8 +72,8 @@ struct SlcanRig {
   CanBus& bus() { return bus_; }
   void arrive(std::size_t n) {
     for (std::size_t k = 0; k < n; ++k) {
-      char line[hal::slcan::kMaxLineLength + 1];
-      const std::size_t length = hal::slcan::encode_frame(frame_with_id(script_.at(next_++)), line);
+      char line[hal::kSlcanMaxLineLength + 1];
+      const std::size_t length = hal::encode_slcan_frame(frame_with_id(script_.at(next_++)), line);
       port_.type(std::string(line, length));
     }
   }

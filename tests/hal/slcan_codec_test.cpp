@@ -1,5 +1,5 @@
 // The SLCAN codec (Lawicel ASCII): every standard identifier and every length round-trips through
-// encode_frame/parse_line; the byte values are exhaustive per position; hex is read in either case;
+// encode_slcan_frame/parse_slcan_line; the byte values are exhaustive per position; hex is read in either case;
 // every malformed line (bad hex, wrong length digit, missing or extra digits, out-of-range
 // identifiers) is `invalid`, and extended/remote frames are recognised as such, not misread.
 #include <catch2/catch.hpp>
@@ -10,15 +10,14 @@
 #include "vservo/hal/slcan_codec.hpp"
 
 using namespace vservo::hal;
-using namespace vservo::hal::slcan;
 
 namespace {
 std::string encode(const CanFrame& frame) {
-  char out[kMaxLineLength + 1];
-  const std::size_t n = encode_frame(frame, out);
+  char out[kSlcanMaxLineLength + 1];
+  const std::size_t n = encode_slcan_frame(frame, out);
   return std::string(out, n);
 }
-Line parse(const std::string& text) { return parse_line(text.data(), text.size()); }
+SlcanLine parse(const std::string& text) { return parse_slcan_line(text.data(), text.size()); }
 }  // namespace
 
 TEST_CASE("slcan_every_identifier_and_length_round_trips") {
@@ -31,8 +30,8 @@ TEST_CASE("slcan_every_identifier_and_length_round_trips") {
       const std::string line = encode(f);
       REQUIRE(line.size() == 5u + 2u * length + 1u);  // t, 3 id digits, length digit, data, CR
       REQUIRE(line.back() == '\r');
-      const Line parsed = parse(line.substr(0, line.size() - 1));
-      REQUIRE(parsed.kind == LineKind::data_frame);
+      const SlcanLine parsed = parse(line.substr(0, line.size() - 1));
+      REQUIRE(parsed.kind == SlcanLineKind::data_frame);
       REQUIRE(parsed.frame == f);
     }
   }
@@ -46,8 +45,8 @@ TEST_CASE("slcan_every_byte_value_round_trips_in_every_position") {
       f.length = 8;
       f.data[static_cast<std::size_t>(position)] = static_cast<std::uint8_t>(value);
       const std::string line = encode(f);
-      const Line parsed = parse(line.substr(0, line.size() - 1));
-      REQUIRE(parsed.kind == LineKind::data_frame);
+      const SlcanLine parsed = parse(line.substr(0, line.size() - 1));
+      REQUIRE(parsed.kind == SlcanLineKind::data_frame);
       REQUIRE(parsed.frame == f);
     }
   }
@@ -59,25 +58,25 @@ TEST_CASE("slcan_writes_the_lawicel_format_and_reads_either_case") {
   f.length = 3;
   f.data = {0xDE, 0xAD, 0x0F};
   CHECK(encode(f) == "t7AB3DEAD0F\r");
-  const Line lower = parse("t7ab3dead0f");
-  REQUIRE(lower.kind == LineKind::data_frame);
+  const SlcanLine lower = parse("t7ab3dead0f");
+  REQUIRE(lower.kind == SlcanLineKind::data_frame);
   CHECK(lower.frame == f);
   CHECK(encode(CanFrame{}) == "t0000\r");
 }
 
 TEST_CASE("slcan_commands_parse_with_their_arguments") {
-  CHECK(parse("O").kind == LineKind::open);
-  CHECK(parse("C").kind == LineKind::close);
-  CHECK(parse("V").kind == LineKind::version);
-  CHECK(parse("F").kind == LineKind::status_flags);
+  CHECK(parse("O").kind == SlcanLineKind::open);
+  CHECK(parse("C").kind == SlcanLineKind::close);
+  CHECK(parse("V").kind == SlcanLineKind::version);
+  CHECK(parse("F").kind == SlcanLineKind::status_flags);
   for (char n = '0'; n <= '8'; ++n) {
-    const Line s = parse(std::string("S") + n);
-    REQUIRE(s.kind == LineKind::bitrate);
+    const SlcanLine s = parse(std::string("S") + n);
+    REQUIRE(s.kind == SlcanLineKind::bitrate);
     CHECK(s.bitrate_code == n - '0');
   }
   for (const char* bad : {"S9", "S", "S10", "Ox", "C1", "V2", "Fz", "X", "z", "", "s6"}) {
     INFO("line '" << bad << "'");
-    CHECK(parse(bad).kind == LineKind::invalid);
+    CHECK(parse(bad).kind == SlcanLineKind::invalid);
   }
 }
 
@@ -96,24 +95,24 @@ TEST_CASE("slcan_malformed_frames_are_invalid") {
            "t123 1AA",     // space
        }) {
     INFO("line '" << bad << "'");
-    CHECK(parse(bad).kind == LineKind::invalid);
+    CHECK(parse(bad).kind == SlcanLineKind::invalid);
   }
 }
 
 TEST_CASE("slcan_extended_and_remote_frames_are_recognised_not_misread") {
-  CHECK(parse("T1234567F2AABB").kind == LineKind::extended_frame);
-  CHECK(parse("T1FFFFFFF0").kind == LineKind::extended_frame);
-  CHECK(parse("T200000000").kind == LineKind::invalid);  // beyond 29 bits
-  CHECK(parse("T12345672AA").kind == LineKind::invalid);
-  CHECK(parse("r1232").kind == LineKind::remote_frame);  // a remote frame carries a length, no data
-  CHECK(parse("r1232AABB").kind == LineKind::invalid);
-  CHECK(parse("R123456782").kind == LineKind::remote_frame);
+  CHECK(parse("T1234567F2AABB").kind == SlcanLineKind::extended_frame);
+  CHECK(parse("T1FFFFFFF0").kind == SlcanLineKind::extended_frame);
+  CHECK(parse("T200000000").kind == SlcanLineKind::invalid);  // beyond 29 bits
+  CHECK(parse("T12345672AA").kind == SlcanLineKind::invalid);
+  CHECK(parse("r1232").kind == SlcanLineKind::remote_frame);  // a remote frame carries a length, no data
+  CHECK(parse("r1232AABB").kind == SlcanLineKind::invalid);
+  CHECK(parse("R123456782").kind == SlcanLineKind::remote_frame);
 }
 
 TEST_CASE("slcan_line_assembler_splits_on_cr_ignores_lf_and_resynchronises_after_garbage") {
-  LineAssembler assembler;
+  SlcanLineAssembler assembler;
   int lines = 0;
-  Line last;
+  SlcanLine last;
   auto feed = [&](const std::string& text) {
     for (char c : text) {
       if (assembler.push(c)) {
@@ -124,18 +123,18 @@ TEST_CASE("slcan_line_assembler_splits_on_cr_ignores_lf_and_resynchronises_after
   };
   feed("O\r\n");
   CHECK(lines == 1);
-  CHECK(last.kind == LineKind::open);
+  CHECK(last.kind == SlcanLineKind::open);
   feed("t1001AA");
   CHECK(lines == 1);  // not complete without CR
   feed("\r");
   REQUIRE(lines == 2);
-  CHECK(last.kind == LineKind::data_frame);
+  CHECK(last.kind == SlcanLineKind::data_frame);
   CHECK(last.frame.data[0] == 0xAA);
   feed(std::string(200, 'x') + "\r");  // longer than any command: one invalid line
   CHECK(lines == 3);
-  CHECK(last.kind == LineKind::invalid);
+  CHECK(last.kind == SlcanLineKind::invalid);
   feed("t2000\r");  // and the next line parses again
   CHECK(lines == 4);
-  CHECK(last.kind == LineKind::data_frame);
+  CHECK(last.kind == SlcanLineKind::data_frame);
   CHECK(last.frame.id == 0x200);
 }

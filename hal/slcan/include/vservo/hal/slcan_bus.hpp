@@ -38,8 +38,8 @@ class SlcanBus final : public CanBus {
  private:
   SendStatus do_send(const CanFrame& frame) override {
     if (!open_) return SendStatus::io_error;
-    char line[slcan::kMaxLineLength + 1];
-    const std::size_t n = slcan::encode_frame(frame, line);
+    char line[kSlcanMaxLineLength + 1];
+    const std::size_t n = encode_slcan_frame(frame, line);
     return write(line, n) ? SendStatus::ok : SendStatus::io_error;
   }
 
@@ -55,10 +55,9 @@ class SlcanBus final : public CanBus {
   BusState do_state() const override { return BusState::error_active; }
 
   // True when the line was a frame for this node (then in `out`).
-  bool handle(const slcan::Line& line, ReceivedFrame& out) {
-    using slcan::LineKind;
+  bool handle(const SlcanLine& line, ReceivedFrame& out) {
     switch (line.kind) {
-      case LineKind::data_frame:
+      case SlcanLineKind::data_frame:
         if (!open_) return refuse();
         write("z\r");
         if (!accepts(line.frame.id)) {
@@ -68,14 +67,14 @@ class SlcanBus final : public CanBus {
         out.frame = line.frame;
         out.timestamp_us = clock_->now_us();
         return true;
-      case LineKind::open: return answer(!open_, [this] { open_ = true; });
-      case LineKind::close: return answer(open_, [this] { open_ = false; });
-      case LineKind::bitrate: return answer(!open_, [this, &line] { bitrate_code_ = line.bitrate_code; });
-      case LineKind::version: return reply(kVersionReply);
-      case LineKind::status_flags: return reply(kStatusReply);
-      case LineKind::extended_frame:
-      case LineKind::remote_frame: ++mutable_counters().dropped; return refuse();
-      case LineKind::invalid: return refuse();
+      case SlcanLineKind::open: return answer(!open_, [this] { open_ = true; });
+      case SlcanLineKind::close: return answer(open_, [this] { open_ = false; });
+      case SlcanLineKind::bitrate: return answer(!open_, [this, &line] { bitrate_code_ = line.bitrate_code; });
+      case SlcanLineKind::version: return reply(kVersionReply);
+      case SlcanLineKind::status_flags: return reply(kStatusReply);
+      case SlcanLineKind::extended_frame:
+      case SlcanLineKind::remote_frame: ++mutable_counters().dropped; return refuse();
+      case SlcanLineKind::invalid: return refuse();
     }
     return refuse();
   }
@@ -110,7 +109,7 @@ class SlcanBus final : public CanBus {
 
   SerialPort* port_;
   const Clock* clock_;
-  slcan::LineAssembler assembler_;
+  SlcanLineAssembler assembler_;
   bool open_ = false;
   std::uint8_t bitrate_code_ = 6;  // 500 kbit/s, the protocol's nominal rate
   SlcanCounters slcan_;
