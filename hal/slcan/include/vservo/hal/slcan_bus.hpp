@@ -38,8 +38,8 @@ class SlcanBus final : public CanBus {
  private:
   SendStatus do_send(const CanFrame& frame) override {
     if (!open_) return SendStatus::io_error;
-    char line[slcan::kMaxLineLength + 1];
-    const std::size_t n = slcan::encode_frame(frame, line);
+    char line[kSlcanMaxLineLength + 1];
+    const std::size_t n = encode_slcan_frame(frame, line);
     return write(line, n) ? SendStatus::ok : SendStatus::io_error;
   }
 
@@ -52,19 +52,12 @@ class SlcanBus final : public CanBus {
     return false;
   }
 
-  bool do_set_filters(const CanFilter* filters, std::size_t count) override {
-    for (std::size_t k = 0; k < count; ++k) filters_[k] = filters[k];
-    filter_count_ = count;
-    return true;
-  }
-
   BusState do_state() const override { return BusState::error_active; }
 
   // True when the line was a frame for this node (then in `out`).
-  bool handle(const slcan::Line& line, ReceivedFrame& out) {
-    using slcan::LineKind;
+  bool handle(const SlcanLine& line, ReceivedFrame& out) {
     switch (line.kind) {
-      case LineKind::data_frame:
+      case SlcanLineKind::data_frame:
         if (!open_) return refuse();
         write("z\r");
         if (!accepts(line.frame.id)) {
@@ -74,24 +67,16 @@ class SlcanBus final : public CanBus {
         out.frame = line.frame;
         out.timestamp_us = clock_->now_us();
         return true;
-      case LineKind::open: return answer(!open_, [this] { open_ = true; });
-      case LineKind::close: return answer(open_, [this] { open_ = false; });
-      case LineKind::bitrate: return answer(!open_, [this, &line] { bitrate_code_ = line.bitrate_code; });
-      case LineKind::version: return reply(kVersionReply);
-      case LineKind::status_flags: return reply(kStatusReply);
-      case LineKind::extended_frame:
-      case LineKind::remote_frame: ++mutable_counters().dropped; return refuse();
-      case LineKind::invalid: return refuse();
+      case SlcanLineKind::open: return answer(!open_, [this] { open_ = true; });
+      case SlcanLineKind::close: return answer(open_, [this] { open_ = false; });
+      case SlcanLineKind::bitrate: return answer(!open_, [this, &line] { bitrate_code_ = line.bitrate_code; });
+      case SlcanLineKind::version: return reply(kVersionReply);
+      case SlcanLineKind::status_flags: return reply(kStatusReply);
+      case SlcanLineKind::extended_frame:
+      case SlcanLineKind::remote_frame: ++mutable_counters().dropped; return refuse();
+      case SlcanLineKind::invalid: return refuse();
     }
     return refuse();
-  }
-
-  bool accepts(std::uint16_t id) const {
-    if (filter_count_ == 0) return true;
-    for (std::size_t k = 0; k < filter_count_; ++k) {
-      if (filters_[k].accepts(id)) return true;
-    }
-    return false;
   }
 
   // A command allowed only in one channel state (O when closed, C when open, S when closed).
@@ -124,9 +109,7 @@ class SlcanBus final : public CanBus {
 
   SerialPort* port_;
   const Clock* clock_;
-  slcan::LineAssembler assembler_;
-  CanFilter filters_[kMaxCanFilters]{};
-  std::size_t filter_count_ = 0;
+  SlcanLineAssembler assembler_;
   bool open_ = false;
   std::uint8_t bitrate_code_ = 6;  // 500 kbit/s, the protocol's nominal rate
   SlcanCounters slcan_;
