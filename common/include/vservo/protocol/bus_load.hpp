@@ -1,7 +1,7 @@
 // Worst-case CAN bus load of the catalogue (docs/protocol.md, "Bus load"). A classic standard
 // frame with n data bytes has 47 + 8n bits nominal (SOF to intermission); bit stuffing can insert
 // one bit after every four equal bits of the 34 + 8n bits from SOF to the end of the CRC, so at
-// most ⌊(34 + 8n − 1)/4⌋ more: 111 and 135 bits for n = 8 (DESIGN.md, "CAN").
+// most ⌊(34 + 8n − 1)/4⌋ more: 111 and 135 bits for n = 8 (docs/protocol.md, "Bus load").
 #pragma once
 
 #include <cstdint>
@@ -14,7 +14,7 @@ constexpr unsigned nominal_frame_bits(unsigned data_bytes) { return 47U + 8U * d
 constexpr unsigned worst_case_frame_bits(unsigned data_bytes) {
   return nominal_frame_bits(data_bytes) + (34U + 8U * data_bytes - 1U) / 4U;
 }
-static_assert(nominal_frame_bits(8) == 111 && worst_case_frame_bits(8) == 135, "DESIGN.md, CAN");
+static_assert(nominal_frame_bits(8) == 111 && worst_case_frame_bits(8) == 135, "docs/protocol.md, Bus load");
 
 // The messages with the control period are sent once per control step — the measurement of the
 // active mode, the commanded velocity, the joint positions; the other periodic messages keep

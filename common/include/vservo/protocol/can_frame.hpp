@@ -1,5 +1,5 @@
 // One classic CAN data frame as the protocol sees it: an 11-bit identifier and up to 8 data bytes.
-// Every vservo message fits this (DESIGN.md, "CAN"); CAN FD is a transport option of the SocketCAN
+// Every vservo message fits this (docs/protocol.md); CAN FD is a transport option of the SocketCAN
 // backend, never a requirement of the protocol.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The supervisor state machine of the controller (DESIGN.md, "Safe by default"):
+// The supervisor state machine of the controller (docs/safety.md):
 //
 //   idle ──enable──▶ servoing ──‖e‖ < threshold for N steps──▶ converged
 //     ▲                 │  ▲                                       │

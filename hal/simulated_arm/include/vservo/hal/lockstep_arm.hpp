@@ -1,4 +1,4 @@
-// The simulated arm as a lockstep controller process drives it (issue 5, vs-controller --mode
+// The simulated arm as a lockstep controller process drives it (vs-controller --mode
 // lockstep): simulated time advances one control period per tracker image, and the tracker renders
 // the next image from the joint state the controller publishes at the end of its step. For that
 // image to be the one after the motion — as in the one-process SIL loop, which measures, commands

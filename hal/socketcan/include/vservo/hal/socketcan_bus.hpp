@@ -56,7 +56,7 @@ class SocketCanBus final : public CanBus {
 BusState bus_state_after_error_frame(BusState current, std::uint32_t can_id, const std::uint8_t* data);
 
 // Whether this machine can open a CAN_RAW socket on `interface` at all (tests skip, not pass,
-// where it cannot: this project's CI kernels have no CAN, see DESIGN.md).
+// where it cannot: this project's CI kernels have no CAN, see docs/hil.md).
 bool socketcan_available(const std::string& interface);
 
 }  // namespace vservo::hal
