@@ -12,12 +12,15 @@ target_include_directories(vservo_hal INTERFACE
 target_link_libraries(vservo_hal INTERFACE vservo::common)
 
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  # The POSIX process: stop signals, the monotonic clock, the command line and the tools' exit
-  # status; no CAN (the host's image tools use it too).
+  # The POSIX process: stop signals, the monotonic clock, the command line, the tools' exit status
+  # and the YAML-subset configuration files; no CAN (the host's image tools use it too).
   add_library(vservo_hal_posix STATIC
     posix/src/argument_reader.cpp
     posix/src/stop_signal.cpp
-    posix/src/tool_main.cpp)
+    posix/src/tool_main.cpp
+    posix/src/yaml_document.cpp
+    posix/src/yaml_field_reader.cpp
+    posix/src/yaml_node.cpp)
   add_library(vservo::hal_posix ALIAS vservo_hal_posix)
   target_include_directories(vservo_hal_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/posix/include)
   target_link_libraries(vservo_hal_posix PUBLIC vservo::hal)

@@ -19,3 +19,11 @@ vservo_add_test(simulated_arm_test simulated_arm_test.cpp LABEL sim LIBS vservo:
 vservo_add_test(arm_parameters_test arm_parameters_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
 target_compile_definitions(arm_parameters_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 vservo_add_test(lockstep_arm_test lockstep_arm_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
+
+# The YAML-subset reader of hal/posix: the parser's limits and errors, the field-checked reader, and
+# the project's own files read as OpenCV's FileStorage read them.
+vservo_add_test(yaml_document_test yaml_document_test.cpp LABEL unit LIBS vservo::hal_posix)
+vservo_add_test(yaml_field_reader_test yaml_field_reader_test.cpp LABEL unit LIBS vservo::hal_posix)
+vservo_add_test(yaml_project_files_test yaml_project_files_test.cpp LABEL unit LIBS vservo::hal_posix opencv_core)
+target_compile_definitions(yaml_project_files_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  VSERVO_VIPER850_YAML="${PROJECT_SOURCE_DIR}/hal/simulated_arm/viper850.yaml")
