@@ -43,7 +43,8 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   vservo_warnings(vservo_hal_header_only_backends)
 endif()
 
-# The simulated arm, SITL's Arm backend (vs-controller, the one-process SIL loop).
-if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND VSERVO_BUILD_HOST)
+# The simulated arm, SITL's Arm backend (vs-controller, the one-process SIL loop), on every Linux
+# build: the aarch64 cross build's vs-controller links it too.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(simulated_arm)
 endif()

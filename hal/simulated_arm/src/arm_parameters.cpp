@@ -1,10 +1,15 @@
 #include "vservo/hal/arm_parameters.hpp"
 
-#include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <ostream>
 #include <vector>
 
-#include <opencv2/core.hpp>
+#include "vservo/hal/yaml_document.hpp"
+#include "vservo/hal/yaml_field_reader.hpp"
 
 namespace vservo::hal {
 namespace {
@@ -42,80 +47,73 @@ Eigen::Vector3d xyz_angles(const Eigen::Matrix3d& r) {
 
 // --- reading ----------------------------------------------------------------------------------
 
-double number_at(const cv::FileNode& node, const std::string& field) {
-  require(!node.empty() && !node.isNone(), field, "missing");
-  require(node.isReal() || node.isInt(), field, "not a number");
-  const auto value = static_cast<double>(node);
-  require(std::isfinite(value), field, "not finite");
-  return value;
-}
+constexpr double kAny = std::numeric_limits<double>::max();
 
-std::vector<double> numbers_at(const cv::FileNode& node, const std::string& field, std::size_t size) {
-  require(!node.empty() && !node.isNone(), field, "missing");
-  require(node.isSeq(), field, "not a list");
-  require(node.size() == size, field, "has " + std::to_string(node.size()) + " values, wants " + std::to_string(size));
-  std::vector<double> values;
-  for (std::size_t i = 0; i < size; ++i) {
-    values.push_back(number_at(node[static_cast<int>(i)], field + "[" + std::to_string(i) + "]"));
-  }
-  return values;
-}
-
-template <int N>
-Eigen::Matrix<double, N, 1> vector_at(const cv::FileNode& root, const std::string& field, double unit) {
-  const std::vector<double> values = numbers_at(root[field], field, static_cast<std::size_t>(N));
-  Eigen::Matrix<double, N, 1> v;
-  for (int i = 0; i < N; ++i) v(i) = values[static_cast<std::size_t>(i)] * unit;
+template <std::size_t N>
+Eigen::Matrix<double, static_cast<int>(N), 1> vector_at(YamlFieldReader& r, const std::string& field, double unit) {
+  const std::array<double, N> values = r.required_numbers<N>(field, -kAny, kAny);
+  Eigen::Matrix<double, static_cast<int>(N), 1> v;
+  for (std::size_t i = 0; i < N; ++i) v(static_cast<Eigen::Index>(i)) = values[i] * unit;
   return v;
 }
 
-DhJoint joint_at(const cv::FileNode& node, const std::string& field) {
-  require(node.isMap(), field, "not a map of a, alpha_deg, d, theta_offset_deg");
+DhJoint joint_at(YamlFieldReader& r) {
   DhJoint joint;
-  joint.a = number_at(node["a"], field + ".a");
-  joint.alpha = number_at(node["alpha_deg"], field + ".alpha_deg") * kDegree;
-  joint.d = number_at(node["d"], field + ".d");
-  joint.theta_offset = number_at(node["theta_offset_deg"], field + ".theta_offset_deg") * kDegree;
+  joint.a = r.required_number("a", -kAny, kAny);
+  joint.alpha = r.required_number("alpha_deg", -kAny, kAny) * kDegree;
+  joint.d = r.required_number("d", -kAny, kAny);
+  joint.theta_offset = r.required_number("theta_offset_deg", -kAny, kAny) * kDegree;
+  r.finish();
   return joint;
 }
 
-ArmParameters parameters_from(const cv::FileNode& root) {
+ArmParameters parameters_from(YamlFieldReader& r) {
   ArmParameters p;
-  const cv::FileNode name = root["name"];
-  require(!name.empty() && !name.isNone(), "name", "missing");
-  require(name.isString(), "name", "not a string");
-  p.name = static_cast<std::string>(name);
-  const cv::FileNode joints = root["joints"];
-  require(!joints.empty() && !joints.isNone(), "joints", "missing");
-  require(joints.isSeq(), "joints", "not a list");
-  require(joints.size() == 6, "joints", "has " + std::to_string(joints.size()) + " joints, wants 6");
-  for (int i = 0; i < 6; ++i) {
-    p.joints[static_cast<std::size_t>(i)] = joint_at(joints[i], "joints[" + std::to_string(i) + "]");
-  }
-  p.joint_lower = vector_at<6>(root, "joint_lower_deg", kDegree);
-  p.joint_upper = vector_at<6>(root, "joint_upper_deg", kDegree);
-  p.max_joint_speed = vector_at<6>(root, "max_joint_speed_deg_s", kDegree);
-  p.home = vector_at<6>(root, "home_deg", kDegree);
+  p.name = r.required_text("name");
+  r.require("joints");
+  std::vector<YamlFieldReader> joints = r.mappings("joints", 6, 6);
+  for (std::size_t i = 0; i < 6; ++i) p.joints[i] = joint_at(joints[i]);
+  p.joint_lower = vector_at<6>(r, "joint_lower_deg", kDegree);
+  p.joint_upper = vector_at<6>(r, "joint_upper_deg", kDegree);
+  p.max_joint_speed = vector_at<6>(r, "max_joint_speed_deg_s", kDegree);
+  p.home = vector_at<6>(r, "home_deg", kDegree);
   p.flange_M_camera = Pose<double>::Identity();
-  p.flange_M_camera.translation() = vector_at<3>(root, "camera_translation", 1.0);
-  p.flange_M_camera.linear() = rotation_xyz(vector_at<3>(root, "camera_rotation_xyz_deg", kDegree));
-  p.max_translation_speed = number_at(root["max_translation_speed"], "max_translation_speed");
-  p.max_rotation_speed = number_at(root["max_rotation_speed_deg_s"], "max_rotation_speed_deg_s") * kDegree;
-  p.singular_value_threshold = number_at(root["singular_value_threshold"], "singular_value_threshold");
-  p.max_damping = number_at(root["max_damping"], "max_damping");
-  p.singular_tolerance = number_at(root["singular_tolerance"], "singular_tolerance");
-  p.limit_lookahead = number_at(root["limit_lookahead"], "limit_lookahead");
-  p.max_integration_step = number_at(root["max_integration_step"], "max_integration_step");
+  p.flange_M_camera.translation() = vector_at<3>(r, "camera_translation", 1.0);
+  p.flange_M_camera.linear() = rotation_xyz(vector_at<3>(r, "camera_rotation_xyz_deg", kDegree));
+  p.max_translation_speed = r.required_number("max_translation_speed", -kAny, kAny);
+  p.max_rotation_speed = r.required_number("max_rotation_speed_deg_s", -kAny, kAny) * kDegree;
+  p.singular_value_threshold = r.required_number("singular_value_threshold", -kAny, kAny);
+  p.max_damping = r.required_number("max_damping", -kAny, kAny);
+  p.singular_tolerance = r.required_number("singular_tolerance", -kAny, kAny);
+  p.limit_lookahead = r.required_number("limit_lookahead", -kAny, kAny);
+  p.max_integration_step = r.required_number("max_integration_step", -kAny, kAny);
+  r.finish();
   return p;
 }
 
 // --- writing ----------------------------------------------------------------------------------
 
+// The shortest decimal text that reads back as the same double.
+std::string number_text(double v) {
+  std::array<char, 32> buffer{};
+  const std::to_chars_result r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
+  return std::string(buffer.data(), r.ptr);
+}
+
 template <typename Vector>
-void write_vector(cv::FileStorage& file, const std::string& key, const Vector& v, double unit) {
-  std::vector<double> values;
-  for (Eigen::Index i = 0; i < v.size(); ++i) values.push_back(v(i) / unit);
-  file << key << values;
+void write_vector(std::ostream& out, const std::string& key, const Vector& v, double unit) {
+  out << key << ": [ ";
+  for (Eigen::Index i = 0; i < v.size(); ++i) out << (i > 0 ? ", " : "") << number_text(v(i) / unit);
+  out << " ]\n";
+}
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
 }
 
 }  // namespace
@@ -187,55 +185,49 @@ void validate(const ArmParameters& p) {
 }
 
 ArmParameters read_arm_parameters(const std::string& path) {
-  cv::FileStorage file;
   try {
-    file.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw ArmParameterError(path + ": cannot parse: " + e.what());
-  }
-  if (!file.isOpened()) throw ArmParameterError(path + ": cannot open the arm parameter file");
-  try {
-    const cv::FileNode root = file.root();
-    if (!root.isMap()) throw ArmParameterError("the file is not a map of fields");
-    ArmParameters parameters = parameters_from(root);
+    const YamlNode root = read_yaml_file(path);
+    if (!root.is_mapping()) throw ArmParameterError(path + ": the file is not a map of fields");
+    YamlFieldReader reader(&root, "", path);
+    ArmParameters parameters = parameters_from(reader);
     validate(parameters);
     return parameters;
+  } catch (const YamlError& e) {
+    if (e.field().empty()) throw ArmParameterError(e.what());
+    const std::string line = e.line() > 0 ? ":" + std::to_string(e.line()) : std::string();
+    throw ArmParameterError(e.source() + line + ": arm parameter '" + e.field() + "': " + e.problem());
   } catch (const ArmParameterError& e) {
+    if (std::string(e.what()).rfind(path, 0) == 0) throw;
     throw ArmParameterError(path + ": " + e.what());
   }
 }
 
 void write_arm_parameters(const ArmParameters& p, const std::string& path) {
   validate(p);
-  cv::FileStorage file;
-  try {
-    file.open(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception& e) {
-    throw ArmParameterError(path + ": cannot write: " + e.what());
-  }
-  if (!file.isOpened()) throw ArmParameterError(path + ": cannot open for writing");
-  file << "name" << p.name;
-  file << "joints"
-       << "[";
+  std::ofstream out(path);
+  if (!out) throw ArmParameterError(path + ": cannot open for writing");
+  out << "%YAML:1.0\n---\n";
+  out << "name: " << quoted(p.name) << "\n";
+  out << "joints:\n";
   for (const DhJoint& j : p.joints) {
-    file << "{"
-         << "a" << j.a << "alpha_deg" << j.alpha / kDegree << "d" << j.d << "theta_offset_deg"
-         << j.theta_offset / kDegree << "}";
+    out << "  - { a: " << number_text(j.a) << ", alpha_deg: " << number_text(j.alpha / kDegree)
+        << ", d: " << number_text(j.d) << ", theta_offset_deg: " << number_text(j.theta_offset / kDegree) << " }\n";
   }
-  file << "]";
-  write_vector(file, "joint_lower_deg", p.joint_lower, kDegree);
-  write_vector(file, "joint_upper_deg", p.joint_upper, kDegree);
-  write_vector(file, "max_joint_speed_deg_s", p.max_joint_speed, kDegree);
-  write_vector(file, "home_deg", p.home, kDegree);
-  write_vector(file, "camera_translation", Eigen::Vector3d(p.flange_M_camera.translation()), 1.0);
-  write_vector(file, "camera_rotation_xyz_deg", xyz_angles(p.flange_M_camera.linear()), kDegree);
-  file << "max_translation_speed" << p.max_translation_speed;
-  file << "max_rotation_speed_deg_s" << p.max_rotation_speed / kDegree;
-  file << "singular_value_threshold" << p.singular_value_threshold;
-  file << "max_damping" << p.max_damping;
-  file << "singular_tolerance" << p.singular_tolerance;
-  file << "limit_lookahead" << p.limit_lookahead;
-  file << "max_integration_step" << p.max_integration_step;
+  write_vector(out, "joint_lower_deg", p.joint_lower, kDegree);
+  write_vector(out, "joint_upper_deg", p.joint_upper, kDegree);
+  write_vector(out, "max_joint_speed_deg_s", p.max_joint_speed, kDegree);
+  write_vector(out, "home_deg", p.home, kDegree);
+  write_vector(out, "camera_translation", Eigen::Vector3d(p.flange_M_camera.translation()), 1.0);
+  write_vector(out, "camera_rotation_xyz_deg", xyz_angles(p.flange_M_camera.linear()), kDegree);
+  out << "max_translation_speed: " << number_text(p.max_translation_speed) << "\n";
+  out << "max_rotation_speed_deg_s: " << number_text(p.max_rotation_speed / kDegree) << "\n";
+  out << "singular_value_threshold: " << number_text(p.singular_value_threshold) << "\n";
+  out << "max_damping: " << number_text(p.max_damping) << "\n";
+  out << "singular_tolerance: " << number_text(p.singular_tolerance) << "\n";
+  out << "limit_lookahead: " << number_text(p.limit_lookahead) << "\n";
+  out << "max_integration_step: " << number_text(p.max_integration_step) << "\n";
+  out.flush();
+  if (!out) throw ArmParameterError(path + ": cannot write");
 }
 
 }  // namespace vservo::hal

@@ -66,10 +66,12 @@ Vector6d viper850_ready_configuration();
 // Throws ArmParameterError naming the field when a value is non-finite or out of its domain.
 void validate(const ArmParameters& parameters);
 
-// Reads every field from a YAML file (cv::FileStorage; angles in degrees); every field is required.
+// Reads every field from a YAML file (the YAML subset of vservo/hal/yaml_document.hpp; angles in
+// degrees); every field is required, an unknown one refused; errors name the file, line and field.
 ArmParameters read_arm_parameters(const std::string& path);
 
-// Writes the fields read_arm_parameters reads (angles in degrees, full double precision).
+// Writes the fields read_arm_parameters reads (angles in degrees, each number the shortest text that
+// reads back as the same double).
 void write_arm_parameters(const ArmParameters& parameters, const std::string& path);
 
 }  // namespace vservo::hal
