@@ -1,11 +1,13 @@
 # hal/: the interfaces the firmware talks to (CanBus, Arm, Clock) and their backends, one folder
 # each. The interfaces and the loopback bus are firmware-safe (no heap, no exceptions); the Linux
 # backends (SocketCAN, POSIX clock, candump logs) are for the linux port and the host. SLCAN (a
-# CAN bus over a serial line) is firmware-safe too: the Cortex-M image's bus.
+# CAN bus over a serial line) is firmware-safe too: the Cortex-M image's bus; so is the bus-only
+# arm (bus_only/), the Cortex-M image's arm and vs-controller's "arm: bus_only".
 add_library(vservo_hal INTERFACE)
 add_library(vservo::hal ALIAS vservo_hal)
 target_include_directories(vservo_hal INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/bus_only/include
   ${CMAKE_CURRENT_SOURCE_DIR}/loopback/include
   ${CMAKE_CURRENT_SOURCE_DIR}/simulated/include
   ${CMAKE_CURRENT_SOURCE_DIR}/slcan/include)

@@ -10,6 +10,8 @@ catch_discover_tests(socketcan_bus_test TEST_PREFIX "socketcan_bus_test:"
 # SLCAN (the Cortex-M image's bus): codec and device behaviour, on the host.
 vservo_add_test(slcan_codec_test slcan_codec_test.cpp LABEL unit LIBS vservo::hal)
 vservo_add_test(slcan_bus_test slcan_bus_test.cpp LABEL unit LIBS vservo::hal)
+# The bus-only arm (the Cortex-M image's, vs-controller's "arm: bus_only").
+vservo_add_test(bus_only_arm_test bus_only_arm_test.cpp LABEL unit LIBS vservo::hal)
 
 # The simulated arm backend (hal/simulated_arm): kinematics against finite differences and closed
 # forms, the camera-twist resolver, the arm behind the HAL, and its parameter file.

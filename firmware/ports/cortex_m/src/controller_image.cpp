@@ -1,10 +1,10 @@
 // The controller image: the same app::Controller<float> as the linux port, on the MPS2 board's
 // hardware — SysTick for time, the CAN bus as SLCAN over UART0 (a host attaches it with slcand,
-// as it would a USB-CAN adapter), an arm reached only through the bus (bus_only_arm.hpp). One
+// as it would a USB-CAN adapter), an arm reached only through the bus (hal/bus_only). One
 // control step per period, the core idle (WFI) in between. Links with the heap banned.
 #include "vservo/app/controller.hpp"
+#include "vservo/hal/bus_only_arm.hpp"
 #include "vservo/hal/slcan_bus.hpp"
-#include "vservo/port/bus_only_arm.hpp"
 #include "vservo/port/cmsdk_uart.hpp"
 #include "vservo/port/systick_clock.hpp"
 
@@ -19,7 +19,7 @@ int main() {
   static port::SysTickClock clock(kCoreHz);
   static port::CmsdkUart uart(kCoreHz, kBaud);
   static hal::SlcanBus bus(uart, clock);
-  static port::BusOnlyArm arm;
+  static hal::BusOnlyArm arm;
   static const app::ControllerConfig<float> config{};
   static app::Controller<float> controller(bus, arm, clock, config);
   std::uint64_t next = clock.now_us();
