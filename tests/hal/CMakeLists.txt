@@ -28,4 +28,5 @@ vservo_add_test(yaml_document_test yaml_document_test.cpp LABEL unit LIBS vservo
 vservo_add_test(yaml_field_reader_test yaml_field_reader_test.cpp LABEL unit LIBS vservo::hal_posix)
 vservo_add_test(yaml_project_files_test yaml_project_files_test.cpp LABEL unit LIBS vservo::hal_posix opencv_core)
 target_compile_definitions(yaml_project_files_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-  VSERVO_VIPER850_YAML="${PROJECT_SOURCE_DIR}/hal/simulated_arm/viper850.yaml")
+  VSERVO_VIPER850_YAML="${PROJECT_SOURCE_DIR}/hal/simulated_arm/viper850.yaml"
+  VSERVO_SITL_YAML="${PROJECT_SOURCE_DIR}/firmware/ports/linux/sitl.yaml")

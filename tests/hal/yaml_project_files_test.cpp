@@ -59,5 +59,6 @@ TEST_CASE("yaml_reader_reads_every_scenario_and_the_arm_file_as_opencv_did") {
   }
   REQUIRE(files.size() >= 4);
   files.push_back(VSERVO_VIPER850_YAML);
+  files.push_back(VSERVO_SITL_YAML);
   for (const std::string& f : files) check_file(f);
 }

@@ -21,6 +21,10 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from dbc_check import crc8_sae_j1850  # noqa: E402
 
 PERIOD_MS = 20  # the free-running cases' period: 50 Hz, as the issue asks
+# The controller's configuration: the shipped defaults (the simulated Viper 850 at its ready
+# configuration, 20 ms), as the SIL loop runs the scenarios.
+CONTROLLER_CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "firmware", "ports", "linux",
+                                 "sitl.yaml")
 INJECTION_ROUNDS = 30
 
 
@@ -131,8 +135,8 @@ def main():
     candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), "vcan0"], stdout=capture)
     lockstep = case in ("lockstep", "images")
     mode = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--period-ms", str(PERIOD_MS)]
-    controller, cerr = start([f"{bin_dir}/vs-controller", "--scenario", scenario, "--log", f"{out}/controller.csv"] + mode,
-                             out, "controller")
+    controller, cerr = start([f"{bin_dir}/vs-controller", "--config", CONTROLLER_CONFIG, "--log", f"{out}/controller.csv"] +
+                             mode, out, "controller")
     if not wait_for_line(f"{out}/controller.err", "listening on", 60):
         print("hil_case: the controller did not start", file=sys.stderr)
         return 1

@@ -27,6 +27,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import capture_check  # noqa: E402
 
 PERIOD_S = 0.020  # hil_case.py's free-running period
+# The controller's configuration hil_case.py starts it with, for the replays.
+CONTROLLER_CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "firmware", "ports", "linux",
+                                 "sitl.yaml")
 SCENARIOS = {"lockstep": "paper_2_2_1_complex_object.yaml", "free": "point_set.yaml", "kill": "point_set.yaml",
              "inject": "point_set.yaml", "images": "paper_2_2_1_complex_object.yaml"}
 IMAGES = 10
@@ -79,7 +82,7 @@ def lockstep(bin_dir, src, out, scenario, dbc):
     check(len(decoded.samples.get("MomentSample", [])) == hil["iterations"],
           f"one MomentSample per image on the bus ({len(decoded.samples.get('MomentSample', []))})")
     capture = os.path.join(out, "capture.log")
-    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", capture, "--scenario", scenario, "--quiet"],
+    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", capture, "--config", CONTROLLER_CONFIG, "--quiet"],
                             capture_output=True, text=True)
     print(replay.stderr.strip())
     check(replay.returncode == 0, "replayed into the controller, the capture gives the captured frames bit for bit")
@@ -89,7 +92,7 @@ def lockstep(bin_dir, src, out, scenario, dbc):
     altered = os.path.join(out, "capture_one_frame_removed.log")
     with open(altered, "w") as f:
         f.write("\n".join(lines[:cut] + lines[cut + 1:]) + "\n")
-    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", altered, "--scenario", scenario, "--quiet"],
+    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", altered, "--config", CONTROLLER_CONFIG, "--quiet"],
                             capture_output=True, text=True)
     check(replay.returncode == 3, "a capture with one MomentSample frame removed does not replay identically")
 

@@ -13,6 +13,7 @@ from cli_checks import CliChecks  # noqa: E402
 
 bin_dir, scenario_dir = sys.argv[1], sys.argv[2]
 scenario = os.path.join(scenario_dir, "paper_2_2_1_complex_object.yaml")
+sitl = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "firmware", "ports", "linux", "sitl.yaml")
 
 
 def write_png(path, width, height, pixel):
@@ -27,25 +28,44 @@ def write_png(path, width, height, pixel):
 
 c = CliChecks(bin_dir, "vs-controller")
 r = c.run("--help")
-c.check(r.returncode == 0 and "--mode" in r.stdout and "--replay" in r.stdout, "vs-controller --help: exit 0, options")
+c.check(r.returncode == 0 and "--mode" in r.stdout and "--replay" in r.stdout and "--config FILE" in r.stdout
+        and "--scenario" not in r.stdout, "vs-controller --help: exit 0, options, --config explained")
 for args, what in ((["--bogus"], "'--bogus'"), (["--mode", "sometimes"], "--mode"), (["--period-ms", "0"], "--period-ms"),
-                   (["--idle-timeout", "-1"], "--idle-timeout"), (["--can"], "--can needs a value")):
+                   (["--idle-timeout", "-1"], "--idle-timeout"), (["--can"], "--can needs a value"),
+                   (["--config"], "--config needs a value"),
+                   (["--scenario", scenario], "unknown argument '--scenario'")):
     r = c.run(*args)
     c.check(r.returncode == 2 and what in r.stderr, f"vs-controller {' '.join(args)}: exit 2 naming {what}")
-r = c.run("--scenario", "/nonexistent/scenario.yaml", "--can", "vcan0")
-c.check(r.returncode == 1 and "/nonexistent/scenario.yaml" in r.stderr, "vs-controller: a missing scenario named, exit 1")
-r = c.run("--scenario", scenario, "--can", "nosuchcan0")
+r = c.run("--config", "/nonexistent/controller.yaml", "--can", "vcan0")
+c.check(r.returncode == 1 and "/nonexistent/controller.yaml" in r.stderr,
+        "vs-controller: a missing configuration file named, exit 1")
+with tempfile.TemporaryDirectory() as d:
+    for text, where in (("period_ms: 20\nwatchdog_periods: 0\n", "bad.yaml:2: watchdog_periods: "),
+                        ("arm: simulated\nhome_deg: [0, -90, 180, 0, 130, 0]\n", "bad.yaml:2: home_deg[4]: "),
+                        ("period_ms: 20\nperiod: 10\n", "bad.yaml:2: period: unknown field"),
+                        ("arm: [simulated\n", "bad.yaml:1: unterminated '['")):
+        bad_config = os.path.join(d, "bad.yaml")
+        with open(bad_config, "w") as f:
+            f.write(text)
+        r = c.run("--config", bad_config, "--can", "nosuchcan0")
+        c.check(r.returncode == 1 and where in r.stderr and "nosuchcan0" not in r.stderr,
+                f"vs-controller: a bad configuration named with its line and field ({where.strip()}), "
+                "before the interface, exit 1")
+r = c.run("--config", sitl, "--can", "nosuchcan0")
 c.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
-        "vs-controller: an interface that cannot be opened reported, exit 1")
+        "vs-controller: the configuration read, then an interface that cannot be opened reported, exit 1")
+r = c.run("--can", "nosuchcan0")
+c.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
+        "vs-controller: without --config (the defaults), an interface that cannot be opened reported, exit 1")
 with tempfile.TemporaryDirectory() as d:
     bad = os.path.join(d, "capture.log")
     with open(bad, "w") as f:
         f.write("(1.000000) vcan0 123#00\nthis is not a candump line\n")
-    r = c.run("--replay", bad, "--scenario", scenario)
+    r = c.run("--replay", bad, "--config", sitl)
     c.check(r.returncode == 1 and "capture.log:2" in r.stderr, "vs-controller --replay: a malformed capture names its line")
     empty = os.path.join(d, "empty.log")
     open(empty, "w").close()
-    r = c.run("--replay", empty, "--scenario", scenario, "--quiet")
+    r = c.run("--replay", empty, "--config", sitl, "--quiet")
     c.check(r.returncode == 0 and "0 frames captured from the controller, 0 sent now: identical" in r.stderr,
             "vs-controller --replay: an empty capture replays to nothing")
 

@@ -8,7 +8,6 @@
 #include "vservo/hal/candump_log.hpp"
 
 #include "vservo/hal/stop_signal.hpp"
-#include "vservo/sil/scenario_file.hpp"
 
 namespace vservo::linux_port {
 
@@ -22,13 +21,10 @@ bool same_frame(const protocol::CanFrame& a, const protocol::CanFrame& b) {
   return true;
 }
 
-sil::Scenario scenario_of(const ControllerProcessOptions& o) {
-  return o.scenario.empty() ? sil::Scenario{} : sil::load_scenario(o.scenario);
-}
-
-std::uint32_t period_of(const ControllerProcessOptions& o, const sil::Scenario& s) {
-  const int ms = o.period_ms > 0 ? o.period_ms : s.controller.period_ms;
-  return static_cast<std::uint32_t>(ms) * 1000U;
+ControllerSettings settings_of(const ControllerProcessOptions& o) {
+  ControllerSettings s = o.config.empty() ? default_controller_settings() : read_controller_settings(o.config);
+  if (o.period_ms > 0) s.config.period_us = static_cast<std::uint32_t>(o.period_ms) * 1000U;
+  return s;
 }
 
 // The lockstep wait is sliced so that a stop signal or the idle timeout is seen promptly.
@@ -48,12 +44,14 @@ const char* to_string(StopReason reason) {
 
 ControllerProcess::ControllerProcess(const ControllerProcessOptions& options)
     : options_(options),
-      scenario_(scenario_of(options)),
-      period_us_(period_of(options, scenario_)),
-      arm_setup_(sil::scenario_arm(scenario_)),
-      arm_(arm_setup_.parameters, arm_setup_.home),
-      lockstep_arm_(arm_, period_us_ * 1e-6),
+      settings_(settings_of(options)),
+      period_us_(settings_.config.period_us),
+      bus_only_arm_(settings_.home.cast<float>()),
       simulated_clock_(0) {
+  if (settings_.arm == ArmChoice::simulated) {
+    simulated_arm_ = std::make_unique<hal::SimulatedArm>(settings_.arm_parameters, settings_.home);
+    lockstep_arm_ = std::make_unique<hal::LockstepArm>(*simulated_arm_, period_us_ * 1e-6);
+  }
   if (!options_.replay.empty()) {
     options_.mode = TimeMode::lockstep;  // a capture is replayed step for step
     lockstep_bus_ = std::make_unique<LockstepBus>(recording_bus_, -1);
@@ -62,12 +60,11 @@ ControllerProcess::ControllerProcess(const ControllerProcessOptions& options)
   } else {
     throw std::runtime_error("cannot open CAN interface " + options_.interface + ": " + socket_.error());
   }
-  app::ControllerConfig<double> config = sil::scenario_controller_config(scenario_, arm_setup_.parameters);
-  config.period_us = period_us_;
+  const app::ControllerConfig<double>& config = settings_.config;
   if (options_.mode == TimeMode::lockstep) {
-    controller_ = std::make_unique<app::Controller<double>>(*lockstep_bus_, lockstep_arm_, simulated_clock_, config);
+    controller_ = std::make_unique<app::Controller<double>>(*lockstep_bus_, arm(), simulated_clock_, config);
   } else {
-    controller_ = std::make_unique<app::Controller<double>>(socket_, arm_, posix_clock_, config);
+    controller_ = std::make_unique<app::Controller<double>>(socket_, arm(), posix_clock_, config);
   }
   if (!options_.log_path.empty()) {
     log_.open(options_.log_path);
@@ -79,12 +76,19 @@ ControllerProcess::ControllerProcess(const ControllerProcessOptions& options)
 
 ControllerProcess::~ControllerProcess() = default;
 
+hal::Arm& ControllerProcess::arm() {
+  if (settings_.arm == ArmChoice::bus_only) return bus_only_arm_;
+  if (options_.mode == TimeMode::lockstep) return *lockstep_arm_;
+  return *simulated_arm_;
+}
+
 int ControllerProcess::run() {
   if (!options_.replay.empty()) return run_replay();
   hal::install_stop_handlers();
   if (!options_.quiet) {
-    std::fprintf(stderr, "vs-controller: listening on %s (%s, period %u ms)\n", options_.interface.c_str(),
-                 options_.mode == TimeMode::lockstep ? "lockstep" : "free-running", period_us_ / 1000U);
+    std::fprintf(stderr, "vs-controller: listening on %s (%s, period %u ms, %s arm %s)\n", options_.interface.c_str(),
+                 options_.mode == TimeMode::lockstep ? "lockstep" : "free-running", period_us_ / 1000U,
+                 settings_.arm == ArmChoice::simulated ? "simulated" : "bus-only", settings_.arm_parameters.name.c_str());
   }
   const StopReason reason = options_.mode == TimeMode::lockstep ? run_lockstep() : run_free();
   shut_down(reason);
@@ -93,11 +97,12 @@ int ControllerProcess::run() {
 
 // One lockstep step: a measurement moves the simulated world by one period inside the step.
 void ControllerProcess::lockstep_step(StepTrigger trigger) {
-  if (trigger == StepTrigger::measurement) lockstep_arm_.grant_period();
+  const bool measurement = trigger == StepTrigger::measurement;
+  if (measurement && lockstep_arm_) lockstep_arm_->grant_period();
   controller_->step();
   after_step(simulated_clock_.now_us());
-  if (trigger == StepTrigger::measurement) {
-    lockstep_arm_.end_period();
+  if (measurement) {
+    if (lockstep_arm_) lockstep_arm_->end_period();
     simulated_clock_.advance(period_us_);
   }
 }
@@ -150,7 +155,7 @@ StopReason ControllerProcess::run_free() {
     after_step(now);
     // The arm then moves for the period the command is held: its integration (milliseconds of RK4
     // on a slow machine) comes after the step's frames are out, not between a deadline and them.
-    arm_.advance(period_us_ * 1e-6);
+    if (simulated_arm_) simulated_arm_->advance(period_us_ * 1e-6);
     if (options_.max_steps > 0 && steps_ >= options_.max_steps) return StopReason::max_steps;
     // A step that overran its period does not try to catch up with a burst of steps.
     if (posix_clock_.now_us() > deadline) deadline = posix_clock_.now_us();
@@ -181,7 +186,7 @@ void ControllerProcess::after_step(std::uint64_t now_us) {
   log_state_change(now_us);
   if (!log_.is_open()) return;
   const Twist<double>& v = controller_->velocity();
-  const Eigen::Matrix<double, 6, 1>& q = arm_.joint_positions();
+  const hal::Vector6d q = simulated_arm_ ? simulated_arm_->joint_positions() : settings_.home;
   log_ << steps_ << ',' << static_cast<double>(now_us) * 1e-6 << ',' << protocol::to_string(controller_->state()) << ','
        << protocol::to_string(controller_->fault()) << ',' << controller_->error_norm();
   for (int k = 0; k < 6; ++k) log_ << ',' << v(k);
@@ -205,7 +210,7 @@ void ControllerProcess::log_state_change(std::uint64_t now_us) {
 
 void ControllerProcess::shut_down(StopReason reason) {
   // The arm stops before the process goes: nothing keeps moving it once the loop has ended.
-  arm_.emergency_stop();
+  arm().emergency_stop();
   if (log_.is_open()) log_.flush();
   if (options_.quiet) return;
   const app::ControllerCounters& c = controller_->counters();

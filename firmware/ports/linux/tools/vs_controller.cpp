@@ -1,6 +1,7 @@
-// vs-controller: the controller firmware as a Linux process (issue 5): SocketCAN bus, simulated
-// arm, lockstep or free-running time. The tracker (vs-tracker) configures, enables and feeds it
-// over the bus; this process only servoes, publishes and supervises.
+// vs-controller: the controller firmware as a Linux process: SocketCAN bus, the simulated or a
+// bus-only arm, lockstep or free-running time, its installation in its own configuration file.
+// The tracker (vs-tracker) configures, enables and feeds it over the bus; this process only
+// servoes, publishes and supervises.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -16,30 +17,32 @@ using vservo::linux_port::TimeMode;
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: vs-controller [--can IFACE] [--mode lockstep|free] [--scenario FILE] [options]
+constexpr const char* kUsage = R"(usage: vs-controller [--can IFACE] [--mode lockstep|free] [--config FILE] [options]
 
 The controller application (firmware/app) on Linux: it listens on a SocketCAN interface for the
-tracker's settings, commands and measurements, servoes the simulated 6-DoF arm (sim/arm) and
-publishes its velocity, joint state, heartbeat and counters (docs/protocol.md). Motion starts only
-when the tracker sends enable; SIGINT or SIGTERM stops the arm and exits.
+tracker's settings, commands and measurements, servoes the arm and publishes its velocity, joint
+state, heartbeat and counters (docs/protocol.md). Motion starts only when the tracker sends
+enable; SIGINT or SIGTERM stops the arm and exits.
 
 options:
   --can IFACE          CAN interface (default vcan0)
   --mode MODE          lockstep: one step per tracker image, simulated time (default);
                        free: one step per period on the real clock
-  --scenario FILE      take the arm, its home and the period from a scenario (scenarios/*.yaml);
-                       default: the Viper 850 at its ready configuration, 20 ms
-  --period-ms N        control period, 1..1000 ms (overrides the scenario's)
+  --config FILE        the controller's configuration (YAML; docs/controller.md, example
+                       firmware/ports/linux/sitl.yaml): period, arm (simulated or bus_only), the
+                       arm's parameter file and home, joint limits, watchdog, E2E tolerance;
+                       default: the simulated Viper 850 at its ready configuration, 20 ms
+  --period-ms N        control period, 1..1000 ms (overrides the configuration's)
   --max-steps N        exit after N steps (default: run until stopped)
   --idle-timeout S     lockstep: exit when nothing arrives for S seconds (default: wait forever)
   --log FILE           CSV of every step: state, fault, error norm, velocity, joints
   --replay CAPTURE     no bus: replay a candump -l capture of a lockstep run into the controller
-                       (same --scenario) and check that it sends exactly the captured frames
+                       (same --config) and check that it sends exactly the captured frames
   --quiet              no log lines on stderr
   -h, --help           this text
 
 exit status: 0 stopped by a signal or a limit (replay: identical frames), 1 cannot start
-             (interface, scenario, log file, capture), 2 bad usage, 3 replay: frames differ.
+             (interface, configuration, log file, capture), 2 bad usage, 3 replay: frames differ.
 )";
 
 ControllerProcessOptions parse(int argc, char** argv) {
@@ -56,8 +59,8 @@ ControllerProcessOptions parse(int argc, char** argv) {
       const std::string mode = args.value(arg);
       if (mode != "lockstep" && mode != "free") throw UsageError{"--mode: expected lockstep or free, got '" + mode + "'"};
       o.mode = mode == "lockstep" ? TimeMode::lockstep : TimeMode::free_running;
-    } else if (arg == "--scenario") {
-      o.scenario = args.value(arg);
+    } else if (arg == "--config") {
+      o.config = args.value(arg);
     } else if (arg == "--period-ms") {
       o.period_ms = static_cast<int>(args.integer(arg, 1, 1000));
     } else if (arg == "--max-steps") {

@@ -1,5 +1,6 @@
-// The firmware's Linux port as one process (vs-controller, issue 5): the controller application
-// of firmware/app with SocketCAN as its bus, the simulated arm (sim/arm) behind its Arm, and
+// The firmware's Linux port as one process (vs-controller): the controller application of
+// firmware/app with SocketCAN as its bus, the simulated arm (hal/simulated_arm) or a bus-only arm
+// (hal/bus_only) behind its Arm, as its configuration file says (controller_settings.hpp), and
 // either simulated time in lockstep with the tracker's images or the POSIX clock at a fixed
 // period. Like ArduPilot's SITL, the control code is the firmware's own; only the HAL differs.
 //
@@ -17,15 +18,15 @@
 #include <vector>
 
 #include "vservo/app/controller.hpp"
+#include "vservo/hal/bus_only_arm.hpp"
+#include "vservo/hal/lockstep_arm.hpp"
 #include "vservo/hal/posix_clock.hpp"
+#include "vservo/hal/simulated_arm.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 #include "vservo/hal/socketcan_bus.hpp"
+#include "vservo/ports/linux/controller_settings.hpp"
 #include "vservo/ports/linux/lockstep_bus.hpp"
 #include "vservo/ports/linux/recording_bus.hpp"
-#include "vservo/sil/scenario.hpp"
-#include "vservo/sil/scenario_arm.hpp"
-#include "vservo/hal/lockstep_arm.hpp"
-#include "vservo/hal/simulated_arm.hpp"
 
 namespace vservo::linux_port {
 
@@ -34,8 +35,8 @@ enum class TimeMode { lockstep, free_running };
 struct ControllerProcessOptions {
   std::string interface = "vcan0";
   TimeMode mode = TimeMode::lockstep;
-  std::string scenario;   // arm, home and period from a scenario file; empty: the Viper 850 at home
-  int period_ms = 0;      // 0: the scenario's (default 20)
+  std::string config;     // the controller's configuration file; empty: default_controller_settings()
+  int period_ms = 0;      // 0: the configuration's (default 20)
   std::uint64_t max_steps = 0;     // 0: until SIGINT/SIGTERM
   double idle_timeout_s = 0.0;     // lockstep: exit when no trigger for this long (0: never)
   std::string log_path;   // CSV of every step, empty for none
@@ -48,7 +49,8 @@ enum class StopReason { signal, max_steps, idle_timeout, replay_done };
 
 class ControllerProcess {
  public:
-  // Opens the CAN interface and builds the arm; throws std::runtime_error saying what failed.
+  // Reads the configuration, opens the CAN interface and builds the arm; throws std::runtime_error
+  // (or hal::YamlError, hal::ArmParameterError) saying what failed.
   explicit ControllerProcess(const ControllerProcessOptions& options);
   ~ControllerProcess();
   ControllerProcess(const ControllerProcess&) = delete;
@@ -68,15 +70,18 @@ class ControllerProcess {
   void log_state_change(std::uint64_t now_us);
   void shut_down(StopReason reason);
 
+  hal::Arm& arm();
+
   ControllerProcessOptions options_;
-  sil::Scenario scenario_;
+  ControllerSettings settings_;
   std::uint32_t period_us_;
-  sil::ScenarioArm arm_setup_;
   hal::SocketCanBus socket_;
   RecordingBus recording_bus_;
   std::unique_ptr<LockstepBus> lockstep_bus_;
-  hal::SimulatedArm arm_;
-  hal::LockstepArm lockstep_arm_;
+  // arm: simulated — the simulated arm, in lockstep through LockstepArm; arm: bus_only — BusOnlyArm.
+  std::unique_ptr<hal::SimulatedArm> simulated_arm_;
+  std::unique_ptr<hal::LockstepArm> lockstep_arm_;
+  hal::BusOnlyArm bus_only_arm_;
   hal::SimulatedClock simulated_clock_;
   hal::PosixClock posix_clock_;
   std::unique_ptr<app::Controller<double>> controller_;
