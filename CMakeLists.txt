@@ -66,4 +66,8 @@ elseif(VSERVO_CORTEX_M)
   add_subdirectory(firmware/ports/cortex_m)
   enable_testing()
   add_subdirectory(tests/target)
+elseif(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  # A Linux board (toolchains/aarch64-linux-gnu.cmake): the firmware's Linux port, vs-controller,
+  # which needs nothing of the host.
+  add_subdirectory(firmware/ports/linux)
 endif()

@@ -13,9 +13,10 @@ packages=(
   # the fuzzers (scripts/fuzz.sh): clang with its libFuzzer and sanitizer runtimes
   clang libclang-rt-14-dev
   # cross builds (toolchains/): bare-metal Cortex-M with newlib and its libstdc++, QEMU's MPS2
-  # machines to run the images, and the aarch64 Linux cross compiler for the linux port
+  # machines to run the images, the aarch64 Linux cross compiler for the linux port and QEMU's
+  # user-mode emulator to run its vs-controller (scripts/test.sh)
   gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
-  qemu-system-arm g++-aarch64-linux-gnu
+  qemu-system-arm g++-aarch64-linux-gnu qemu-user-static
   # static analysis (scripts/static-analysis.sh, docs/static-analysis.md)
   clang-tidy cppcheck
   # the HIL tests (tests/hil, docs/hil.md): a VM with a real SocketCAN vcan0 where this kernel has no

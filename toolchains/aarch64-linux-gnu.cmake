@@ -1,6 +1,7 @@
 # A Linux single-board controller (64-bit Arm, e.g. a Raspberry Pi 4/5 or an i.MX8) running the
-# linux port: Debian's g++-aarch64-linux-gnu. Only firmware-side code and the Linux HAL backends
-# are built (VSERVO_BUILD_HOST defaults to OFF in a cross build: no OpenCV for the target).
+# linux port: Debian's g++-aarch64-linux-gnu. Firmware-side code, the Linux HAL backends, the
+# simulated arm and the linux port's vs-controller are built (VSERVO_BUILD_HOST defaults to OFF in a
+# cross build: no OpenCV for the target); scripts/test.sh runs vs-controller with qemu-aarch64-static.
 set(CMAKE_SYSTEM_NAME Linux)
 set(CMAKE_SYSTEM_PROCESSOR aarch64)
 
