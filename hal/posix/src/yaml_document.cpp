@@ -488,7 +488,7 @@ YamlNode read_yaml_file(const std::string& path) {
   if (!in) throw YamlError(path, 0, "", "cannot open the file");
   // At most one byte more than the limit is read: enough to refuse a larger file.
   std::string text(kMaxYamlBytes + 1, '\0');
-  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw YamlError(path, 0, "", "cannot read the file");
   text.resize(static_cast<std::size_t>(in.gcount()));
   return parse_yaml(text, path);

@@ -34,7 +34,7 @@ class BusOnlyArm final : public Arm {
     return ArmStatus::ok;
   }
   // Joint-space commands need the arm's kinematics, which a bus-only controller has none of.
-  ArmStatus do_command_joint_velocity(const JointVector&) override { return ArmStatus::fault; }
+  ArmStatus do_command_joint_velocity(const JointVector& /*velocity*/) override { return ArmStatus::fault; }
   ArmStatus do_read_joint_state(JointState& out) const override {
     out = JointState{};
     out.position = position_;

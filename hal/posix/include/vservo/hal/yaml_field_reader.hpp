@@ -71,7 +71,7 @@ class YamlFieldReader {
  private:
   // The key's value, marked as read; nullptr when absent. A key without a value is an error.
   const YamlNode* lookup(const std::string& key);
-  double number_at(const YamlNode& node, const std::string& field, double min, double max) const;
+  double number_at(const YamlNode& n, const std::string& name, double min, double max) const;
 
   const YamlNode* node_;
   std::string path_;
