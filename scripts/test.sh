@@ -5,9 +5,10 @@
 # (timings mean nothing there), the fuzzer (it has its own sanitizers) and the static analysis
 # (already run on the same sources) under it; then cross-compile the firmware: the Cortex-M7 image
 # and its target tests run in QEMU (all of them), the Cortex-M4F and Cortex-M3 images with their
-# heap, stack, size and replay checks, the aarch64 Linux port compiled. A missing cross compiler or
-# qemu-system-arm fails the configure (find_program REQUIRED), never skips. Run as root (or it asks
-# sudo for the setup). Exit status non-zero on any failure.
+# heap, stack, size and replay checks, the aarch64 Linux port compiled and its vs-controller run in
+# qemu-aarch64-static (--help and a replay). A missing cross compiler or qemu-system-arm fails the
+# configure (find_program REQUIRED), a missing qemu-aarch64-static the stage, never skips. Run as
+# root (or it asks sudo for the setup). Exit status non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
@@ -30,7 +31,19 @@ for target in cortex-m4f cortex-m3; do
   cmake --build --preset "${target}" --target vservo_controller
   ctest --preset "${target}" -R "heap_ban|budget|slcan_replay"
 done
-echo "== aarch64 Linux port (cross-compiled)"
+echo "== aarch64 Linux port: cross-compiled, vs-controller run in qemu-aarch64-static"
 cmake --preset aarch64
 cmake --build --preset aarch64
+# The board's vs-controller under QEMU's user-mode emulator: its usage, and a replay of a lockstep
+# capture with no CAN (the controller must send the captured frames bit for bit: exit 0).
+aarch64_run=(qemu-aarch64-static -L /usr/aarch64-linux-gnu build-aarch64/bin/vs-controller)
+"${aarch64_run[@]}" --help >/dev/null
+"${aarch64_run[@]}" --replay tests/data/replay/lockstep_paper_2_2_1.log --config firmware/ports/linux/sitl.yaml --quiet
+# The negative control: one MomentSample frame less must not replay identically (exit 3).
+altered=$(mktemp)
+awk 'NR > 100 && !cut && / 100#/ { cut = 1; next } { print }' tests/data/replay/lockstep_paper_2_2_1.log >"${altered}"
+status=0
+"${aarch64_run[@]}" --replay "${altered}" --config firmware/ports/linux/sitl.yaml --quiet 2>/dev/null || status=$?
+rm -f "${altered}"
+[ "${status}" -eq 3 ] || { echo "aarch64 vs-controller: an altered capture replayed with exit ${status}, not 3" >&2; exit 1; }
 echo "== all tests passed in $(( $(date +%s) - start )) s"

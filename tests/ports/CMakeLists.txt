@@ -8,3 +8,11 @@ target_compile_definitions(controller_settings_test PRIVATE VSERVO_TEST_TMP="${C
 add_test(NAME vs_processes_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vs_processes_cli_test.py
   ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties(vs_processes_cli PROPERTIES LABELS tools)
+
+# A lockstep capture of the §2.2.1 HIL run (its first 40 images, tests/data/replay) replayed into
+# vs-controller with the default configuration gives the captured controller frames bit for bit
+# (label tools); scripts/test.sh replays the same file into the aarch64 build under QEMU.
+add_test(NAME vs_controller_replays_a_lockstep_capture COMMAND vs-controller
+  --replay ${PROJECT_SOURCE_DIR}/tests/data/replay/lockstep_paper_2_2_1.log
+  --config ${PROJECT_SOURCE_DIR}/firmware/ports/linux/sitl.yaml --quiet)
+set_tests_properties(vs_controller_replays_a_lockstep_capture PROPERTIES LABELS tools)
