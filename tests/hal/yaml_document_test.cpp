@@ -114,6 +114,14 @@ TEST_CASE("yaml_reads_an_empty_document_as_null_and_a_key_without_value_as_null"
   CHECK(at(root, "a").is_null());
 }
 
+TEST_CASE("yaml_reads_crlf_line_ends_and_a_byte_order_mark") {
+  const YamlNode root = parse("\xEF\xBB\xBF" "a: 1\r\nb: [1,\r\n  2]\r\nc: 'x'\r\n");
+  CHECK(root.keys() == std::vector<std::string>{"a", "b", "c"});
+  CHECK(at(root, "a").text() == "1");
+  CHECK(at(root, "b").size() == 2);
+  CHECK(at(root, "c").text() == "x");
+}
+
 TEST_CASE("yaml_refuses_tabs") {
   check_refused("a:\n\tb: 1\n", 2, "tab");
   check_refused("a: [1,\t2]\n", 1, "tab");

@@ -480,6 +480,9 @@ YamlNode parse_yaml(const std::string& text, const std::string& source) {
   if (text.size() > kMaxYamlBytes) {
     throw YamlError(source, 0, "", "larger than " + std::to_string(kMaxYamlBytes) + " bytes");
   }
+  // A UTF-8 byte order mark, which some editors write, is not part of the first key.
+  constexpr const char* kBom = "\xEF\xBB\xBF";
+  if (text.compare(0, 3, kBom) == 0) return Parser(text.substr(3), source).parse();
   return Parser(text, source).parse();
 }
 
