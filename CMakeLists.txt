@@ -49,16 +49,13 @@ if(VSERVO_CORTEX_M)
   include(firmware/ports/cortex_m/target_settings.cmake)
 endif()
 
-if(VSERVO_BUILD_HOST)
-  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
-endif()
-
 add_subdirectory(common)
 add_subdirectory(firmware)
 add_subdirectory(hal)
 add_subdirectory(host/link)
 
 if(VSERVO_BUILD_HOST)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
   add_subdirectory(host)
   add_subdirectory(sim)
   add_subdirectory(firmware/ports/linux)
@@ -69,4 +66,8 @@ elseif(VSERVO_CORTEX_M)
   add_subdirectory(firmware/ports/cortex_m)
   enable_testing()
   add_subdirectory(tests/target)
+elseif(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  # A Linux board (toolchains/aarch64-linux-gnu.cmake): the firmware's Linux port, vs-controller,
+  # which needs nothing of the host.
+  add_subdirectory(firmware/ports/linux)
 endif()
