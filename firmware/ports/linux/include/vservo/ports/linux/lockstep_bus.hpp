@@ -1,4 +1,4 @@
-// The controller's bus in lockstep (vs-controller --mode lockstep, issue 5): simulated time moves
+// The controller's bus in lockstep (vs-controller --mode lockstep): simulated time moves
 // one control period per tracker image, so the controller must step exactly once per image and
 // only when all of that image's frames are in. The tracker ends every image with its
 // TrackingStatus frame (after the MomentSample or ObjectPose frames); a ControllerCommand is acted

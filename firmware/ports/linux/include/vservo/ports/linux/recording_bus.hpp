@@ -19,7 +19,6 @@ class RecordingBus final : public hal::CanBus {
     return hal::SendStatus::ok;
   }
   bool do_receive(hal::ReceivedFrame& /*out*/) override { return false; }
-  bool do_set_filters(const hal::CanFilter* /*filters*/, std::size_t /*count*/) override { return true; }
   hal::BusState do_state() const override { return hal::BusState::error_active; }
 
   std::vector<protocol::CanFrame> sent_;
