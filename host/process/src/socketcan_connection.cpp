@@ -64,21 +64,33 @@ SocketCanConnection::SocketCanConnection(const SocketCanOptions& options) : opti
   hal::install_stop_handlers();
 }
 
-// Waits up to timeout_s for telemetry; returns true once more than `joint_positions_after`
-// JointPosition samples have arrived (then also takes whatever else the step published).
-bool SocketCanConnection::wait_for_telemetry(int joint_positions_after, double timeout_s) {
+// Waits up to timeout_s, polling the bus, until `arrived` holds for the telemetry.
+bool SocketCanConnection::wait_until(const std::function<bool(const ControllerTelemetry&)>& arrived,
+                                     double timeout_s) {
   const double deadline = monotonic_s() + timeout_s;
   for (;;) {
     link_->poll();
-    if (link_->telemetry().joint_positions > joint_positions_after) {
-      link_->poll();
-      return true;
-    }
+    if (arrived(link_->telemetry())) return true;
     const double left = deadline - monotonic_s();
     if (left <= 0.0 || hal::stop_requested()) return false;
     pollfd fd{bus_.native_handle(), POLLIN, 0};
     (void)::poll(&fd, 1, static_cast<int>(std::ceil(std::min(left, 0.05) * 1e3)));
   }
+}
+
+// True once more than `joint_positions_after` JointPosition samples have arrived (then also takes
+// whatever else the step published).
+bool SocketCanConnection::wait_for_telemetry(int joint_positions_after, double timeout_s) {
+  const bool arrived = wait_until(
+      [joint_positions_after](const ControllerTelemetry& t) { return t.joint_positions > joint_positions_after; },
+      timeout_s);
+  if (arrived) link_->poll();
+  return arrived;
+}
+
+bool SocketCanConnection::wait_for_heartbeat(int heartbeats_after, double timeout_s) {
+  return wait_until([heartbeats_after](const ControllerTelemetry& t) { return t.heartbeats > heartbeats_after; },
+                    timeout_s);
 }
 
 void SocketCanConnection::start(const runner::ServoSettings& settings, double desired_depth,
@@ -92,7 +104,11 @@ void SocketCanConnection::start(const runner::ServoSettings& settings, double de
     if (!enable.ok()) throw runner::StartError(std::string("cannot send enable: ") + describe(enable));
     const double retry = std::min(deadline, monotonic_s() + kStartRetryS);
     while (monotonic_s() < retry && !hal::stop_requested()) {
-      wait_for_telemetry(link_->telemetry().joint_positions, retry - monotonic_s());
+      // The state comes with the heartbeat, the last frame of a step's publication: wait for the
+      // next one itself (waiting for the JointPosition before it and polling once can miss it by a
+      // fraction of a millisecond, and then the first image goes out a period late — past the
+      // watchdog's grace when W is 1).
+      wait_for_heartbeat(link_->telemetry().heartbeats, retry - monotonic_s());
       const ControllerTelemetry& t = link_->telemetry();
       if (t.heartbeats > 0 && t.state == SupervisorState::servoing && t.joint_positions > 0) {
         log("controller on %s servoing (%s)", options_.interface.c_str(), options_.lockstep ? "lockstep" : "free-running");

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -48,7 +49,9 @@ class SocketCanConnection final : public runner::ControllerConnection {
   const char* stop_reason() const override { return stop_reason_; }
 
  private:
+  bool wait_until(const std::function<bool(const ControllerTelemetry&)>& arrived, double timeout_s);
   bool wait_for_telemetry(int joint_positions_after, double timeout_s);
+  bool wait_for_heartbeat(int heartbeats_after, double timeout_s);
   // One line "NAME: …" on stderr unless quiet; `format` is always a literal of this class.
   template <typename... Args>
   void log(const char* format, Args... args) const {
