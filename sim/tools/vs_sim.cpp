@@ -188,7 +188,7 @@ int run_over_can(const Options& o, const sil::Scenario& scenario) {
   const runner::RunSummary summary = loop.summary(scenario.name);
   const Pose<double> final_cMo = loop.records().empty() ? scenario.initial_pose : loop.records().back().cMo;
   const runner::RunPictures pictures = sil::scenario_pictures(
-      scenario, camera, loop.records(), runner::FeatureNames{"xn", "yn", "an", "i1", "i2", "alpha"}, final_cMo);
+      scenario, camera, loop.records(), runner::moment_feature_names(), final_cMo);
   runner::write_run_outputs(o.out, loop.records(), summary, pictures, o.plots);
   report(o, summary);
   return summary.converged ? 0 : 3;

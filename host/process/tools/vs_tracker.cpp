@@ -223,7 +223,7 @@ int run(const Options& o) {
     runner::RunPictures pictures;
     pictures.title = s.file;
     pictures.names = s.measurement == process::TrackerMeasurement::pose ? runner::pose_feature_names()
-                                                                        : runner::FeatureNames{"xn", "yn", "an", "i1", "i2", "alpha"};
+                                                                        : runner::moment_feature_names();
     pictures.desired_image = m.desired_image;
     pictures.initial_image = loop.first_image();
     pictures.final_image = loop.last_image();

@@ -18,6 +18,8 @@ FeatureNames feature_names(const FeatureConfig& config) {
   return {"xn", "yn", "an", invariant_name(config.first), invariant_name(config.second), "alpha"};
 }
 
+FeatureNames moment_feature_names() { return {"xn", "yn", "an", "i1", "i2", "alpha"}; }
+
 FeatureNames pose_feature_names() { return {"x", "y", "log_z", "tux", "tuy", "tuz"}; }
 
 void write_run_csv(const std::vector<IterationRecord>& records, const FeatureNames& names, std::ostream& out) {

@@ -142,10 +142,15 @@ TaughtReference teach_desired(measurement::Measurement& measurement, source::Ima
       taught.image = frame.image;
       continue;
     }
+    if (o.kind == measurement::ObservationKind::pose) {
+      mean = o;  // a pose is not averaged: the last one's
+      continue;
+    }
     for (std::size_t k = 0; k < mean.moments.m.size(); ++k) mean.moments.m[k] += o.moments.m[k];
-    if (o.kind == measurement::ObservationKind::pose) mean.cMo = o.cMo;
   }
-  for (double& m : mean.moments.m) m /= frames;
+  if (mean.kind == measurement::ObservationKind::moments) {
+    for (double& m : mean.moments.m) m /= frames;
+  }
   return taught;
 }
 

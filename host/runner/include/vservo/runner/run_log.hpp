@@ -18,6 +18,8 @@ using FeatureNames = std::array<std::string, 6>;
 
 // xn, yn, an, the two invariants by name, alpha: the features' names for columns and legends.
 FeatureNames feature_names(const FeatureConfig& config);
+// The moment features where the controller's choice of invariants is not known (over the bus).
+FeatureNames moment_feature_names();
 // The 2½D servo's features (x, y, log(Z/Z*), θu).
 FeatureNames pose_feature_names();
 
