@@ -22,9 +22,10 @@ home_deg: [ 0.0, -90.0, 180.0, 0.0, 60.0, 0.0 ]
 # Hand-eye flange_M_camera: ViSP's Marlin F033C camera on the Viper 850, R = Rx(rx) Ry(ry) Rz(rz).
 camera_translation: [ -0.0453, 0.0005, 0.0728 ]
 camera_rotation_xyz_deg: [ 0.07, 2.76, -91.50 ]
-# ViSP's simulators: 0.2 m/s and 0.7 rad/s (= 40.10704565915762 degrees/s).
-max_translation_speed: 0.2
-max_rotation_speed_deg_s: 40.10704565915762
+# Faster than ViSP's simulators (0.2 m/s, 0.7 rad/s): the paper's §3 servo reaches 23 cm/s and
+# 85°/s, and the controller's own limits bind first.
+max_translation_speed: 0.6
+max_rotation_speed_deg_s: 180.0
 # Damped least squares: singular values of the camera Jacobian below the threshold are damped, up to max_damping.
 singular_value_threshold: 0.04
 max_damping: 0.04

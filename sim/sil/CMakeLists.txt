@@ -1,5 +1,6 @@
 # sim/sil: the simulated world of a scenario for the host's pipeline. vservo_scenario reads scenario
-# files; vservo_sil is the simulated camera (an image source), the in-process controller (a
+# files; vservo_sil is the simulated camera (an image source: a planar object, or a 3D model for
+# pose scenarios), the object's motion, the in-process controller (a
 # controller connection: the real controller application on a loopback bus with the simulated arm)
 # and the one-process closed loop that joins them with the host's measurement and run loop.
 add_library(vservo_scenario STATIC
@@ -13,11 +14,15 @@ vservo_warnings(vservo_scenario)
 add_library(vservo_sil STATIC
   src/closed_loop.cpp
   src/in_process_controller.cpp
+  src/object_motion.cpp
   src/scenario_arm.cpp
+  src/scenario_camera.cpp
+  src/scenario_measurement.cpp
   src/scenario_pictures.cpp
   src/simulated_camera.cpp
+  src/simulated_model_camera.cpp
   src/telemetry_camera_pose.cpp)
 add_library(vservo::sil ALIAS vservo_sil)
 target_link_libraries(vservo_sil PUBLIC vservo::scenario vservo::app vservo::runner vservo::measurement vservo::source
-  vservo::host vservo::sim vservo::hal_simulated_arm vservo::sim_planar opencv_imgcodecs)
+  vservo::host vservo::sim vservo::hal_simulated_arm vservo::sim_planar vservo::sim_scene vservo::tracker opencv_imgcodecs)
 vservo_warnings(vservo_sil)

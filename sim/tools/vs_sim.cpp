@@ -18,6 +18,7 @@
 #include "vservo/runner/run_outputs.hpp"
 #include "vservo/sil/closed_loop.hpp"
 #include "vservo/sil/scenario_file.hpp"
+#include "vservo/sil/scenario_measurement.hpp"
 #include "vservo/sil/scenario_pictures.hpp"
 #include "vservo/sil/telemetry_camera_pose.hpp"
 
@@ -169,10 +170,11 @@ int run_over_can(const Options& o, const sil::Scenario& scenario) {
   bus.frame_period_s = o.bus.rate_hz > 0.0 ? 1.0 / o.bus.rate_hz : scenario.controller.period_ms * 1e-3;
   process::SocketCanConnection controller(bus);
   sil::TelemetryCameraPose pose(scenario, controller.link());
-  sil::SimulatedCamera camera(scenario, [&pose] { return pose(); });
-  const std::unique_ptr<measurement::Measurement> measurement = sil::scenario_measurement(scenario, camera.point_count());
-  sil::DesiredImages desired_images(camera, scenario.desired_pose);
-  const runner::TaughtReference desired = runner::teach_desired(*measurement, desired_images, scenario.desired_frames);
+  const std::unique_ptr<sil::ScenarioCamera> camera = sil::scenario_camera(scenario, [&pose] { return pose(); });
+  const std::unique_ptr<measurement::Measurement> measurement = sil::scenario_measurement(scenario, camera->point_count());
+  sil::DesiredImages desired_images(*camera, scenario.desired_pose);
+  const runner::TaughtReference desired = runner::teach_desired(
+      *sil::reference_measurement(scenario, camera->point_count()), desired_images, scenario.desired_frames);
   if (desired.min_visible_fraction.value_or(1.0) < 0.999) {
     throw DataError{"the object is not entirely in the scenario's desired image"};
   }
@@ -181,14 +183,16 @@ int run_over_can(const Options& o, const sil::Scenario& scenario) {
   settings.run = scenario.run;
   settings.period_s = scenario.controller.period_ms * 1e-3;
   settings.desired_cMo = scenario.desired_pose;
-  runner::RunLoop loop(camera, *measurement, controller, settings);
+  runner::RunLoop loop(*camera, *measurement, controller, settings);
   Progress progress(o.quiet, scenario.run.max_iterations);
   loop.run([&](const runner::IterationRecord& r) { progress(r); });
   progress.finish();
   const runner::RunSummary summary = loop.summary(scenario.name);
   const Pose<double> final_cMo = loop.records().empty() ? scenario.initial_pose : loop.records().back().cMo;
-  const runner::RunPictures pictures = sil::scenario_pictures(
-      scenario, camera, loop.records(), runner::moment_feature_names(), final_cMo);
+  const runner::FeatureNames names = scenario.measurement == sil::MeasurementKind::pose
+                                         ? runner::pose_feature_names()
+                                         : runner::moment_feature_names();
+  const runner::RunPictures pictures = sil::scenario_pictures(scenario, *camera, loop.records(), names, final_cMo);
   runner::write_run_outputs(o.out, loop.records(), summary, pictures, o.plots);
   report(o, summary);
   return summary.converged ? 0 : 3;

@@ -13,3 +13,5 @@ vservo_add_test(simulated_camera_test simulated_camera_test.cpp LABEL sil LIBS v
 target_compile_definitions(simulated_camera_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 vservo_add_test(in_process_controller_test in_process_controller_test.cpp LABEL sil LIBS vservo::sil)
+
+vservo_add_test(object_motion_test object_motion_test.cpp LABEL unit LIBS vservo::sil)

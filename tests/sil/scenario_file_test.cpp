@@ -85,7 +85,7 @@ TEST_CASE("paper_2_2_2_scenario_has_the_papers_errors") {
   CHECK(std::hypot(s.tracker_camera.u0 - s.camera.u0, s.tracker_camera.v0 - s.camera.v0) >= 20.0);  // 20 px
   CHECK(s.desired_pose.translation().z() == Approx(0.5));
   CHECK(s.told_desired_depth() == Approx(0.8));  // Ẑ* = 0.8 m for Z* = 0.5 m
-  const sil::LightingPhase& first = s.lighting_at(0);
+  const sil::LightingPhase first = s.lighting_at(0);
   CHECK((first.gain != s.desired_lighting.gain || first.offset != s.desired_lighting.offset));
 }
 
@@ -140,4 +140,48 @@ TEST_CASE("unreadable_scenario_files_are_refused") {
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(load_scenario(kTmp + "/no-such-file.yaml"), Contains("no-such-file.yaml"));
   CHECK_THROWS_AS(load_scenario(write_file("garbage.yaml", "%YAML:1.0\n---\n: : [ }\n")), ScenarioError);
+}
+
+TEST_CASE("a_lighting_ramp_goes_linearly_from_the_previous_phase") {
+  const sil::Scenario s = load_scenario(write_file(
+      "ramp.yaml", std::string(kMinimal) +
+                       "scene:\n  lighting:\n    - { gain: 1.0, offset: 0 }\n"
+                       "    - { from_iteration: 10, gain: 0.5, offset: 30, ramp_iterations: 4 }\n"));
+  CHECK(s.lighting_at(9).gain == 1.0);
+  // Iterations 10…13 are the ramp's: 1/5, 2/5, 3/5, 4/5 of the way; 14 is the phase's own.
+  CHECK(s.lighting_at(10).gain == Approx(0.9));
+  CHECK(s.lighting_at(11).offset == Approx(12.0));
+  CHECK(s.lighting_at(13).gain == Approx(0.6));
+  CHECK(s.lighting_at(14).gain == 0.5);
+  CHECK(s.lighting_at(14).offset == 30.0);
+}
+
+TEST_CASE("the_paper_3_scenarios_start_far_enough_and_say_what_moves") {
+  const sil::Scenario s = load_scenario(kScenarios + "/paper_3_pose_positioning.yaml");
+  CHECK(s.measurement == sil::MeasurementKind::pose);
+  CHECK(s.model.object == sil::ModelObject::box);
+  // The large displacement the positioning experiment claims: at least 15 cm and 40°.
+  const Pose<double> cdMc = displacement(s);
+  CHECK(cdMc.translation().norm() >= 0.15);
+  CHECK(angle_deg(cdMc.linear()) >= 40.0);
+  const sil::Scenario occluded = load_scenario(kScenarios + "/paper_3_pose_occlusion_lighting.yaml");
+  CHECK(occluded.boards.size() >= 2);
+  CHECK(occluded.lighting.size() >= 2);
+}
+
+TEST_CASE("pose_scenario_sections_are_checked") {
+  using Catch::Matchers::Contains;
+  const std::string pose = "measurement: pose\n";
+  CHECK_THAT(error_of(pose + "object: { shape: complex }\n"), Contains("object") && Contains("model.object"));
+  CHECK_THAT(error_of("model: { object: box }\n"), Contains("model") && Contains("pose only"));
+  CHECK_THAT(error_of(pose + "model: { object: sphere }\n"), Contains("model.object"));
+  CHECK_THAT(error_of(pose + "model: { initialisation_error: [0.1, 0, 0, 0, 0, 0] }\n"),
+             Contains("initialisation_error"));
+  CHECK_THAT(error_of(pose + "scene: { occluders: [ { width: 0.1 } ] }\n"), Contains("scene.boards"));
+  CHECK_THAT(error_of("scene: { boards: [ { width: 100 } ] }\n"), Contains("pose scenarios"));
+  CHECK_THAT(error_of(pose + "scene: { boards: [ { from_iteration: 10, to_iteration: 5 } ] }\n"),
+             Contains("boards[0].to_iteration"));
+  CHECK_THAT(error_of(pose + "camera: { distortion: [0.1, 0, 0, 0] }\n"), Contains("camera") && Contains("pinhole"));
+  CHECK_THAT(error_of("motion: { kind: teleport }\n"), Contains("motion.kind"));
+  CHECK_THAT(error_of("motion: { kind: conveyor, velocity: [3, 0, 0] }\n"), Contains("motion.velocity"));
 }

@@ -143,8 +143,10 @@ ArmParameters viper850_parameters() {
   p.flange_M_camera = Pose<double>::Identity();
   p.flange_M_camera.translation() << -0.0453, 0.0005, 0.0728;
   p.flange_M_camera.linear() = rotation_xyz(Eigen::Vector3d(0.07, 2.76, -91.50) * kDegree);
-  p.max_translation_speed = 0.2;
-  p.max_rotation_speed = 0.7;
+  // Not ViSP's 0.2 m/s and 0.7 rad/s either: a real Viper 850 moves its camera faster, and the
+  // paper's §3 servo reaches 23 cm/s and 85°/s; the controller's own limits bind first.
+  p.max_translation_speed = 0.6;
+  p.max_rotation_speed = M_PI;
   return p;
 }
 

@@ -28,7 +28,7 @@ void write_run_csv(const std::vector<IterationRecord>& records, const FeatureNam
   out << ",error_norm,vx,vy,vz,wx,wy,wz"
          ",camera_x,camera_y,camera_z,camera_tux,camera_tuy,camera_tuz"
          ",q1,q2,q3,q4,q5,q6,translation_error_mm,rotation_error_deg,visible_fraction,threshold"
-         ",image_time_s,measure_ms\n";
+         ",image_time_s,measure_ms,measured,sites,inlier_ratio,residual_px\n";
   out << std::setprecision(9);
   for (const IterationRecord& r : records) {
     // The camera pose in the object frame (oMc): where the camera is, as the trajectory plot shows.
@@ -45,7 +45,8 @@ void write_run_csv(const std::vector<IterationRecord>& records, const FeatureNam
     out << ',' << (r.truth_known ? r.translation_error_m * 1e3 : kUnknown) << ','
         << (r.truth_known ? r.rotation_error_rad * 180.0 / M_PI : kUnknown) << ',' << r.visible_fraction << ','
         << r.threshold << ',' << std::setprecision(16) << r.image_time_s << std::setprecision(9) << ','
-        << r.measure_ms << '\n';
+        << r.measure_ms << ',' << (r.measured ? 1 : 0) << ',' << r.sites << ',' << r.inlier_ratio << ','
+        << r.residual_px << '\n';
   }
 }
 

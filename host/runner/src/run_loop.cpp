@@ -75,6 +75,10 @@ bool RunLoop::step() {
   r.measure_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   r.visible_fraction = frame.visible_fraction ? *frame.visible_fraction : (o.valid ? 1.0 : 0.0);
   r.threshold = o.threshold;
+  r.measured = o.valid;
+  r.sites = o.sites;
+  r.inlier_ratio = o.inlier_ratio;
+  r.residual_px = o.residual_px;
   send(o, iteration_ + 1, r.measure_ms);
   if (!controller_->after_image()) {
     stop(controller_->stop_reason());

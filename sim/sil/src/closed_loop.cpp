@@ -3,10 +3,9 @@
 #include <Eigen/SVD>
 #include <cmath>
 
-#include "vservo/measurement/dense_moment_measurement.hpp"
-#include "vservo/measurement/point_moment_measurement.hpp"
 #include "vservo/runner/run_log.hpp"
 #include "vservo/sil/scenario_arm.hpp"
+#include "vservo/sil/scenario_measurement.hpp"
 #include "vservo/sil/scenario_pictures.hpp"
 
 namespace vservo::sil {
@@ -28,24 +27,25 @@ runner::RunLoopSettings loop_settings(const Scenario& s) {
 
 }  // namespace
 
-std::unique_ptr<measurement::Measurement> scenario_measurement(const Scenario& scenario, std::size_t point_count) {
-  if (scenario.measurement == MeasurementKind::points) {
-    return std::make_unique<measurement::PointMomentMeasurement>(scenario.tracker_camera, point_count);
-  }
-  return std::make_unique<measurement::DenseMomentMeasurement>(scenario.tracker_camera, scenario.binarization);
-}
-
 ClosedLoop::ClosedLoop(const Scenario& scenario)
     : scenario_(scenario),
       arm_(make_arm(scenario_)),
       // The object is where the scenario's initial pose puts it in front of the camera at home.
       base_M_object_(arm_.base_M_camera() * scenario_.initial_pose),
-      camera_(scenario_, [this] { return camera_to_object(); }),
-      measurement_(scenario_measurement(scenario_, camera_.point_count())),
+      motion_(scenario_.motion, scenario_.time_at(scenario_.motion.from_iteration)),
+      // Image k is taken at time k·T, the object where its motion has carried it by then.
+      camera_(scenario_camera(scenario_,
+                              [this] {
+                                const Pose<double> base_M_object =
+                                    motion_.base_M_object(base_M_object_, scenario_.time_at(images_taken_++));
+                                return arm_.base_M_camera().inverse() * base_M_object;
+                              })),
+      measurement_(scenario_measurement(scenario_, camera_->point_count())),
       controller_(arm_, scenario_controller_config(scenario_, arm_.parameters())) {
-  DesiredImages desired_images(camera_, scenario_.desired_pose);
+  DesiredImages desired_images(*camera_, scenario_.desired_pose);
   try {
-    desired_ = runner::teach_desired(*measurement_, desired_images, scenario_.desired_frames);
+    const std::unique_ptr<measurement::Measurement> teacher = reference_measurement(scenario_, camera_->point_count());
+    desired_ = runner::teach_desired(*teacher, desired_images, scenario_.desired_frames);
   } catch (const std::runtime_error& e) {
     throw SetupError(std::string("the desired image: ") + e.what());
   }
@@ -59,17 +59,22 @@ ClosedLoop::ClosedLoop(const Scenario& scenario)
   } catch (const runner::StartError& e) {
     throw SetupError(e.what());
   }
-  loop_ = std::make_unique<runner::RunLoop>(camera_, *measurement_, controller_, loop_settings(scenario_));
+  loop_ = std::make_unique<runner::RunLoop>(*camera_, *measurement_, controller_, loop_settings(scenario_));
 }
 
 ClosedLoop::~ClosedLoop() = default;
 
 const FeatureConfig& ClosedLoop::feature_config() const { return controller_.controller().moment_servo().config(); }
 
-Pose<double> ClosedLoop::camera_to_object() const { return arm_.base_M_camera().inverse() * base_M_object_; }
+Pose<double> ClosedLoop::base_to_object() const {
+  return motion_.base_M_object(base_M_object_, scenario_.time_at(images_taken_));
+}
+
+Pose<double> ClosedLoop::camera_to_object() const { return arm_.base_M_camera().inverse() * base_to_object(); }
 
 runner::RunSummary ClosedLoop::summary() const {
   runner::RunSummary s = loop_->summary(scenario_.name);
+  if (scenario_.measurement == MeasurementKind::pose) return s;
   const FeatureConfig& config = feature_config();
   s.invariants = std::string(invariant_name(config.first)) + ", " + invariant_name(config.second);
   const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(controller_.controller().moment_servo().desired_interaction());
@@ -79,8 +84,10 @@ runner::RunSummary ClosedLoop::summary() const {
 }
 
 runner::RunPictures ClosedLoop::pictures() const {
-  runner::RunPictures p = scenario_pictures(scenario_, camera_, records(), runner::feature_names(feature_config()),
-                                            camera_to_object());
+  const runner::FeatureNames names = scenario_.measurement == MeasurementKind::pose
+                                         ? runner::pose_feature_names()
+                                         : runner::feature_names(feature_config());
+  runner::RunPictures p = scenario_pictures(scenario_, *camera_, records(), names, camera_to_object());
   // The taught reference's own first image (the pictures' one has other noise).
   if (!desired_.image.empty()) p.desired_image = desired_.image;
   return p;

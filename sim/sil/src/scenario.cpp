@@ -6,12 +6,19 @@ double Scenario::told_desired_depth() const {
   return controller.desired_depth > 0.0 ? controller.desired_depth : desired_pose.translation().z();
 }
 
-const LightingPhase& Scenario::lighting_at(int iteration) const {
-  const LightingPhase* current = &lighting.front();
-  for (const LightingPhase& phase : lighting) {
-    if (phase.from_iteration <= iteration) current = &phase;
+LightingPhase Scenario::lighting_at(int iteration) const {
+  std::size_t current = 0;
+  for (std::size_t k = 0; k < lighting.size(); ++k) {
+    if (lighting[k].from_iteration <= iteration) current = k;
   }
-  return *current;
+  LightingPhase out = lighting[current];
+  const int into = iteration - out.from_iteration;
+  if (current == 0 || out.ramp_iterations <= 0 || into >= out.ramp_iterations) return out;
+  const LightingPhase& before = lighting[current - 1];
+  const double p = static_cast<double>(into + 1) / (out.ramp_iterations + 1);
+  out.gain = before.gain + p * (out.gain - before.gain);
+  out.offset = before.offset + p * (out.offset - before.offset);
+  return out;
 }
 
 Pose<double> pose_from_vector(const std::array<double, 6>& translation_and_theta_u_deg) {

@@ -49,6 +49,7 @@ LightingPhase read_lighting(FieldReader r, int min_iteration) {
   l.from_iteration = r.integer("from_iteration", min_iteration, min_iteration, 10000000);
   l.gain = r.number("gain", 1.0, 0.0, 100.0);
   l.offset = r.number("offset", 0.0, -255.0, 255.0);
+  l.ramp_iterations = r.integer("ramp_iterations", 0, 0, 1000000);
   r.finish();
   return l;
 }
@@ -83,6 +84,20 @@ OccluderSpec read_occluder(FieldReader r) {
   return o;
 }
 
+BoardSpec read_board(FieldReader r) {
+  BoardSpec b;
+  b.from_iteration = r.integer("from_iteration", b.from_iteration, 0, 10000000);
+  b.to_iteration = r.integer("to_iteration", b.from_iteration + 50, b.from_iteration + 1, 10000001);
+  b.start_u = r.number("start_u", b.start_u, -10000.0, 10000.0);
+  b.end_u = r.number("end_u", b.end_u, -10000.0, 10000.0);
+  b.width = r.number("width", b.width, 1.0, 100000.0);
+  b.top_v = r.number("top_v", b.top_v, -100000.0, 100000.0);
+  b.tilt_deg = r.number("tilt_deg", b.tilt_deg, -80.0, 80.0);
+  b.depth = r.number("depth", b.depth, 0.01, 10.0);
+  r.finish();
+  return b;
+}
+
 void read_scene(FieldReader r, Scenario& s) {
   s.background = r.number("background", s.background, 0.0, 255.0);
   s.noise_sigma = r.number("noise_sigma", s.noise_sigma, 0.0, 100.0);
@@ -95,6 +110,14 @@ void read_scene(FieldReader r, Scenario& s) {
     int k = 0;
     for (const cv::FileNode& o : occluders) {
       s.occluders.push_back(read_occluder(FieldReader(o, r.field("occluders[" + std::to_string(k++) + "]"), s.source)));
+    }
+  }
+  const cv::FileNode boards = r.node("boards");
+  if (!boards.empty()) {
+    if (!boards.isSeq()) r.fail("boards", "must be a sequence");
+    int k = 0;
+    for (const cv::FileNode& b : boards) {
+      s.boards.push_back(read_board(FieldReader(b, r.field("boards[" + std::to_string(k++) + "]"), s.source)));
     }
   }
   r.finish();
@@ -126,6 +149,38 @@ PointsSpec read_points_spec(FieldReader r) {
   return p;
 }
 
+ModelSpec read_model(FieldReader r) {
+  ModelSpec m;
+  m.object = static_cast<ModelObject>(r.choice("object", 0, {"box", "nonconvex", "box_cylinder"}));
+  m.initialisation_error = r.numbers<6>("initialisation_error", m.initialisation_error);
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (std::abs(m.initialisation_error[k]) > 0.05) r.fail("initialisation_error", "translations above 5 cm are no initialisation");
+    if (std::abs(m.initialisation_error[k + 3]) > 20.0) r.fail("initialisation_error", "rotations above 20° are no initialisation");
+  }
+  m.tracker_parameters = r.text("tracker_parameters", "");
+  r.finish();
+  return m;
+}
+
+Eigen::Vector3d read_vector(FieldReader& r, const std::string& key, double limit) {
+  const std::array<double, 3> v = r.numbers<3>(key, {0.0, 0.0, 0.0});
+  const Eigen::Vector3d out(v[0], v[1], v[2]);
+  if (!(out.cwiseAbs().maxCoeff() <= limit)) r.fail(key, "each component must be within ±" + std::to_string(limit));
+  return out;
+}
+
+ObjectMotionSpec read_motion(FieldReader r) {
+  ObjectMotionSpec m;
+  m.kind = static_cast<MotionKind>(r.choice("kind", 0, {"none", "conveyor", "hand"}));
+  m.from_iteration = r.integer("from_iteration", 0, 0, 10000000);
+  m.velocity = read_vector(r, "velocity", 2.0);
+  m.translation_amplitude = read_vector(r, "translation_amplitude", 1.0);
+  m.rotation_amplitude_deg = read_vector(r, "rotation_amplitude_deg", 90.0);
+  m.period_s = r.number("period_s", m.period_s, 0.1, 1000.0);
+  r.finish();
+  return m;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
@@ -142,11 +197,19 @@ Scenario load_scenario(const std::string& path) {
   FieldReader top(fs.root(), "", path);
   s.name = top.text("name", path);
   s.description = top.text("description", "");
+  s.measurement = static_cast<MeasurementKind>(top.choice("measurement", 0, {"dense", "points", "pose"}));
+  const bool pose = s.measurement == MeasurementKind::pose;
+  if (pose && top.has("object")) top.fail("object", "a pose scenario's object is model.object (a 3D model)");
+  if (!pose && top.has("model")) top.fail("model", "is for measurement: pose only");
   s.object = read_object(top.child("object"));
-  s.measurement = static_cast<MeasurementKind>(top.choice("measurement", 0, {"dense", "points"}));
   s.points = read_points_spec(top.child("points"));
+  s.model = read_model(top.child("model"));
+  s.motion = read_motion(top.child("motion"));
   s.camera = read_camera_section(top.child("camera"), CameraIntrinsics{});
   s.tracker_camera = read_camera_section(top.child("tracker_camera"), s.camera);
+  if (pose && s.camera.has_distortion()) {
+    top.fail("camera", "the 3D scene renderer of pose scenarios is a pinhole camera: no distortion");
+  }
   s.binarization = measurement::read_binarization_settings(top.child("binarization"));
   s.desired_pose = read_pose(top, "desired_pose");
   s.initial_pose = read_pose(top, "initial_pose");
@@ -155,6 +218,8 @@ Scenario load_scenario(const std::string& path) {
   s.arm = read_arm(top.child("arm"));
   read_run(top.child("run"), s);
   top.finish();
+  if (!pose && !s.boards.empty()) throw ScenarioError(path + ": scene.boards: are for pose scenarios (use scene.occluders)");
+  if (pose && !s.occluders.empty()) throw ScenarioError(path + ": scene.occluders: are planar; a pose scenario has scene.boards");
   if (s.object.shape == ShapeKind::bitmap && s.measurement == MeasurementKind::points && s.points.points.empty()) {
     throw ScenarioError(path + ": points.points: is required when a bitmap object is measured as points");
   }

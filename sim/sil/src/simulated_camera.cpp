@@ -152,10 +152,15 @@ std::vector<cv::Point2d> SimulatedCamera::tracked_points(const Pose<double>& cMo
   return pixels;
 }
 
-bool DesiredImages::next(source::Frame& frame) {
-  frame = camera_->frame_at(cdMo_, -1 - taken_);
-  frame.index = taken_++;
-  return true;
+std::vector<std::vector<Eigen::Vector3d>> SimulatedCamera::object_outlines() const {
+  std::vector<std::vector<Eigen::Vector3d>> outlines;
+  for (const auto& polygon : scene_.object.polygons) {
+    std::vector<Eigen::Vector3d> outline;
+    outline.reserve(polygon.size());
+    for (const Eigen::Vector2d& v : polygon) outline.emplace_back(v.x(), v.y(), 0.0);
+    outlines.push_back(outline);
+  }
+  return outlines;
 }
 
 }  // namespace vservo::sil

@@ -30,6 +30,12 @@ struct IterationRecord {
   double rotation_error_rad = 0.0;   // angle of c*Mc
   double visible_fraction = 1.0;     // of the object's area or points in the image (1/0 when unknown)
   int threshold = 0;                 // the binarisation threshold used (dense)
+  // What the measurement made of the image: whether it found the object, and for a pose the
+  // tracker's quality (edge sites fitted, the inliers' share of them, the fit's RMS residual).
+  bool measured = false;
+  int sites = 0;
+  double inlier_ratio = 0.0;
+  double residual_px = 0.0;
 };
 
 }  // namespace vservo::runner

@@ -1,9 +1,10 @@
 // The software-in-the-loop closed loop of one scenario, in one process and in lockstep
 // (docs/architecture.md, "Host data flow"): the host's run loop takes each image from the simulated
-// camera at the true camera pose, measures it with the host's own measurement (dense or discrete
-// moments, in the tracker's possibly wrong camera model) and sends it over the loopback CAN bus to
-// the real controller application, which steps once, commanding the simulated arm; the arm moves
-// for one period of simulated time.
+// camera at the true camera pose (the object where its motion has carried it by then), measures it
+// with the host's own measurement (dense or discrete moments in the tracker's possibly wrong camera
+// model, or the pose of the 3D model from the edge tracker) and sends it over the loopback CAN bus
+// to the real controller application, which steps once, commanding the simulated arm; the arm
+// moves for one period of simulated time.
 #pragma once
 
 #include <functional>
@@ -16,8 +17,9 @@
 #include "vservo/runner/run_loop.hpp"
 #include "vservo/runner/run_plots.hpp"
 #include "vservo/sil/in_process_controller.hpp"
+#include "vservo/sil/object_motion.hpp"
 #include "vservo/sil/scenario.hpp"
-#include "vservo/sil/simulated_camera.hpp"
+#include "vservo/sil/scenario_camera.hpp"
 
 namespace vservo::sil {
 
@@ -49,26 +51,27 @@ class ClosedLoop {
   runner::RunPictures pictures() const;
 
   const Scenario& scenario() const { return scenario_; }
+  // The moment servo's features (a moment scenario's).
   const FeatureConfig& feature_config() const;
   Pose<double> camera_to_object() const;  // the true cMo now
-  Pose<double> base_to_object() const { return base_M_object_; }
+  Pose<double> base_to_object() const;    // where the object is now
   Pose<double> base_to_camera() const { return arm_.base_M_camera(); }
   const runner::TaughtReference& desired() const { return desired_; }
-  SimulatedCamera& camera() { return camera_; }
+  ScenarioCamera& camera() { return *camera_; }
+  // Observers of every image (the frame, its observation, its record), e.g. an overlay video.
+  void set_frame_observer(runner::RunLoop::FrameObserver observer) { loop_->set_frame_observer(std::move(observer)); }
 
  private:
   Scenario scenario_;
   hal::SimulatedArm arm_;
-  Pose<double> base_M_object_;
-  SimulatedCamera camera_;
+  Pose<double> base_M_object_;  // at time 0
+  ObjectMotion motion_;
+  int images_taken_ = 0;
+  std::unique_ptr<ScenarioCamera> camera_;
   std::unique_ptr<measurement::Measurement> measurement_;
   InProcessController controller_;
   runner::TaughtReference desired_;
   std::unique_ptr<runner::RunLoop> loop_;
 };
-
-// The host's measurement of a scenario: dense moments of the image or discrete moments of the
-// tracked points, in the tracker's camera model.
-std::unique_ptr<measurement::Measurement> scenario_measurement(const Scenario& scenario, std::size_t point_count);
 
 }  // namespace vservo::sil

@@ -19,7 +19,47 @@
 namespace vservo::sil {
 
 enum class ShapeKind : std::uint8_t { complex, rectangle, ellipse, polygon, bitmap };
-enum class MeasurementKind : std::uint8_t { dense, points };
+enum class MeasurementKind : std::uint8_t { dense, points, pose };
+
+// The known 3D object of a pose scenario (paper §3): one of the textured models of the 3D scene
+// renderer (sim/scene), tracked by the model-based edge tracker from an operator's initial pose.
+enum class ModelObject : std::uint8_t { box, nonconvex, box_cylinder };
+
+struct ModelSpec {
+  ModelObject object = ModelObject::box;
+  // The operator's initialisation error: the tracker starts at (true cMo) · this offset, in the
+  // scenario's pose units [tx, ty, tz, θux, θuy, θuz] (m, degrees); zero: exact.
+  std::array<double, 6> initialisation_error{};
+  std::string tracker_parameters;  // a tracker parameters file (docs/tracker.md); empty: the defaults
+};
+
+// A board (a hand, a tool) held in front of the camera of a pose scenario, parallel to the image
+// plane, sliding across the image: its leading edge goes from column start_u to end_u between
+// from_iteration and to_iteration, and it is gone outside them.
+struct BoardSpec {
+  int from_iteration = 0;
+  int to_iteration = 0;
+  double start_u = 700.0;  // pixels, at from_iteration
+  double end_u = -200.0;   // pixels, at to_iteration
+  double width = 120.0;    // pixels along the rows
+  double top_v = 120.0;    // its top edge's row
+  double tilt_deg = 10.0;  // of its leading edge from the vertical
+  double depth = 0.2;      // metres from the camera
+};
+
+// How the object moves in the world once the servo is under way: not at all, on a conveyor at a
+// constant velocity, or carried by hand (a smooth motion in translation and rotation, periodic per
+// axis, ramped in over its first period so that it starts at rest).
+enum class MotionKind : std::uint8_t { none, conveyor, hand };
+
+struct ObjectMotionSpec {
+  MotionKind kind = MotionKind::none;
+  int from_iteration = 0;  // the object is still before it
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();           // conveyor: m/s, in the arm's base frame
+  Eigen::Vector3d translation_amplitude = Eigen::Vector3d::Zero();  // hand: metres, base frame
+  Eigen::Vector3d rotation_amplitude_deg = Eigen::Vector3d::Zero(); // hand: about the object's own axes
+  double period_s = 4.0;  // hand: of the slowest axis (the others at 2/3 and 1/2 of it)
+};
 
 struct ObjectSpec {
   ShapeKind shape = ShapeKind::complex;
@@ -39,11 +79,13 @@ struct PointsSpec {
   double pixel_noise = 0.0;             // standard deviation of each coordinate, pixels
 };
 
-// The global lighting of the images from `from_iteration` on: I' = gain·I + offset.
+// The global lighting of the images from `from_iteration` on: I' = gain·I + offset, reached from
+// the previous phase's gain and offset linearly over `ramp_iterations` (0: at once).
 struct LightingPhase {
   int from_iteration = 0;
   double gain = 1.0;
   double offset = 0.0;
+  int ramp_iterations = 0;
 };
 
 // Another planar object (an occluder in front, a distractor beside): a rectangle given in the
@@ -77,6 +119,7 @@ struct Scenario {
   ObjectSpec object;
   MeasurementKind measurement = MeasurementKind::dense;
   PointsSpec points;
+  ModelSpec model;  // measurement pose: the 3D object and its tracker
 
   CameraIntrinsics camera;          // the true camera that renders the images
   CameraIntrinsics tracker_camera;  // the model the tracker computes moments with (may be wrong)
@@ -91,6 +134,8 @@ struct Scenario {
   LightingPhase desired_lighting;                        // of the desired image
   int desired_frames = 10;  // images averaged into the desired moments
   std::vector<OccluderSpec> occluders;
+  std::vector<BoardSpec> boards;  // pose scenarios: boards passing in front of the camera
+  ObjectMotionSpec motion;
 
   ControllerSpec controller;
   ArmSpec arm;
@@ -99,8 +144,10 @@ struct Scenario {
 
   // Ẑ* as the controller is told it.
   double told_desired_depth() const;
-  // The lighting phase of iteration k.
-  const LightingPhase& lighting_at(int iteration) const;
+  // The lighting of iteration k: its phase's, or on the way there during the phase's ramp.
+  LightingPhase lighting_at(int iteration) const;
+  // The time of iteration k: k control periods.
+  double time_at(int iteration) const { return iteration * controller.period_ms * 1e-3; }
 };
 
 // A pose in a scenario file: [tx, ty, tz, θux, θuy, θuz], metres and degrees (the θu vector of

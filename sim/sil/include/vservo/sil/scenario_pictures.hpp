@@ -7,12 +7,12 @@
 
 #include "vservo/runner/iteration_record.hpp"
 #include "vservo/runner/run_plots.hpp"
-#include "vservo/sil/simulated_camera.hpp"
+#include "vservo/sil/scenario_camera.hpp"
 
 namespace vservo::sil {
 
 // `final_cMo`: where the camera ended (after the last step's motion, in one process).
-runner::RunPictures scenario_pictures(const Scenario& scenario, const SimulatedCamera& camera,
+runner::RunPictures scenario_pictures(const Scenario& scenario, const ScenarioCamera& camera,
                                       const std::vector<runner::IterationRecord>& records,
                                       const runner::FeatureNames& names, const Pose<double>& final_cMo);
 

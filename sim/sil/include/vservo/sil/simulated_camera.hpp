@@ -5,22 +5,17 @@
 // lost. Each frame carries the ground truth a simulator knows (the pose, the visible fraction).
 #pragma once
 
-#include <functional>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "vservo/sil/scenario.hpp"
+#include "vservo/sil/scenario_camera.hpp"
 #include "vservo/sim/planar/planar_renderer.hpp"
 #include "vservo/sim/planar/planar_scene.hpp"
-#include "vservo/source/image_source.hpp"
 
 namespace vservo::sil {
 
-// Where the camera is when the next image is taken: cMo.
-using CameraPoseProvider = std::function<Pose<double>()>;
-
-class SimulatedCamera final : public source::ImageSource {
+class SimulatedCamera final : public ScenarioCamera {
  public:
   // `pose`: asked once per next(); may be empty when only frame_at() is used.
   SimulatedCamera(const Scenario& scenario, CameraPoseProvider pose);
@@ -29,14 +24,14 @@ class SimulatedCamera final : public source::ImageSource {
   bool next(source::Frame& frame) override;
   std::string description() const override;
 
-  // The frame at cMo for iteration k ≥ 0; k < 0: desired image number −1 − k, under the desired
-  // lighting.
-  source::Frame frame_at(const Pose<double>& cMo, int iteration);
-  // The image alone, for pictures (initial, desired, final), whatever is measured.
-  cv::Mat1b render(const Pose<double>& cMo, int iteration, sim::RenderStats* stats = nullptr) const;
+  source::Frame frame_at(const Pose<double>& cMo, int iteration) override;
+  cv::Mat1b picture(const Pose<double>& cMo, int iteration) const override { return render(cMo, iteration); }
+  std::vector<std::vector<Eigen::Vector3d>> object_outlines() const override;
+  std::size_t point_count() const override { return points_.size(); }
 
+  // The image at cMo for iteration k, and what of the object it shows.
+  cv::Mat1b render(const Pose<double>& cMo, int iteration, sim::RenderStats* stats = nullptr) const;
   const sim::PlanarScene& scene() const { return scene_; }
-  std::size_t point_count() const { return points_.size(); }
 
  private:
   sim::PlanarScene scene_at(int iteration) const;
@@ -49,20 +44,6 @@ class SimulatedCamera final : public source::ImageSource {
   sim::PlanarRenderer renderer_;
   std::mt19937_64 rng_;
   int iteration_ = 0;
-};
-
-// The images an operator takes at the desired pose c*Mo to teach the reference: desired image
-// j = 0, 1, … of the camera, each with its own noise.
-class DesiredImages final : public source::ImageSource {
- public:
-  DesiredImages(SimulatedCamera& camera, const Pose<double>& cdMo) : camera_(&camera), cdMo_(cdMo) {}
-  bool next(source::Frame& frame) override;
-  std::string description() const override { return "the simulated camera at the desired pose"; }
-
- private:
-  SimulatedCamera* camera_;
-  Pose<double> cdMo_;
-  int taken_ = 0;
 };
 
 // The planar object a scenario describes (complex shape, rectangle, ellipse, polygon, bitmap).

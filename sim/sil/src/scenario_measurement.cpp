@@ -1,0 +1,65 @@
+#include "vservo/sil/scenario_measurement.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "vservo/measurement/dense_moment_measurement.hpp"
+#include "vservo/measurement/model_pose_measurement.hpp"
+#include "vservo/measurement/point_moment_measurement.hpp"
+#include "vservo/sil/scenario_file.hpp"
+#include "vservo/sil/simulated_model_camera.hpp"
+#include "vservo/sim/scene/cao_writer.hpp"
+#include "vservo/sim/scene/object_catalogue.hpp"
+#include "vservo/tracker/tracker_parameters.hpp"
+
+namespace vservo::sil {
+
+namespace {
+
+// A file named by a scenario: as given, or next to the scenario file.
+std::string scenario_relative(const Scenario& s, const std::string& file) {
+  if (std::filesystem::exists(file)) return file;
+  const std::filesystem::path beside = std::filesystem::path(s.source).parent_path() / file;
+  return std::filesystem::exists(beside) ? beside.string() : file;
+}
+
+tracker::TrackerParameters scenario_tracker_parameters(const Scenario& s) {
+  if (s.model.tracker_parameters.empty()) return {};
+  try {
+    return tracker::load_tracker_parameters(scenario_relative(s, s.model.tracker_parameters));
+  } catch (const tracker::TrackerParameterError& e) {
+    throw ScenarioError(s.source + ": model.tracker_parameters: " + e.what());
+  }
+}
+
+std::unique_ptr<measurement::Measurement> pose_measurement(const Scenario& s, const Pose<double>& true_cMo) {
+  const Pose<double> initial = true_cMo * pose_from_vector(s.model.initialisation_error);
+  return std::make_unique<measurement::ModelPoseMeasurement>(scenario_cao_model(s), s.tracker_camera,
+                                                              scenario_tracker_parameters(s), initial);
+}
+
+}  // namespace
+
+tracker::CaoModel scenario_cao_model(const Scenario& s) {
+  const tracker::CaoLoadResult loaded = tracker::load_cao(sim::scene::to_cao(
+      sim::scene::object_model(scene_object(s.model.object))));
+  if (!loaded.model) throw std::logic_error("the scene's own model does not read back: " + tracker::describe(loaded.error));
+  return *loaded.model;
+}
+
+std::unique_ptr<measurement::Measurement> scenario_measurement(const Scenario& scenario, std::size_t point_count) {
+  switch (scenario.measurement) {
+    case MeasurementKind::points:
+      return std::make_unique<measurement::PointMomentMeasurement>(scenario.tracker_camera, point_count);
+    case MeasurementKind::pose: return pose_measurement(scenario, scenario.initial_pose);
+    case MeasurementKind::dense: break;
+  }
+  return std::make_unique<measurement::DenseMomentMeasurement>(scenario.tracker_camera, scenario.binarization);
+}
+
+std::unique_ptr<measurement::Measurement> reference_measurement(const Scenario& scenario, std::size_t point_count) {
+  if (scenario.measurement == MeasurementKind::pose) return pose_measurement(scenario, scenario.desired_pose);
+  return scenario_measurement(scenario, point_count);
+}
+
+}  // namespace vservo::sil
