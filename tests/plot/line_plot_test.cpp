@@ -95,6 +95,37 @@ TEST_CASE("render_keeps_a_fixed_y_range_and_clips_the_data_to_it") {
   CHECK(blueness(image, nearest_pixel(f.to_pixel(0.1, 0.5))) >= kOnLine);  // on the rising segment
 }
 
+TEST_CASE("plot_frame_keeps_every_sample_whole_inside_the_area") {
+  // A velocity saturated at 20 cm/s lies exactly on a nice tick; one peaking at 22.8 just past one
+  // (ticks of 5 or 10); the same mirrored below 0, and a series starting on 0 at the bottom. Each
+  // sample's centre must be at least the series' reach (half stroke and cap, or an isolated
+  // sample's dot, plus anti-aliasing: width + 1 px) inside the area, which clips the drawing.
+  const std::vector<std::vector<double>> cases = {
+      {20.0, 12.0, 5.0, 1.0, 0.0}, {22.8, 14.0, 6.0, 2.0, 0.5}, {-20.0, -12.0, -5.0, 0.0, 3.0},
+      {0.0, 4.0, 8.0, 10.0, 10.0}, {-10.86, 0.0, 20.0, 7.0, 0.0}};
+  for (const std::vector<double>& y : cases) {
+    for (const cv::Size size : {cv::Size{900, 420}, cv::Size{900, 320}, cv::Size{300, 150}}) {
+      const LinePlot plot = one_series(range(static_cast<int>(y.size()), 1.0), y);
+      const PlotFrame f = plot_frame(plot, size);
+      const double reach = plot.series[0].width_px + 1.0;
+      for (std::size_t i = 0; i < y.size(); ++i) {
+        const cv::Point2d p = f.to_pixel(static_cast<double>(i), y[i]);
+        INFO("size " << size << ", sample " << i << " = " << y[i] << ", y range [" << f.y_lo << ", " << f.y_hi
+                     << "], pixel row " << p.y << " in [" << f.area.y << ", " << f.area.y + f.area.height << "]");
+        CHECK(p.y >= f.area.y + reach);
+        CHECK(p.y <= f.area.y + f.area.height - reach);
+      }
+    }
+  }
+}
+
+TEST_CASE("plot_frame_ends_a_free_range_on_its_ticks_when_the_data_keep_off_them") {
+  // 22.8 is well below the next tick, 25: no gutter, the limits are the end ticks.
+  const PlotFrame f = plot_frame(one_series({0.0, 1.0, 2.0}, {-8.0, 22.8, 3.0}));
+  CHECK(std::abs(f.y_hi / 5.0 - std::round(f.y_hi / 5.0)) < 1e-12);
+  CHECK(std::abs(f.y_lo / 5.0 - std::round(f.y_lo / 5.0)) < 1e-12);
+}
+
 TEST_CASE("render_breaks_the_line_at_nan_and_inf_samples") {
   // y = 0.5 at x = 0…10 but sample 5 missing: nothing is drawn between x = 4 and x = 6 (the ends'
   // round caps and anti-aliasing reach at most 2 px past the vertices; 3 px are left out).

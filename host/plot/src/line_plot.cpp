@@ -72,8 +72,23 @@ void validate(const LinePlot& plot) {
   }
 }
 
-// A fixed range keeps its limits and the nice ticks inside it; a free one extends to its ticks.
-Axis make_axis(const std::optional<std::pair<double, double>>& fixed, std::pair<double, double> data, int max_ticks) {
+// Pixels a drawn sample reaches beyond its centre: the widest series' half stroke and round cap,
+// or an isolated sample's dot (radius max(2, width)), plus a pixel of anti-aliasing.
+double sample_reach_px(const LinePlot& plot) {
+  double reach = 0.0;
+  for (const Series& s : plot.series) reach = std::max(reach, std::max(2.0, s.width_px) + 1.0);
+  return reach;
+}
+
+// A fixed range keeps its limits and the nice ticks inside it. A free one extends to its ticks and,
+// on a side where a sample lies within `reach_px` of the end tick (a saturated velocity sits
+// exactly on a nice value), past it by a gutter g: the plot area clips the drawing, and a sample on
+// the limit would be drawn half outside it, as if cut there.
+//   With ticks spanning S over an area of A px, g = reach·S / (A − 2·reach): even with a gutter on
+//   both sides (span S + 2g = S·A / (A − 2·reach)) a side's gutter is ≥ reach px, and a side
+//   without one has its end tick ≥ g, so ≥ reach px, beyond the data.
+Axis make_axis(const std::optional<std::pair<double, double>>& fixed, std::pair<double, double> data, int max_ticks,
+               double area_px = 0.0, double reach_px = 0.0) {
   Axis axis;
   if (fixed) {
     std::tie(axis.lo, axis.hi) = *fixed;
@@ -90,6 +105,11 @@ Axis make_axis(const std::optional<std::pair<double, double>>& fixed, std::pair<
     axis.ticks = nice_ticks(data.first, data.second, max_ticks);
     axis.lo = axis.ticks.front();
     axis.hi = axis.ticks.back();
+    if (reach_px > 0.0 && area_px > 2.0 * reach_px) {
+      const double gutter = reach_px * (axis.hi - axis.lo) / (area_px - 2.0 * reach_px);
+      if (data.first - axis.lo < gutter) axis.lo -= gutter;
+      if (axis.hi - data.second < gutter) axis.hi += gutter;
+    }
   }
   if (axis.ticks.size() < 2) {  // a fixed range narrower than its ticks' spacing
     for (double t : axis.ticks) axis.labels.push_back(format_tick(t, axis.hi - axis.lo));
@@ -129,7 +149,8 @@ Layout make_layout(const LinePlot& plot, cv::Size size, double min_left) {
                         (plot.x_label.empty() ? kOuterPad : kLabelGap + style::kLabel().cap_height_px + kOuterPad);
   const double area_h = std::round(size.height - top - bottom);
   Layout layout;
-  layout.y = make_axis(plot.y_range, plot.y_range ? *plot.y_range : data_range(plot, false), y_tick_count(area_h));
+  layout.y = make_axis(plot.y_range, plot.y_range ? *plot.y_range : data_range(plot, false), y_tick_count(area_h),
+                       area_h, sample_reach_px(plot));
   const double left =
       std::round(std::max(min_left, kOuterPad + (plot.y_label.empty() ? 0.0 : style::kLabel().cap_height_px + kLabelGap) +
                                         widest(measure, layout.y.labels) + kTickGap + kTickLength));

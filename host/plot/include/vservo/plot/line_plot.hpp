@@ -33,7 +33,10 @@ enum class LegendPlace { best, top_right, top_left, bottom_right, bottom_left, n
 struct LinePlot {
   std::string title, x_label, y_label;  // ASCII (Hershey fonts)
   std::vector<Series> series;
-  std::optional<std::pair<double, double>> y_range{};  // unset: nice ticks around the finite data
+  // Unset: nice ticks around the finite data, the limits a few pixels past the end tick on a side
+  // where a sample lies on it, so that every sample is drawn whole inside the plot area. Set: these
+  // limits, the data outside clipped.
+  std::optional<std::pair<double, double>> y_range{};
   bool zero_line = true;                               // a darker line at y = 0 when 0 is inside
   std::optional<std::pair<double, double>> x_range{};  // unset: nice ticks around the finite data
   // best: the corner (top-right first) whose box covers the fewest data points.
