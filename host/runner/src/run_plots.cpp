@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "vservo/plot/figure_layout.hpp"
 #include "vservo/plot/line_plot.hpp"
+#include "vservo/plot/palette.hpp"
 #include "vservo/plot/png_file.hpp"
 #include "vservo/plot/trajectory_plot.hpp"
 
@@ -67,6 +69,52 @@ std::vector<plot::LinePlot> velocity_plots(const std::vector<IterationRecord>& r
   return {linear, angular};
 }
 
+// The paper's Figure 5 a–b: the object's pose in the camera frame, cMo, over the run, each
+// coordinate with its desired value as a dashed line of the same colour when it is known.
+template <typename Coordinate>
+plot::LinePlot pose_plot(const std::string& title, const std::string& y_label, const char* const (&names)[3],
+                         const std::vector<IterationRecord>& records, const std::optional<Pose<double>>& desired,
+                         Coordinate coordinate) {
+  plot::LinePlot p;
+  p.title = title;
+  p.x_label = "iteration";
+  p.y_label = y_label;
+  for (int k = 0; k < 3; ++k) {
+    p.series.push_back(series(names[k], records, [&](const IterationRecord& r) { return coordinate(r.cMo)(k); }));
+    p.series.back().colour = plot::palette_colour(static_cast<std::size_t>(k));
+  }
+  if (desired) {
+    const Eigen::Vector3d goal = coordinate(*desired);
+    const double first = records.front().iteration;
+    const double last = records.back().iteration;
+    for (int k = 0; k < 3; ++k) {
+      plot::Series s;  // no name: the legend keeps to the measured coordinates
+      s.x = {first, last};
+      s.y = {goal(k), goal(k)};
+      s.colour = plot::palette_colour(static_cast<std::size_t>(k));
+      s.width_px = 1.5;
+      s.dashed = true;
+      p.series.push_back(s);
+    }
+  }
+  return p;
+}
+
+plot::LinePlot pose_translation_plot(const std::vector<IterationRecord>& records, const RunPictures& pictures) {
+  static const char* const names[3] = {"tx", "ty", "tz"};
+  return pose_plot("Object pose in the camera frame, translation (desired dashed)", "cMo translation (cm)", names,
+                   records, pictures.desired_cMo,
+                   [](const Pose<double>& cMo) -> Eigen::Vector3d { return 100.0 * cMo.translation(); });
+}
+
+plot::LinePlot pose_rotation_plot(const std::vector<IterationRecord>& records, const RunPictures& pictures) {
+  static const char* const names[3] = {"tux", "tuy", "tuz"};
+  return pose_plot("Object pose in the camera frame, rotation (desired dashed)", "cMo theta u (deg)", names, records,
+                   pictures.desired_cMo, [](const Pose<double>& cMo) -> Eigen::Vector3d {
+                     return kRadToDeg * theta_u(Eigen::Matrix3d(cMo.linear()));
+                   });
+}
+
 plot::Trajectory3dPlot trajectory_plot(const std::vector<IterationRecord>& records, const RunPictures& pictures) {
   plot::Trajectory3dPlot p;
   p.title = "Camera trajectory (object frame, m)";
@@ -111,6 +159,10 @@ std::vector<std::string> write_run_plots(const std::vector<IterationRecord>& rec
   if (all_known(records, &IterationRecord::truth_known)) {
     plot::save_png(plot::render(trajectory_plot(records, pictures)), path("trajectory.png"));
     written.push_back(path("trajectory.png"));
+    plot::save_png(plot::render(pose_translation_plot(records, pictures)), path("pose_translation.png"));
+    written.push_back(path("pose_translation.png"));
+    plot::save_png(plot::render(pose_rotation_plot(records, pictures)), path("pose_rotation.png"));
+    written.push_back(path("pose_rotation.png"));
   }
   write_image(pictures.desired_image, path("desired.png"), written);
   write_image(pictures.initial_image, path("initial.png"), written);
