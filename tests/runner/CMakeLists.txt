@@ -6,3 +6,6 @@ vservo_add_test(tracker_settings_test tracker_settings_test.cpp LABEL unit LIBS 
 target_compile_definitions(tracker_settings_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 vservo_add_test(run_plots_test run_plots_test.cpp LABEL unit LIBS vservo::runner)
 target_compile_definitions(run_plots_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+vservo_add_test(pose_overlay_test pose_overlay_test.cpp LABEL unit LIBS vservo::runner)
+target_compile_definitions(pose_overlay_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"
+  VSERVO_MODEL_DIR="${PROJECT_SOURCE_DIR}/tests/data/models")

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
@@ -18,6 +19,7 @@
 #include "vservo/process/socketcan_connection.hpp"
 #include "vservo/process/tracker_settings.hpp"
 #include "vservo/runner/run_loop.hpp"
+#include "vservo/runner/pose_overlay.hpp"
 #include "vservo/runner/run_outputs.hpp"
 #include "vservo/source/video_source.hpp"
 #include "vservo/tracker/cao_model.hpp"
@@ -59,7 +61,9 @@ options:
   --watchdog-periods N measurement watchdog told to the controller, 1..255 (default 3)
   --timeout S          how long to wait for the controller (default 10 s)
   --max-iterations N   override the settings' run.max_iterations
-  --out DIR            write log.csv, summary.json and the plots there
+  --out DIR            write log.csv, summary.json and the plots there; for a pose measurement
+                       also overlay.avi (every image with the model at the measured pose in
+                       green, at the desired pose in blue) and overlay_strip.png (six of them)
   --no-plots           with --out: only log.csv and summary.json
   --display            show the images: current moments in green, desired in blue (or the model)
   --record FILE        record those images as a video (mp4v)
@@ -150,6 +154,7 @@ struct Measuring {
   measurement::Observation desired;
   cv::Mat1b desired_image;
   const measurement::ModelPoseMeasurement* model = nullptr;  // for drawing
+  std::optional<tracker::CaoModel> cao;                       // pose: the model, for the overlay
 };
 
 Measuring dense_measuring(const Options& o, const process::TrackerSettings& s) {
@@ -173,6 +178,7 @@ Measuring pose_measuring(const process::TrackerSettings& s) {
   auto pose = std::make_unique<measurement::ModelPoseMeasurement>(*loaded.model, s.camera, parameters,
                                                                   read_pose(s.pose.initial_pose));
   m.model = pose.get();
+  m.cao = *loaded.model;
   m.desired.kind = measurement::ObservationKind::pose;
   m.desired.valid = true;
   m.desired.cMo = read_pose(s.pose.desired_pose);
@@ -196,6 +202,8 @@ int run(const Options& o) {
   const double frame_period_s = o.bus.rate_hz > 0.0 ? 1.0 / o.bus.rate_hz : period_s;
   process::FrameDisplay display(o.display, o.video, 1.0 / frame_period_s, s.camera, m.desired);
   source::VideoSource images(o.source, o.source_path);
+  std::optional<runner::PoseOverlay> overlay;  // opens overlay.avi: before the bus too
+  if (m.cao && !o.out.empty() && o.plots) overlay.emplace(*m.cao, s.camera, m.desired.cMo, o.out, 1.0 / frame_period_s);
   // Every file is checked before the bus is opened: a user learns of a bad file before a missing bus.
   process::SocketCanOptions bus = o.bus;
   bus.frame_period_s = frame_period_s;
@@ -208,9 +216,11 @@ int run(const Options& o) {
   loop_settings.run = s.run;
   loop_settings.period_s = period_s;
   runner::RunLoop loop(images, *m.measurement, controller, loop_settings);
-  loop.set_frame_observer([&](const source::Frame& f, const measurement::Observation& obs, const runner::IterationRecord&) {
-    display.show(f, obs, m.model);
-  });
+  loop.set_frame_observer(
+      [&](const source::Frame& f, const measurement::Observation& obs, const runner::IterationRecord& record) {
+        display.show(f, obs, m.model);
+        if (overlay) overlay->observe(f, obs, record);
+      });
   loop.run([&](const runner::IterationRecord& r) { log_progress(o, r); });
 
   const runner::RunSummary summary = loop.summary(s.file);
@@ -227,7 +237,9 @@ int run(const Options& o) {
     pictures.desired_image = m.desired_image;
     pictures.initial_image = loop.first_image();
     pictures.final_image = loop.last_image();
+    if (m.cao) pictures.desired_cMo = m.desired.cMo;
     runner::write_run_outputs(o.out, loop.records(), summary, pictures, o.plots);
+    if (overlay) overlay->finish();
   }
   return summary.converged ? 0 : 3;
 }
