@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
@@ -15,12 +16,15 @@
 #include "vservo/host/opencv_log.hpp"
 #include "vservo/process/socketcan_connection.hpp"
 #include "vservo/process/tracker_settings.hpp"
+#include "vservo/runner/pose_overlay.hpp"
 #include "vservo/runner/run_outputs.hpp"
 #include "vservo/sil/closed_loop.hpp"
 #include "vservo/sil/scenario_file.hpp"
 #include "vservo/sil/scenario_measurement.hpp"
 #include "vservo/sil/scenario_pictures.hpp"
 #include "vservo/sil/telemetry_camera_pose.hpp"
+#include "vservo/tracker/cao_model.hpp"
+#include "vservo/tracker/pose_file.hpp"
 
 using vservo::hal::DataError;
 using vservo::hal::UsageError;
@@ -34,15 +38,20 @@ constexpr const char* kUsage = R"(usage: vs-sim SCENARIO.yaml [--out DIR] [--can
 Runs the closed loop of a scenario (scenarios/*.yaml, docs/scenarios.md) in simulation: each
 control period the camera image is rendered from the simulated arm's pose, its moments are sent
 over a loopback CAN bus to the controller application, which commands the arm. Stops when the
-controller reports convergence (or at a fault, or at the iteration limit).
+controller reports convergence (or at a fault, or at the iteration limit). A pose scenario
+(measurement: pose, paper §3) renders a textured 3D model over clutter instead, tracks its pose with
+the model-based edge tracker and sends that (ObjectPose) to the controller's 2½D servo.
 
 With --can the controller is vs-controller on a SocketCAN interface (its simulated arm, docs/hil.md):
 the image is rendered at the camera pose its joint-state telemetry gives, and the measurements go
 over that bus, in lockstep (one image per controller step) or free-running on the real clock.
 
 Writes into DIR: log.csv (one line per iteration), summary.json, feature_errors.png (in one process),
-camera_velocity.png, trajectory.png, the images desired.png, initial.png, final.png and, for a
-dense-moment scenario, tracker.yaml: its tracker settings, for vs-tracker on real images.
+camera_velocity.png, trajectory.png, the images desired.png, initial.png, final.png; for a pose
+scenario also pose_translation.png, pose_rotation.png, overlay.avi and overlay_strip.png (the
+model at the measured pose in green, at the desired pose in blue); and tracker.yaml, the
+scenario's tracker settings for vs-tracker on real images (a dense-moment or pose scenario; a pose
+scenario's model.cao, initial.pos and desired.pos beside it).
 
 options:
   --out DIR             output folder, created if needed (default: sim-out/<scenario name>)
@@ -126,13 +135,35 @@ class Progress {
   int max_;
 };
 
+std::string write_text(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::path(dir) / name).string();
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw DataError{path + ": cannot write"};
+  return name;
+}
+
+// A pose scenario's files for vs-tracker: the model, and the initial and desired poses.
+process::PoseTrackingFiles write_pose_files(const sil::Scenario& scenario, const std::string& dir) {
+  process::PoseTrackingFiles files;
+  files.model = write_text(dir, "model.cao", tracker::to_cao_text(sil::scenario_cao_model(scenario)));
+  files.initial_pose = write_text(dir, "initial.pos", tracker::to_pose_text(scenario.initial_pose));
+  files.desired_pose = write_text(dir, "desired.pos", tracker::to_pose_text(scenario.desired_pose));
+  return files;
+}
+
 // The scenario's tracker settings, as vs-tracker reads them: what to run on real images after
 // trying a setup in simulation.
 void write_tracker_settings(const sil::Scenario& scenario, const std::string& dir) {
-  if (scenario.measurement != sil::MeasurementKind::dense) return;
+  if (scenario.measurement == sil::MeasurementKind::points) return;
   process::TrackerSettings t;
   t.camera = scenario.tracker_camera;
   t.binarization = scenario.binarization;
+  if (scenario.measurement == sil::MeasurementKind::pose) {
+    t.measurement = process::TrackerMeasurement::pose;
+    t.pose = write_pose_files(scenario, dir);
+    t.pose.parameters = scenario.model.tracker_parameters;
+  }
   t.controller = scenario.controller;
   t.controller.desired_depth = scenario.told_desired_depth();
   t.run = scenario.run;
@@ -151,13 +182,32 @@ void report(const Options& o, const runner::RunSummary& summary) {
   std::fprintf(stderr, "vs-sim: log, summary.json%s in %s\n", o.plots ? " and plots" : "", o.out.c_str());
 }
 
+// The overlay video and strip of a pose run (none for moments, or without plots).
+std::optional<runner::PoseOverlay> pose_overlay(const Options& o, const sil::Scenario& scenario) {
+  if (scenario.measurement != sil::MeasurementKind::pose || !o.plots) return std::nullopt;
+  return std::optional<runner::PoseOverlay>(std::in_place, sil::scenario_cao_model(scenario), scenario.tracker_camera,
+                                            scenario.desired_pose, o.out, 1000.0 / scenario.controller.period_ms);
+}
+
+void observe_with(runner::RunLoop::FrameObserver& observer, std::optional<runner::PoseOverlay>& overlay) {
+  if (!overlay) return;
+  observer = [&overlay](const source::Frame& f, const measurement::Observation& obs, const runner::IterationRecord& r) {
+    overlay->observe(f, obs, r);
+  };
+}
+
 // In one process: the SIL closed loop.
 int run_in_process(const Options& o, const sil::Scenario& scenario) {
   sil::ClosedLoop loop(scenario);
+  std::optional<runner::PoseOverlay> overlay = pose_overlay(o, scenario);
+  runner::RunLoop::FrameObserver observer;
+  observe_with(observer, overlay);
+  if (observer) loop.set_frame_observer(observer);
   if (!o.quiet) std::fprintf(stderr, "vs-sim: %s\n", scenario.name.c_str());
   Progress progress(o.quiet, scenario.run.max_iterations);
   loop.run([&](const runner::IterationRecord& r) { progress(r); });
   progress.finish();
+  if (overlay) overlay->finish();
   const runner::RunSummary summary = loop.summary();
   runner::write_run_outputs(o.out, loop.records(), summary, loop.pictures(), o.plots);
   report(o, summary);
@@ -184,9 +234,14 @@ int run_over_can(const Options& o, const sil::Scenario& scenario) {
   settings.period_s = scenario.controller.period_ms * 1e-3;
   settings.desired_cMo = scenario.desired_pose;
   runner::RunLoop loop(*camera, *measurement, controller, settings);
+  std::optional<runner::PoseOverlay> overlay = pose_overlay(o, scenario);
+  runner::RunLoop::FrameObserver observer;
+  observe_with(observer, overlay);
+  if (observer) loop.set_frame_observer(observer);
   Progress progress(o.quiet, scenario.run.max_iterations);
   loop.run([&](const runner::IterationRecord& r) { progress(r); });
   progress.finish();
+  if (overlay) overlay->finish();
   const runner::RunSummary summary = loop.summary(scenario.name);
   const Pose<double> final_cMo = loop.records().empty() ? scenario.initial_pose : loop.records().back().cMo;
   const runner::FeatureNames names = scenario.measurement == sil::MeasurementKind::pose

@@ -15,3 +15,6 @@ target_compile_definitions(simulated_camera_test PRIVATE VSERVO_SCENARIO_DIR="${
 vservo_add_test(in_process_controller_test in_process_controller_test.cpp LABEL sil LIBS vservo::sil)
 
 vservo_add_test(object_motion_test object_motion_test.cpp LABEL unit LIBS vservo::sil)
+
+vservo_add_test(pose_closed_loop_test pose_closed_loop_test.cpp LABEL sil LIBS vservo::sil)
+target_compile_definitions(pose_closed_loop_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
