@@ -155,6 +155,7 @@ def servo_latencies(d, image_times):
 
 
 def servo_phase_load(frames, d):
-    """Bus load between the first and the last measurement: the servo phase alone."""
-    t0, t1 = d.samples["MomentSample"][0]["t"], d.samples["MomentSample"][-1]["t_end"]
+    """Bus load between the first and the last measurement (moments or a pose): the servo phase alone."""
+    measurements = d.samples.get("MomentSample") or d.samples["ObjectPose"]
+    t0, t1 = measurements[0]["t"], measurements[-1]["t_end"]
     return bus_load([f for f in frames if t0 <= f[0] <= t1])

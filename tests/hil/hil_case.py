@@ -134,7 +134,7 @@ def main():
     local_capture = os.path.join(tempfile.mkdtemp(dir="/dev/shm" if os.path.isdir("/dev/shm") else None), "capture.log")
     capture = open(local_capture, "w")
     candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), "vcan0"], stdout=capture)
-    lockstep = case in ("lockstep", "images")
+    lockstep = case in ("lockstep", "images", "pose_lockstep", "pose_images")
     mode = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--period-ms", str(PERIOD_MS)]
     controller, cerr = start([f"{bin_dir}/vs-controller", "--config", CONTROLLER_CONFIG, "--log", f"{out}/controller.csv"] +
                              mode, out, "controller")
@@ -142,18 +142,22 @@ def main():
         print("hil_case: the controller did not start", file=sys.stderr)
         return 1
     timing = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--rate", str(1000 // PERIOD_MS)]
-    if case == "images":
+    if case in ("images", "pose_images"):
         # A real image source: the sequence hil_test.py wrote into OUT, with the tracker settings
-        # vs-sim wrote for the scenario, recorded.
+        # vs-sim wrote for the scenario (a pose scenario's name its model and poses), recorded.
         tracker_args = [f"{bin_dir}/vs-tracker", "--settings", f"{out}/sil/tracker.yaml", "--images",
-                        f"{out}/seq/image%04d.png", "--desired-image", f"{out}/desired.png", "--record",
-                        f"{out}/tracker.mp4"]
+                        f"{out}/seq/image%04d.png", "--record", f"{out}/tracker.mp4"]
+        if case == "images":
+            tracker_args += ["--desired-image", f"{out}/desired.png"]
     else:
         # The simulated camera, rendered at the pose of the controller's joint telemetry.
         tracker_args = [f"{bin_dir}/vs-sim", scenario, "--can", "vcan0", "--no-plots"]
     tracker_args += ["--out", f"{out}/tracker", "--timeout", "60"] + timing
     if case == "kill":
         tracker_args += ["--watchdog-periods", "1"]
+    if case == "pose_free":
+        # Rendering the 3D scene takes ~0.25 s an image under TCG: as fast as that, a second of grace.
+        tracker_args += ["--watchdog-periods", "50"]
     injector = None
     if case == "inject":
         injector = subprocess.Popen([sys.executable, __file__, "--inject", out])
@@ -190,7 +194,8 @@ def main():
     with open(os.path.join(out, "status.txt"), "w") as f:
         f.write(f"tracker {status}\ncontroller {controller_status}\n")
     print(open(f"{out}/controller.err").read(), open(f"{out}/tracker.err").read(), sep="\n")
-    expected = {"kill": (0, -9), "images": (3,)}.get(case, (0,))  # images: ends with its files, unconverged
+    # images: ends with its files, unconverged.
+    expected = {"kill": (0, -9), "images": (3,), "pose_images": (3,)}.get(case, (0,))
     return 0 if controller_status == 0 and status in expected else 1
 
 

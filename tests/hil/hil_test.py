@@ -14,6 +14,15 @@ usage: hil_test.py CASE BIN_DIR SOURCE_DIR OUT_DIR
             the controller commands from the initial image is the SIL's first velocity (1 %)
   inject    frames with bad CRCs, wrong lengths and a replayed command injected during a free run
             are counted exactly and ignored, and the run converges
+  pose_lockstep  paper §3's positioning (the edge tracker's pose, ObjectPose, the 2½D servo) through
+            vcan in lockstep: converges in the SIL run's images (within a few) to its final pose;
+            the capture decodes and replays bit for bit
+  pose_free a positioning on the tracked pose free-running converges, at the image rate the VM
+            renders (about 4 Hz under TCG: gain, speeds and start for that rate, a watchdog of 50
+            periods)
+  pose_images  vs-tracker's pose measurement on image files (the SIL run's initial image, its model,
+            camera and poses from the tracker.yaml vs-sim wrote): every image tracked and sent, and
+            the first velocity the controller commands is the SIL's
 """
 import json
 import os
@@ -31,7 +40,9 @@ PERIOD_S = 0.020  # hil_case.py's free-running period
 CONTROLLER_CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "firmware", "ports", "linux",
                                  "sitl.yaml")
 SCENARIOS = {"lockstep": "paper_2_2_1_complex_object.yaml", "free": "point_set.yaml", "kill": "point_set.yaml",
-             "inject": "point_set.yaml", "images": "paper_2_2_1_complex_object.yaml"}
+             "inject": "point_set.yaml", "images": "paper_2_2_1_complex_object.yaml",
+             "pose_lockstep": "paper_3_pose_positioning.yaml", "pose_free": "paper_3_pose_positioning.yaml",
+             "pose_images": "paper_3_pose_positioning.yaml"}
 IMAGES = 10
 failures = []
 
@@ -63,7 +74,7 @@ def check_capture(out, dbc, complete=True):
     return frames, decoded
 
 
-def lockstep(bin_dir, src, out, scenario, dbc):
+def lockstep(bin_dir, src, out, scenario, dbc, measurement="MomentSample", measurement_id="100"):
     sil_out = os.path.join(out, "sil")
     subprocess.run([f"{bin_dir}/vs-sim", scenario, "--out", sil_out, "--no-plots", "--quiet"], check=False)
     sil, hil = load_json(f"{sil_out}/summary.json"), load_json(f"{out}/tracker/summary.json")
@@ -79,8 +90,8 @@ def lockstep(bin_dir, src, out, scenario, dbc):
           f"against SIL {sil['final_translation_error_mm']:.4f} mm {sil['final_rotation_error_deg']:.4f} deg "
           f"(|dt| {dt:.4f} <= 0.05 mm, |dr| {dr:.5f} <= 0.01 deg), {hil['iterations']} vs {sil['iterations']} iterations")
     frames, decoded = check_capture(out, dbc)
-    check(len(decoded.samples.get("MomentSample", [])) == hil["iterations"],
-          f"one MomentSample per image on the bus ({len(decoded.samples.get('MomentSample', []))})")
+    check(len(decoded.samples.get(measurement, [])) == hil["iterations"],
+          f"one {measurement} per image on the bus ({len(decoded.samples.get(measurement, []))})")
     capture = os.path.join(out, "capture.log")
     replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", capture, "--config", CONTROLLER_CONFIG, "--quiet"],
                             capture_output=True, text=True)
@@ -88,18 +99,28 @@ def lockstep(bin_dir, src, out, scenario, dbc):
     check(replay.returncode == 0, "replayed into the controller, the capture gives the captured frames bit for bit")
     # The negative control: the replay check can fail. One measurement frame less changes the run.
     lines = open(capture).read().splitlines()
-    cut = next(k for k, l in enumerate(lines) if " 100#" in l and k > len(lines) // 2)
+    cut = next(k for k, l in enumerate(lines) if f" {measurement_id}#" in l and k > len(lines) // 2)
     altered = os.path.join(out, "capture_one_frame_removed.log")
     with open(altered, "w") as f:
         f.write("\n".join(lines[:cut] + lines[cut + 1:]) + "\n")
     replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", altered, "--config", CONTROLLER_CONFIG, "--quiet"],
                             capture_output=True, text=True)
-    check(replay.returncode == 3, "a capture with one MomentSample frame removed does not replay identically")
+    check(replay.returncode == 3, f"a capture with one {measurement} frame removed does not replay identically")
 
 
-def free(bin_dir, src, out, scenario, dbc):
+def pose_lockstep(bin_dir, src, out, scenario, dbc):
+    # The images differ from the SIL's only through the wire's joint-position resolution (2^-20 rad):
+    # the tracker's pose by far less than its own noise (~0.1 mm), so the same bounds as §2.2.1.
+    lockstep(bin_dir, src, out, scenario, dbc, "ObjectPose", "110")
+
+
+def pose_free(bin_dir, src, out, scenario, dbc):
+    free(bin_dir, src, out, scenario, dbc, "at the VM's rendering rate")
+
+
+def free(bin_dir, src, out, scenario, dbc, rate="at 50 Hz"):
     hil = load_json(f"{out}/tracker/summary.json")
-    check(hil["converged"], f"free-running at 50 Hz: converged after {hil['iterations']} images, "
+    check(hil["converged"], f"free-running {rate}: converged after {hil['iterations']} images, "
                             f"{hil['final_translation_error_mm']:.3f} mm {hil['final_rotation_error_deg']:.4f} deg")
     frames, decoded = check_capture(out, dbc)
     times = []
@@ -152,6 +173,29 @@ def prepare_images(bin_dir, out, scenario):
     shutil.copyfile(os.path.join(sil_out, "desired.png"), os.path.join(out, "desired.png"))
 
 
+def free_running_pose_scenario(scenario, out):
+    """A positioning at the image rate the VM can render (TCG: ~4 images/s, not 50): the edge
+    tracker follows a motion of about 6 mm and 1.7° an image (the 50 Hz positioning's), so the
+    speeds are capped to that at a quarter-second interval (2 cm/s, 0.1 rad/s) and the start is
+    3.5 cm and 9° away; a constant gain of 1.5/s keeps λ·(interval + latency) ≈ 0.5, where the
+    50 Hz gains would be unstable with a quarter-second hold. The rest is the shipped scenario."""
+    text = open(scenario).read()
+    changes = (("gain_at_zero", "1.5"), ("gain_at_infinity", "1.5"), ("gain_slope", "0.0"),
+               ("max_linear_speed", "0.02"), ("max_angular_speed", "0.1"),
+               ("initial_pose", "[0.0, 0.0, 0.4390, -13.205, 171.419, 50.316]"))
+    for key, value in changes:
+        text, count = re.subn(rf"^(\s*){key}: .*$", rf"\g<1>{key}: {value}", text, flags=re.M)
+        assert count == 1, f"{scenario} has no single {key} to change"
+    derived = os.path.join(out, "pose_free.yaml")
+    with open(derived, "w") as f:
+        f.write(text)
+    return derived
+
+
+def pose_images(bin_dir, src, out, scenario, dbc):
+    images(bin_dir, src, out, scenario, dbc)
+
+
 def images(bin_dir, src, out, scenario, dbc):
     hil = load_json(f"{out}/tracker/summary.json")
     check(hil["iterations"] == IMAGES and hil["stop_reason"].startswith("end of images"),
@@ -172,9 +216,11 @@ def images(bin_dir, src, out, scenario, dbc):
     check(len(moving) == IMAGES, f"one velocity per image ({len(moving)})")
     if moving:
         v = [moving[0]["values"][k] for k in keys]
-        # The initial image is the SIL's own, so the moments are too; s* differs by the noise of one
-        # desired image against the SIL's average of 10 (about 1e-4 on each feature, against an
-        # initial error of 0.7): measured 0.13 % of the velocity; the bound is 1 %.
+        # The initial image is the SIL's own, so the moments (or the tracked pose) are too; s* differs
+        # by the noise of one desired image against the SIL's average of 10 (about 1e-4 on each
+        # feature, against an initial error of 0.7), or for a pose by the scenario's desired pose
+        # against the SIL's tracked one (~0.1 mm against 16 cm): measured 0.13 % of the velocity
+        # (moments); the bound is 1 %.
         diff = max(abs(a - b) for a, b in zip(v, v_sil))
         scale = max(abs(b) for b in v_sil)
         check(diff <= 0.01 * scale, f"the first velocity from the image file {['%.4f' % x for x in v]} is the SIL's "
@@ -187,8 +233,10 @@ def main():
     dbc = os.path.join(src, "docs", "vservo.dbc")
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
-    if case == "images":
+    if case in ("images", "pose_images"):
         prepare_images(bin_dir, out, scenario)
+    if case == "pose_free":
+        scenario = free_running_pose_scenario(scenario, out)
     runner = os.path.join(src, "tests", "hil", "with_vcan.sh")
     run = subprocess.run([runner, "--timeout", "900", "--out", out, "--", sys.executable,
                           os.path.join(src, "tests", "hil", "hil_case.py"), case, bin_dir, scenario, out])

@@ -28,11 +28,11 @@ RunLoop::RunLoop(source::ImageSource& source, measurement::Measurement& measurem
 bool RunLoop::acquire(source::Frame& frame, IterationRecord& r) {
   r.iteration = iteration_;
   r.time_s = iteration_ * settings_.period_s;
-  r.image_time_s = realtime_s();
   if (!source_->next(frame)) {
     stop("end of " + source_->description());
     return false;
   }
+  r.image_time_s = realtime_s();  // the image is ready once the source has delivered (or rendered) it
   if (frame.true_cMo) {
     r.truth_known = true;
     r.cMo = *frame.true_cMo;
