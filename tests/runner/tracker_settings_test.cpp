@@ -37,6 +37,7 @@ TEST_CASE("tracker_settings_read_back_what_was_written") {
   s.controller.interaction_model = 0;
   s.controller.first_invariant = 6;
   s.controller.second_invariant = 7;
+  s.controller.feed_forward = true;
   s.controller.convergence_threshold = 3e-4;
   s.controller.period_ms = 10;
   s.run.max_iterations = 1234;
@@ -60,6 +61,7 @@ TEST_CASE("tracker_settings_read_back_what_was_written") {
   CHECK(r.controller.interaction_model == 0);
   CHECK(r.controller.first_invariant == 6);
   CHECK(r.controller.second_invariant == 7);
+  CHECK(r.controller.feed_forward);
   CHECK(r.controller.convergence_threshold == 3e-4);
   CHECK(r.controller.period_ms == 10);
   CHECK(r.run.max_iterations == 1234);

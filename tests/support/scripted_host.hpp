@@ -24,9 +24,11 @@ class ScriptedHost {
 
   void command(protocol::CommandCode code) { require(link_.command(code)); }
   // interaction_model: 0 L*, 1 L, 2 their mean (SelectMode.InteractionModel).
-  void select_mode(protocol::ServoMode mode, int first = 0, int second = 0, int interaction_model = 2) {
+  void select_mode(protocol::ServoMode mode, int first = 0, int second = 0, int interaction_model = 2,
+                   bool feed_forward = false) {
     MomentServoSelection selection;
     selection.mode = mode;
+    selection.feed_forward = feed_forward;
     selection.interaction_model = interaction_model;
     selection.first_invariant = first;
     selection.second_invariant = second;

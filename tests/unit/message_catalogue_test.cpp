@@ -97,3 +97,35 @@ TEST_CASE("worst_case_bus_load_stays_under_30_percent_at_100_hz") {
   CHECK(moments < 0.30);
   CHECK(worst_case_bus_load(ServoMode::pose, 100.0) < 0.30);
 }
+
+#include "vservo/protocol/frame_codec.hpp"
+#include "vservo/protocol/message_frames.hpp"
+
+TEST_CASE("select_mode_feed_forward_is_bit_21_and_a_frame_without_it_reads_off") {
+  const MessageSpec& m = message(kSelectMode);
+  CHECK(m.length == 6);  // the bit was free: the frame keeps its length
+  const SignalSpec& bit = m.signals[kSelectFeedForward];
+  CHECK(std::string(bit.name) == "FeedForward");
+  CHECK(bit.start == 21);
+  CHECK(bit.length == 1);
+
+  SignalValues<double> v{};
+  v[kSelectServoMode] = 2.0;
+  v[kSelectInteraction] = 1.0;
+  v[kSelectFeedForward] = 1.0;
+  const EncodedSample on = encode_sample(m, v, 3);
+  REQUIRE(on.status == FrameStatus::ok);
+  CHECK(on.frames[0].data[2] == (2U | (1U << 5)));  // ServoMode in bits 16-19, FeedForward bit 21
+  v[kSelectFeedForward] = 0.0;
+  const EncodedSample off = encode_sample(m, v, 3);
+  CHECK(off.frames[0].data[2] == 2U);
+
+  // Every other byte is the same: a frame from a host that does not know the bit reads as off.
+  for (std::size_t k = 3; k < m.length; ++k) CHECK(on.frames[0].data[k] == off.frames[0].data[k]);
+  SignalValues<double> decoded{};
+  REQUIRE(decode_frame(m, off.frames[0], decoded).status == FrameStatus::ok);
+  CHECK(decoded[kSelectFeedForward] == 0.0);
+  CHECK(decoded[kSelectServoMode] == 2.0);
+  REQUIRE(decode_frame(m, on.frames[0], decoded).status == FrameStatus::ok);
+  CHECK(decoded[kSelectFeedForward] == 1.0);
+}

@@ -2,6 +2,7 @@
 // is compiled here under the firmware's flags (-Wdouble-promotion, -fno-exceptions, -fno-rtti), so
 // a float build that silently computes in double, or code that needs exceptions, fails the build.
 #include "vservo/core/control_law.hpp"
+#include "vservo/core/error_rate_estimator.hpp"
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/feature_interaction.hpp"
 #include "vservo/core/interaction_model.hpp"
@@ -24,6 +25,9 @@ namespace vservo {
   template ReferenceResult<S> make_feature_reference<S>(const MomentSet<S>&, S, const FeatureConfig&);    \
   template ControlCommand<S> compute_velocity<S>(const FeatureVector<S>&, const InteractionMatrix<S>&,    \
                                                  const ControlLawConfig<S>&);                              \
+  template ControlCommand<S> compute_velocity<S>(const FeatureVector<S>&, const InteractionMatrix<S>&,    \
+                                                 const ControlLawConfig<S>&, const FeatureVector<S>&);     \
+  template class ErrorRateEstimator<S>;                                                                     \
   template FeatureVector<S> feature_error<S>(const FeatureVector<S>&, const FeatureVector<S>&, AlphaMode); \
   template InteractionMatrix<S> select_interaction<S>(InteractionModel, const InteractionMatrix<S>&,       \
                                                       const InteractionMatrix<S>&);                        \

@@ -73,6 +73,7 @@ LinkStatus ControllerLink::select(const MomentServoSelection& selection) {
   v[protocol::kSelectInteraction] = selection.interaction_model;
   v[protocol::kSelectFirstInvariant] = selection.first_invariant;
   v[protocol::kSelectSecondInvariant] = selection.second_invariant;
+  v[protocol::kSelectFeedForward] = selection.feed_forward ? 1.0 : 0.0;
   return send(protocol::kSelectMode, v);
 }
 

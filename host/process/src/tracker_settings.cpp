@@ -108,6 +108,7 @@ void write_tracker_settings(const TrackerSettings& s, const std::string& comment
       << "\n  centro_symmetric: " << k.centro_symmetric
       << "\n  first_invariant: " << kInvariantNames.at(static_cast<std::size_t>(k.first_invariant))
       << "\n  second_invariant: " << kInvariantNames.at(static_cast<std::size_t>(k.second_invariant))
+      << "\n  feed_forward: " << k.feed_forward
       << "\n  convergence_threshold: " << k.convergence_threshold << "\n  convergence_steps: " << k.convergence_steps
       << "\n  period_ms: " << k.period_ms << "\n";
   out << "run: { max_iterations: " << s.run.max_iterations << ", stop_when_converged: " << s.run.stop_when_converged

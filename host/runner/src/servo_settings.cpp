@@ -25,6 +25,7 @@ ServoSettings read_servo_settings(FieldReader r) {
   if ((c.first_invariant == 0) != (c.second_invariant == 0)) {
     r.fail("second_invariant", "give both invariants or neither (auto)");
   }
+  c.feed_forward = r.boolean("feed_forward", c.feed_forward);
   c.convergence_threshold = r.number("convergence_threshold", c.convergence_threshold, 0.0, 0.6);
   c.convergence_steps = r.integer("convergence_steps", c.convergence_steps, 1, 255);
   c.period_ms = r.integer("period_ms", c.period_ms, 1, 1000);

@@ -227,7 +227,8 @@ enum SelectModeSignal : int {
   kSelectSymmetry,
   kSelectInteraction,
   kSelectFirstInvariant,
-  kSelectSecondInvariant
+  kSelectSecondInvariant,
+  kSelectFeedForward
 };
 inline constexpr SignalSpec kSelectModeSignals[] = {
     crc_signal("SelectModeCRC"),
@@ -237,6 +238,7 @@ inline constexpr SignalSpec kSelectModeSignals[] = {
     enum_signal("InteractionModel", 24, 2, 2, "0 desired L*, 1 current L, 2 their mean"),
     enum_signal("FirstInvariant", 32, 8, 14, "0 automatic selection, 1..10 c1..c10, 11 sx, 12 sy, 13 px, 14 py"),
     enum_signal("SecondInvariant", 40, 8, 14, "as FirstInvariant"),
+    enum_signal("FeedForward", 21, 1, 1, "pose servo: 0 off, 1 compensate the object's motion"),
 };
 
 enum SetGainSignal : int { kGainCrc, kGainCounter, kGainZero, kGainInfinity, kGainSlope };
@@ -315,7 +317,7 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
     {"JointPosition", 0x190, 8, kControlPeriodMs, Node::controller, Node::host, 3, kJointPositionSignals,
      count_of(kJointPositionSignals), "joint positions read in the last step"},
     {"SelectMode", 0x200, 6, 0, Node::host, Node::controller, 1, kSelectModeSignals, count_of(kSelectModeSignals),
-     "servo mode and moment-feature choices"},
+     "servo mode, moment-feature choices, motion compensation"},
     {"SetGain", 0x201, 8, 0, Node::host, Node::controller, 1, kSetGainSignals, count_of(kSetGainSignals),
      "control gain"},
     {"SetLimits", 0x202, 8, 0, Node::host, Node::controller, 1, kSetLimitsSignals, count_of(kSetLimitsSignals),

@@ -4,7 +4,8 @@
 //   1. drain the bus (at most max_frames_per_step frames): reassemble, validate (E2E, ranges),
 //      apply commands and settings, keep the newest measurement of the active mode;
 //   2. supervise: bus state, measurement watchdog, tracking state, joint limits;
-//   3. on a new measurement while servoing: features, L̂, control law (core);
+//   3. on a new measurement while servoing: features, L̂, control law (core), with the pose servo's
+//      feed-forward ê_t when the host selected it (error_rate_estimator.hpp);
 //   4. command the arm — zero velocity in any state but servoing/converged, and in the very step a
 //      fault is raised;
 //   5. publish the commanded velocity, the joint state, the heartbeat and the counters.
@@ -21,6 +22,7 @@
 
 #include "vservo/app/controller_config.hpp"
 #include "vservo/app/controller_counters.hpp"
+#include "vservo/core/error_rate_estimator.hpp"
 #include "vservo/core/moment_servo.hpp"
 #include "vservo/core/pose_servo.hpp"
 #include "vservo/core/supervisor.hpp"
@@ -56,7 +58,10 @@ class Controller {
     const bool fresh = drain(now);
     supervise(now);
     if (fresh && supervisor_.motion_allowed()) servo();
-    if (!supervisor_.motion_allowed()) velocity_.setZero();
+    if (!supervisor_.motion_allowed()) {
+      velocity_.setZero();
+      error_rate_.reset();  // a fault, a disable: the next servo step starts the estimate afresh
+    }
     command_arm();
     publish(now);
     protocol::count(counters_.steps);
@@ -72,6 +77,8 @@ class Controller {
   const ControllerCounters& counters() const { return counters_; }
   const ControllerConfig<S>& config() const { return config_; }
   const MomentServo<S>& moment_servo() const { return moment_servo_; }
+  // ê_t, the pose servo's estimate of ∂e/∂t (zero unless feed-forward is on and running).
+  const FeatureVector<S>& error_rate() const { return error_rate_.rate(); }
 
  private:
   // --- 1. receive ---------------------------------------------------------------------------
@@ -152,6 +159,7 @@ class Controller {
       case CommandCode::clear_fault:
         if (!config_valid_ || !supervisor_.clear_fault()) refuse();
         reset_measurement_streams();
+        error_rate_.reset();
         break;
       case CommandCode::none: refuse(); break;
     }
@@ -176,6 +184,7 @@ class Controller {
     // SVDs) takes a while on a small target, and the tracker sends its first image only then.
     watchdog_start_us_ = clock_->now_us();
     velocity_.setZero();
+    error_rate_.reset();
   }
 
   // The reference of the selected mode, computed once per enable (select_invariants runs 66 SVDs:
@@ -202,6 +211,8 @@ class Controller {
       return false;
     }
     mode_ = requested;
+    config_.feed_forward = v[protocol::kSelectFeedForward] > S(0.5);
+    error_rate_.reset();
     config_.moments.symmetry =
         v[protocol::kSelectSymmetry] > S(0.5) ? ObjectSymmetry::centro_symmetric : ObjectSymmetry::non_symmetric;
     config_.moments.model = static_cast<InteractionModel>(static_cast<int>(v[protocol::kSelectInteraction]));
@@ -417,7 +428,10 @@ class Controller {
       }
       error_ = f.error;
       error_norm_ = f.error.norm();
-      command = compute_velocity(f.error, f.interaction, config_.law);
+      command = compute_velocity(f.error, f.interaction, config_.law, estimate_error_rate(f.error));
+      if (command.status == ControlStatus::ok && config_.feed_forward) {
+        error_rate_.commanded(f.interaction, command.velocity);
+      }
     }
     if (command.status != ControlStatus::ok) {
       supervisor_.raise(protocol::FaultCode::ill_conditioned);
@@ -425,6 +439,29 @@ class Controller {
     }
     velocity_ = command.velocity;
     supervisor_.observe_error(error_norm_, config_.convergence_threshold, config_.convergence_steps);
+  }
+
+  // ê_t with the new measurement, zero when feed-forward is off. The estimator's difference holds
+  // for two measurements one period apart with the velocity of the step between them acting:
+  // a measurement lost (its arrival more than 1.5 periods after the previous one) or overwritten
+  // by a newer one in the same step restarts it. Δt is the period, not the arrival difference:
+  // the tracker takes its images a period apart, and the time it takes to measure them (which
+  // shifts the arrivals) is not a time the camera moved.
+  FeatureVector<S> estimate_error_rate(const FeatureVector<S>& error) {
+    const std::uint32_t measurements = counters_.measurements - measurements_at_servo_;
+    const std::uint64_t gap = last_measurement_us_ - servo_measurement_us_;
+    measurements_at_servo_ = counters_.measurements;
+    servo_measurement_us_ = last_measurement_us_;
+    if (!config_.feed_forward) return FeatureVector<S>::Zero();
+    if (error_rate_.has_previous() && (measurements != 1U || 2U * gap > 3U * std::uint64_t{config_.period_us})) {
+      error_rate_.reset();
+      protocol::count(counters_.error_rate_restarts);
+    }
+    const S dt = static_cast<S>(config_.period_us) * S(1e-6);
+    if (error_rate_.update(error, dt, config_.error_rate) == ErrorRateStatus::clamped) {
+      protocol::count(counters_.error_rate_clamps);
+    }
+    return error_rate_.rate();
   }
 
   // --- 4. command ---------------------------------------------------------------------------
@@ -528,6 +565,9 @@ class Controller {
 
   ServoMode mode_ = ServoMode::none;
   MomentServo<S> moment_servo_;
+  ErrorRateEstimator<S> error_rate_;
+  std::uint32_t measurements_at_servo_ = 0;  // counters_.measurements at the last servo step
+  std::uint64_t servo_measurement_us_ = 0;   // arrival of the measurement of the last servo step
   MomentSet<S> desired_moments_{};
   bool has_desired_moments_ = false;
   protocol::PoseSample<S> desired_pose_{};

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "vservo/core/control_law.hpp"
+#include "vservo/core/error_rate_estimator.hpp"
 #include "vservo/core/moment_servo.hpp"
 #include "vservo/hal/arm.hpp"
 #include "vservo/protocol/message_catalogue.hpp"
@@ -29,6 +30,9 @@ struct ControllerConfig {
 
   ControlLawConfig<S> law{};
   MomentServoSettings moments{};
+  // Pose servo: compensate the object's own motion, v = −L⁺ (λ e + ê_t) (SelectMode.FeedForward).
+  bool feed_forward = false;
+  ErrorRateSettings<S> error_rate{};
 
   hal::JointVector joint_lower = hal::JointVector::Constant(-6.3F);     // rad
   hal::JointVector joint_upper = hal::JointVector::Constant(6.3F);      // rad
@@ -43,7 +47,8 @@ struct ControllerConfig {
     return period_us > 0 && watchdog_periods > 0 && max_frames_per_step > 0 && isfinite(desired_depth) &&
            desired_depth > S(0) && isfinite(convergence_threshold) && convergence_threshold >= S(0) &&
            convergence_steps > 0 && law.gain.valid() && law.limits.valid() && law.max_condition_number >= S(1) &&
-           (joint_lower.array() < joint_upper.array()).all() && (max_joint_speed.array() > 0.0F).all();
+           error_rate.valid() && (joint_lower.array() < joint_upper.array()).all() &&
+           (max_joint_speed.array() > 0.0F).all();
   }
 };
 

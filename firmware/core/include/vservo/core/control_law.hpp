@@ -1,4 +1,8 @@
 // The control law of paper eq. 1: v = −λ L̂⁺ (s − s*), then saturated (velocity_saturation.hpp).
+// With an estimate ê_t of the error's own rate ∂e/∂t (a moving object, error_rate_estimator.hpp)
+// the feed-forward form v = −L̂⁺ (λ e + ê_t) (Chaumette & Hutchinson, IEEE RAM 13(4), 2006, "target
+// tracking") cancels the steady tracking error ∂e/∂t / λ of the plain law (docs/math.md, "Motion
+// compensation"); the saturation applies to the sum.
 // L̂ is refused when it is rank-deficient or worse conditioned than the configured bound: a
 // visual servo that inverts a near-singular matrix commands velocities no arm should follow.
 // Every failure gives a zero velocity with the reason.
@@ -54,13 +58,13 @@ struct ControlCommand {
 
 template <typename S>
 ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
-                                   const ControlLawConfig<S>& config) {
+                                   const ControlLawConfig<S>& config, const FeatureVector<S>& error_rate) {
   ControlCommand<S> out;
   if (!config.gain.valid() || !config.limits.valid() || !(config.max_condition_number >= S(1))) {
     out.status = ControlStatus::invalid_config;
     return out;
   }
-  if (!error.allFinite() || !interaction.allFinite()) {
+  if (!error.allFinite() || !interaction.allFinite() || !error_rate.allFinite()) {
     out.status = ControlStatus::non_finite_input;
     return out;
   }
@@ -77,11 +81,20 @@ ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const Interact
   if (out.status != ControlStatus::ok) return out;
 
   out.gain = config.gain.value(error.cwiseAbs().maxCoeff());
-  const Twist<S> raw = -out.gain * (inverse.matrix * error);
+  // The feedback term alone first, so that ê_t = 0 gives the plain law's velocity to the bit.
+  const Twist<S> feedback = -out.gain * (inverse.matrix * error);
+  const Twist<S> raw = feedback - inverse.matrix * error_rate;
   const SaturatedTwist<S> limited = saturate_velocity(raw, config.limits);
   out.velocity = limited.velocity;
   out.saturation_scale = limited.scale;
   return out;
+}
+
+// The plain law, v = −λ L̂⁺ e (no feed-forward).
+template <typename S>
+ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
+                                   const ControlLawConfig<S>& config) {
+  return compute_velocity(error, interaction, config, FeatureVector<S>::Zero().eval());
 }
 
 }  // namespace vservo

@@ -33,6 +33,7 @@ struct MomentServoSelection {
   int interaction_model = 2;      // 0 L*, 1 L, 2 their mean (SelectMode.InteractionModel)
   int first_invariant = 0;        // 0 automatic selection, else 1…14 (SelectMode.FirstInvariant)
   int second_invariant = 0;
+  bool feed_forward = false;  // pose servo: compensate the object's motion (SelectMode.FeedForward)
 };
 
 struct TargetSettings {

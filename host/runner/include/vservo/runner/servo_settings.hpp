@@ -19,6 +19,7 @@ struct ServoSettings {
   bool centro_symmetric = false;
   int first_invariant = 0;  // 0 automatic
   int second_invariant = 0;
+  bool feed_forward = false;  // pose servo: v = −L⁺ (λ e + ê_t), compensating the object's motion
   double convergence_threshold = 1e-4;
   int convergence_steps = 10;
   int period_ms = 20;  // one image and one control step per period (the paper's 50 Hz)
