@@ -20,6 +20,10 @@ scene:
   background: 30
   noise_sigma: 2.0
 controller:
+  # ViSP's velocity limits, as in the paper's §2 runs (the defaults, 0.3 m/s and 1.6 rad/s, are
+  # for the §3 speeds): with them these runs give the paper's results.
+  max_linear_speed: 0.2
+  max_angular_speed: 0.7
   gain: 1.0
   interaction: desired
   first_invariant: c6

@@ -30,6 +30,10 @@ scene:
     - { from_iteration: 0, gain: 0.7, offset: 25 }
     - { from_iteration: 150, gain: 1.15, offset: -10 }
 controller:
+  # ViSP's velocity limits, as in the paper's §2 runs (the defaults, 0.3 m/s and 1.6 rad/s, are
+  # for the §3 speeds): with them these runs give the paper's results.
+  max_linear_speed: 0.2
+  max_angular_speed: 0.7
   desired_depth: 0.8
   gain: 1.0
   interaction: desired

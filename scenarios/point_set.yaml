@@ -16,6 +16,10 @@ desired_pose: [0.0, 0.0, 0.5, 0.0, 0.0, 0.0]
 # The camera at (−0.1, 0.12, −0.6) m looking at the centre, rolled by 25°.
 initial_pose: [0.0, 0.0, 0.62, -13.007, -6.849, -23.942]
 controller:
+  # ViSP's velocity limits, as in the paper's §2 runs (the defaults, 0.3 m/s and 1.6 rad/s, are
+  # for the §3 speeds): with them these runs give the paper's results.
+  max_linear_speed: 0.2
+  max_angular_speed: 0.7
   gain: 1.0
   interaction: desired
   convergence_threshold: 4.0e-3

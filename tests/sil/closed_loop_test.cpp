@@ -72,8 +72,8 @@ void check_run(const Expectation& x) {
   CHECK(s.iterations <= x.max_iterations);
   CHECK(s.final_translation_error_mm < x.max_translation_mm);
   CHECK(s.final_rotation_error_deg < x.max_rotation_deg);
-  // The controller's saturation holds: no component above its limit (0.2 m/s, 0.7 rad/s by
-  // default; the whole twist is scaled, so the norm may reach √3 times the limit).
+  // The controller's saturation holds: no component above its limit (the scenario's, 0.2 m/s and
+  // 0.7 rad/s in the paper's §2 runs; the whole twist is scaled, so the norm may reach √3 times it).
   double peak_v = 0.0, peak_w = 0.0;
   for (const runner::IterationRecord& r : loop.records()) {
     peak_v = std::max(peak_v, r.velocity.head<3>().cwiseAbs().maxCoeff());

@@ -37,6 +37,6 @@ control_law:
   gain_at_zero: 0.5          # adaptive gain lambda(0), 0.001..60
   gain_at_infinity: 0.5      # lambda(inf), 0.001..60
   gain_slope: 0.0            # lambda'(0), 0..600
-  max_linear_speed: 0.2      # m/s per component, 0.001..6
-  max_angular_speed: 0.7     # rad/s per component, 0.001..6
+  max_linear_speed: 0.3      # m/s per component, 0.001..6 (the paper's section 3 peaks: 0.23 m/s)
+  max_angular_speed: 1.6     # rad/s per component, 0.001..6 (92 deg/s; section 3 peaks: 85 deg/s)
   max_condition_number: 1000 # of the interaction matrix, 1..65000

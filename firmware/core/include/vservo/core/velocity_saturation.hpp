@@ -1,6 +1,8 @@
 // Velocity limits that keep the direction of the commanded twist: when any component exceeds its
 // limit, the whole vector is scaled down by the same factor (as ViSP's simulated robots do), so the
-// camera still moves along the direction the control law chose.
+// camera still moves along the direction the control law chose. The defaults let the camera reach
+// the paper's §3 positioning speeds (peaks of 23 cm/s and 85°/s); ViSP's simulators use 0.2 m/s and
+// 0.7 rad/s (40°/s), which the paper's §2 runs keep (scenarios/*.yaml).
 #pragma once
 
 #include <cmath>
@@ -11,8 +13,8 @@ namespace vservo {
 
 template <typename S>
 struct VelocityLimits {
-  S max_translation = S(0.2);  // m/s, per component
-  S max_rotation = S(0.7);     // rad/s, per component
+  S max_translation = S(0.3);  // m/s, per component
+  S max_rotation = S(1.6);     // rad/s, per component (92°/s)
 
   bool valid() const {
     using std::isfinite;

@@ -12,8 +12,8 @@ struct ServoSettings {
   double gain_at_zero = 1.0;   // λ(0), 1/s
   double gain_at_infinity = 1.0;
   double gain_slope = 0.0;
-  double max_linear_speed = 0.2;   // m/s
-  double max_angular_speed = 0.7;  // rad/s
+  double max_linear_speed = 0.3;   // m/s per component (the paper's §3 peaks: 23 cm/s)
+  double max_angular_speed = 1.6;  // rad/s per component, 92°/s (the paper's §3 peaks: 85°/s)
   double max_condition_number = 1000.0;
   int interaction_model = 2;  // 0 L*, 1 L, 2 their mean
   bool centro_symmetric = false;
