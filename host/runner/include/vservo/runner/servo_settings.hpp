@@ -12,13 +12,14 @@ struct ServoSettings {
   double gain_at_zero = 1.0;   // λ(0), 1/s
   double gain_at_infinity = 1.0;
   double gain_slope = 0.0;
-  double max_linear_speed = 0.2;   // m/s
-  double max_angular_speed = 0.7;  // rad/s
+  double max_linear_speed = 0.3;   // m/s per component (the paper's §3 peaks: 23 cm/s)
+  double max_angular_speed = 1.6;  // rad/s per component, 92°/s (the paper's §3 peaks: 85°/s)
   double max_condition_number = 1000.0;
   int interaction_model = 2;  // 0 L*, 1 L, 2 their mean
   bool centro_symmetric = false;
   int first_invariant = 0;  // 0 automatic
   int second_invariant = 0;
+  bool feed_forward = false;  // pose servo: v = −L⁺ (λ e + ê_t), compensating the object's motion
   double convergence_threshold = 1e-4;
   int convergence_steps = 10;
   int period_ms = 20;  // one image and one control step per period (the paper's 50 Hz)
