@@ -25,11 +25,11 @@ controller:
   gain_at_zero: 15.0
   gain_at_infinity: 8.0
   gain_slope: 100.0
-  max_linear_speed: 0.3
-  max_angular_speed: 1.6
   convergence_threshold: 2.0e-3
   convergence_steps: 5
   period_ms: 20
+  # The motion compensation: the object moves.
+  feed_forward: true
 run:
   max_iterations: 460
   stop_when_converged: false

@@ -37,7 +37,7 @@ TEST_CASE("tracker_settings_read_back_what_was_written") {
   s.controller.interaction_model = 0;
   s.controller.first_invariant = 6;
   s.controller.second_invariant = 7;
-  s.controller.feed_forward = true;
+  s.controller.feed_forward = true;  // not the default
   s.controller.convergence_threshold = 3e-4;
   s.controller.period_ms = 10;
   s.run.max_iterations = 1234;

@@ -117,38 +117,61 @@ TEST_CASE("the_pose_servo_converges_through_passing_occlusions_and_a_lighting_ch
   CHECK(s.final_rotation_error_deg <= 0.2);
 }
 
-// The rigid link to an object on a conveyor at 5 cm/s: the plain law follows it with a steady
-// lag; the tracker is never lost and the arm raises no fault.
-TEST_CASE("the_pose_servo_follows_an_object_on_a_conveyor") {
-  const auto loop = run("paper_3_pose_conveyor.yaml");
-  const auto& records = loop->records();
-  const runner::RunSummary s = loop->summary();
-  INFO("stop: " << s.stop_reason);
-  CHECK(s.stop_reason == "iteration limit");
-  CHECK(tracker_never_lost(records));
-  const double steady = mean_translation_error_mm(records, 150);
-  INFO("steady error " << steady << " mm");
-  // The plain law's steady error is (∂e/∂t)/λ: 50 mm/s over the gain near zero error.
-  CHECK(steady <= 10.0);
+// The scenario run with the plain law v = −λ L⁺ e (the paper's: no prediction, the default) or with
+// the motion compensation v = −L⁺ (λ e + ê_t) (what the moving-object scenarios set).
+std::unique_ptr<sil::ClosedLoop> run_with_feed_forward(const std::string& file, bool feed_forward) {
+  sil::Scenario scenario = sil::load_scenario(kScenarios + "/" + file);
+  scenario.controller.feed_forward = feed_forward;
+  auto loop = std::make_unique<sil::ClosedLoop>(scenario);
+  loop->run();
+  return loop;
 }
 
-TEST_CASE("the_pose_servo_keeps_the_rigid_link_to_an_object_carried_by_hand") {
-  const auto loop = run("paper_3_pose_hand_motion.yaml");
-  const auto& records = loop->records();
-  const runner::RunSummary s = loop->summary();
-  INFO("stop: " << s.stop_reason);
-  CHECK(s.stop_reason == "iteration limit");
-  CHECK(tracker_never_lost(records));
-  double worst_mm = 0.0;
-  double worst_deg = 0.0;
-  for (const runner::IterationRecord& r : records) {
-    if (r.iteration < 100) continue;
-    worst_mm = std::max(worst_mm, r.translation_error_m * 1e3);
-    worst_deg = std::max(worst_deg, r.rotation_error_rad / kDegree);
+// The rigid link to an object on a conveyor at 5 cm/s (from image 60; steady from 150). The plain
+// law lags by (∂e/∂t)/λ: 50 mm/s over λ(0) = 15/s plus a period's delay, ≈ 4 mm (measured 4.4);
+// the motion compensation removes the lag but for the estimate's noise (measured 0.07 mm): at
+// least 5× less, with the positioning before it as fast and no fault.
+TEST_CASE("the_motion_compensation_cuts_the_steady_lag_behind_a_conveyor_at_least_five_times") {
+  const auto plain = run_with_feed_forward("paper_3_pose_conveyor.yaml", false);
+  const auto compensated = run_with_feed_forward("paper_3_pose_conveyor.yaml", true);
+  for (const auto* loop : {plain.get(), compensated.get()}) {
+    INFO("stop: " << loop->summary().stop_reason);
+    CHECK(loop->summary().stop_reason == "iteration limit");
+    CHECK(tracker_never_lost(loop->records()));
+    const int positioned = positioned_from(
+        std::vector<runner::IterationRecord>(loop->records().begin(), loop->records().begin() + 60), 2.0, 0.5);
+    CHECK(positioned >= 0);
+    CHECK(positioned + 1 <= 35);
   }
-  INFO("worst error while carried: " << worst_mm << " mm, " << worst_deg << "°");
-  CHECK(worst_mm <= 20.0);
-  CHECK(worst_deg <= 4.0);
+  const double plain_lag = mean_translation_error_mm(plain->records(), 150);
+  const double compensated_lag = mean_translation_error_mm(compensated->records(), 150);
+  INFO("steady error: plain " << plain_lag << " mm, compensated " << compensated_lag << " mm");
+  CHECK(plain_lag >= 2.0);  // the lag is there to remove
+  CHECK(plain_lag <= 10.0);
+  CHECK(compensated_lag * 5.0 <= plain_lag);
+}
+
+// Carried by hand (up to 3 cm and 10° per axis): the camera stays rigidly linked, the plain law
+// within about 1 cm and 2° (measured worst 10 mm, 2.0°), the compensated one within a quarter of
+// that (measured 2.4 mm, 0.5°): the motion's changing velocity is estimated with a lag.
+TEST_CASE("the_pose_servo_keeps_the_rigid_link_to_an_object_carried_by_hand") {
+  for (const bool feed_forward : {false, true}) {
+    const auto loop = run_with_feed_forward("paper_3_pose_hand_motion.yaml", feed_forward);
+    const auto& records = loop->records();
+    INFO("feed-forward " << feed_forward << ", stop: " << loop->summary().stop_reason);
+    CHECK(loop->summary().stop_reason == "iteration limit");
+    CHECK(tracker_never_lost(records));
+    double worst_mm = 0.0;
+    double worst_deg = 0.0;
+    for (const runner::IterationRecord& r : records) {
+      if (r.iteration < 100) continue;
+      worst_mm = std::max(worst_mm, r.translation_error_m * 1e3);
+      worst_deg = std::max(worst_deg, r.rotation_error_rad / kDegree);
+    }
+    INFO("worst error while carried: " << worst_mm << " mm, " << worst_deg << "°");
+    CHECK(worst_mm <= (feed_forward ? 5.0 : 20.0));
+    CHECK(worst_deg <= (feed_forward ? 1.0 : 4.0));
+  }
 }
 
 // The object hidden entirely: the tracker reports the image lost, TrackingStatus says so, the

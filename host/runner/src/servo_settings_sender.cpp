@@ -15,7 +15,7 @@ SettingsStatus send_servo_settings(ControllerLink& link, const ServoSettings& se
   selection.interaction_model = c.interaction_model;
   selection.first_invariant = c.first_invariant;
   selection.second_invariant = c.second_invariant;
-  selection.feed_forward = c.feed_forward;
+  selection.feed_forward = pose && c.feed_forward;  // the moment servo has none: never asked of it
   TargetSettings target;
   target.desired_depth = desired_depth;
   target.convergence_threshold = c.convergence_threshold;

@@ -19,7 +19,11 @@ struct ServoSettings {
   bool centro_symmetric = false;
   int first_invariant = 0;  // 0 automatic
   int second_invariant = 0;
-  bool feed_forward = false;  // pose servo: v = −L⁺ (λ e + ê_t), compensating the object's motion
+  // Pose servo: v = −L⁺ (λ e + ê_t), compensating the object's own motion. Off by default (the
+  // paper's law): it removes the steady lag behind a moving object (67× on a 5 cm/s conveyor), but
+  // reads a static object's tracking glitches as motion for a few images (docs/math.md, "Motion
+  // compensation"); a scenario or a user with a moving object turns it on.
+  bool feed_forward = false;
   double convergence_threshold = 1e-4;
   int convergence_steps = 10;
   int period_ms = 20;  // one image and one control step per period (the paper's 50 Hz)
