@@ -50,6 +50,7 @@ vservo_add_target_test(control_law_target ${unit}/control_law_test.cpp)
 vservo_add_target_test(float_pipeline_target ${unit}/float_pipeline_test.cpp)
 vservo_add_target_test(se3_target ${unit}/se3_test.cpp)
 vservo_add_target_test(pose_servo_target ${unit}/pose_servo_test.cpp)
+vservo_add_target_test(error_rate_estimator_target ${unit}/error_rate_estimator_test.cpp)
 vservo_add_target_test(supervisor_target ${unit}/supervisor_test.cpp)
 # The CAN protocol: the same bytes on the target (fixed point, CRC, E2E counters).
 vservo_add_target_test(crc8_target ${unit}/crc8_test.cpp)
