@@ -102,7 +102,7 @@ void check_run(const Expectation& x) {
 // symmetric object's s_x, s_y are the least sensitive to ω_x, ω_y, hence its wider bound.
 
 TEST_CASE("paper_2_2_1_complex_object_converges_from_a_large_displacement", "[sil]") {
-  check_run({"paper_2_2_1_complex_object.yaml", 600, 1.0, 0.1, true});  // measured 454, 0.22 mm, 0.026°
+  check_run({"paper_2_2_1_complex_object.yaml", 600, 1.0, 0.1, true});  // measured 454, 0.24 mm, 0.028°
 }
 
 TEST_CASE("paper_2_2_2_converges_despite_calibration_depth_lighting_and_field_of_view_errors", "[sil]") {
