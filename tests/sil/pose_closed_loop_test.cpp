@@ -104,6 +104,26 @@ TEST_CASE("the_pose_servo_positions_on_the_non_convex_block_and_the_box_with_a_c
   }
 }
 
+// The paper's manual initialisation is never exact: the tracker started 5–8 mm and 2–3° off the
+// first image's true pose finds the object within the first images, and the positioning is as
+// fast and as accurate.
+TEST_CASE("the_pose_servo_positions_from_an_inexact_manual_initialisation") {
+  sil::Scenario scenario = sil::load_scenario(kScenarios + "/paper_3_pose_positioning.yaml");
+  scenario.model.initialisation_error = {0.005, -0.004, 0.008, 2.0, -1.5, 3.0};
+  sil::ClosedLoop loop(scenario);
+  loop.run();
+  const runner::RunSummary s = loop.summary();
+  const int positioned = positioned_from(loop.records(), 2.0, 0.5);
+  INFO(s.stop_reason << ", positioned from image " << positioned << ", final " << s.final_translation_error_mm
+                     << " mm " << s.final_rotation_error_deg << "°");
+  CHECK(s.converged);
+  CHECK(tracker_never_lost(loop.records()));
+  CHECK(positioned >= 0);
+  CHECK(positioned + 1 <= 35);
+  CHECK(s.final_translation_error_mm <= 1.0);
+  CHECK(s.final_rotation_error_deg <= 0.2);
+}
+
 // Paper Fig. 4: partial occlusions by a hand and lighting variations, the tracker never lost.
 TEST_CASE("the_pose_servo_converges_through_passing_occlusions_and_a_lighting_change") {
   const auto loop = run("paper_3_pose_occlusion_lighting.yaml");

@@ -57,4 +57,24 @@ with tempfile.TemporaryDirectory() as tmp:
             lines = f.read().splitlines()
         c.check(len(lines) == 31 and lines[0].startswith("iteration,time_s,state,fault,e_xn"),
                 "log.csv: a header and one line per iteration")
+
+    # A pose scenario (paper §3): the pose plots, the overlay, and vs-tracker's files beside its settings.
+    out = os.path.join(tmp, "pose")
+    r = c.run(os.path.join(scenario_dir, "paper_3_pose_positioning.yaml"), "--out", out, "--max-iterations", "10",
+              "--quiet")
+    c.check(r.returncode == 3, f"10 iterations of the pose positioning do not converge: exit 3 (got {r.returncode}: "
+                               f"{r.stderr.strip()[-200:]})")
+    for name in ["pose_translation.png", "pose_rotation.png", "overlay.avi", "overlay_strip.png", "tracker.yaml",
+                 "model.cao", "initial.pos", "desired.pos"]:
+        path = os.path.join(out, name)
+        c.check(os.path.exists(path) and os.path.getsize(path) > 0, f"pose scenario: {name} written")
+    if os.path.exists(os.path.join(out, "tracker.yaml")):
+        settings = open(os.path.join(out, "tracker.yaml")).read()
+        c.check("measurement: pose" in settings and "model.cao" in settings,
+                "pose scenario: tracker.yaml names the pose measurement and its model")
+    if os.path.exists(os.path.join(out, "log.csv")):
+        with open(os.path.join(out, "log.csv")) as f:
+            header = f.readline().strip().split(",")
+        c.check(header[4:10] == ["e_x", "e_y", "e_log_z", "e_tux", "e_tuy", "e_tuz"] and "inlier_ratio" in header,
+                "pose scenario: log.csv names the 2½D features and the tracker's quality")
 c.finish()

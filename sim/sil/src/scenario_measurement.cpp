@@ -32,8 +32,7 @@ tracker::TrackerParameters scenario_tracker_parameters(const Scenario& s) {
   }
 }
 
-std::unique_ptr<measurement::Measurement> pose_measurement(const Scenario& s, const Pose<double>& true_cMo) {
-  const Pose<double> initial = true_cMo * pose_from_vector(s.model.initialisation_error);
+std::unique_ptr<measurement::Measurement> pose_measurement(const Scenario& s, const Pose<double>& initial) {
   return std::make_unique<measurement::ModelPoseMeasurement>(scenario_cao_model(s), s.tracker_camera,
                                                               scenario_tracker_parameters(s), initial);
 }
@@ -51,7 +50,8 @@ std::unique_ptr<measurement::Measurement> scenario_measurement(const Scenario& s
   switch (scenario.measurement) {
     case MeasurementKind::points:
       return std::make_unique<measurement::PointMomentMeasurement>(scenario.tracker_camera, point_count);
-    case MeasurementKind::pose: return pose_measurement(scenario, scenario.initial_pose);
+    case MeasurementKind::pose:
+      return pose_measurement(scenario, scenario.initial_pose * pose_from_vector(scenario.model.initialisation_error));
     case MeasurementKind::dense: break;
   }
   return std::make_unique<measurement::DenseMomentMeasurement>(scenario.tracker_camera, scenario.binarization);
