@@ -56,6 +56,21 @@ double mean_translation_error_mm(const std::vector<runner::IterationRecord>& rec
   return n > 0 ? sum / n : INFINITY;
 }
 
+// A positioning's checks: converged, never lost, within (mm, deg) for good by the 35th image, and
+// within 1 mm and 0.2° after settling.
+void check_positioned_within_35_images(const sil::ClosedLoop& loop, double mm, double deg) {
+  const runner::RunSummary s = loop.summary();
+  const int positioned = positioned_from(loop.records(), mm, deg);
+  INFO(s.stop_reason << ", positioned from image " << positioned << ", final " << s.final_translation_error_mm
+                     << " mm " << s.final_rotation_error_deg << "°");
+  CHECK(s.converged);
+  CHECK(tracker_never_lost(loop.records()));
+  CHECK(positioned >= 0);
+  CHECK(positioned + 1 <= 35);  // images 0 … positioned
+  CHECK(s.final_translation_error_mm <= 1.0);
+  CHECK(s.final_rotation_error_deg <= 0.2);
+}
+
 }  // namespace
 
 // The paper: "less than 35 frames were acquired during the entire positioning task up until
@@ -91,16 +106,8 @@ TEST_CASE("the_pose_servo_positions_on_the_non_convex_block_and_the_box_with_a_c
     scenario.model.object = object;
     sil::ClosedLoop loop(scenario);
     loop.run();
-    const runner::RunSummary s = loop.summary();
-    const int positioned = positioned_from(loop.records(), 5.0, 1.0);
-    INFO("object " << static_cast<int>(object) << ": " << s.stop_reason << ", positioned from image " << positioned
-                   << ", final " << s.final_translation_error_mm << " mm " << s.final_rotation_error_deg << "°");
-    CHECK(s.converged);
-    CHECK(tracker_never_lost(loop.records()));
-    CHECK(positioned >= 0);
-    CHECK(positioned + 1 <= 35);
-    CHECK(s.final_translation_error_mm <= 1.0);
-    CHECK(s.final_rotation_error_deg <= 0.2);
+    INFO("object " << static_cast<int>(object));
+    check_positioned_within_35_images(loop, 5.0, 1.0);
   }
 }
 
@@ -112,16 +119,7 @@ TEST_CASE("the_pose_servo_positions_from_an_inexact_manual_initialisation") {
   scenario.model.initialisation_error = {0.005, -0.004, 0.008, 2.0, -1.5, 3.0};
   sil::ClosedLoop loop(scenario);
   loop.run();
-  const runner::RunSummary s = loop.summary();
-  const int positioned = positioned_from(loop.records(), 2.0, 0.5);
-  INFO(s.stop_reason << ", positioned from image " << positioned << ", final " << s.final_translation_error_mm
-                     << " mm " << s.final_rotation_error_deg << "°");
-  CHECK(s.converged);
-  CHECK(tracker_never_lost(loop.records()));
-  CHECK(positioned >= 0);
-  CHECK(positioned + 1 <= 35);
-  CHECK(s.final_translation_error_mm <= 1.0);
-  CHECK(s.final_rotation_error_deg <= 0.2);
+  check_positioned_within_35_images(loop, 2.0, 0.5);
 }
 
 // Paper Fig. 4: partial occlusions by a hand and lighting variations, the tracker never lost.
