@@ -11,10 +11,10 @@
 namespace vservo::runner {
 namespace {
 
-// BGR.
-const cv::Scalar kMeasured(0, 255, 0);
-const cv::Scalar kDesired(255, 0, 0);
-const cv::Scalar kLost(0, 0, 255);
+// BGR (functions: a cv::Scalar constant's constructor could throw before main).
+cv::Scalar measured_colour() { return {0, 255, 0}; }
+cv::Scalar desired_colour() { return {255, 0, 0}; }
+cv::Scalar lost_colour() { return {0, 0, 255}; }
 constexpr int kLineWidthPx = 2;
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
@@ -56,11 +56,11 @@ cv::Mat3b PoseOverlay::picture(const cv::Mat1b& image, const measurement::Observ
   cv::Mat3b colour;
   cv::cvtColor(image, colour, cv::COLOR_GRAY2BGR);
   cv::Mat canvas = colour;
-  drawing_.draw(canvas, desired_cMo_, kDesired, kLineWidthPx);
+  drawing_.draw(canvas, desired_cMo_, desired_colour(), kLineWidthPx);
   if (observation.valid) {
-    drawing_.draw(canvas, observation.cMo, kMeasured, kLineWidthPx);
+    drawing_.draw(canvas, observation.cMo, measured_colour(), kLineWidthPx);
   } else {
-    label(canvas, "lost", {10, 30}, 0.8, kLost);
+    label(canvas, "lost", {10, 30}, 0.8, lost_colour());
   }
   return colour;
 }
@@ -79,7 +79,7 @@ double PoseOverlay::remaining(const Pose<double>& cMo) const {
   return ratio;
 }
 
-PoseOverlay::Thumbnail PoseOverlay::thumbnail(const cv::Mat3b& picture, int image) const {
+PoseOverlay::Thumbnail PoseOverlay::thumbnail(const cv::Mat3b& picture, int image) {
   Thumbnail t{image, {}};
   const int height = std::max(1, static_cast<int>(std::lround(static_cast<double>(kThumbnailWidth) * picture.rows / picture.cols)));
   cv::resize(picture, t.pixels, cv::Size(kThumbnailWidth, height), 0.0, 0.0, cv::INTER_AREA);

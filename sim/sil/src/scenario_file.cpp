@@ -164,7 +164,7 @@ ModelSpec read_model(FieldReader r) {
 
 Eigen::Vector3d read_vector(FieldReader& r, const std::string& key, double limit) {
   const std::array<double, 3> v = r.numbers<3>(key, {0.0, 0.0, 0.0});
-  const Eigen::Vector3d out(v[0], v[1], v[2]);
+  Eigen::Vector3d out(v[0], v[1], v[2]);
   if (!(out.cwiseAbs().maxCoeff() <= limit)) r.fail(key, "each component must be within ±" + std::to_string(limit));
   return out;
 }

@@ -51,7 +51,7 @@ class PoseOverlay {
     int image = 0;  // the record's iteration
     cv::Mat3b pixels;
   };
-  Thumbnail thumbnail(const cv::Mat3b& picture, int image) const;
+  static Thumbnail thumbnail(const cv::Mat3b& picture, int image);
   // Remaining displacement to the desired pose relative to the first measured one: the larger of
   // the translation's and the rotation's ratios (those not already at the desired pose).
   double remaining(const Pose<double>& cMo) const;
