@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # build
   build-essential cmake ninja-build pkg-config git
+  # the compiler cache (CMakeLists.txt: compilers run through it when it is installed)
+  ccache
   # libraries: Eigen (fixed-size, everywhere), OpenCV (host and sim only), Catch2 v2 (tests)
   libeigen3-dev libopencv-dev catch2
   # the command-line tool tests are Python scripts (standard library only)
@@ -41,6 +43,11 @@ else
   apt-get update -q
   apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
+
+# The caches that outlive a checkout, so that a clean clone (the CI's) reuses the previous run's work:
+# ccache's objects (CMakeLists.txt) and the static analysis's clean results
+# (scripts/static-analysis.sh). Both are optional: a build without them does all the work.
+mkdir -p /var/cache/vservo/ccache /var/cache/vservo/lint
 
 # The HIL VM's kernel (tests/hil/with_vcan.sh): Debian's stock kernel, the version linux-image-amd64
 # depends on, downloaded and unpacked with dpkg -x into a cache. Nothing is installed: the host's
