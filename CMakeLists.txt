@@ -18,11 +18,13 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # does the same for the build directory that -g writes into the objects (and that ccache then
 # hashes), so a hit's debug info names paths relative to the source tree, never another clone's.
 # A TU whose command line holds an absolute path of the tree (the VSERVO_*_DIR test definitions)
-# misses, as it must: its object embeds that path. The cross presets go through it too.
+# misses, as it must: its object embeds that path. Depend mode: ccache takes the headers from the
+# compiler's own -MD list instead of running the preprocessor once more on a miss, which makes a
+# cold build no slower than without ccache. The cross presets go through it too.
 option(VSERVO_CCACHE "Compile through ccache when it is installed" ON)
 find_program(VSERVO_CCACHE_PROGRAM ccache)
 if(VSERVO_CCACHE AND VSERVO_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(vservo_ccache_env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR})
+  set(vservo_ccache_env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_DEPEND=1)
   set(vservo_ccache_dir /var/cache/vservo/ccache)
   if(NOT DEFINED ENV{CCACHE_DIR} AND IS_DIRECTORY ${vservo_ccache_dir})
     execute_process(COMMAND test -w ${vservo_ccache_dir} RESULT_VARIABLE vservo_ccache_dir_unwritable)
