@@ -3,12 +3,17 @@
 # .clang-tidy over every project source of the release build's compile_commands.json under
 # common/, firmware/, hal/, host/ and sim/ (headers through the sources that include them), then
 # cppcheck over common/, firmware/ and hal/. Exit status 1 on any finding, 2 on a usage error.
+# A source whose clang-tidy run was clean is recorded in the result cache under a key of everything
+# that run read (scripts/lint_sources.py --keys); a later run with the same key reuses the clean
+# result, any other runs clang-tidy again (docs/static-analysis.md, "The result cache").
 #
 # Usage: scripts/static-analysis.sh [--build DIR] [FILE...]
 #   --build DIR  build directory with compile_commands.json (default: build, configured with the
 #                release preset if it has none)
 #   FILE...      analyse only these files, with both tools (used by the lint probe test)
-# Environment: JOBS (parallel clang-tidy processes, default 2), CLANG_TIDY, CPPCHECK.
+# Environment: JOBS (parallel clang-tidy processes, default 2), CLANG_TIDY, CPPCHECK,
+#   VSERVO_LINT_CACHE (the result cache's directory, default /var/cache/vservo/lint, used when it
+#   is a writable directory; empty: no cache).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -17,7 +22,7 @@ files=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) [ $# -ge 2 ] || { echo "static-analysis: --build needs a directory" >&2; exit 2; }; build=$2; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     -*) echo "static-analysis: unknown option '$1'" >&2; exit 2 ;;
     *) files+=("$(realpath "$1")"); shift ;;
   esac
@@ -33,26 +38,49 @@ if [ ! -f "$build/compile_commands.json" ]; then
 fi
 build=$(realpath "$build")
 
+# The result cache: clean results only, so a finding is always reported by a fresh run. The salt
+# holds what the per-source key does not: the tool, the invocation (this script) and the key's code.
+cache=${VSERVO_LINT_CACHE-/var/cache/vservo/lint}
+if [ -n "$cache" ] && [ -d "$cache" ] && [ -w "$cache" ]; then
+  cache=$cache/clang-tidy
+  mkdir -p "$cache"
+else
+  cache=
+fi
+salt=$({ "$clang_tidy" --version; cat "$root/scripts/static-analysis.sh" "$root/scripts/lint_sources.py"; } | sha256sum | cut -d' ' -f1)
+
 # The project's own sources, by directory: new files are picked up as soon as CMake knows them.
 status=0
 log=$(mktemp)
-sources=$(mktemp)
-trap 'rm -f "$log" "$sources"' EXIT
+keyed=$(mktemp)
+trap 'rm -f "$log" "$keyed" "$keyed.after"' EXIT
 if [ ${#files[@]} -eq 0 ]; then
   # Also fails (after listing the sources) if a project header is included by no source.
-  python3 "$root/scripts/lint_sources.py" "$build/compile_commands.json" "$root" >"$sources" || status=1
-  mapfile -t tidy_files <"$sources"
+  python3 "$root/scripts/lint_sources.py" --keys "$salt" "$build/compile_commands.json" "$root" >"$keyed" || status=1
   cppcheck_paths=(common firmware hal)
 else
-  tidy_files=("${files[@]}")
+  python3 "$root/scripts/lint_sources.py" --keys "$salt" "$build/compile_commands.json" "$root" "${files[@]}" >"$keyed"
   cppcheck_paths=("${files[@]}")
 fi
+tidy_files=()
+cached=0
+while IFS=$'\t' read -r key file; do
+  if [ -n "$cache" ] && [ "$key" != - ] && [ -f "$cache/$key" ]; then
+    cached=$((cached + 1))
+  else
+    tidy_files+=("$file")
+  fi
+done <"$keyed"
 
-echo "== clang-tidy: ${#tidy_files[@]} sources, $jobs jobs"
-# clang-tidy exits non-zero on any finding (WarningsAsErrors: '*'); xargs then exits 123.
+echo "== clang-tidy: ${#tidy_files[@]} sources, $jobs jobs ($cached more clean in the result cache${cache:+ $cache})"
+# clang-tidy exits non-zero on any finding (WarningsAsErrors: '*'); xargs then exits 123. Each
+# source clean on its own is listed in $log.clean, for the cache.
 tidy_status=0
-printf '%s\n' "${tidy_files[@]}" |
-  xargs -P "$jobs" -n 1 "$clang_tidy" -p "$build" --quiet >"$log" 2>&1 || tidy_status=1
+if [ ${#tidy_files[@]} -gt 0 ]; then
+  printf '%s\n' "${tidy_files[@]}" |
+    xargs -P "$jobs" -I {} sh -c '"$1" -p "$2" --quiet "$3" && echo "$3" >>"$4.clean"' sh \
+      "$clang_tidy" "$build" {} "$log" >"$log" 2>&1 || tidy_status=1
+fi
 # Each header finding is reported once per source that includes it: show each once.
 finding='^[^ ]+:[0-9]+:[0-9]+: (warning|error):'
 distinct=$(grep -E "$finding" "$log" | sort -u || true)
@@ -63,6 +91,16 @@ if [ $tidy_status -ne 0 ]; then
   # A failure without a finding (a broken configuration, a source that does not parse): show why.
   [ -n "$distinct" ] || grep -vE 'warnings? generated|^Suppressed|^Use -header-filter|treated as error' "$log" || true
 fi
+# Record the clean sources whose key is still the one computed before clang-tidy ran: a file that
+# changed meanwhile was perhaps analysed in another state, and is left to the next run.
+if [ -n "$cache" ] && [ -s "$log.clean" ]; then
+  mapfile -t clean <"$log.clean"
+  python3 "$root/scripts/lint_sources.py" --keys "$salt" "$build/compile_commands.json" "$root" "${clean[@]}" >"$keyed.after"
+  { grep -Fxf "$keyed" "$keyed.after" || true; } | while IFS=$'\t' read -r key _; do
+    [ "$key" = - ] || : >"$cache/$key"
+  done
+fi
+rm -f "$log.clean"
 
 echo "== cppcheck: ${cppcheck_paths[*]}"
 mapfile -t includes < <(find common firmware hal -type d -name include | sort | sed 's/^/-I/')

@@ -1,11 +1,11 @@
-# Static analysis (label lint): the whole tree at zero findings, and a probe showing that a known
-# finding does fail it. Both need the build's compile_commands.json (CMAKE_EXPORT_COMPILE_COMMANDS).
+# Static analysis (label lint): the whole tree at zero findings, a probe showing that a known
+# finding does fail it, and a scratch tree showing that the result cache never hides a change. Both need the build's compile_commands.json (CMAKE_EXPORT_COMPILE_COMMANDS).
 find_program(VSERVO_CLANG_TIDY NAMES clang-tidy-14 clang-tidy)
 find_program(VSERVO_CPPCHECK NAMES cppcheck)
 if(NOT VSERVO_CLANG_TIDY OR NOT VSERVO_CPPCHECK)
   # Not a silent skip: the tests exist and say why they cannot run (scripts/setup.sh installs both).
   set(lint_missing "clang-tidy or cppcheck not found (scripts/setup.sh installs them)")
-  foreach(name static_analysis lint_probe)
+  foreach(name static_analysis lint_probe lint_cache)
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: ${lint_missing}")
     set_tests_properties(${name} PROPERTIES LABELS lint SKIP_REGULAR_EXPRESSION "SKIPPED")
   endforeach()
@@ -16,7 +16,9 @@ add_test(NAME static_analysis
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/static-analysis.sh --build ${CMAKE_BINARY_DIR})
 add_test(NAME lint_probe
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_probe_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(static_analysis lint_probe PROPERTIES LABELS lint
+add_test(NAME lint_cache
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_cache_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(static_analysis lint_probe lint_cache PROPERTIES LABELS lint
   ENVIRONMENT "CLANG_TIDY=${VSERVO_CLANG_TIDY};CPPCHECK=${VSERVO_CPPCHECK}")
 # clang-tidy over the Eigen- and OpenCV-heavy sources takes minutes on two cores.
 set_tests_properties(static_analysis PROPERTIES TIMEOUT 2400 PROCESSORS 2)
