@@ -11,12 +11,13 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # The compiler cache (ccache, which scripts/setup.sh installs): the CI builds a clean clone every
 # time, and most of what it compiles is what the previous run compiled. Optional: without ccache,
-# or with -DVSERVO_CCACHE=OFF, the compilers run directly. The cache lives outside the checkout,
-# in /var/cache/vservo/ccache (scripts/setup.sh creates it) when that is writable, else where
-# CCACHE_DIR or ccache's own default puts it. CCACHE_BASEDIR makes the paths under the source tree
-# relative in what ccache hashes, so a clone at another path hits the same entries; the prefix map
-# does the same for the build directory that -g writes into the objects (and that ccache then
-# hashes), so a hit's debug info names paths relative to the source tree, never another clone's.
+# or with -DVSERVO_CCACHE=OFF, or with no writable cache directory, the compilers run directly. The
+# cache lives outside the checkout: in /var/cache/vservo/ccache (scripts/setup.sh creates it) when
+# this user can write it and CCACHE_DIR names no other, else in ccache's own default directory.
+# CCACHE_BASEDIR makes the paths under the source tree relative in what ccache hashes, so a clone
+# at another path hits the same entries; the prefix map does the same for the build directory that
+# -g writes into the objects (and that ccache then hashes), so a hit's debug info names paths
+# relative to the source tree, never another clone's.
 # A TU whose command line holds an absolute path of the tree (the VSERVO_*_DIR test definitions)
 # misses, as it must: its object embeds that path. Depend mode: ccache takes the headers from the
 # compiler's own -MD list instead of running the preprocessor once more on a miss, which makes a
@@ -25,17 +26,36 @@ option(VSERVO_CCACHE "Compile through ccache when it is installed" ON)
 find_program(VSERVO_CCACHE_PROGRAM ccache)
 if(VSERVO_CCACHE AND VSERVO_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(vservo_ccache_env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_DEPEND=1)
-  set(vservo_ccache_dir /var/cache/vservo/ccache)
-  if(NOT DEFINED ENV{CCACHE_DIR} AND IS_DIRECTORY ${vservo_ccache_dir})
-    execute_process(COMMAND test -w ${vservo_ccache_dir} RESULT_VARIABLE vservo_ccache_dir_unwritable)
-    if(NOT vservo_ccache_dir_unwritable)
-      list(APPEND vservo_ccache_env CCACHE_DIR=${vservo_ccache_dir})
+  # ccache fails the compile when it cannot write its cache: a directory it cannot write is none.
+  function(vservo_writable_dir dir out)
+    execute_process(COMMAND sh -c "mkdir -p \"$1\" && test -w \"$1\"" sh "${dir}"
+      RESULT_VARIABLE unwritable OUTPUT_QUIET ERROR_QUIET)
+    if(unwritable)
+      set(${out} OFF PARENT_SCOPE)
+    else()
+      set(${out} ON PARENT_SCOPE)
     endif()
+  endfunction()
+  set(vservo_ccache_dir /var/cache/vservo/ccache)
+  set(vservo_ccache_writable OFF)
+  if(NOT DEFINED ENV{CCACHE_DIR} AND IS_DIRECTORY ${vservo_ccache_dir})
+    vservo_writable_dir(${vservo_ccache_dir} vservo_ccache_writable)
   endif()
-  set(vservo_launcher ${CMAKE_COMMAND} -E env ${vservo_ccache_env} ${VSERVO_CCACHE_PROGRAM})
-  set(CMAKE_C_COMPILER_LAUNCHER ${vservo_launcher})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${vservo_launcher})
-  add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
+  if(vservo_ccache_writable)
+    list(APPEND vservo_ccache_env CCACHE_DIR=${vservo_ccache_dir})
+  else()
+    execute_process(COMMAND ${VSERVO_CCACHE_PROGRAM} --get-config cache_dir
+      OUTPUT_VARIABLE vservo_ccache_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
+    vservo_writable_dir("${vservo_ccache_dir}" vservo_ccache_writable)
+  endif()
+  if(NOT vservo_ccache_writable)
+    message(STATUS "ccache: cannot write ${vservo_ccache_dir}, compiling without it")
+  else()
+    set(vservo_launcher ${CMAKE_COMMAND} -E env ${vservo_ccache_env} ${VSERVO_CCACHE_PROGRAM})
+    set(CMAKE_C_COMPILER_LAUNCHER ${vservo_launcher})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${vservo_launcher})
+    add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
+  endif()
 endif()
 
 # Host parts (OpenCV tracker, simulation, Catch2 tests, benchmarks) are built unless this is a
