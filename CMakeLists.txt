@@ -9,6 +9,23 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+# Host parts (OpenCV tracker, simulation, Catch2 tests, benchmarks) are built unless this is a
+# cross build of the firmware image, which must not depend on anything of the host.
+if(CMAKE_CROSSCOMPILING)
+  set(vservo_host_default OFF)
+else()
+  set(vservo_host_default ON)
+endif()
+option(VSERVO_BUILD_HOST "Build host tools, simulation, tests and benchmarks" ${vservo_host_default})
+# A bare-metal Arm build (toolchains/cortex-m*.cmake) builds the Cortex-M port, its images and the
+# target tests, which run in QEMU.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND CMAKE_SYSTEM_PROCESSOR STREQUAL "arm")
+  set(VSERVO_CORTEX_M ON)
+else()
+  set(VSERVO_CORTEX_M OFF)
+endif()
+option(VSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
 # The compiler cache (ccache, which scripts/setup.sh installs): the CI builds a clean clone every
 # time, and most of what it compiles is what the previous run compiled. Optional: without ccache,
 # or with -DVSERVO_CCACHE=OFF, or with no writable cache directory, the compilers run directly. The
@@ -21,10 +38,12 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # A TU whose command line holds an absolute path of the tree (the VSERVO_*_DIR test definitions)
 # misses, as it must: its object embeds that path. Depend mode: ccache takes the headers from the
 # compiler's own -MD list instead of running the preprocessor once more on a miss, which makes a
-# cold build no slower than without ccache. The cross presets go through it too.
+# cold build no slower than without ccache. The aarch64 cross build goes through it too, not the
+# Cortex-M ones: ccache 4.7 does not store the .ci call graphs of -fcallgraph-info, which their
+# stack check reads, so a hit would leave none (they build in about a minute each).
 option(VSERVO_CCACHE "Compile through ccache when it is installed" ON)
 find_program(VSERVO_CCACHE_PROGRAM ccache)
-if(VSERVO_CCACHE AND VSERVO_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+if(VSERVO_CCACHE AND VSERVO_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER AND NOT VSERVO_CORTEX_M)
   set(vservo_ccache_env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_DEPEND=1)
   # ccache fails the compile when it cannot write its cache: a directory it cannot write is none.
   function(vservo_writable_dir dir out)
@@ -57,23 +76,6 @@ if(VSERVO_CCACHE AND VSERVO_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
     add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
   endif()
 endif()
-
-# Host parts (OpenCV tracker, simulation, Catch2 tests, benchmarks) are built unless this is a
-# cross build of the firmware image, which must not depend on anything of the host.
-if(CMAKE_CROSSCOMPILING)
-  set(vservo_host_default OFF)
-else()
-  set(vservo_host_default ON)
-endif()
-option(VSERVO_BUILD_HOST "Build host tools, simulation, tests and benchmarks" ${vservo_host_default})
-# A bare-metal Arm build (toolchains/cortex-m*.cmake) builds the Cortex-M port, its images and the
-# target tests, which run in QEMU.
-if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND CMAKE_SYSTEM_PROCESSOR STREQUAL "arm")
-  set(VSERVO_CORTEX_M ON)
-else()
-  set(VSERVO_CORTEX_M OFF)
-endif()
-option(VSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
