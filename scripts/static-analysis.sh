@@ -53,7 +53,7 @@ salt=$({ "$clang_tidy" --version; cat "$root/scripts/static-analysis.sh" "$root/
 status=0
 log=$(mktemp)
 keyed=$(mktemp)
-trap 'rm -f "$log" "$keyed" "$keyed.after"' EXIT
+trap 'rm -f "$log" "$keyed"' EXIT
 if [ ${#files[@]} -eq 0 ]; then
   # Also fails (after listing the sources) if a project header is included by no source.
   python3 "$root/scripts/lint_sources.py" --keys "$salt" "$build/compile_commands.json" "$root" >"$keyed" || status=1
@@ -63,23 +63,32 @@ else
   cppcheck_paths=("${files[@]}")
 fi
 tidy_files=()
+tidy_keys=()
 cached=0
 while IFS=$'\t' read -r key file; do
   if [ -n "$cache" ] && [ "$key" != - ] && [ -f "$cache/$key" ]; then
     cached=$((cached + 1))
   else
     tidy_files+=("$file")
+    tidy_keys+=("$key")
   fi
 done <"$keyed"
 
 echo "== clang-tidy: ${#tidy_files[@]} sources, $jobs jobs ($cached more clean in the result cache${cache:+ $cache})"
-# clang-tidy exits non-zero on any finding (WarningsAsErrors: '*'); xargs then exits 123. Each
-# source clean on its own is listed in $log.clean, for the cache.
+# clang-tidy exits non-zero on any finding (WarningsAsErrors: '*'); xargs then exits 123. A clean
+# source is recorded as soon as its run ends (an interrupted run keeps what it finished), and only
+# if its key computed again equals the one computed before: a file edited while clang-tidy ran was
+# perhaps analysed in another state, and is left to the next run.
+worker='build=$1 clang_tidy=$2 cache=$3 root=$4 salt=$5 key=$6 file=$7
+  "$clang_tidy" -p "$build" --quiet "$file" || exit 1
+  [ -n "$cache" ] && [ "$key" != - ] || exit 0
+  after=$(python3 "$root/scripts/lint_sources.py" --keys "$salt" "$build/compile_commands.json" "$root" "$file" | cut -f1)
+  [ "$after" != "$key" ] || : >"$cache/$key"'
 tidy_status=0
 if [ ${#tidy_files[@]} -gt 0 ]; then
-  printf '%s\n' "${tidy_files[@]}" |
-    xargs -P "$jobs" -I {} sh -c '"$1" -p "$2" --quiet "$3" && echo "$3" >>"$4.clean"' sh \
-      "$clang_tidy" "$build" {} "$log" >"$log" 2>&1 || tidy_status=1
+  for i in "${!tidy_files[@]}"; do printf '%s\n%s\n' "${tidy_keys[$i]}" "${tidy_files[$i]}"; done |
+    xargs -d '\n' -n 2 -P "$jobs" sh -c "$worker" sh "$build" "$clang_tidy" "$cache" "$root" "$salt" \
+      >"$log" 2>&1 || tidy_status=1
 fi
 # Each header finding is reported once per source that includes it: show each once.
 finding='^[^ ]+:[0-9]+:[0-9]+: (warning|error):'
@@ -91,16 +100,6 @@ if [ $tidy_status -ne 0 ]; then
   # A failure without a finding (a broken configuration, a source that does not parse): show why.
   [ -n "$distinct" ] || grep -vE 'warnings? generated|^Suppressed|^Use -header-filter|treated as error' "$log" || true
 fi
-# Record the clean sources whose key is still the one computed before clang-tidy ran: a file that
-# changed meanwhile was perhaps analysed in another state, and is left to the next run.
-if [ -n "$cache" ] && [ -s "$log.clean" ]; then
-  mapfile -t clean <"$log.clean"
-  python3 "$root/scripts/lint_sources.py" --keys "$salt" "$build/compile_commands.json" "$root" "${clean[@]}" >"$keyed.after"
-  { grep -Fxf "$keyed" "$keyed.after" || true; } | while IFS=$'\t' read -r key _; do
-    [ "$key" = - ] || : >"$cache/$key"
-  done
-fi
-rm -f "$log.clean"
 
 echo "== cppcheck: ${cppcheck_paths[*]}"
 mapfile -t includes < <(find common firmware hal -type d -name include | sort | sed 's/^/-I/')
