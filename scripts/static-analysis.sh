@@ -22,7 +22,7 @@ files=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) [ $# -ge 2 ] || { echo "static-analysis: --build needs a directory" >&2; exit 2; }; build=$2; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     -*) echo "static-analysis: unknown option '$1'" >&2; exit 2 ;;
     *) files+=("$(realpath "$1")"); shift ;;
   esac
