@@ -15,5 +15,3 @@ vservo_warnings(vservo_hal_simulated_arm)
 # The camera-twist integration resolves a 6×6 SVD four times per millisecond of simulated time; at
 # -O0 fixed-size Eigen runs ~30x slower, so a Debug (ASan + UBSan) build still optimises lightly.
 target_compile_options(vservo_hal_simulated_arm PRIVATE $<$<CONFIG:Debug>:-O1>)
-# The default parameter file, for tests and tools: VSERVO_VIPER850_YAML.
-target_compile_definitions(vservo_hal_simulated_arm INTERFACE VSERVO_VIPER850_YAML="${CMAKE_CURRENT_SOURCE_DIR}/viper850.yaml")

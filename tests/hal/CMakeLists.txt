@@ -21,7 +21,10 @@ vservo_add_test(arm_kinematics_test arm_kinematics_test.cpp LABEL sim LIBS vserv
 vservo_add_test(camera_velocity_resolver_test camera_velocity_resolver_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
 vservo_add_test(simulated_arm_test simulated_arm_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
 vservo_add_test(arm_parameters_test arm_parameters_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
-target_compile_definitions(arm_parameters_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+# The source tree's paths only where a test reads its files: an absolute path in a compile command
+# makes every clone at another path miss the compiler cache for that file.
+target_compile_definitions(arm_parameters_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"
+  VSERVO_VIPER850_YAML="${PROJECT_SOURCE_DIR}/hal/simulated_arm/viper850.yaml")
 vservo_add_test(lockstep_arm_test lockstep_arm_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
 
 # The YAML-subset reader of hal/posix: the parser's limits and errors, the field-checked reader, and

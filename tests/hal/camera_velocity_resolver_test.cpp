@@ -35,16 +35,19 @@ Vector6d wrist_singular_configuration() {
 TEST_CASE("saturation_scales_the_whole_twist_and_keeps_its_direction") {
   const ArmParameters p = viper850_parameters();
   const CameraVelocityResolver resolver(p);
+  // Twists sized from the arm's own bounds, so that the sections hold whatever they are.
+  const double v = p.max_translation_speed;
+  const double w = p.max_rotation_speed;
   SECTION("translation bound binds") {
-    const Twist<double> xi = twist(0.6, -0.3, 0.2, 0.1, 0.0, -0.2);
+    const Twist<double> xi = twist(3.0 * v, -1.5 * v, v, 0.1 * w, 0.0, -0.2 * w);
     const ResolvedVelocity r = resolver.resolve(p.home, xi);
     CHECK(r.saturated_twist.head<3>().norm() == Approx(p.max_translation_speed).epsilon(1e-14));
     CHECK(r.saturated_twist.tail<3>().norm() < p.max_rotation_speed);
     CHECK(direction_error(r.saturated_twist, xi) < 1e-14);
-    CHECK(r.twist_scale == Approx(0.2 / xi.head<3>().norm()).epsilon(1e-14));
+    CHECK(r.twist_scale == Approx(v / xi.head<3>().norm()).epsilon(1e-14));
   }
   SECTION("rotation bound binds") {
-    const Twist<double> xi = twist(0.01, 0.0, 0.02, 1.5, -1.0, 0.5);
+    const Twist<double> xi = twist(0.05 * v, 0.0, 0.1 * v, 2.0 * w, -1.4 * w, 0.7 * w);
     const ResolvedVelocity r = resolver.resolve(p.home, xi);
     CHECK(r.saturated_twist.tail<3>().norm() == Approx(p.max_rotation_speed).epsilon(1e-14));
     CHECK(direction_error(r.saturated_twist, xi) < 1e-14);

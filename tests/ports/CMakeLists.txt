@@ -2,7 +2,8 @@
 vservo_add_test(lockstep_bus_test lockstep_bus_test.cpp LABEL unit LIBS vservo::linux_port)
 # Its configuration file (docs/controller.md).
 vservo_add_test(controller_settings_test controller_settings_test.cpp LABEL unit LIBS vservo::linux_port)
-target_compile_definitions(controller_settings_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/settings")
+target_compile_definitions(controller_settings_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/settings"
+  VSERVO_VIPER850_YAML="${PROJECT_SOURCE_DIR}/hal/simulated_arm/viper850.yaml")
 
 # vs-controller and vs-tracker on a machine without CAN: usage, files, the interface (label tools).
 add_test(NAME vs_processes_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vs_processes_cli_test.py
