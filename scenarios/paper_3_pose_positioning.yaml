@@ -12,7 +12,7 @@ model:
   object: box
 camera: { px: 600, py: 600, u0: 319.5, v0: 239.5, width: 640, height: 480 }
 # cMo: [tx, ty, tz (m), θux, θuy, θuz (deg)]. Desired: the camera 0.43 m from the box, 35° above
-# its −y face; initial: from above its +x face, rolled by 5°.
+# its −y face; initial: from above its +x face, rolled by 10°.
 desired_pose: [0.0, 0.0, 0.4301, 0.0, 171.413, 54.932]
 initial_pose: [0.0, 0.0, 0.4779, -65.198, 153.777, 45.834]
 scene:

@@ -185,7 +185,9 @@ def free_running_pose_scenario(scenario, out):
                ("initial_pose", "[0.0, 0.0, 0.4390, -13.205, 171.419, 50.316]"))
     for key, value in changes:
         text, count = re.subn(rf"^(\s*){key}: .*$", rf"\g<1>{key}: {value}", text, flags=re.M)
-        assert count == 1, f"{scenario} has no single {key} to change"
+        if count == 0 and key != "initial_pose":  # a controller field left at its default: set it
+            text, count = re.subn(r"^controller:\n", f"controller:\n  {key}: {value}\n", text, flags=re.M)
+        assert count == 1, f"{scenario}: cannot set {key}"
     derived = os.path.join(out, "pose_free.yaml")
     with open(derived, "w") as f:
         f.write(text)
