@@ -129,6 +129,29 @@ TEST_CASE("controller_watchdog_counts_the_age_of_a_measurement_from_its_arrival"
   }
 }
 
+// The enabling step prepares the reference (66 SVDs: long on a small target or under emulation),
+// and the port may do its own work after it: none of that is time the tracker had, so the grace
+// of the first image (W = 3 periods) counts from the next step, however long the enabling one took.
+TEST_CASE("controller_first_image_keeps_its_whole_grace_after_a_long_enabling_step") {
+  Rig<double> rig;
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  rig.controller.step();  // the enabling step
+  const auto period_us = static_cast<std::uint64_t>(kDt * 1e6);
+  rig.clock.advance(5 * period_us);  // it, and the port's work after it, took five periods
+  rig.controller.step();
+  CHECK(rig.controller.state() == protocol::SupervisorState::servoing);
+  // Still a watchdog: silent for W periods from that step, the fault comes in the next one.
+  int silent = 0;
+  while (rig.controller.state() != protocol::SupervisorState::fault && silent < 10) {
+    rig.clock.advance(period_us);
+    rig.controller.step();
+    ++silent;
+  }
+  CHECK(silent == 4);
+  CHECK(rig.controller.fault() == FaultCode::stale_measurement);
+}
+
 TEST_CASE("controller_watchdog_faults_with_zero_velocity_and_clear_returns_to_idle") {
   Rig<double> rig;
   rig.configure_moments();

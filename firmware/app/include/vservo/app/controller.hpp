@@ -55,6 +55,10 @@ class Controller {
 
   void step() {
     const std::uint64_t now = clock_->now_us();
+    if (grace_pending_) {
+      watchdog_start_us_ = now;  // the first step after the enabling one (see enable())
+      grace_pending_ = false;
+    }
     const bool fresh = drain(now);
     supervise(now);
     if (fresh && supervisor_.motion_allowed()) servo();
@@ -182,7 +186,11 @@ class Controller {
     supervisor_.enable();
     // The grace period starts when servoing does: preparing the reference (select_invariants, 66
     // SVDs) takes a while on a small target, and the tracker sends its first image only then.
+    // It starts again at the next step: the enabling step's own remaining work and what the port
+    // does after it (a simulated arm's integration, tens of ms under emulation) are no time the
+    // tracker had, so the first image gets W whole periods from a step the host can act on.
     watchdog_start_us_ = clock_->now_us();
+    grace_pending_ = true;
     velocity_.setZero();
     error_rate_.reset();
   }
@@ -578,6 +586,7 @@ class Controller {
   bool invalid_measurement_ = false;
   std::uint64_t last_measurement_us_ = 0;
   std::uint64_t watchdog_start_us_ = 0;
+  bool grace_pending_ = false;  // enabled in this step: the grace restarts at the next one
 
   hal::JointState joints_{};
   Twist<S> velocity_ = Twist<S>::Zero();
