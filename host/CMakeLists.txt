@@ -9,6 +9,7 @@ add_library(vservo_host STATIC
   src/point_file.cpp
   src/dense_moments.cpp
   src/field_reader.cpp
+  src/file_next_to.cpp
   src/opencv_log.cpp
   src/graded_moments.cpp)
 add_library(vservo::host ALIAS vservo_host)

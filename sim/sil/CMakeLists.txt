@@ -8,7 +8,7 @@ add_library(vservo_scenario STATIC
   src/scenario_file.cpp)
 add_library(vservo::scenario ALIAS vservo_scenario)
 target_include_directories(vservo_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vservo_scenario PUBLIC vservo::host vservo::measurement vservo::runner opencv_core)
+target_link_libraries(vservo_scenario PUBLIC vservo::host vservo::measurement vservo::runner vservo::sim_scene opencv_core)
 vservo_warnings(vservo_scenario)
 
 add_library(vservo_sil STATIC

@@ -189,10 +189,10 @@ std::optional<runner::PoseOverlay> pose_overlay(const Options& o, const sil::Sce
                                             scenario.desired_pose, o.out, 1000.0 / scenario.controller.period_ms);
 }
 
-void observe_with(runner::RunLoop::FrameObserver& observer, std::optional<runner::PoseOverlay>& overlay) {
-  if (!overlay) return;
-  observer = [&overlay](const source::Frame& f, const measurement::Observation& obs, const runner::IterationRecord& r) {
-    overlay->observe(f, obs, r);
+// The overlay as the run loop's frame observer.
+runner::RunLoop::FrameObserver overlay_observer(runner::PoseOverlay& overlay) {
+  return [&overlay](const source::Frame& f, const measurement::Observation& obs, const runner::IterationRecord& r) {
+    overlay.observe(f, obs, r);
   };
 }
 
@@ -200,9 +200,7 @@ void observe_with(runner::RunLoop::FrameObserver& observer, std::optional<runner
 int run_in_process(const Options& o, const sil::Scenario& scenario) {
   sil::ClosedLoop loop(scenario);
   std::optional<runner::PoseOverlay> overlay = pose_overlay(o, scenario);
-  runner::RunLoop::FrameObserver observer;
-  observe_with(observer, overlay);
-  if (observer) loop.set_frame_observer(observer);
+  if (overlay) loop.set_frame_observer(overlay_observer(*overlay));
   if (!o.quiet) std::fprintf(stderr, "vs-sim: %s\n", scenario.name.c_str());
   Progress progress(o.quiet, scenario.run.max_iterations);
   loop.run([&](const runner::IterationRecord& r) { progress(r); });
@@ -235,9 +233,7 @@ int run_over_can(const Options& o, const sil::Scenario& scenario) {
   settings.desired_cMo = scenario.desired_pose;
   runner::RunLoop loop(*camera, *measurement, controller, settings);
   std::optional<runner::PoseOverlay> overlay = pose_overlay(o, scenario);
-  runner::RunLoop::FrameObserver observer;
-  observe_with(observer, overlay);
-  if (observer) loop.set_frame_observer(observer);
+  if (overlay) loop.set_frame_observer(overlay_observer(*overlay));
   Progress progress(o.quiet, scenario.run.max_iterations);
   loop.run([&](const runner::IterationRecord& r) { progress(r); });
   progress.finish();

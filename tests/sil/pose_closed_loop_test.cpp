@@ -101,12 +101,12 @@ TEST_CASE("the_pose_servo_positions_the_camera_within_35_images_from_16_cm_and_4
 // of its step hides another) and the box with a cylinder (limbs and a circle among the features).
 // Positioned within 5 mm and 1° in 35 images; after settling, within 1 mm and 0.2°.
 TEST_CASE("the_pose_servo_positions_on_the_non_convex_block_and_the_box_with_a_cylinder") {
-  for (const sil::ModelObject object : {sil::ModelObject::nonconvex, sil::ModelObject::box_cylinder}) {
+  for (const sim::scene::SceneObject object : {sim::scene::SceneObject::nonconvex, sim::scene::SceneObject::box_cylinder}) {
     sil::Scenario scenario = sil::load_scenario(kScenarios + "/paper_3_pose_positioning.yaml");
     scenario.model.object = object;
     sil::ClosedLoop loop(scenario);
     loop.run();
-    INFO("object " << static_cast<int>(object));
+    INFO("object " << sim::scene::scene_object_name(object));
     check_positioned_within_35_images(loop, 5.0, 1.0);
   }
 }

@@ -159,7 +159,7 @@ TEST_CASE("a_lighting_ramp_goes_linearly_from_the_previous_phase") {
 TEST_CASE("the_paper_3_scenarios_start_far_enough_and_say_what_moves") {
   const sil::Scenario s = load_scenario(kScenarios + "/paper_3_pose_positioning.yaml");
   CHECK(s.measurement == sil::MeasurementKind::pose);
-  CHECK(s.model.object == sil::ModelObject::box);
+  CHECK(s.model.object == sim::scene::SceneObject::box);
   // The large displacement the positioning experiment claims: at least 15 cm and 40°.
   const Pose<double> cdMc = displacement(s);
   CHECK(cdMc.translation().norm() >= 0.15);

@@ -1,11 +1,11 @@
 #include "vservo/process/tracker_settings.hpp"
 
 #include <array>
-#include <filesystem>
 #include <iomanip>
 
 #include "vservo/host/camera_section.hpp"
 #include "vservo/host/field_reader.hpp"
+#include "vservo/host/file_next_to.hpp"
 
 namespace vservo::process {
 
@@ -15,19 +15,12 @@ constexpr std::array<const char*, 15> kInvariantNames = {"auto", "c1", "c2", "c3
                                                          "c8",   "c9", "c10", "sx", "sy", "px", "py"};
 constexpr std::array<const char*, 3> kInteractionNames = {"desired", "current", "mean"};
 
-std::string next_to(const std::string& file, const std::string& settings_file) {
-  if (file.empty()) return file;
-  const std::filesystem::path p(file);
-  if (p.is_absolute() || std::filesystem::exists(p)) return file;
-  return (std::filesystem::path(settings_file).parent_path() / p).string();
-}
-
 PoseTrackingFiles read_pose_files(FieldReader r, const std::string& settings_file) {
   PoseTrackingFiles f;
-  f.model = next_to(r.text("model", ""), settings_file);
-  f.initial_pose = next_to(r.text("initial_pose", ""), settings_file);
-  f.desired_pose = next_to(r.text("desired_pose", ""), settings_file);
-  f.parameters = next_to(r.text("parameters", ""), settings_file);
+  f.model = file_next_to(r.text("model", ""), settings_file);
+  f.initial_pose = file_next_to(r.text("initial_pose", ""), settings_file);
+  f.desired_pose = file_next_to(r.text("desired_pose", ""), settings_file);
+  f.parameters = file_next_to(r.text("parameters", ""), settings_file);
   r.finish();
   return f;
 }
@@ -59,7 +52,7 @@ TrackerSettings load_tracker_settings(const std::string& path) {
   TrackerSettings s;
   s.file = path;
   FieldReader top(fs.root(), "", path);
-  const std::string camera_file = next_to(top.text("camera_file", ""), path);
+  const std::string camera_file = file_next_to(top.text("camera_file", ""), path);
   if (!camera_file.empty()) s.camera = load_camera_intrinsics(camera_file);
   s.camera = read_camera_section(top.child("camera"), s.camera);
   const int kind = top.choice("measurement", 0, {"dense", "pose", "points"});

@@ -30,4 +30,14 @@ bool Occluder::covers(const PinholeCamera& camera, double u, double v) const {
   return v >= top_v && u >= leading_edge_u(*this, camera, v) && u <= leading_edge_u(*this, camera, v) + width;
 }
 
+Texture occluder_texture(std::uint64_t seed) {
+  TextureSpec spec;
+  spec.period_s = spec.period_t = 0.4;
+  spec.cell = 0.02;
+  spec.base = 150.0;
+  spec.amplitude = 35.0;
+  spec.texel = 0.001;
+  return make_texture(spec, seed);
+}
+
 }  // namespace vservo::sim::scene

@@ -34,16 +34,6 @@ std::uint64_t object_seed(const SequenceOptions& o) {
   return sub_seed(o.seed, 1000 + static_cast<std::uint64_t>(o.object));
 }
 
-Texture occluder_texture(std::uint64_t seed) {
-  TextureSpec spec;
-  spec.period_s = spec.period_t = 0.4;
-  spec.cell = 0.02;
-  spec.base = 150.0;
-  spec.amplitude = 35.0;
-  spec.texel = 0.001;
-  return make_texture(spec, seed);
-}
-
 }  // namespace
 
 SequencePhases sequence_phases(int frames) {

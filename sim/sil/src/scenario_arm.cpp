@@ -1,7 +1,8 @@
 #include "vservo/sil/scenario_arm.hpp"
 
 #include <cmath>
-#include <filesystem>
+
+#include "vservo/host/file_next_to.hpp"
 
 namespace vservo::sil {
 
@@ -10,9 +11,7 @@ ScenarioArm scenario_arm(const Scenario& scenario) {
   if (scenario.arm.parameters == "viper850") {
     arm.parameters = hal::viper850_parameters();
   } else {
-    std::filesystem::path p(scenario.arm.parameters);
-    if (!p.is_absolute() && !std::filesystem::exists(p)) p = std::filesystem::path(scenario.source).parent_path() / p;
-    arm.parameters = hal::read_arm_parameters(p.string());
+    arm.parameters = hal::read_arm_parameters(file_next_to(scenario.arm.parameters, scenario.source));
   }
   arm.home = scenario.arm.has_home ? Eigen::Matrix<double, 6, 1>(scenario.arm.home_deg * (M_PI / 180.0))
                                    : arm.parameters.home;

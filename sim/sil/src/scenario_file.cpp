@@ -1,5 +1,6 @@
 #include "vservo/sil/scenario_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vservo/host/camera_section.hpp"
@@ -151,7 +152,11 @@ PointsSpec read_points_spec(FieldReader r) {
 
 ModelSpec read_model(FieldReader r) {
   ModelSpec m;
-  m.object = static_cast<ModelObject>(r.choice("object", 0, {"box", "nonconvex", "box_cylinder"}));
+  using sim::scene::SceneObject;
+  const std::vector<SceneObject> objects = {SceneObject::box, SceneObject::nonconvex, SceneObject::box_cylinder};
+  std::vector<std::string> names(objects.size());
+  std::transform(objects.begin(), objects.end(), names.begin(), sim::scene::scene_object_name);
+  m.object = objects[static_cast<std::size_t>(r.choice("object", 0, names))];
   m.initialisation_error = r.numbers<6>("initialisation_error", m.initialisation_error);
   for (std::size_t k = 0; k < 3; ++k) {
     if (std::abs(m.initialisation_error[k]) > 0.05) r.fail("initialisation_error", "translations above 5 cm are no initialisation");

@@ -1,8 +1,8 @@
 #include "vservo/sil/scenario_measurement.hpp"
 
-#include <filesystem>
 #include <stdexcept>
 
+#include "vservo/host/file_next_to.hpp"
 #include "vservo/measurement/dense_moment_measurement.hpp"
 #include "vservo/measurement/model_pose_measurement.hpp"
 #include "vservo/measurement/point_moment_measurement.hpp"
@@ -16,17 +16,10 @@ namespace vservo::sil {
 
 namespace {
 
-// A file named by a scenario: as given, or next to the scenario file.
-std::string scenario_relative(const Scenario& s, const std::string& file) {
-  if (std::filesystem::exists(file)) return file;
-  const std::filesystem::path beside = std::filesystem::path(s.source).parent_path() / file;
-  return std::filesystem::exists(beside) ? beside.string() : file;
-}
-
 tracker::TrackerParameters scenario_tracker_parameters(const Scenario& s) {
   if (s.model.tracker_parameters.empty()) return {};
   try {
-    return tracker::load_tracker_parameters(scenario_relative(s, s.model.tracker_parameters));
+    return tracker::load_tracker_parameters(file_next_to(s.model.tracker_parameters, s.source));
   } catch (const tracker::TrackerParameterError& e) {
     throw ScenarioError(s.source + ": model.tracker_parameters: " + e.what());
   }
@@ -41,7 +34,7 @@ std::unique_ptr<measurement::Measurement> pose_measurement(const Scenario& s, co
 
 tracker::CaoModel scenario_cao_model(const Scenario& s) {
   const tracker::CaoLoadResult loaded = tracker::load_cao(sim::scene::to_cao(
-      sim::scene::object_model(scene_object(s.model.object))));
+      sim::scene::object_model(s.model.object)));
   if (!loaded.model) throw std::logic_error("the scene's own model does not read back: " + tracker::describe(loaded.error));
   return *loaded.model;
 }

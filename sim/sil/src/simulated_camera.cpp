@@ -1,10 +1,10 @@
 #include "vservo/sil/simulated_camera.hpp"
 
-#include <filesystem>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "vservo/host/file_next_to.hpp"
 #include "vservo/sim/planar_shapes.hpp"
 
 namespace vservo::sil {
@@ -12,12 +12,6 @@ namespace vservo::sil {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
-
-std::string resolve_next_to(const std::string& file, const std::string& scenario_file) {
-  const std::filesystem::path p(file);
-  if (p.is_absolute() || std::filesystem::exists(p)) return file;
-  return (std::filesystem::path(scenario_file).parent_path() / p).string();
-}
 
 // The occluder rectangle as its own planar object, placed in the object's frame.
 sim::PlacedObject make_occluder(const OccluderSpec& spec) {
@@ -62,7 +56,7 @@ sim::PlanarObject make_object(const ObjectSpec& spec, const std::string& scenari
     case ShapeKind::ellipse: object = sim::ellipse_object(spec.semi_axis_a, spec.semi_axis_b, 256); break;
     case ShapeKind::polygon: object = sim::polygon_object(spec.vertices); break;
     case ShapeKind::bitmap: {
-      const std::string path = resolve_next_to(spec.bitmap_file, scenario_file);
+      const std::string path = file_next_to(spec.bitmap_file, scenario_file);
       const cv::Mat1b bitmap = cv::imread(path, cv::IMREAD_GRAYSCALE);
       if (bitmap.empty()) throw std::runtime_error(scenario_file + ": object.bitmap_file: cannot read " + path);
       object = sim::bitmap_object(bitmap, spec.bitmap_pixel_size);

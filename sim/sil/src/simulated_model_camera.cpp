@@ -9,25 +9,14 @@ namespace {
 
 sim::scene::SceneCameraOptions scene_options(const Scenario& s) {
   sim::scene::SceneCameraOptions o;
-  o.object = scene_object(s.model.object);
+  o.object = s.model.object;
   o.camera = pinhole_camera(s.camera);
   o.seed = s.seed;
   o.noise_sigma = s.noise_sigma;
   return o;
 }
 
-// A hand-like board: the textured look of the tracker's sequences' occluder (clutter at its scale).
-sim::scene::Texture board_texture(std::uint64_t seed) {
-  sim::scene::TextureSpec spec;
-  spec.period_s = spec.period_t = 0.4;
-  spec.cell = 0.02;
-  spec.base = 150.0;
-  spec.amplitude = 35.0;
-  spec.texel = 0.001;
-  return sim::scene::make_texture(spec, seed * 0x9E3779B97F4A7C15ULL + 3U);
-}
-
-// Desired image j is noise frame 2³¹ + j of the scene camera: no servo image shares its noise.
+// Desired image j is noise frame 2³⁰ + j of the scene camera: no servo image shares its noise.
 int noise_frame(int iteration) { return iteration >= 0 ? iteration : (1 << 30) + (-1 - iteration); }
 
 }  // namespace
@@ -43,20 +32,12 @@ sim::scene::PinholeCamera pinhole_camera(const CameraIntrinsics& c) {
   return p;
 }
 
-sim::scene::SceneObject scene_object(ModelObject object) {
-  switch (object) {
-    case ModelObject::box: return sim::scene::SceneObject::box;
-    case ModelObject::nonconvex: return sim::scene::SceneObject::nonconvex;
-    case ModelObject::box_cylinder: return sim::scene::SceneObject::box_cylinder;
-  }
-  throw std::invalid_argument("scene_object: unknown model object");
-}
-
 SimulatedModelCamera::SimulatedModelCamera(const Scenario& scenario, CameraPoseProvider pose)
     : scenario_(&scenario),
       pose_(std::move(pose)),
       scene_(scene_options(scenario), {}),
-      board_texture_(board_texture(scenario.seed)) {}
+      // Stream 3 of the seed: the scene camera's own are 1 (texture), 2 (clutter), 100 + k (noise).
+      board_texture_(sim::scene::occluder_texture(scenario.seed * 0x9E3779B97F4A7C15ULL + 3U)) {}
 
 bool SimulatedModelCamera::next(source::Frame& frame) {
   if (!pose_) throw std::logic_error("SimulatedModelCamera::next: no camera pose provider");

@@ -15,6 +15,7 @@
 #include "vservo/host/camera_intrinsics.hpp"
 #include "vservo/measurement/binarization_settings.hpp"
 #include "vservo/runner/servo_settings.hpp"
+#include "vservo/sim/scene/object_catalogue.hpp"
 
 namespace vservo::sil {
 
@@ -22,11 +23,9 @@ enum class ShapeKind : std::uint8_t { complex, rectangle, ellipse, polygon, bitm
 enum class MeasurementKind : std::uint8_t { dense, points, pose };
 
 // The known 3D object of a pose scenario (paper §3): one of the textured models of the 3D scene
-// renderer (sim/scene), tracked by the model-based edge tracker from an operator's initial pose.
-enum class ModelObject : std::uint8_t { box, nonconvex, box_cylinder };
-
+// renderer, tracked by the model-based edge tracker from an operator's initial pose.
 struct ModelSpec {
-  ModelObject object = ModelObject::box;
+  sim::scene::SceneObject object = sim::scene::SceneObject::box;
   // The operator's initialisation error: the tracker starts at (true cMo) · this offset, in the
   // scenario's pose units [tx, ty, tz, θux, θuy, θuz] (m, degrees); zero: exact.
   std::array<double, 6> initialisation_error{};

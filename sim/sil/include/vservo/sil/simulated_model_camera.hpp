@@ -40,8 +40,7 @@ class SimulatedModelCamera final : public ScenarioCamera {
   int iteration_ = 0;
 };
 
-// The scene renderer's camera and object for a scenario's.
+// The scene renderer's camera for a scenario's.
 sim::scene::PinholeCamera pinhole_camera(const CameraIntrinsics& camera);
-sim::scene::SceneObject scene_object(ModelObject object);
 
 }  // namespace vservo::sil

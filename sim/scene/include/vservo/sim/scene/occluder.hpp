@@ -4,6 +4,7 @@
 // reaches from row `top_v` down beyond the image (so its top corners show).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,5 +27,9 @@ struct Occluder {
   // Whether image point (u, v) lies on the board.
   bool covers(const PinholeCamera& camera, double u, double v) const;
 };
+
+// The board's look: seeded smooth noise at clutter's scale (a hand, a tool, a sheet of card), so
+// that its edges compete with the object's as real occluders' do.
+Texture occluder_texture(std::uint64_t seed);
 
 }  // namespace vservo::sim::scene
