@@ -154,6 +154,17 @@ class RowIntegrals {
     empty_ = false;
   }
 
+  // Column u alone with weight w: w · [X_i(u + ½) − X_i(u − ½)]. Leaves the run state alone, so
+  // it may come between a run's two boundaries.
+  void add_pixel(int u, double weight) {
+    const double* before = columns_[u].e.data();
+    const double* after = columns_[u + 1].e.data();
+    for (std::size_t q = 0; q < kPairs; ++q) {
+      s_[q] += weight * (load_pair(after + 2 * q) - load_pair(before + 2 * q));
+    }
+    empty_ = false;
+  }
+
   bool empty() const { return empty_; }
   const PowerPairs& s() const { return s_; }  // lanes S_0 … S_6, 0
 
@@ -207,6 +218,65 @@ void scan_image(const cv::Mat& gray, const ColumnPowers* columns, const RowPower
             (words[static_cast<std::size_t>(w)] ^ fg.invert) & low_bits(n - first);
         row.add_word(word, chunk + first);
       }
+    }
+    row.finish(gray.cols);
+    if (!row.empty()) moments.add_row(row.s(), rows[v]);
+  }
+}
+
+// A graded pass: the band low < I < high is (I >= low + 1) and not (I >= high); the full-weight
+// class is I >= high (bright) or not I >= low + 1 (dark); a band pixel's weight is
+// (I − low) / span (bright) or (high − I) / span (dark), i.e. sign · (I − origin) / span.
+struct GradedLevels {
+  std::uint8_t above_low;  // low + 1
+  std::uint8_t high;
+  bool dark;
+  int origin;
+  double sign_per_span;
+};
+
+GradedLevels graded_levels(const GradedBinarization& g) {
+  const bool dark = g.polarity == ObjectPolarity::dark;
+  const double span = g.high - g.low;
+  return GradedLevels{static_cast<std::uint8_t>(g.low + 1), static_cast<std::uint8_t>(g.high), dark,
+                      dark ? g.high : g.low, (dark ? -1.0 : 1.0) / span};
+}
+
+using ChunkMask = std::array<std::uint64_t, kChunkWords>;
+
+struct GradedChunk {
+  const std::uint8_t* pixels;  // the chunk's first column
+  int first;                   // its column in the row
+  int n;                       // its width
+  const ChunkMask& above_low;
+  const ChunkMask& at_high;
+};
+
+void add_graded_chunk(const GradedChunk& c, const GradedLevels& levels, RowIntegrals& row) {
+  for (int w = 0; w * kWordBits < c.n; ++w) {
+    const int first = w * kWordBits;
+    const std::uint64_t above_low = c.above_low[static_cast<std::size_t>(w)];
+    const std::uint64_t at_high = c.at_high[static_cast<std::size_t>(w)];
+    row.add_word(levels.dark ? ~above_low & low_bits(c.n - first) : at_high, c.first + first);
+    for (std::uint64_t band = above_low & ~at_high; band != 0; band &= band - 1) {
+      const int u = first + __builtin_ctzll(band);
+      row.add_pixel(c.first + u, levels.sign_per_span * (c.pixels[u] - levels.origin));
+    }
+  }
+}
+
+void scan_image_graded(const cv::Mat& gray, const ColumnPowers* columns, const RowPowers* rows,
+                       const GradedLevels& levels, MaskBuilder build, MomentAccumulator& moments) {
+  ChunkMask above_low{};
+  ChunkMask at_high{};
+  for (int v = 0; v < gray.rows; ++v) {
+    const auto* pixels = gray.ptr<std::uint8_t>(v);
+    RowIntegrals row(columns);
+    for (int chunk = 0; chunk < gray.cols; chunk += kChunkColumns) {
+      const int n = std::min(kChunkColumns, gray.cols - chunk);
+      build(pixels + chunk, n, levels.above_low, above_low.data());
+      build(pixels + chunk, n, levels.high, at_high.data());
+      add_graded_chunk(GradedChunk{pixels + chunk, chunk, n, above_low, at_high}, levels, row);
     }
     row.finish(gray.cols);
     if (!row.empty()) moments.add_row(row.s(), rows[v]);
@@ -310,21 +380,22 @@ MomentSet<double> DenseMomentEngine::compute(const cv::Mat& gray,
   return compute(gray, binarization, fastest_);
 }
 
+void DenseMomentEngine::check_input(const cv::Mat& gray, MaskScan scan, const char* caller) const {
+  // The message is built only on failure: the computations do not allocate.
+  const auto fail = [caller](const std::string& what) {
+    throw std::invalid_argument(std::string("DenseMomentEngine::") + caller + ": " + what);
+  };
+  if (gray.type() != CV_8UC1 || gray.dims != 2) fail("image must be CV_8UC1");
+  if (gray.cols != width_ || gray.rows != height_) {
+    fail("image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
+         ", engine expects " + std::to_string(width_) + "x" + std::to_string(height_));
+  }
+  if (!available(scan)) fail("mask scan not available here");
+}
+
 MomentSet<double> DenseMomentEngine::compute(const cv::Mat& gray, const Binarization& binarization,
                                              MaskScan scan) const {
-  if (gray.type() != CV_8UC1 || gray.dims != 2) {
-    throw std::invalid_argument("DenseMomentEngine::compute: image must be CV_8UC1");
-  }
-  if (gray.cols != width_ || gray.rows != height_) {
-    throw std::invalid_argument("DenseMomentEngine::compute: image is " +
-                                std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
-                                ", engine expects " + std::to_string(width_) + "x" +
-                                std::to_string(height_));
-  }
-  if (!available(scan)) {
-    throw std::invalid_argument("DenseMomentEngine::compute: mask scan not available here");
-  }
-
+  check_input(gray, scan, "compute");
   MomentSet<double> moments;
   moments.kind = MomentKind::dense;
   // The bright class {value > t} is {value >= t + 1}; outside 0 <= t <= 254 it is all or nothing,
@@ -341,6 +412,27 @@ MomentSet<double> DenseMomentEngine::compute(const cv::Mat& gray, const Binariza
     const Foreground fg{static_cast<std::uint8_t>(t + 1), dark ? ~std::uint64_t{0} : 0};
     scan_image(gray, columns_.data(), rows_.data(), fg, mask_builder(scan), sums);
   }
+  sums.read_out(moments.m);
+  return moments;
+}
+
+MomentSet<double> DenseMomentEngine::compute_graded(const cv::Mat& gray,
+                                                    const GradedBinarization& binarization) const {
+  return compute_graded(gray, binarization, fastest_);
+}
+
+MomentSet<double> DenseMomentEngine::compute_graded(const cv::Mat& gray,
+                                                    const GradedBinarization& binarization,
+                                                    MaskScan scan) const {
+  check_input(gray, scan, "compute_graded");
+  if (!binarization.valid()) {
+    throw std::invalid_argument("DenseMomentEngine::compute_graded: need 0 <= low < high <= 255");
+  }
+  MomentAccumulator sums;
+  scan_image_graded(gray, columns_.data(), rows_.data(), graded_levels(binarization),
+                    mask_builder(scan), sums);
+  MomentSet<double> moments;
+  moments.kind = MomentKind::dense;
   sums.read_out(moments.m);
   return moments;
 }

@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <stdexcept>
 
 namespace vservo {
 
@@ -85,17 +84,7 @@ GradedBinarization graded_binarization(const cv::Mat& gray, ObjectPolarity polar
 
 MomentSet<double> graded_dense_moments(const DenseMomentEngine& engine, const cv::Mat& gray,
                                        const GradedBinarization& binarization) {
-  if (!binarization.valid()) throw std::invalid_argument("graded_dense_moments: need 0 <= low < high <= 255");
-  MomentSet<double> sum;
-  sum.kind = MomentKind::dense;
-  // Bright: w = mean over t of [I > t]. Dark: 1 − w(I) = mean over t of [I <= t].
-  for (int t = binarization.low; t < binarization.high; ++t) {
-    const MomentSet<double> layer = engine.compute(gray, Binarization{t, binarization.polarity});
-    for (std::size_t k = 0; k < sum.m.size(); ++k) sum.m[k] += layer.m[k];
-  }
-  const double layers = binarization.high - binarization.low;
-  for (double& m : sum.m) m /= layers;
-  return sum;
+  return engine.compute_graded(gray, binarization);
 }
 
 }  // namespace vservo

@@ -192,6 +192,32 @@ TEST_CASE("simd_mask_scans_match_scalar_scan_bit_for_bit", "[dense_moments]") {
   }
 }
 
+TEST_CASE("graded_simd_mask_scans_match_scalar_scan_bit_for_bit", "[dense_moments]") {
+  const std::vector<MaskScan> scans = simd_scans();
+  const std::vector<cv::Size> sizes = {{1, 1}, {63, 5}, {65, 9}, {129, 31}, {641, 479}, {4097, 3}};
+  std::uint64_t seed = 50;
+  for (const cv::Size& size : sizes) {
+    const DenseMomentEngine engine(camera_for(size.width, size.height));
+    for (bool blobs : {false, true}) {
+      cv::Mat storage;
+      const cv::Mat image = strided_copy(random_image(size.width, size.height, seed++, blobs),
+                                         storage);
+      for (const auto& band : {std::pair{0, 255}, std::pair{40, 200}, std::pair{254, 255}}) {
+        for (ObjectPolarity polarity : {ObjectPolarity::bright, ObjectPolarity::dark}) {
+          const GradedBinarization g{band.first, band.second, polarity};
+          const MomentSet<double> scalar = engine.compute_graded(image, g, MaskScan::scalar);
+          INFO(size.width << "x" << size.height << " blobs " << blobs << " band " << g.low << ".."
+                          << g.high << " dark " << (polarity == ObjectPolarity::dark));
+          for (MaskScan scan : scans) {
+            INFO("scan " << static_cast<int>(scan));
+            CHECK(engine.compute_graded(image, g, scan).m == scalar.m);
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("dense_moments_match_textbook_pixel_sums", "[dense_moments]") {
   const std::vector<cv::Size> sizes = {{1, 1}, {63, 5}, {64, 64}, {65, 33}, {641, 479}, {4099, 3}};
   std::uint64_t seed = 100;
@@ -380,7 +406,7 @@ TEST_CASE("otsu_threshold_equals_opencv_choice", "[dense_moments]") {
   CHECK_THROWS_AS(otsu_threshold(cv::Mat(4, 4, CV_16UC1)), std::invalid_argument);
 }
 
-TEST_CASE("compute_does_not_allocate", "[dense_moments]") {
+TEST_CASE("compute_and_compute_graded_do_not_allocate", "[dense_moments]") {
   const CameraIntrinsics camera = camera_for(4200, 5);  // more than one 4096-column chunk
   const DenseMomentEngine engine(camera);
   cv::Mat storage;
@@ -397,6 +423,8 @@ TEST_CASE("compute_does_not_allocate", "[dense_moments]") {
     }
   }
   checksum += engine.compute(image, Binarization{}).m[0];
+  checksum += engine.compute_graded(image, GradedBinarization{40, 200}).m[0];
+  checksum += engine.compute_graded(image, GradedBinarization{40, 200, ObjectPolarity::dark}).m[0];
   g_count_allocations = false;
   CHECK(g_allocations == 0);
   CHECK(checksum > 0.0);
@@ -413,6 +441,10 @@ TEST_CASE("wrong_image_type_or_size_throws", "[dense_moments]") {
   CHECK_THROWS_AS(engine.compute(cv::Mat(48, 65, CV_8UC1), b), std::invalid_argument);
   CHECK_THROWS_AS(engine.compute(cv::Mat(64, 48, CV_8UC1), b), std::invalid_argument);
   CHECK_NOTHROW(engine.compute(cv::Mat(48, 64, CV_8UC1, cv::Scalar(0)), b));
+  CHECK_THROWS_AS(engine.compute_graded(cv::Mat(48, 65, CV_8UC1), GradedBinarization{}),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(engine.compute_graded(cv::Mat(48, 64, CV_16UC1), GradedBinarization{}),
+                  std::invalid_argument);
 
   CameraIntrinsics no_size = camera;
   no_size.width = 0;

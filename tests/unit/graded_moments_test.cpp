@@ -1,12 +1,16 @@
-// Graded (sub-pixel) dense moments: the layer-cake sum over thresholds equals the grey-level
-// weighted integral computed pixel by pixel; the levels found from the histogram sit inside the
+// Graded (sub-pixel) dense moments: the one-pass computation equals the layer-cake mean of the
+// binary moments over the band's thresholds and the grey-level weighted integral computed pixel by
+// pixel; the levels found from the histogram sit inside the
 // background and object levels by the stated noise margin; and on an anti-aliased image of a
 // polygon they are far closer to its exact moments than binary moments are.
 #include "vservo/host/graded_moments.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
@@ -48,6 +52,47 @@ MomentSet<double> weighted_reference(const cv::Mat1b& gray, const CameraIntrinsi
   return out;
 }
 
+// The definition of graded moments as the mean of the binary moments over t = low … high − 1.
+MomentSet<double> layer_cake(const DenseMomentEngine& engine, const cv::Mat& gray, const GradedBinarization& g) {
+  MomentSet<double> sum;
+  for (int t = g.low; t < g.high; ++t) {
+    const MomentSet<double> layer = engine.compute(gray, Binarization{t, g.polarity});
+    for (std::size_t k = 0; k < sum.m.size(); ++k) sum.m[k] += layer.m[k];
+  }
+  for (double& m : sum.m) m /= g.high - g.low;
+  return sum;
+}
+
+// A quadrilateral with exact area coverage (supersampled 16 × 16 per pixel), grey levels
+// background + coverage · (object − background), plus Gaussian noise of `sigma` levels.
+cv::Mat1b antialiased_quadrilateral(cv::Size size, const std::vector<cv::Point2d>& corners, double background,
+                                    double object, double sigma, std::uint64_t seed) {
+  constexpr int kSub = 16;
+  cv::Mat1b big(size.height * kSub, size.width * kSub, uchar{0});
+  std::vector<cv::Point2d> scaled;  // fine-grid centres ((u + ½)/kSub − ½, …) of the coarse grid
+  for (const auto& p : corners) scaled.emplace_back((p.x + 0.5) * kSub - 0.5, (p.y + 0.5) * kSub - 0.5);
+  sim::rasterize_polygon(big, scaled, 255);
+  cv::Mat coverage;
+  cv::resize(big, coverage, size, 0, 0, cv::INTER_AREA);
+  cv::Mat1f levels;
+  coverage.convertTo(levels, CV_32F, (object - background) / 255.0, background);
+  cv::Mat1f noise(size);
+  cv::RNG rng(seed);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, sigma);
+  cv::Mat1b gray;
+  cv::Mat(levels + noise).convertTo(gray, CV_8U);  // rounds and saturates
+  return gray;
+}
+
+// The largest |Δm_ij| / |m_ij| over the moments up to order 6.
+double worst_relative_difference(const MomentSet<double>& a, const MomentSet<double>& reference) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < reference.m.size(); ++k) {
+    worst = std::max(worst, std::abs(a.m[k] - reference.m[k]) / std::abs(reference.m[k]));
+  }
+  return worst;
+}
+
 // |Δm_ij| in units of m00 · R^(i+j), R the largest |x| or |y| of the object: a moment that
 // happens to be near zero (m11 of a near-symmetric shape) does not inflate the comparison.
 double scaled_difference(const MomentSet<double>& a, const MomentSet<double>& b, int i, int j, double radius) {
@@ -77,6 +122,82 @@ TEST_CASE("graded_moments_equal_the_grey_level_weighted_integral") {
       });
     }
   }
+}
+
+TEST_CASE("graded_moments_equal_the_layer_cake_mean_of_binary_moments") {
+  struct Scene {
+    const char* name;
+    cv::Size size;  // widths not multiples of 64: word and chunk tails
+    std::vector<cv::Point2d> corners;
+    double background, object;
+    bool crosses_right_edge = false;
+  };
+  const std::vector<Scene> scenes = {
+      {"bright", {641, 479}, {{171.3, 132.8}, {473.9, 160.2}, {451.4, 350.6}, {158.7, 331.1}}, 30.0, 210.0},
+      {"dark", {641, 479}, {{171.3, 132.8}, {473.9, 160.2}, {451.4, 350.6}, {158.7, 331.1}}, 220.0, 40.0},
+      {"last column", {333, 227}, {{150.4, 40.3}, {360.0, 61.7}, {352.2, 190.1}, {141.6, 170.8}}, 25.0, 200.0, true},
+  };
+  std::uint64_t seed = 11;
+  for (const Scene& scene : scenes) {
+    const CameraIntrinsics camera = camera_for(scene.size.width, scene.size.height);
+    const DenseMomentEngine engine(camera);
+    const cv::Mat1b gray = antialiased_quadrilateral(scene.size, scene.corners, scene.background, scene.object, 2.0,
+                                                     seed++);
+    const ObjectPolarity polarity = scene.object > scene.background ? ObjectPolarity::bright : ObjectPolarity::dark;
+    const GradedBinarization found = graded_binarization(gray, polarity);
+    REQUIRE(found.high - found.low > 100);  // the wide band of a real frame
+    if (scene.crosses_right_edge) {  // the last column holds full-weight runs and band pixels
+      const cv::Mat1b last = gray.col(gray.cols - 1);
+      REQUIRE(cv::countNonZero(last >= found.high) > 50);
+      REQUIRE(cv::countNonZero((last > found.low) & (last < found.high)) > 0);
+    }
+    const int middle = (found.low + found.high) / 2;
+    for (const GradedBinarization& g : {found, GradedBinarization{middle, middle + 3, polarity},
+                                        GradedBinarization{0, 255, polarity}}) {
+      const double difference = worst_relative_difference(engine.compute_graded(gray, g), layer_cake(engine, gray, g));
+      INFO(scene.name << " levels " << g.low << ".." << g.high << ": worst relative difference " << difference);
+      CHECK(difference <= 1e-9);
+    }
+  }
+}
+
+TEST_CASE("graded_moments_of_a_noise_image_equal_the_layer_cake_mean") {
+  const CameraIntrinsics camera = camera_for(97, 61);  // runs of a few pixels, band pixels everywhere
+  cv::Mat1b gray(camera.height, camera.width);
+  cv::randu(gray, 0, 256);
+  const DenseMomentEngine engine(camera);
+  for (const ObjectPolarity polarity : {ObjectPolarity::bright, ObjectPolarity::dark}) {
+    for (const auto& levels : {std::pair{40, 200}, std::pair{100, 102}, std::pair{0, 255}}) {
+      const GradedBinarization g{levels.first, levels.second, polarity};
+      INFO("levels " << g.low << ".." << g.high << " dark " << (polarity == ObjectPolarity::dark));
+      CHECK(worst_relative_difference(engine.compute_graded(gray, g), layer_cake(engine, gray, g)) <= 1e-9);
+    }
+  }
+}
+
+TEST_CASE("a_one_level_band_gives_the_binary_moments_bit_for_bit") {
+  const CameraIntrinsics camera = camera_for(130, 67);
+  cv::Mat1b gray(camera.height, camera.width);
+  cv::randu(gray, 0, 256);
+  const DenseMomentEngine engine(camera);
+  for (const ObjectPolarity polarity : {ObjectPolarity::bright, ObjectPolarity::dark}) {
+    for (const int t : {0, 1, 127, 254}) {
+      INFO("threshold " << t << " dark " << (polarity == ObjectPolarity::dark));
+      CHECK(engine.compute_graded(gray, GradedBinarization{t, t + 1, polarity}).m ==
+            engine.compute(gray, Binarization{t, polarity}).m);
+    }
+  }
+}
+
+TEST_CASE("graded_moments_reject_an_empty_or_inverted_band") {
+  const CameraIntrinsics camera = camera_for(16, 8);
+  const DenseMomentEngine engine(camera);
+  const cv::Mat1b gray(camera.height, camera.width, uchar{0});
+  CHECK_THROWS_AS(graded_dense_moments(engine, gray, GradedBinarization{50, 50}), std::invalid_argument);
+  CHECK_THROWS_AS(graded_dense_moments(engine, gray, GradedBinarization{60, 50}), std::invalid_argument);
+  CHECK_THROWS_AS(graded_dense_moments(engine, gray, GradedBinarization{-1, 50}), std::invalid_argument);
+  CHECK_THROWS_AS(graded_dense_moments(engine, gray, GradedBinarization{0, 256}), std::invalid_argument);
+  CHECK_NOTHROW(graded_dense_moments(engine, gray, GradedBinarization{0, 255}));
 }
 
 TEST_CASE("graded_levels_sit_inside_the_noisy_background_and_object_levels") {

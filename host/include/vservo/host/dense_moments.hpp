@@ -12,6 +12,16 @@
 // one table row per transition. Compared with cv::moments' point sums Σ u^i v^j, the values agree
 // exactly for m00, m10, m01, m11 and differ by the pixel's own second moment (1/12 per pixel in
 // m20, m02) and its like for the higher even powers.
+//
+// Graded moments weight each pixel square by w(I) of its grey level (graded_moments.hpp says why).
+// The weights are the layer-cake mean of the binary classes over the thresholds t = low … high − 1:
+//
+//   bright, [I > t]:  w = (1/span) Σ_t [I > t]  = clamp(I − low, 0, span) / span,
+//   dark,  [I <= t]:  w = (1/span) Σ_t [I <= t] = clamp(high − I, 0, span) / span,   span = high − low,
+//
+// so w is 0 or 1 outside the band low < I < high and fractional inside it. The full-weight pixels
+// (I >= high, resp. I <= low) form runs as a binary class does; each band pixel u adds
+// w · [X_i(u + ½) − X_i(u − ½)] to its row's S_i. One pass gives the mean of the span binary ones.
 #pragma once
 
 #include <array>
@@ -34,6 +44,15 @@ struct Binarization {
   ObjectPolarity polarity = ObjectPolarity::bright;
 };
 
+// Levels of graded moments: weight 0 at or below `low`, 1 at or above `high` for a bright object
+// (swapped for a dark one), linear between.
+struct GradedBinarization {
+  int low = 0;     // bright: at or below, background (weight 0); dark: object (weight 1)
+  int high = 255;  // bright: at or above, object (weight 1); dark: background (weight 0)
+  ObjectPolarity polarity = ObjectPolarity::bright;
+  bool valid() const { return 0 <= low && low < high && high <= 255; }
+};
+
 // How the foreground mask of a row is built; all give bit-identical moments. scalar is portable
 // and always available; the others exist only where the compiler and the CPU support them.
 enum class MaskScan : std::uint8_t { scalar, sse2, avx2 };
@@ -50,6 +69,13 @@ class DenseMomentEngine {
   MomentSet<double> compute(const cv::Mat& gray, const Binarization& binarization,
                             MaskScan scan) const;  // also throws if !available(scan)
 
+  // Graded moments in one pass, equal to the mean of compute(gray, {t, polarity}) over
+  // t = low … high − 1 up to rounding. Throws as compute does and on !binarization.valid().
+  // Does not allocate; all scans give bit-identical moments.
+  MomentSet<double> compute_graded(const cv::Mat& gray, const GradedBinarization& binarization) const;
+  MomentSet<double> compute_graded(const cv::Mat& gray, const GradedBinarization& binarization,
+                                   MaskScan scan) const;
+
   static bool available(MaskScan scan);
   static MaskScan fastest_available();
 
@@ -64,6 +90,8 @@ class DenseMomentEngine {
   using RowPowers = std::array<double, kMaxMomentOrder + 1>;  // Y_j(v), j <= 6
 
  private:
+  void check_input(const cv::Mat& gray, MaskScan scan, const char* caller) const;
+
   int width_;
   int height_;
   MaskScan fastest_;

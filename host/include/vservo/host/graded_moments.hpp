@@ -10,8 +10,8 @@
 // between a level `low` above the background and `high` below the object, so the interior counts
 // fully, the background not at all, and boundary pixels by their coverage. For integer grey
 // levels the layer-cake identity w(I) = 1/(high − low) · Σ_{t = low}^{high − 1} [I > t] makes them
-// the mean of the binary moments over the thresholds low … high − 1, which is how they are
-// computed here: through the same tested DenseMomentEngine, one pass per threshold.
+// the mean of the binary moments over the thresholds low … high − 1; DenseMomentEngine's
+// compute_graded gets that mean in one pass (dense_moments.hpp).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -20,13 +20,6 @@
 #include "vservo/host/dense_moments.hpp"
 
 namespace vservo {
-
-struct GradedBinarization {
-  int low = 0;    // at or below: background (weight 0)
-  int high = 255; // at or above: object (weight 1); low < high
-  ObjectPolarity polarity = ObjectPolarity::bright;
-  bool valid() const { return 0 <= low && low < high && high <= 255; }
-};
 
 // Levels from the image itself: Otsu's threshold splits the histogram into background and object;
 // each class's level is its median and its noise the spread of the pixels near it; `low` and
@@ -40,7 +33,7 @@ struct GradedBinarization {
 GradedBinarization graded_binarization(const cv::Mat& gray, ObjectPolarity polarity, double noise_sigmas = 5.0,
                                        int min_span = 8);
 
-// Throws std::invalid_argument on an invalid binarization or what engine.compute throws.
+// engine.compute_graded, which throws std::invalid_argument on an invalid binarization or image.
 MomentSet<double> graded_dense_moments(const DenseMomentEngine& engine, const cv::Mat& gray,
                                        const GradedBinarization& binarization);
 
