@@ -27,6 +27,7 @@
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/host/dense_moments.hpp"
 #include "vservo/host/fast_point_moments.hpp"
+#include "vservo/host/graded_moments.hpp"
 #include "vservo/sim/planar/planar_renderer.hpp"
 #include "vservo/sim/planar_shapes.hpp"
 #include "vservo/sim/polygon_rasterizer.hpp"
@@ -148,6 +149,53 @@ void bench_dense_moments() {
     report("dense_moments_order6_640x480_star" + std::to_string(spikes), median_us([&] { keep(engine.compute(img, b)); }),
            median_us([&] { keep(cv::moments(img, true)); }), "cv::moments(binary, order<=3)");
   }
+}
+
+// A typical camera frame: a tilted quadrilateral of about 300 × 200 px with exact area coverage
+// (supersampled 8 × 8), background 30, object 210, Gaussian noise σ = 2.
+cv::Mat noisy_antialiased_frame() {
+  constexpr int kSub = 8;
+  const std::vector<cv::Point2d> corners = {{171.3, 142.8}, {473.9, 160.2}, {461.4, 350.6}, {168.7, 331.1}};
+  std::vector<cv::Point2d> fine;
+  for (const cv::Point2d& p : corners) fine.emplace_back((p.x + 0.5) * kSub - 0.5, (p.y + 0.5) * kSub - 0.5);
+  cv::Mat big(480 * kSub, 640 * kSub, CV_8UC1, cv::Scalar(0));
+  sim::rasterize_polygon(big, fine, 255);
+  cv::Mat coverage;
+  cv::resize(big, coverage, cv::Size(640, 480), 0, 0, cv::INTER_AREA);
+  cv::Mat levels;
+  coverage.convertTo(levels, CV_32F, 180.0 / 255.0, 30.0);
+  cv::Mat noise(480, 640, CV_32F);
+  cv::RNG rng(3);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 2.0);
+  cv::Mat frame;
+  cv::Mat(levels + noise).convertTo(frame, CV_8U);
+  return frame;
+}
+
+// The definition the one pass replaces: the mean of the binary moments over t = low … high − 1.
+MomentSet<double> layer_cake_moments(const DenseMomentEngine& engine, const cv::Mat& gray, const GradedBinarization& g) {
+  MomentSet<double> sum;
+  for (int t = g.low; t < g.high; ++t) {
+    const MomentSet<double> layer = engine.compute(gray, Binarization{t, g.polarity});
+    for (std::size_t k = 0; k < sum.m.size(); ++k) sum.m[k] += layer.m[k];
+  }
+  for (double& m : sum.m) m /= g.high - g.low;
+  return sum;
+}
+
+// Graded and binary moments of the same typical frame, against the layer cake and cv::moments.
+void bench_graded_moments() {
+  const DenseMomentEngine engine(camera_of(640, 480));
+  const cv::Mat frame = noisy_antialiased_frame();
+  const GradedBinarization g = graded_binarization(frame, ObjectPolarity::bright);
+  report("graded_dense_moments_order6_640x480_noisy_frame", median_us([&] { keep(graded_dense_moments(engine, frame, g)); }),
+         median_us([&] { keep(layer_cake_moments(engine, frame, g)); }),
+         "layer cake: mean of " + std::to_string(g.high - g.low) + " binary passes");
+  const Binarization otsu{otsu_threshold(frame), ObjectPolarity::bright};
+  cv::Mat binary;
+  cv::threshold(frame, binary, otsu.threshold, 255, cv::THRESH_BINARY);
+  report("dense_moments_order6_640x480_noisy_frame", median_us([&] { keep(engine.compute(frame, otsu)); }),
+         median_us([&] { keep(cv::moments(binary, true)); }), "cv::moments(binary, order<=3)");
 }
 
 // One 640×480 frame of the closed loop's planar scene: complex_shape at 0.5 m, tilted. The
@@ -340,7 +388,10 @@ int main(int argc, char** argv) {
     }
   }
   const auto wanted = [&](const char* group) { return only.empty() || only == group; };
-  if (wanted("dense")) bench_dense_moments();
+  if (wanted("dense")) {
+    bench_dense_moments();
+    bench_graded_moments();
+  }
   if (wanted("points")) bench_point_moments();
   if (wanted("control")) {
     bench_control_step<double>("double");
