@@ -275,7 +275,13 @@ void scan_image_graded(const cv::Mat& gray, const ColumnPowers* columns, const R
     for (int chunk = 0; chunk < gray.cols; chunk += kChunkColumns) {
       const int n = std::min(kChunkColumns, gray.cols - chunk);
       build(pixels + chunk, n, levels.above_low, above_low.data());
-      build(pixels + chunk, n, levels.high, at_high.data());
+      // high >= low + 1, so at_high ⊆ above_low: a chunk of background needs no second scan.
+      const auto words = static_cast<std::ptrdiff_t>((n + kWordBits - 1) / kWordBits);
+      if (std::any_of(above_low.begin(), above_low.begin() + words, [](std::uint64_t w) { return w != 0; })) {
+        build(pixels + chunk, n, levels.high, at_high.data());
+      } else {
+        std::fill_n(at_high.begin(), words, std::uint64_t{0});
+      }
       add_graded_chunk(GradedChunk{pixels + chunk, chunk, n, above_low, at_high}, levels, row);
     }
     row.finish(gray.cols);
@@ -387,8 +393,8 @@ void DenseMomentEngine::check_input(const cv::Mat& gray, MaskScan scan, const ch
   };
   if (gray.type() != CV_8UC1 || gray.dims != 2) fail("image must be CV_8UC1");
   if (gray.cols != width_ || gray.rows != height_) {
-    fail("image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
-         ", engine expects " + std::to_string(width_) + "x" + std::to_string(height_));
+    fail("image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) + ", engine expects " +
+         std::to_string(width_) + "x" + std::to_string(height_));
   }
   if (!available(scan)) fail("mask scan not available here");
 }
@@ -416,21 +422,18 @@ MomentSet<double> DenseMomentEngine::compute(const cv::Mat& gray, const Binariza
   return moments;
 }
 
-MomentSet<double> DenseMomentEngine::compute_graded(const cv::Mat& gray,
-                                                    const GradedBinarization& binarization) const {
+MomentSet<double> DenseMomentEngine::compute_graded(const cv::Mat& gray, const GradedBinarization& binarization) const {
   return compute_graded(gray, binarization, fastest_);
 }
 
-MomentSet<double> DenseMomentEngine::compute_graded(const cv::Mat& gray,
-                                                    const GradedBinarization& binarization,
+MomentSet<double> DenseMomentEngine::compute_graded(const cv::Mat& gray, const GradedBinarization& binarization,
                                                     MaskScan scan) const {
   check_input(gray, scan, "compute_graded");
   if (!binarization.valid()) {
     throw std::invalid_argument("DenseMomentEngine::compute_graded: need 0 <= low < high <= 255");
   }
   MomentAccumulator sums;
-  scan_image_graded(gray, columns_.data(), rows_.data(), graded_levels(binarization),
-                    mask_builder(scan), sums);
+  scan_image_graded(gray, columns_.data(), rows_.data(), graded_levels(binarization), mask_builder(scan), sums);
   MomentSet<double> moments;
   moments.kind = MomentKind::dense;
   sums.read_out(moments.m);

@@ -173,7 +173,8 @@ cv::Mat noisy_antialiased_frame() {
 }
 
 // The definition the one pass replaces: the mean of the binary moments over t = low … high − 1.
-MomentSet<double> layer_cake_moments(const DenseMomentEngine& engine, const cv::Mat& gray, const GradedBinarization& g) {
+MomentSet<double> layer_cake_moments(const DenseMomentEngine& engine, const cv::Mat& gray,
+                                     const GradedBinarization& g) {
   MomentSet<double> sum;
   for (int t = g.low; t < g.high; ++t) {
     const MomentSet<double> layer = engine.compute(gray, Binarization{t, g.polarity});
@@ -188,7 +189,8 @@ void bench_graded_moments() {
   const DenseMomentEngine engine(camera_of(640, 480));
   const cv::Mat frame = noisy_antialiased_frame();
   const GradedBinarization g = graded_binarization(frame, ObjectPolarity::bright);
-  report("graded_dense_moments_order6_640x480_noisy_frame", median_us([&] { keep(graded_dense_moments(engine, frame, g)); }),
+  report("graded_dense_moments_order6_640x480_noisy_frame",
+         median_us([&] { keep(graded_dense_moments(engine, frame, g)); }),
          median_us([&] { keep(layer_cake_moments(engine, frame, g)); }),
          "layer cake: mean of " + std::to_string(g.high - g.low) + " binary passes");
   const Binarization otsu{otsu_threshold(frame), ObjectPolarity::bright};

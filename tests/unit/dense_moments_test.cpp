@@ -200,14 +200,13 @@ TEST_CASE("graded_simd_mask_scans_match_scalar_scan_bit_for_bit", "[dense_moment
     const DenseMomentEngine engine(camera_for(size.width, size.height));
     for (bool blobs : {false, true}) {
       cv::Mat storage;
-      const cv::Mat image = strided_copy(random_image(size.width, size.height, seed++, blobs),
-                                         storage);
+      const cv::Mat image = strided_copy(random_image(size.width, size.height, seed++, blobs), storage);
       for (const auto& band : {std::pair{0, 255}, std::pair{40, 200}, std::pair{254, 255}}) {
         for (ObjectPolarity polarity : {ObjectPolarity::bright, ObjectPolarity::dark}) {
           const GradedBinarization g{band.first, band.second, polarity};
           const MomentSet<double> scalar = engine.compute_graded(image, g, MaskScan::scalar);
-          INFO(size.width << "x" << size.height << " blobs " << blobs << " band " << g.low << ".."
-                          << g.high << " dark " << (polarity == ObjectPolarity::dark));
+          INFO(size.width << "x" << size.height << " blobs " << blobs << " band " << g.low << ".." << g.high << " dark "
+                          << (polarity == ObjectPolarity::dark));
           for (MaskScan scan : scans) {
             INFO("scan " << static_cast<int>(scan));
             CHECK(engine.compute_graded(image, g, scan).m == scalar.m);
@@ -441,10 +440,8 @@ TEST_CASE("wrong_image_type_or_size_throws", "[dense_moments]") {
   CHECK_THROWS_AS(engine.compute(cv::Mat(48, 65, CV_8UC1), b), std::invalid_argument);
   CHECK_THROWS_AS(engine.compute(cv::Mat(64, 48, CV_8UC1), b), std::invalid_argument);
   CHECK_NOTHROW(engine.compute(cv::Mat(48, 64, CV_8UC1, cv::Scalar(0)), b));
-  CHECK_THROWS_AS(engine.compute_graded(cv::Mat(48, 65, CV_8UC1), GradedBinarization{}),
-                  std::invalid_argument);
-  CHECK_THROWS_AS(engine.compute_graded(cv::Mat(48, 64, CV_16UC1), GradedBinarization{}),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(engine.compute_graded(cv::Mat(48, 65, CV_8UC1), GradedBinarization{}), std::invalid_argument);
+  CHECK_THROWS_AS(engine.compute_graded(cv::Mat(48, 64, CV_16UC1), GradedBinarization{}), std::invalid_argument);
 
   CameraIntrinsics no_size = camera;
   no_size.width = 0;

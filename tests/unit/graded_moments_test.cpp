@@ -141,19 +141,20 @@ TEST_CASE("graded_moments_equal_the_layer_cake_mean_of_binary_moments") {
   for (const Scene& scene : scenes) {
     const CameraIntrinsics camera = camera_for(scene.size.width, scene.size.height);
     const DenseMomentEngine engine(camera);
-    const cv::Mat1b gray = antialiased_quadrilateral(scene.size, scene.corners, scene.background, scene.object, 2.0,
-                                                     seed++);
+    const cv::Mat1b gray =
+        antialiased_quadrilateral(scene.size, scene.corners, scene.background, scene.object, 2.0, seed++);
     const ObjectPolarity polarity = scene.object > scene.background ? ObjectPolarity::bright : ObjectPolarity::dark;
     const GradedBinarization found = graded_binarization(gray, polarity);
     REQUIRE(found.high - found.low > 100);  // the wide band of a real frame
-    if (scene.crosses_right_edge) {  // the last column holds full-weight runs and band pixels
+    if (scene.crosses_right_edge) {
+      // The last column holds full-weight runs and band pixels.
       const cv::Mat1b last = gray.col(gray.cols - 1);
       REQUIRE(cv::countNonZero(last >= found.high) > 50);
       REQUIRE(cv::countNonZero((last > found.low) & (last < found.high)) > 0);
     }
     const int middle = (found.low + found.high) / 2;
-    for (const GradedBinarization& g : {found, GradedBinarization{middle, middle + 3, polarity},
-                                        GradedBinarization{0, 255, polarity}}) {
+    for (const GradedBinarization& g :
+         {found, GradedBinarization{middle, middle + 3, polarity}, GradedBinarization{0, 255, polarity}}) {
       const double difference = worst_relative_difference(engine.compute_graded(gray, g), layer_cake(engine, gray, g));
       INFO(scene.name << " levels " << g.low << ".." << g.high << ": worst relative difference " << difference);
       CHECK(difference <= 1e-9);

@@ -73,8 +73,7 @@ class DenseMomentEngine {
   // t = low … high − 1 up to rounding. Throws as compute does and on !binarization.valid().
   // Does not allocate; all scans give bit-identical moments.
   MomentSet<double> compute_graded(const cv::Mat& gray, const GradedBinarization& binarization) const;
-  MomentSet<double> compute_graded(const cv::Mat& gray, const GradedBinarization& binarization,
-                                   MaskScan scan) const;
+  MomentSet<double> compute_graded(const cv::Mat& gray, const GradedBinarization& binarization, MaskScan scan) const;
 
   static bool available(MaskScan scan);
   static MaskScan fastest_available();
