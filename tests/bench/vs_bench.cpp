@@ -193,6 +193,8 @@ void bench_graded_moments() {
          median_us([&] { keep(graded_dense_moments(engine, frame, g)); }),
          median_us([&] { keep(layer_cake_moments(engine, frame, g)); }),
          "layer cake: mean of " + std::to_string(g.high - g.low) + " binary passes");
+  report("graded_levels_640x480_noisy_frame",
+         median_us([&] { keep(graded_binarization(frame, ObjectPolarity::bright)); }));
   const Binarization otsu{otsu_threshold(frame), ObjectPolarity::bright};
   cv::Mat binary;
   cv::threshold(frame, binary, otsu.threshold, 255, cv::THRESH_BINARY);
