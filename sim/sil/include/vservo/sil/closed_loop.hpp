@@ -57,6 +57,9 @@ class ClosedLoop {
   Pose<double> base_to_object() const;    // where the object is now
   Pose<double> base_to_camera() const { return arm_.base_M_camera(); }
   const runner::TaughtReference& desired() const { return desired_; }
+  // The controller application and the arm, for telling why a run ended as it did.
+  const app::Controller<double>& controller() const { return controller_.controller(); }
+  const hal::SimulatedArm& arm() const { return arm_; }
   ScenarioCamera& camera() { return *camera_; }
   // Observers of every image (the frame, its observation, its record), e.g. an overlay video.
   void set_frame_observer(runner::RunLoop::FrameObserver observer) { loop_->set_frame_observer(std::move(observer)); }

@@ -1,0 +1,37 @@
+// How one closed-loop run from a start ended, judged from the simulated arm's true pose rather than
+// the controller's word, and why it failed: the basin benchmark's verdict per start
+// (docs/benchmarks.md, "Basin of convergence").
+#pragma once
+
+#include <string>
+
+#include "vservo/sil/scenario.hpp"
+
+namespace vservo::sil {
+
+// Success: the run ends without a fault with the camera this close to the desired pose.
+struct StartTolerance {
+  double translation_m = 3e-3;
+  double rotation_deg = 0.3;
+};
+
+struct StartOutcome {
+  bool success = false;
+  // "none" on success; otherwise the controller's reason ("interaction matrix ill-conditioned",
+  // "features: <status>", "tracking lost", …), "joint limit", "arm singularity", "object out of
+  // view", "stall" (iteration limit), "converged elsewhere", "setup refused".
+  std::string cause = "none";
+  std::string detail;  // the stop reason, the setup error, the visible fraction
+  int iterations = 0;  // iterations run
+  int converged_at = -1;  // first iteration the controller reported convergence, −1: never
+  bool controller_converged = false;  // it reported convergence and still did at the end
+  double translation_error_mm = 0.0;  // final, true camera against the desired one
+  double rotation_error_deg = 0.0;
+  double min_visible_fraction = 1.0;
+  double wall_s = 0.0;  // the run's wall-clock time, setup included
+};
+
+// Runs the scenario's closed loop in this process, without pictures, and classifies its end.
+StartOutcome run_start(const Scenario& scenario, const StartTolerance& tolerance);
+
+}  // namespace vservo::sil

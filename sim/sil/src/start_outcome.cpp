@@ -1,0 +1,112 @@
+#include "vservo/sil/start_outcome.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "vservo/sil/closed_loop.hpp"
+
+namespace vservo::sil {
+
+namespace {
+
+using protocol::FaultCode;
+using protocol::SupervisorState;
+
+constexpr double kWhole = 0.999;  // a visible fraction below this: part of the object left the image
+
+struct RunEnd {
+  runner::RunSummary summary;
+  std::optional<MomentSet<double>> last_moments;  // of the last image measured
+  double last_visible_fraction = 1.0;
+};
+
+// Why the controller refused the last image's moments: its own moment servo asked again.
+std::string refusal(const ClosedLoop& loop, const RunEnd& end, FaultCode fault) {
+  if (end.last_moments) {
+    const auto& c = loop.controller();
+    const MomentServoStep<double> again = c.moment_servo().step(*end.last_moments, c.config().law);
+    if (again.feature_status != FeatureStatus::ok) return std::string("features: ") + to_string(again.feature_status);
+    if (again.command.status != ControlStatus::ok) return to_string(again.command.status);
+  }
+  return fault == FaultCode::ill_conditioned ? "interaction matrix refused" : "invalid measurement";
+}
+
+std::string fault_cause(const ClosedLoop& loop, const RunEnd& end, FaultCode fault) {
+  switch (fault) {
+    case FaultCode::joint_limit: return "joint limit";
+    case FaultCode::arm_fault:
+      return loop.arm().last_resolution().status == hal::ResolverStatus::singular ? "arm singularity" : "joint limit";
+    case FaultCode::ill_conditioned:
+    case FaultCode::invalid_measurement:
+      if (end.last_visible_fraction < kWhole) return "object out of view";
+      return refusal(loop, end, fault);
+    case FaultCode::stale_measurement:
+    case FaultCode::tracking_lost:
+      return end.last_visible_fraction < kWhole ? "object out of view" : protocol::to_string(fault);
+    default: return protocol::to_string(fault);
+  }
+}
+
+void judge(const ClosedLoop& loop, const RunEnd& end, const StartTolerance& tolerance, StartOutcome& out) {
+  const std::vector<runner::IterationRecord>& records = loop.records();
+  const FaultCode fault = records.empty() ? FaultCode::none : records.back().fault;
+  const bool faulted = !records.empty() && records.back().state == SupervisorState::fault;
+  const bool at_pose =
+      out.translation_error_mm <= tolerance.translation_m * 1e3 && out.rotation_error_deg <= tolerance.rotation_deg;
+  out.detail = end.summary.stop_reason;
+  if (faulted) {
+    out.cause = fault_cause(loop, end, fault);
+  } else if (at_pose) {
+    out.success = true;
+    out.cause = "none";
+  } else if (out.controller_converged) {
+    out.cause = "converged elsewhere";
+  } else if (end.last_visible_fraction < kWhole) {
+    out.cause = "object out of view";
+  } else {
+    out.cause = end.summary.stop_reason == "iteration limit" ? "stall" : end.summary.stop_reason;
+  }
+  if (end.last_visible_fraction < kWhole) {
+    out.detail += ", " + std::to_string(100.0 * end.last_visible_fraction) + " % of the object in view";
+  }
+}
+
+void measure_end(const ClosedLoop& loop, StartOutcome& out) {
+  const Pose<double> cdMc = loop.scenario().desired_pose * loop.camera_to_object().inverse();
+  out.translation_error_mm = cdMc.translation().norm() * 1e3;
+  out.rotation_error_deg = theta_u(Eigen::Matrix3d(cdMc.linear())).norm() * 180.0 / M_PI;
+}
+
+}  // namespace
+
+StartOutcome run_start(const Scenario& scenario, const StartTolerance& tolerance) {
+  const auto start = std::chrono::steady_clock::now();
+  StartOutcome out;
+  std::optional<ClosedLoop> loop;
+  try {
+    loop.emplace(scenario);
+  } catch (const SetupError& e) {
+    out.cause = "setup refused";
+    out.detail = e.what();
+    return out;
+  }
+  RunEnd end;
+  loop->set_frame_observer(
+      [&end](const source::Frame&, const measurement::Observation& o, const runner::IterationRecord& r) {
+        end.last_moments = o.valid ? std::optional<MomentSet<double>>(o.moments) : std::nullopt;
+        end.last_visible_fraction = r.visible_fraction;
+      });
+  loop->run();
+  end.summary = loop->summary();
+  out.iterations = end.summary.iterations;
+  out.converged_at = end.summary.converged_at;
+  out.controller_converged = end.summary.converged;
+  out.min_visible_fraction = end.summary.min_visible_fraction;
+  measure_end(*loop, out);
+  judge(*loop, end, tolerance, out);
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace vservo::sil
