@@ -428,6 +428,8 @@ void write_outcome(JsonWriter& json, const sil::StartOutcome& o) {
   json.key("final_translation_error_mm").value(o.translation_error_mm);
   json.key("final_rotation_error_deg").value(o.rotation_error_deg);
   json.key("min_visible_fraction").value(o.min_visible_fraction);
+  json.key("initial_error_norm").value(o.initial_error_norm);
+  json.key("final_error_norm").value(o.final_error_norm);
   json.key("wall_s").value(o.wall_s);
 }
 

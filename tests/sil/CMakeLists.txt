@@ -18,3 +18,9 @@ vservo_add_test(object_motion_test object_motion_test.cpp LABEL unit LIBS vservo
 
 vservo_add_test(pose_closed_loop_test pose_closed_loop_test.cpp LABEL sil LIBS vservo::sil)
 target_compile_definitions(pose_closed_loop_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+vservo_add_test(start_distribution_test start_distribution_test.cpp LABEL unit LIBS vservo::sil)
+
+add_test(NAME vs_basin_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vs_basin_cli_test.py
+  ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/scenarios)
+set_tests_properties(vs_basin_cli PROPERTIES LABELS tools)

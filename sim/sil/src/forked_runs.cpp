@@ -27,9 +27,9 @@ std::string field(std::string text) {
 
 std::string encode(int index, const StartOutcome& o) {
   char numbers[256];
-  (void)std::snprintf(numbers, sizeof numbers, "%d\t%d\t%d\t%.17g\t%.17g\t%.17g\t%.17g", o.iterations,
-                      o.converged_at, o.controller_converged ? 1 : 0, o.translation_error_mm, o.rotation_error_deg,
-                      o.min_visible_fraction, o.wall_s);
+  (void)std::snprintf(numbers, sizeof numbers, "%d\t%d\t%d\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g",
+                      o.iterations, o.converged_at, o.controller_converged ? 1 : 0, o.translation_error_mm,
+                      o.rotation_error_deg, o.min_visible_fraction, o.initial_error_norm, o.final_error_norm, o.wall_s);
   return std::to_string(index) + "\t" + (o.success ? "1" : "0") + "\t" + field(o.cause) + "\t" + field(o.detail) +
          "\t" + numbers + "\n";
 }
@@ -43,7 +43,7 @@ int decode(const std::string& line, StartOutcome& o) {
   std::getline(in, o.cause, '\t');
   std::getline(in, o.detail, '\t');
   in >> o.iterations >> o.converged_at >> converged >> o.translation_error_mm >> o.rotation_error_deg >>
-      o.min_visible_fraction >> o.wall_s;
+      o.min_visible_fraction >> o.initial_error_norm >> o.final_error_norm >> o.wall_s;
   if (!in || index.empty()) throw std::runtime_error("a worker sent a malformed result: " + line);
   o.success = success == "1";
   o.controller_converged = converged == "1";

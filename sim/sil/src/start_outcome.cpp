@@ -1,6 +1,7 @@
 #include "vservo/sil/start_outcome.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <optional>
 
@@ -48,6 +49,20 @@ std::string fault_cause(const ClosedLoop& loop, const RunEnd& end, FaultCode fau
   }
 }
 
+// The joint nearest to its limit, e.g. "joint 5 at 119.8 deg (limits -120..120)".
+std::string joint_at_limit(const hal::SimulatedArm& arm) {
+  const hal::Vector6d& q = arm.joint_positions();
+  const hal::Vector6d& lo = arm.parameters().joint_lower;
+  const hal::Vector6d& hi = arm.parameters().joint_upper;
+  const hal::Vector6d margin = (q - lo).cwiseMin(hi - q);
+  int k = 0;
+  margin.minCoeff(&k);
+  char text[96];
+  (void)std::snprintf(text, sizeof text, "joint %d at %.1f deg (limits %.0f..%.0f)", k + 1, q(k) * 180.0 / M_PI,
+                      lo(k) * 180.0 / M_PI, hi(k) * 180.0 / M_PI);
+  return text;
+}
+
 void judge(const ClosedLoop& loop, const RunEnd& end, const StartTolerance& tolerance, StartOutcome& out) {
   const std::vector<runner::IterationRecord>& records = loop.records();
   const FaultCode fault = records.empty() ? FaultCode::none : records.back().fault;
@@ -57,6 +72,7 @@ void judge(const ClosedLoop& loop, const RunEnd& end, const StartTolerance& tole
   out.detail = end.summary.stop_reason;
   if (faulted) {
     out.cause = fault_cause(loop, end, fault);
+    if (out.cause == "joint limit") out.detail += ", " + joint_at_limit(loop.arm());
   } else if (at_pose) {
     out.success = true;
     out.cause = "none";
@@ -103,6 +119,10 @@ StartOutcome run_start(const Scenario& scenario, const StartTolerance& tolerance
   out.converged_at = end.summary.converged_at;
   out.controller_converged = end.summary.converged;
   out.min_visible_fraction = end.summary.min_visible_fraction;
+  if (!loop->records().empty()) {
+    out.initial_error_norm = loop->records().front().error_norm;
+    out.final_error_norm = loop->records().back().error_norm;
+  }
   measure_end(*loop, out);
   judge(*loop, end, tolerance, out);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -21,13 +21,15 @@ struct StartOutcome {
   // "features: <status>", "tracking lost", …), "joint limit", "arm singularity", "object out of
   // view", "stall" (iteration limit), "converged elsewhere", "setup refused".
   std::string cause = "none";
-  std::string detail;  // the stop reason, the setup error, the visible fraction
+  std::string detail;  // the stop reason, the setup error, the joint at its limit, the visible fraction
   int iterations = 0;  // iterations run
   int converged_at = -1;  // first iteration the controller reported convergence, −1: never
   bool controller_converged = false;  // it reported convergence and still did at the end
   double translation_error_mm = 0.0;  // final, true camera against the desired one
   double rotation_error_deg = 0.0;
   double min_visible_fraction = 1.0;
+  double initial_error_norm = 0.0;  // ‖s − s*‖ of the first and the last step: a growing error is a
+  double final_error_norm = 0.0;    // divergence, whatever stopped it
   double wall_s = 0.0;  // the run's wall-clock time, setup included
 };
 
