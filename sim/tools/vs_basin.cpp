@@ -226,8 +226,9 @@ Options parse(int argc, char** argv) {
 // --- the scenario as the benchmark runs it -------------------------------------------------------
 
 std::vector<std::string> shape_names() {
-  std::vector<std::string> names;
-  for (const sim::NamedShape& s : sim::shape_catalogue()) names.push_back(s.name);
+  const std::vector<sim::NamedShape> catalogue = sim::shape_catalogue();
+  std::vector<std::string> names(catalogue.size());
+  std::transform(catalogue.begin(), catalogue.end(), names.begin(), [](const sim::NamedShape& s) { return s.name; });
   names.emplace_back("rectangle");
   names.emplace_back("ellipse");
   return names;
@@ -344,9 +345,9 @@ class Progress {
 
 // --- the report --------------------------------------------------------------------------------
 
-// The iterations a success took: to the controller's convergence report when it made one, else
-// the whole run (ended at the pose at the iteration limit).
-int iterations_to_success(const sil::StartOutcome& o) { return o.converged_at >= 0 ? o.converged_at : o.iterations; }
+// The iterations a success took: until the true camera stayed within the tolerance (the
+// controller's convergence report may come later, or never when its threshold is below the noise).
+int iterations_to_success(const sil::StartOutcome& o) { return o.settled_at >= 0 ? o.settled_at : o.iterations; }
 
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
@@ -424,6 +425,7 @@ void write_outcome(JsonWriter& json, const sil::StartOutcome& o) {
   json.key("detail").value(o.detail);
   json.key("iterations").value(o.iterations);
   json.key("converged_at").value(o.converged_at);
+  json.key("settled_at").value(o.settled_at);
   json.key("controller_converged").value(o.controller_converged);
   json.key("final_translation_error_mm").value(o.translation_error_mm);
   json.key("final_rotation_error_deg").value(o.rotation_error_deg);
@@ -435,7 +437,8 @@ void write_outcome(JsonWriter& json, const sil::StartOutcome& o) {
 
 void write_summary(JsonWriter& json, const std::vector<sil::StartOutcome>& outcomes, double wall_s) {
   std::map<std::string, int> causes;
-  std::vector<double> iterations, walls;
+  std::vector<double> iterations;
+  std::vector<double> walls;
   int successes = 0;
   for (const sil::StartOutcome& o : outcomes) {
     walls.push_back(o.wall_s);
@@ -538,8 +541,8 @@ int run(const Options& o) {
   } catch (const std::runtime_error& e) {
     throw DataError{e.what()};
   }
-  std::vector<sil::Scenario> scenarios;
-  for (const Run& r : runs) scenarios.push_back(r.scenario);
+  std::vector<sil::Scenario> scenarios(runs.size());
+  std::transform(runs.begin(), runs.end(), scenarios.begin(), [](const Run& r) { return r.scenario; });
   Progress progress(o.quiet, runs.size());
   const auto start = std::chrono::steady_clock::now();
   const std::vector<sil::StartOutcome> outcomes = sil::run_forked(

@@ -4,6 +4,7 @@
 // independent pinhole projection); the draws follow from the seed alone.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,15 +30,13 @@ CameraInObject camera_in_object(const Pose<double>& cMo) {
 // Every vertex of the complex shape projected by the default pinhole at least margin px inside.
 bool complex_shape_inside(const Pose<double>& cMo, double margin) {
   const CameraIntrinsics k;
-  for (const Eigen::Vector2d& v : sim::complex_shape()) {
+  const std::vector<Eigen::Vector2d> shape = sim::complex_shape();
+  return std::all_of(shape.begin(), shape.end(), [&](const Eigen::Vector2d& v) {
     const Eigen::Vector3d c = cMo * Eigen::Vector3d(v.x(), v.y(), 0.0);
     const double u = k.u0 + k.px * c.x() / c.z();
     const double w = k.v0 + k.py * c.y() / c.z();
-    if (!(c.z() > 0.0 && u >= margin && u <= k.width - 1 - margin && w >= margin && w <= k.height - 1 - margin)) {
-      return false;
-    }
-  }
-  return true;
+    return c.z() > 0.0 && u >= margin && u <= k.width - 1 - margin && w >= margin && w <= k.height - 1 - margin;
+  });
 }
 
 }  // namespace
@@ -50,7 +49,9 @@ TEST_CASE("drawn_starts_have_the_drawn_tilt_roll_distance_and_show_the_object") 
     const sil::CameraStart s = sil::draw_start(in_view, d, 7, k);
     const CameraInObject cam = camera_in_object(s.cMo);
     const Eigen::Vector3d axis = cam.oRc.col(2);
-    const double tilt = s.tilt_deg * kDegree, azimuth = s.azimuth_deg * kDegree, roll = s.roll_deg * kDegree;
+    const double tilt = s.tilt_deg * kDegree;
+    const double azimuth = s.azimuth_deg * kDegree;
+    const double roll = s.roll_deg * kDegree;
     CHECK(std::acos(std::clamp(axis.z(), -1.0, 1.0)) == Approx(tilt).margin(1e-9));
     CHECK((axis - Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
                                   std::cos(tilt))).norm() < 1e-12);

@@ -57,12 +57,22 @@ ClosedLoop::ClosedLoop(const Scenario& scenario)
   try {
     controller_.start(scenario_.controller, scenario_.told_desired_depth(), desired_.observation);
   } catch (const runner::StartError& e) {
-    throw SetupError(e.what());
+    throw SetupError(e.what() + reference_refusal());
   }
   loop_ = std::make_unique<runner::RunLoop>(*camera_, *measurement_, controller_, loop_settings(scenario_));
 }
 
 ClosedLoop::~ClosedLoop() = default;
+
+// Why the controller could not fix s* and L* from the taught moments, asked of a moment servo
+// with the settings it was given; empty when that is not the reason.
+std::string ClosedLoop::reference_refusal() const {
+  if (scenario_.measurement == MeasurementKind::pose) return "";
+  const app::ControllerConfig<double>& c = controller_.controller().config();
+  MomentServo<double> probe;
+  const FeatureStatus status = probe.set_desired(desired_.observation.moments, c.desired_depth, c.moments);
+  return status == FeatureStatus::ok ? "" : std::string(" (the desired moments: ") + to_string(status) + ")";
+}
 
 const FeatureConfig& ClosedLoop::feature_config() const { return controller_.controller().moment_servo().config(); }
 

@@ -19,16 +19,14 @@ namespace {
 
 // A text field of the line: no tab or newline inside.
 std::string field(std::string text) {
-  for (char& c : text) {
-    if (c == '\t' || c == '\n') c = ' ';
-  }
+  std::replace_if(text.begin(), text.end(), [](char c) { return c == '\t' || c == '\n'; }, ' ');
   return text;
 }
 
 std::string encode(int index, const StartOutcome& o) {
   char numbers[256];
-  (void)std::snprintf(numbers, sizeof numbers, "%d\t%d\t%d\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g",
-                      o.iterations, o.converged_at, o.controller_converged ? 1 : 0, o.translation_error_mm,
+  (void)std::snprintf(numbers, sizeof numbers, "%d\t%d\t%d\t%d\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g",
+                      o.iterations, o.converged_at, o.settled_at, o.controller_converged ? 1 : 0, o.translation_error_mm,
                       o.rotation_error_deg, o.min_visible_fraction, o.initial_error_norm, o.final_error_norm, o.wall_s);
   return std::to_string(index) + "\t" + (o.success ? "1" : "0") + "\t" + field(o.cause) + "\t" + field(o.detail) +
          "\t" + numbers + "\n";
@@ -37,12 +35,14 @@ std::string encode(int index, const StartOutcome& o) {
 // Returns the run's index; throws on a malformed line.
 int decode(const std::string& line, StartOutcome& o) {
   std::istringstream in(line);
-  std::string index, success, converged;
+  std::string index;
+  std::string success;
+  std::string converged;
   std::getline(in, index, '\t');
   std::getline(in, success, '\t');
   std::getline(in, o.cause, '\t');
   std::getline(in, o.detail, '\t');
-  in >> o.iterations >> o.converged_at >> converged >> o.translation_error_mm >> o.rotation_error_deg >>
+  in >> o.iterations >> o.converged_at >> o.settled_at >> converged >> o.translation_error_mm >> o.rotation_error_deg >>
       o.min_visible_fraction >> o.initial_error_norm >> o.final_error_norm >> o.wall_s;
   if (!in || index.empty()) throw std::runtime_error("a worker sent a malformed result: " + line);
   o.success = success == "1";
@@ -73,7 +73,7 @@ StartOutcome run_guarded(const Scenario& scenario, const StartTolerance& toleran
 
 [[noreturn]] void worker(const std::vector<Scenario>& scenarios, const StartTolerance& tolerance, int first, int step,
                          int fd) {
-  for (std::size_t k = static_cast<std::size_t>(first); k < scenarios.size(); k += static_cast<std::size_t>(step)) {
+  for (auto k = static_cast<std::size_t>(first); k < scenarios.size(); k += static_cast<std::size_t>(step)) {
     write_all(fd, encode(static_cast<int>(k), run_guarded(scenarios[k], tolerance)));
   }
   ::close(fd);
@@ -130,8 +130,8 @@ void collect(std::vector<Worker>& workers, std::vector<StartOutcome>& out, std::
   int done = 0;
   std::size_t open = workers.size();
   while (open > 0) {
-    std::vector<pollfd> fds;
-    for (const Worker& w : workers) fds.push_back({w.fd, POLLIN, 0});
+    std::vector<pollfd> fds(workers.size());
+    std::transform(workers.begin(), workers.end(), fds.begin(), [](const Worker& w) { return pollfd{w.fd, POLLIN, 0}; });
     if (::poll(fds.data(), fds.size(), -1) < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("poll: ") + std::strerror(errno));

@@ -88,6 +88,15 @@ void judge(const ClosedLoop& loop, const RunEnd& end, const StartTolerance& tole
   }
 }
 
+int settled_at(const std::vector<runner::IterationRecord>& records, const StartTolerance& tolerance) {
+  int settled = -1;
+  for (auto r = records.rbegin(); r != records.rend(); ++r) {
+    if (!(r->translation_error_m <= tolerance.translation_m && r->rotation_error_rad * 180.0 / M_PI <= tolerance.rotation_deg)) break;
+    settled = r->iteration;
+  }
+  return settled;
+}
+
 void measure_end(const ClosedLoop& loop, StartOutcome& out) {
   const Pose<double> cdMc = loop.scenario().desired_pose * loop.camera_to_object().inverse();
   out.translation_error_mm = cdMc.translation().norm() * 1e3;
@@ -105,6 +114,7 @@ StartOutcome run_start(const Scenario& scenario, const StartTolerance& tolerance
   } catch (const SetupError& e) {
     out.cause = "setup refused";
     out.detail = e.what();
+    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
   }
   RunEnd end;
@@ -124,6 +134,7 @@ StartOutcome run_start(const Scenario& scenario, const StartTolerance& tolerance
     out.final_error_norm = loop->records().back().error_norm;
   }
   measure_end(*loop, out);
+  out.settled_at = settled_at(loop->records(), tolerance);
   judge(*loop, end, tolerance, out);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -27,9 +27,11 @@ inline std::vector<Eigen::Vector2d> l_bracket_shape() {
   return ring;
 }
 
-// A convex hexagon about 19 × 14 cm with unequal sides and angles: no symmetry.
+// A convex hexagon about 19 × 14 cm with unequal sides and angles: no symmetry, and a
+// third-order signature strong enough for an oriented α (a more regular one is refused as
+// ambiguous).
 inline std::vector<Eigen::Vector2d> irregular_hexagon_shape() {
-  return {{-0.09, -0.02}, {-0.03, -0.07}, {0.06, -0.05}, {0.10, 0.01}, {0.04, 0.07}, {-0.06, 0.05}};
+  return {{-0.09, -0.04}, {0.00, -0.07}, {0.10, -0.04}, {0.07, 0.03}, {-0.01, 0.07}, {-0.08, 0.02}};
 }
 
 // A scalene triangle about 19 × 12 cm.
@@ -41,7 +43,8 @@ inline std::vector<Eigen::Vector2d> quadrilateral_shape() {
 }
 
 // A 20 × 10 cm rectangle with one corner moved 5 mm along x: nearly centro-symmetric, so its
-// third-order moments (which fix α beyond π and feed the invariants) are small.
+// third-order moments (which fix α beyond π and feed the invariants) are small — too small for
+// the controller's oriented α, which refuses it as ambiguous.
 inline std::vector<Eigen::Vector2d> near_symmetric_shape() {
   return {{-0.10, -0.05}, {0.10, -0.05}, {0.105, 0.05}, {-0.10, 0.05}};
 }

@@ -65,6 +65,8 @@ class ClosedLoop {
   void set_frame_observer(runner::RunLoop::FrameObserver observer) { loop_->set_frame_observer(std::move(observer)); }
 
  private:
+  std::string reference_refusal() const;
+
   Scenario scenario_;
   hal::SimulatedArm arm_;
   Pose<double> base_M_object_;  // at time 0

@@ -24,6 +24,10 @@ struct StartOutcome {
   std::string detail;  // the stop reason, the setup error, the joint at its limit, the visible fraction
   int iterations = 0;  // iterations run
   int converged_at = -1;  // first iteration the controller reported convergence, −1: never
+  // First iteration from which the true camera stayed within the tolerance to the end, −1: it
+  // did not end there. The time to the pose, also when the controller never says so (its
+  // convergence threshold below the measurement noise).
+  int settled_at = -1;
   bool controller_converged = false;  // it reported convergence and still did at the end
   double translation_error_mm = 0.0;  // final, true camera against the desired one
   double rotation_error_deg = 0.0;
