@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "vservo/hal/camera_velocity_resolver.hpp"
 #include "vservo/sil/closed_loop.hpp"
 
 namespace vservo::sil {
@@ -33,11 +34,35 @@ std::string refusal(const ClosedLoop& loop, const RunEnd& end, FaultCode fault) 
   return fault == FaultCode::ill_conditioned ? "interaction matrix refused" : "invalid measurement";
 }
 
+// Why the arm refused the last command: the twist the controller computed from the last moments
+// (it zeroes its own once the arm refuses), resolved again at the arm's configuration, judged as
+// the simulated arm judges it (hal/simulated_arm.hpp): a singular resolution, a look-ahead past
+// a joint limit, or a joint stopped at its limit during the last period.
+std::string arm_refusal(const ClosedLoop& loop, const RunEnd& end) {
+  const hal::SimulatedArm& arm = loop.arm();
+  const hal::ArmParameters& p = arm.parameters();
+  const hal::Vector6d& q = arm.joint_positions();
+  constexpr double kAtLimit = 1e-3;  // rad
+  if (((q - p.joint_lower).array() < kAtLimit).any() || ((p.joint_upper - q).array() < kAtLimit).any()) {
+    return "joint limit";
+  }
+  if (!end.last_moments) return "arm fault";
+  const auto& c = loop.controller();
+  const Twist<double> tried = c.moment_servo().step(*end.last_moments, c.config().law).command.velocity;
+  const hal::ResolvedVelocity r =
+      hal::CameraVelocityResolver(p).resolve(q, tried.cast<float>().cast<double>());
+  if (r.status == hal::ResolverStatus::singular) return "arm singularity";
+  const hal::Vector6d ahead = q + p.limit_lookahead * r.joint_velocity;
+  if ((ahead.array() < p.joint_lower.array()).any() || (ahead.array() > p.joint_upper.array()).any()) {
+    return "joint limit";
+  }
+  return "arm fault";
+}
+
 std::string fault_cause(const ClosedLoop& loop, const RunEnd& end, FaultCode fault) {
   switch (fault) {
     case FaultCode::joint_limit: return "joint limit";
-    case FaultCode::arm_fault:
-      return loop.arm().last_resolution().status == hal::ResolverStatus::singular ? "arm singularity" : "joint limit";
+    case FaultCode::arm_fault: return arm_refusal(loop, end);
     case FaultCode::ill_conditioned:
     case FaultCode::invalid_measurement:
       if (end.last_visible_fraction < kWhole) return "object out of view";
@@ -49,7 +74,8 @@ std::string fault_cause(const ClosedLoop& loop, const RunEnd& end, FaultCode fau
   }
 }
 
-// The joint nearest to its limit, e.g. "joint 5 at 119.8 deg (limits -120..120)".
+// The joint nearest to its limit, e.g. "joint 5 at 119.8 deg (limits -120..120)"; at a wrist
+// singularity, where q5 stands tells which.
 std::string joint_at_limit(const hal::SimulatedArm& arm) {
   const hal::Vector6d& q = arm.joint_positions();
   const hal::Vector6d& lo = arm.parameters().joint_lower;
@@ -72,7 +98,7 @@ void judge(const ClosedLoop& loop, const RunEnd& end, const StartTolerance& tole
   out.detail = end.summary.stop_reason;
   if (faulted) {
     out.cause = fault_cause(loop, end, fault);
-    if (out.cause == "joint limit") out.detail += ", " + joint_at_limit(loop.arm());
+    if (out.cause == "joint limit" || out.cause == "arm singularity") out.detail += ", " + joint_at_limit(loop.arm());
   } else if (at_pose) {
     out.success = true;
     out.cause = "none";
