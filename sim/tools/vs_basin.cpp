@@ -483,14 +483,17 @@ void write_report(std::ostream& out, const Options& o, const sil::Scenario& base
 
 // --- the picture -------------------------------------------------------------------------------
 
+// The top of the y axis, in units of the data's extent: room above the points for the legend.
+constexpr double kLegendRoom = 1.6;
+
 cv::Mat3b start_picture(const Options& o, const std::vector<Run>& runs, const std::vector<sil::StartOutcome>& outcomes) {
   std::vector<sil::BasinPoint> points;
   for (std::size_t k = 0; k < runs.size(); ++k) points.push_back({runs[k].start.tilt_deg, runs[k].start.roll_deg, outcomes[k].cause});
   const double tilt = std::max(o.distribution.tilt_max_deg, 1.0);
   const double roll = std::max(o.distribution.roll_max_deg, 1.0);
   const sil::BasinAxes axes{"Basin of convergence: " + std::to_string(runs.size()) + " random starts", "tilt (deg)",
-                            "roll (deg)", {-0.04 * tilt, 1.04 * tilt}, {-1.06 * roll, 1.06 * roll}};
-  return sil::basin_picture(points, axes);
+                            "roll (deg)", {-0.04 * tilt, 1.04 * tilt}, {-1.06 * roll, kLegendRoom * roll}};
+  return sil::basin_picture(points, axes, {900, 700});
 }
 
 cv::Mat3b sweep_picture(const std::vector<Run>& runs, const std::vector<sil::StartOutcome>& outcomes) {
@@ -503,7 +506,8 @@ cv::Mat3b sweep_picture(const std::vector<Run>& runs, const std::vector<sil::Sta
     char title[64];
     (void)std::snprintf(title, sizeof title, "Calibration errors: focal x%.2f", focal);
     panels.push_back(sil::basin_picture(
-        points, {title, "principal point shift u (px)", "shift v (px)", {-26.0, 26.0}, {-26.0, 26.0}}, {600, 520}));
+        points, {title, "principal point shift u (px)", "shift v (px)", {-26.0, 26.0}, {-26.0, kLegendRoom * 20.0}},
+        {600, 560}));
   }
   cv::Mat3b image;
   cv::hconcat(panels, image);
