@@ -6,6 +6,7 @@ add_library(vservo_hal_simulated_arm STATIC
   src/arm_kinematics.cpp
   src/arm_parameters.cpp
   src/camera_velocity_resolver.cpp
+  src/inverse_kinematics.cpp
   src/lockstep_arm.cpp
   src/simulated_arm.cpp)
 add_library(vservo::hal_simulated_arm ALIAS vservo_hal_simulated_arm)

@@ -66,6 +66,10 @@ options:
                               tracks the new polygon's vertices
   --defaults                  the controller's default settings instead of the scenario's
                               controller section (its period_ms kept)
+  --arm-home WHERE             start or desired: the arm's home configuration holds the camera at
+                              the start, or at the desired pose with the arm moved to each start
+                              by inverse kinematics (arm.home_at, docs/scenarios.md); default:
+                              desired for random starts, the scenario's own for the sweep
   --max-iterations N          override the scenario's run.max_iterations
   --look-at-radius M          of the look-at disc (default 0.03 m)
   --tilt-max DEG              (default 30)
@@ -99,6 +103,7 @@ struct Options {
   int jobs = 2;
   std::string shape;
   bool defaults = false;
+  std::string arm_home;  // empty: desired for random starts, the scenario's for the sweep
   int max_iterations = 0;
   sil::StartDistribution distribution;
   sil::StartTolerance tolerance;
@@ -175,6 +180,11 @@ bool read_run_option(hal::ArgumentReader& args, const std::string& arg, Options&
     o.shape = args.value(arg);
   } else if (arg == "--defaults") {
     o.defaults = true;
+  } else if (arg == "--arm-home") {
+    o.arm_home = args.value(arg);
+    if (o.arm_home != "start" && o.arm_home != "desired") {
+      throw UsageError{"--arm-home: '" + o.arm_home + "': expected start or desired"};
+    }
   } else if (arg == "--max-iterations") {
     o.max_iterations = static_cast<int>(args.integer(arg, 1, 10000000));
   } else if (arg == "--translation-tolerance") {
@@ -272,6 +282,20 @@ sil::Scenario base_scenario(const Options& o) {
     runner::ServoSettings defaults;
     defaults.period_ms = s.controller.period_ms;
     s.controller = defaults;
+  }
+  if (o.arm_home == "start") s.arm.home_at = sil::ArmHome::at_start;
+  if (o.arm_home == "desired" || (o.arm_home.empty() && !o.sweep)) {
+    s.arm.home_at = sil::ArmHome::at_desired;
+    if (!s.arm.has_home && s.arm.parameters == "viper850") {
+      // The Viper 850's teach configuration for the desired pose: the camera 0.55 m above the table
+      // looking 33° back toward the base, the arm folded so that every start of the default
+      // distribution (and 97 % of tilts to 45° with rolls to ±180°) is reachable by inverse
+      // kinematics with the smallest Jacobian singular value ≥ 0.02 (docs/benchmarks.md, "Basin of
+      // convergence"). The ready configuration holds the desired pose with the arm near-extended:
+      // starts farther than 0.5 m are out of reach and nearer ones end at the elbow singularity.
+      s.arm.has_home = true;
+      s.arm.home_deg << 0.0, -100.0, 220.0, 0.0, 90.0, 0.0;
+    }
   }
   if (o.max_iterations > 0) s.run.max_iterations = o.max_iterations;
   if (o.tracker_scale > 0.0) {
@@ -373,6 +397,7 @@ void write_settings(JsonWriter& json, const Options& o, const sil::Scenario& bas
   json.key("measurement").value(base.measurement == sil::MeasurementKind::dense ? "dense" : "points");
   json.key("controller").value(o.defaults ? "defaults" : "scenario");
   json.key("mode").value(o.sweep ? "calibration_sweep" : "random_starts");
+  json.key("arm_home").value(base.arm.home_at == sil::ArmHome::at_desired ? "desired" : "start");
   json.key("max_iterations").value(base.run.max_iterations);
   json.key("desired_pose");
   write_pose(json, base.desired_pose);

@@ -240,9 +240,9 @@ int run_over_can(const Options& o, const sil::Scenario& scenario) {
   if (overlay) overlay->finish();
   const runner::RunSummary summary = loop.summary(scenario.name);
   const Pose<double> final_cMo = loop.records().empty() ? scenario.initial_pose : loop.records().back().cMo;
-  const runner::FeatureNames names = scenario.measurement == sil::MeasurementKind::pose
-                                         ? runner::pose_feature_names()
-                                         : runner::moment_feature_names();
+  const bool pose_features = scenario.measurement == sil::MeasurementKind::pose ||
+                             scenario.controller.moment_law == runner::MomentLawChoice::plane_pose;
+  const runner::FeatureNames names = pose_features ? runner::pose_feature_names() : runner::moment_feature_names();
   const runner::RunPictures pictures = sil::scenario_pictures(scenario, *camera, loop.records(), names, final_cMo);
   runner::write_run_outputs(o.out, loop.records(), summary, pictures, o.plots);
   report(o, summary);
@@ -257,6 +257,9 @@ int run(const Options& o) {
   // The scenario's own settings, not this run's overrides: what a real run of it should use.
   write_tracker_settings(scenario, o.out);
   if (o.max_iterations > 0) scenario.run.max_iterations = o.max_iterations;
+  if (o.over_can && scenario.arm.home_at == sil::ArmHome::at_desired) {
+    throw DataError{o.scenario + ": arm.home_at desired: vs-controller's arm starts at its own home; run it in one process"};
+  }
   return o.over_can ? run_over_can(o, scenario) : run_in_process(o, scenario);
 }
 

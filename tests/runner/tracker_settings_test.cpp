@@ -34,6 +34,7 @@ TEST_CASE("tracker_settings_read_back_what_was_written") {
   s.controller.gain_slope = 12.0;
   s.controller.max_linear_speed = 0.25;
   s.controller.max_angular_speed = 1.6;
+  s.controller.moment_law = runner::MomentLawChoice::decoupled;  // the law the next three belong to
   s.controller.interaction_model = 0;
   s.controller.first_invariant = 6;
   s.controller.second_invariant = 7;
@@ -58,6 +59,7 @@ TEST_CASE("tracker_settings_read_back_what_was_written") {
   CHECK(r.controller.gain_slope == 12.0);
   CHECK(r.controller.max_linear_speed == 0.25);
   CHECK(r.controller.max_angular_speed == 1.6);
+  CHECK(r.controller.moment_law == runner::MomentLawChoice::decoupled);
   CHECK(r.controller.interaction_model == 0);
   CHECK(r.controller.first_invariant == 6);
   CHECK(r.controller.second_invariant == 7);
@@ -86,4 +88,18 @@ TEST_CASE("tracker_settings_errors_name_the_file_and_the_field") {
              Catch::Contains("run.max_iteration: unknown field"));
   CHECK_THAT(error_of("controller: { desired_depth: 0.5, first_invariant: c6 }\n"),
              Catch::Contains("controller.second_invariant: give both"));
+}
+
+TEST_CASE("tracker_settings_keep_the_plane_pose_law_and_name_no_decoupled_features_for_it") {
+  process::TrackerSettings s;
+  s.controller.moment_law = runner::MomentLawChoice::plane_pose;
+  s.controller.desired_depth = 0.5;  // required for dense moments
+  std::ostringstream text;
+  process::write_tracker_settings(s, "a test", text);
+  CHECK(text.str().find("moment_law: plane_pose") != std::string::npos);
+  // Naming an interaction model or invariants would select the decoupled law on reading back.
+  CHECK(text.str().find("interaction:") == std::string::npos);
+  CHECK(text.str().find("first_invariant:") == std::string::npos);
+  const process::TrackerSettings r = process::load_tracker_settings(write_file("plane_pose.yaml", text.str()));
+  CHECK(r.controller.moment_law == runner::MomentLawChoice::plane_pose);
 }

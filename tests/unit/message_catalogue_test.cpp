@@ -129,3 +129,29 @@ TEST_CASE("select_mode_feed_forward_is_bit_21_and_a_frame_without_it_reads_off")
   REQUIRE(decode_frame(m, on.frames[0], decoded).status == FrameStatus::ok);
   CHECK(decoded[kSelectFeedForward] == 1.0);
 }
+
+TEST_CASE("select_mode_moment_law_is_bit_22_and_a_frame_without_it_reads_decoupled") {
+  const MessageSpec& m = message(kSelectMode);
+  CHECK(m.length == 6);  // the bit was free: the frame keeps its length
+  const SignalSpec& bit = m.signals[kSelectMomentLaw];
+  CHECK(std::string(bit.name) == "MomentLaw");
+  CHECK(bit.start == 22);
+  CHECK(bit.length == 1);
+
+  SignalValues<double> v{};
+  v[kSelectServoMode] = 1.0;
+  v[kSelectMomentLaw] = 1.0;
+  const EncodedSample on = encode_sample(m, v, 3);
+  REQUIRE(on.status == FrameStatus::ok);
+  CHECK(on.frames[0].data[2] == (1U | (1U << 6)));  // ServoMode in bits 16-19, MomentLaw bit 22
+  v[kSelectMomentLaw] = 0.0;
+  const EncodedSample off = encode_sample(m, v, 3);
+  CHECK(off.frames[0].data[2] == 1U);
+  for (std::size_t k = 3; k < m.length; ++k) CHECK(on.frames[0].data[k] == off.frames[0].data[k]);
+  SignalValues<double> decoded{};
+  REQUIRE(decode_frame(m, off.frames[0], decoded).status == FrameStatus::ok);
+  CHECK(decoded[kSelectMomentLaw] == 0.0);
+  REQUIRE(decode_frame(m, on.frames[0], decoded).status == FrameStatus::ok);
+  CHECK(decoded[kSelectMomentLaw] == 1.0);
+  CHECK(decoded[kSelectFeedForward] == 0.0);
+}

@@ -74,6 +74,7 @@ LinkStatus ControllerLink::select(const MomentServoSelection& selection) {
   v[protocol::kSelectFirstInvariant] = selection.first_invariant;
   v[protocol::kSelectSecondInvariant] = selection.second_invariant;
   v[protocol::kSelectFeedForward] = selection.feed_forward ? 1.0 : 0.0;
+  v[protocol::kSelectMomentLaw] = selection.plane_pose_law ? 1.0 : 0.0;
   return send(protocol::kSelectMode, v);
 }
 

@@ -97,11 +97,14 @@ void write_tracker_settings(const TrackerSettings& s, const std::string& comment
       << "\n  gain_at_infinity: " << k.gain_at_infinity << "\n  gain_slope: " << k.gain_slope
       << "\n  max_linear_speed: " << k.max_linear_speed << "\n  max_angular_speed: " << k.max_angular_speed
       << "\n  max_condition_number: " << k.max_condition_number
-      << "\n  interaction: " << kInteractionNames.at(static_cast<std::size_t>(k.interaction_model))
-      << "\n  centro_symmetric: " << k.centro_symmetric
-      << "\n  first_invariant: " << kInvariantNames.at(static_cast<std::size_t>(k.first_invariant))
-      << "\n  second_invariant: " << kInvariantNames.at(static_cast<std::size_t>(k.second_invariant))
-      << "\n  feed_forward: " << k.feed_forward
+      << "\n  moment_law: " << (k.moment_law == runner::MomentLawChoice::plane_pose ? "plane_pose" : "decoupled");
+  if (k.moment_law == runner::MomentLawChoice::decoupled) {
+    out << "\n  interaction: " << kInteractionNames.at(static_cast<std::size_t>(k.interaction_model))
+        << "\n  centro_symmetric: " << k.centro_symmetric
+        << "\n  first_invariant: " << kInvariantNames.at(static_cast<std::size_t>(k.first_invariant))
+        << "\n  second_invariant: " << kInvariantNames.at(static_cast<std::size_t>(k.second_invariant));
+  }
+  out << "\n  feed_forward: " << k.feed_forward
       << "\n  convergence_threshold: " << k.convergence_threshold << "\n  convergence_steps: " << k.convergence_steps
       << "\n  period_ms: " << k.period_ms << "\n";
   out << "run: { max_iterations: " << s.run.max_iterations << ", stop_when_converged: " << s.run.stop_when_converged

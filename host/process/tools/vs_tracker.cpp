@@ -232,8 +232,9 @@ int run(const Options& o) {
   if (!o.out.empty()) {
     runner::RunPictures pictures;
     pictures.title = s.file;
-    pictures.names = s.measurement == process::TrackerMeasurement::pose ? runner::pose_feature_names()
-                                                                        : runner::moment_feature_names();
+    const bool pose_features = s.measurement == process::TrackerMeasurement::pose ||
+                               s.controller.moment_law == runner::MomentLawChoice::plane_pose;
+    pictures.names = pose_features ? runner::pose_feature_names() : runner::moment_feature_names();
     pictures.desired_image = m.desired_image;
     pictures.initial_image = loop.first_image();
     pictures.final_image = loop.last_image();

@@ -16,6 +16,7 @@ SettingsStatus send_servo_settings(ControllerLink& link, const ServoSettings& se
   selection.first_invariant = c.first_invariant;
   selection.second_invariant = c.second_invariant;
   selection.feed_forward = pose && c.feed_forward;  // the moment servo has none: never asked of it
+  selection.plane_pose_law = !pose && c.moment_law == MomentLawChoice::plane_pose;
   TargetSettings target;
   target.desired_depth = desired_depth;
   target.convergence_threshold = c.convergence_threshold;

@@ -2,7 +2,9 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <optional>
 
+#include "vservo/hal/inverse_kinematics.hpp"
 #include "vservo/runner/run_log.hpp"
 #include "vservo/sil/scenario_arm.hpp"
 #include "vservo/sil/scenario_measurement.hpp"
@@ -12,9 +14,20 @@ namespace vservo::sil {
 
 namespace {
 
+// The arm at home (arm.home_at start), or where it holds the camera at the initial pose when home
+// holds it at the desired pose (arm.home_at desired): the object is then where the desired pose
+// puts it in front of the camera at home.
 hal::SimulatedArm make_arm(const Scenario& s) {
   const ScenarioArm arm = scenario_arm(s);
-  return hal::SimulatedArm(arm.parameters, arm.home);
+  if (s.arm.home_at == ArmHome::at_start) return hal::SimulatedArm(arm.parameters, arm.home);
+  const hal::ArmKinematics kinematics(arm.parameters);
+  const Pose<double> base_M_object = kinematics.base_M_camera(arm.home) * s.desired_pose;
+  const std::optional<hal::Vector6d> start =
+      hal::reach_camera_pose(arm.parameters, base_M_object * s.initial_pose.inverse(), arm.home);
+  if (!start) {
+    throw SetupError("the arm cannot reach the initial pose from its home at the desired pose (arm.home_at)");
+  }
+  return hal::SimulatedArm(arm.parameters, *start);
 }
 
 runner::RunLoopSettings loop_settings(const Scenario& s) {
@@ -85,6 +98,10 @@ Pose<double> ClosedLoop::camera_to_object() const { return arm_.base_M_camera().
 runner::RunSummary ClosedLoop::summary() const {
   runner::RunSummary s = loop_->summary(scenario_.name);
   if (scenario_.measurement == MeasurementKind::pose) return s;
+  if (controller_.controller().moment_servo().law() == MomentLaw::plane_pose) {
+    s.invariants = "none: the plane-pose law";
+    return s;
+  }
   const FeatureConfig& config = feature_config();
   s.invariants = std::string(invariant_name(config.first)) + ", " + invariant_name(config.second);
   const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(controller_.controller().moment_servo().desired_interaction());
@@ -94,9 +111,10 @@ runner::RunSummary ClosedLoop::summary() const {
 }
 
 runner::RunPictures ClosedLoop::pictures() const {
-  const runner::FeatureNames names = scenario_.measurement == MeasurementKind::pose
-                                         ? runner::pose_feature_names()
-                                         : runner::feature_names(feature_config());
+  const bool pose_features = scenario_.measurement == MeasurementKind::pose ||
+                             controller_.controller().moment_servo().law() == MomentLaw::plane_pose;
+  const runner::FeatureNames names =
+      pose_features ? runner::pose_feature_names() : runner::feature_names(feature_config());
   runner::RunPictures p = scenario_pictures(scenario_, *camera_, records(), names, camera_to_object());
   // The taught reference's own first image (the pictures' one has other noise).
   if (!desired_.image.empty()) p.desired_image = desired_.image;

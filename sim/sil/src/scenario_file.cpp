@@ -132,6 +132,12 @@ ArmSpec read_arm(FieldReader r) {
     a.has_home = true;
     for (int k = 0; k < 6; ++k) a.home_deg(k) = h[static_cast<std::size_t>(k)];
   }
+  const std::string home_at = r.text("home_at", "start");
+  if (home_at == "desired") {
+    a.home_at = ArmHome::at_desired;
+  } else if (home_at != "start") {
+    r.fail("home_at", "'" + home_at + "': expected start or desired");
+  }
   r.finish();
   return a;
 }

@@ -27,7 +27,8 @@ struct RunEnd {
 std::string refusal(const ClosedLoop& loop, const RunEnd& end, FaultCode fault) {
   if (end.last_moments) {
     const auto& c = loop.controller();
-    const MomentServoStep<double> again = c.moment_servo().step(*end.last_moments, c.config().law);
+    MomentServo<double> servo = c.moment_servo();  // a copy: stepping moves a pose estimate's warm start
+    const MomentServoStep<double> again = servo.step(*end.last_moments, c.config().law);
     if (again.feature_status != FeatureStatus::ok) return std::string("features: ") + to_string(again.feature_status);
     if (again.command.status != ControlStatus::ok) return to_string(again.command.status);
   }
@@ -48,7 +49,8 @@ std::string arm_refusal(const ClosedLoop& loop, const RunEnd& end) {
   }
   if (!end.last_moments) return "arm fault";
   const auto& c = loop.controller();
-  const Twist<double> tried = c.moment_servo().step(*end.last_moments, c.config().law).command.velocity;
+  MomentServo<double> servo = c.moment_servo();  // a copy: stepping moves a pose estimate's warm start
+  const Twist<double> tried = servo.step(*end.last_moments, c.config().law).command.velocity;
   const hal::ResolvedVelocity r =
       hal::CameraVelocityResolver(p).resolve(q, tried.cast<float>().cast<double>());
   if (r.status == hal::ResolverStatus::singular) return "arm singularity";

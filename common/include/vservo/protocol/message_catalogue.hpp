@@ -228,7 +228,8 @@ enum SelectModeSignal : int {
   kSelectInteraction,
   kSelectFirstInvariant,
   kSelectSecondInvariant,
-  kSelectFeedForward
+  kSelectFeedForward,
+  kSelectMomentLaw
 };
 inline constexpr SignalSpec kSelectModeSignals[] = {
     crc_signal("SelectModeCRC"),
@@ -239,6 +240,7 @@ inline constexpr SignalSpec kSelectModeSignals[] = {
     enum_signal("FirstInvariant", 32, 8, 14, "0 automatic selection, 1..10 c1..c10, 11 sx, 12 sy, 13 px, 14 py"),
     enum_signal("SecondInvariant", 40, 8, 14, "as FirstInvariant"),
     enum_signal("FeedForward", 21, 1, 1, "pose servo: 0 off, 1 compensate the object's motion"),
+    enum_signal("MomentLaw", 22, 1, 1, "moment servo: 0 decoupled features (paper), 1 2.5D on the plane pose from the moments"),
 };
 
 enum SetGainSignal : int { kGainCrc, kGainCounter, kGainZero, kGainInfinity, kGainSlope };

@@ -225,6 +225,7 @@ class Controller {
         v[protocol::kSelectSymmetry] > S(0.5) ? ObjectSymmetry::centro_symmetric : ObjectSymmetry::non_symmetric;
     config_.moments.model = static_cast<InteractionModel>(static_cast<int>(v[protocol::kSelectInteraction]));
     config_.moments.automatic_invariants = automatic;
+    config_.moments.law = v[protocol::kSelectMomentLaw] > S(0.5) ? MomentLaw::plane_pose : MomentLaw::decoupled_features;
     if (!automatic) {
       config_.moments.first = static_cast<Invariant>(first - 1);
       config_.moments.second = static_cast<Invariant>(second - 1);

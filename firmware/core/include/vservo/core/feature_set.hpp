@@ -75,6 +75,7 @@ enum class FeatureStatus : std::uint8_t {
   ambiguous_orientation,  // oriented α asked of an object without third-order signature
   vanishing_invariant,    // the denominator of a selected invariant is zero for this object
   non_finite_features,    // overflow or underflow along the way
+  unexplained_moments,    // no pose of the desired plane explains the measured moments
 };
 
 constexpr const char* to_string(FeatureStatus status) {
@@ -87,6 +88,7 @@ constexpr const char* to_string(FeatureStatus status) {
     case FeatureStatus::ambiguous_orientation: return "orientation ambiguous (object too symmetric for oriented alpha)";
     case FeatureStatus::vanishing_invariant: return "selected invariant has a vanishing denominator";
     case FeatureStatus::non_finite_features: return "non-finite features";
+    case FeatureStatus::unexplained_moments: return "no pose of the object plane explains the moments";
   }
   return "unknown";
 }

@@ -1,7 +1,11 @@
-// The moment servo of paper §2 as one object: given the desired moments and Z*, it fixes the
-// feature choice (automatic invariant selection or a given pair), s*, L*; then each measured moment
-// set gives the features, the error and the velocity v = −λ L̂⁺ (s − s*) with L̂ = L*, L or their
-// mean. Pure computation, bounded work, no heap: the controller application calls it per sample.
+// The moment servo of paper §2 as one object, with two laws on the same measured moments:
+//  - decoupled features (the paper's): given the desired moments and Z*, it fixes the feature
+//    choice (automatic invariant selection or a given pair), s*, L*; then each measured moment set
+//    gives the features, the error and the velocity v = −λ L̂⁺ (s − s*) with L̂ = L*, L or their mean;
+//  - plane pose: the pose of the camera relative to the desired one, estimated from the moments
+//    (plane_pose_from_moments.hpp), drives the 2½D law of pose_servo.hpp on the object's centroid
+//    point. Its basin is the whole field of view (docs/math.md, "Which moment law").
+// Pure computation, bounded work, no heap: the controller application calls it per sample.
 #pragma once
 
 #include <cmath>
@@ -13,10 +17,22 @@
 #include "vservo/core/interaction_model.hpp"
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/core/moment_features.hpp"
+#include "vservo/core/plane_pose_from_moments.hpp"
+#include "vservo/core/pose_servo.hpp"
 
 namespace vservo {
 
+enum class MomentLaw : std::uint8_t {
+  decoupled_features,  // s = (xn, yn, an, two invariants, α), v = −λ L̂⁺ (s − s*)
+  plane_pose,          // 2½D on the plane's pose from the moments
+};
+
+constexpr const char* to_string(MomentLaw law) {
+  return law == MomentLaw::plane_pose ? "plane pose" : "decoupled features";
+}
+
 struct MomentServoSettings {
+  MomentLaw law = MomentLaw::decoupled_features;
   ObjectSymmetry symmetry = ObjectSymmetry::non_symmetric;
   bool automatic_invariants = true;  // select_invariants; otherwise `first`, `second`
   Invariant first = Invariant::c5;
@@ -43,6 +59,7 @@ class MomentServo {
     if (!isfinite(desired_depth) || !(desired_depth > S(0))) return FeatureStatus::non_finite_input;
     plane_ = Plane<S>::fronto_parallel(desired_depth);
     settings_ = settings;
+    if (settings.law == MomentLaw::plane_pose) return set_desired_plane_pose(desired, desired_depth);
     if (settings.automatic_invariants) {
       const InvariantSelection<S> selection = select_invariants(desired, plane_, desired_depth, settings.symmetry);
       if (selection.status != FeatureStatus::ok) return selection.status;
@@ -65,13 +82,15 @@ class MomentServo {
   }
 
   bool ready() const { return ready_; }
+  MomentLaw law() const { return settings_.law; }
   const FeatureConfig& config() const { return config_; }
   const FeatureVector<S>& desired_features() const { return desired_features_; }
   const InteractionMatrix<S>& desired_interaction() const { return desired_interaction_; }
 
   // One control step. The current L uses the plane estimate of the desired pose (1/Z = 1/Z*), as
   // the paper does when the object plane is unknown.
-  MomentServoStep<S> step(const MomentSet<S>& current, const ControlLawConfig<S>& law) const {
+  // The plane-pose law keeps its last pose as the next start, hence not const.
+  MomentServoStep<S> step(const MomentSet<S>& current, const ControlLawConfig<S>& law) {
     MomentServoStep<S> out;
     if (!ready_) {
       out.feature_status = FeatureStatus::non_finite_input;
@@ -81,6 +100,7 @@ class MomentServo {
       out.feature_status = FeatureStatus::non_finite_input;
       return out;
     }
+    if (settings_.law == MomentLaw::plane_pose) return step_plane_pose(current, law);
     FeatureVector<S> s;
     InteractionMatrix<S> interaction = desired_interaction_;
     if (settings_.model == InteractionModel::desired) {
@@ -101,7 +121,42 @@ class MomentServo {
   }
 
  private:
+  // The object's reference point is its desired centroid on the plane, P* = Z* (xg*, yg*, 1): the
+  // 2½D law moves its image on a straight line, which keeps the object in view.
+  FeatureStatus set_desired_plane_pose(const MomentSet<S>& desired, S desired_depth) {
+    const FeatureStatus status = plane_pose_.set_desired(desired);
+    if (status != FeatureStatus::ok) return status;
+    reference_point_ << desired_depth * desired(1, 0) / desired(0, 0), desired_depth * desired(0, 1) / desired(0, 0),
+        desired_depth;
+    desired_depth_ = desired_depth;
+    kind_ = desired.kind;
+    ready_ = true;
+    return FeatureStatus::ok;
+  }
+
+  MomentServoStep<S> step_plane_pose(const MomentSet<S>& current, const ControlLawConfig<S>& law) {
+    MomentServoStep<S> out;
+    const PlanePoseEstimate<S> estimate = plane_pose_.estimate(current);
+    out.feature_status = estimate.status;
+    if (estimate.status != FeatureStatus::ok) return out;
+    // cMo = cMc* · c*Mo with c*Mo = (I, P*).
+    const Vector3<S> translation = estimate.rotation * reference_point_ + desired_depth_ * estimate.scaled_translation;
+    const PoseFeatures<S> f =
+        pose_features(translation, theta_u(estimate.rotation), reference_point_, Vector3<S>::Zero().eval());
+    if (!f.valid) {
+      out.feature_status = FeatureStatus::non_finite_features;
+      return out;
+    }
+    out.error = f.error;
+    out.error_norm = f.error.norm();
+    out.command = compute_velocity(f.error, f.interaction, law);
+    return out;
+  }
+
   MomentServoSettings settings_{};
+  PlanePoseFromMoments<S> plane_pose_{};
+  Vector3<S> reference_point_ = Vector3<S>::Zero();
+  S desired_depth_ = S(1);
   FeatureConfig config_{};
   FeatureReference<S> reference_{};
   Plane<S> plane_ = Plane<S>::fronto_parallel(S(1));

@@ -34,6 +34,7 @@ struct MomentServoSelection {
   int first_invariant = 0;        // 0 automatic selection, else 1…14 (SelectMode.FirstInvariant)
   int second_invariant = 0;
   bool feed_forward = false;  // pose servo: compensate the object's motion (SelectMode.FeedForward)
+  bool plane_pose_law = false;  // moment servo: 2½D on the plane pose from the moments (SelectMode.MomentLaw)
 };
 
 struct TargetSettings {

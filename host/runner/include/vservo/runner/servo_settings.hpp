@@ -7,6 +7,12 @@
 
 namespace vservo::runner {
 
+// Which law the moment servo runs (docs/math.md, "Which moment law"). The default is the plane
+// pose: it converges from wherever the object is in view. The paper's decoupled features are what
+// a settings file gets that names invariants or an interaction model, and the only choice for a
+// centro-symmetric object.
+enum class MomentLawChoice : int { decoupled = 0, plane_pose = 1 };
+
 struct ServoSettings {
   double desired_depth = 0.0;  // Ẑ*, metres, what the controller is told; 0: the caller's default
   double gain_at_zero = 1.0;   // λ(0), 1/s
@@ -19,6 +25,7 @@ struct ServoSettings {
   bool centro_symmetric = false;
   int first_invariant = 0;  // 0 automatic
   int second_invariant = 0;
+  MomentLawChoice moment_law = MomentLawChoice::plane_pose;
   // Pose servo: v = −L⁺ (λ e + ê_t), compensating the object's own motion. Off by default (the
   // paper's law): it removes the steady lag behind a moving object (67× on a 5 cm/s conveyor), but
   // reads a static object's tracking glitches as motion for a few images (docs/math.md, "Motion

@@ -104,10 +104,17 @@ struct OccluderSpec {
 using BinarizationSpec = measurement::BinarizationSettings;
 using ControllerSpec = runner::ServoSettings;
 
+// Which camera pose the arm's home configuration holds: the scenario's initial pose (the arm starts
+// at home, the object placed in front of it), or its desired pose (the configuration the reference
+// is taught in, as an integrator installs a cell; the arm starts where inverse kinematics from home
+// reaches the initial pose).
+enum class ArmHome { at_start, at_desired };
+
 struct ArmSpec {
   std::string parameters = "viper850";  // built-in name or a parameters file (hal/simulated_arm/viper850.yaml)
   bool has_home = false;                // false: the arm's ready configuration
   Eigen::Matrix<double, 6, 1> home_deg = Eigen::Matrix<double, 6, 1>::Zero();
+  ArmHome home_at = ArmHome::at_start;
 };
 
 struct Scenario {

@@ -1,0 +1,325 @@
+// The pose of the camera relative to its desired pose, from the image moments of a planar object
+// alone (docs/math.md, "The plane's pose from its moments").
+//
+// The desired image shows the object plane fronto-parallel at depth Z* (the paper's assumption for
+// the moment servo). The current image of that plane is the desired one through the homography
+//
+//   H ∝ cRc* + τ e3ᵀ,        τ = ct_c* / Z*
+//
+// (Malis et al. 1999, with the plane normal n* = e3), six parameters: θu of cRc* and τ. They are
+// found by least squares on the moments of orders 0 … 4 the warp predicts (warped_moments.hpp)
+// against the measured ones, both in centred, scaled frames; Levenberg–Marquardt on derivatives
+// by Jets. Unlike the invariants of the decoupled features, the estimate has no limited range of
+// linearity: it is exact at any pose the series converges for (tilts beyond 45°), which is what
+// lets the 2½D law that uses it converge from wherever the object is in view.
+//
+// The first image after set_desired is solved globally: an affine start from the second moments
+// (Σ = A Σ* Aᵀ fixes A up to a rotation) swept over 24 rotations, each refined with H free (eight
+// entries), the best decomposed and refined as a pose. Later images start from the previous pose.
+// Bounded work, no heap.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include "vservo/common/jet.hpp"
+#include "vservo/common/moment_set.hpp"
+#include "vservo/common/se3.hpp"
+#include "vservo/common/warped_moments.hpp"
+#include "vservo/core/feature_set.hpp"
+
+namespace vservo {
+
+template <typename S>
+struct PlanePoseEstimate {
+  FeatureStatus status = FeatureStatus::non_finite_input;
+  Eigen::Matrix<S, 3, 3> rotation = Eigen::Matrix<S, 3, 3>::Identity();  // cRc*
+  Eigen::Matrix<S, 3, 1> scaled_translation = Eigen::Matrix<S, 3, 1>::Zero();  // τ = ct_c* / Z*
+  S residual = S(0);  // weighted sum of squared moment errors at the estimate
+  int iterations = 0;
+  bool global = false;  // solved from scratch (the first image) rather than from the last pose
+};
+
+// A centred, scaled image frame x' = (x − x0)/r.
+template <typename S>
+struct MomentFrame {
+  S x0 = S(0);
+  S y0 = S(0);
+  S r = S(1);
+
+  // Homogeneous matrix of the frame change.
+  Eigen::Matrix<S, 3, 3> matrix() const {
+    Eigen::Matrix<S, 3, 3> a;
+    a << S(1) / r, S(0), -x0 / r, S(0), S(1) / r, -y0 / r, S(0), S(0), S(1);
+    return a;
+  }
+  Eigen::Matrix<S, 3, 3> inverse_matrix() const {
+    Eigen::Matrix<S, 3, 3> a;
+    a << r, S(0), x0, S(0), r, y0, S(0), S(0), S(1);
+    return a;
+  }
+};
+
+template <typename S>
+class PlanePoseFromMoments {
+ public:
+  static constexpr int kSweep = 24;          // rotations tried by the global start
+  static constexpr int kGlobalIterations = 30;
+  static constexpr int kTrackingIterations = 20;
+  // Above this weighted residual no pose explains the moments (another object, an occlusion).
+  // Converged fits of rendered images stay below 1e-4.
+  static constexpr S kMaxResidual = S(1e-2);
+
+  FeatureStatus set_desired(const MomentSet<S>& desired) {
+    ready_ = false;
+    has_previous_ = false;
+    const FeatureStatus status = centroid_frame(desired, desired_frame_);
+    if (status != FeatureStatus::ok) return status;
+    desired_ = moments_in_frame(desired, desired_frame_.x0, desired_frame_.y0, desired_frame_.r);
+    set_weights();
+    ready_ = true;
+    return FeatureStatus::ok;
+  }
+
+  // Forget the last pose: the next estimate is global.
+  void restart() { has_previous_ = false; }
+
+  PlanePoseEstimate<S> estimate(const MomentSet<S>& current) {
+    PlanePoseEstimate<S> out;
+    if (!ready_ || current.kind != desired_.kind) return out;
+    MomentFrame<S> frame;
+    out.status = centroid_frame(current, frame);
+    if (out.status != FeatureStatus::ok) return out;
+    const MomentSet<S> measured = moments_in_frame(current, frame.x0, frame.y0, frame.r);
+    PoseParameters p{};
+    S cost = std::numeric_limits<S>::max();
+    if (has_previous_) {
+      p = refine<6>(previous_, cost, out.iterations, kTrackingIterations,
+                    [&](const auto& q) { return warp_of_pose(q, frame); }, measured);
+    } else {
+      out.global = true;
+      p = global_start(frame, measured, cost, out.iterations);
+    }
+    using std::isfinite;
+    if (!isfinite(cost)) {
+      out.status = FeatureStatus::non_finite_features;
+      return out;
+    }
+    out.residual = cost;
+    if (!(cost <= kMaxResidual)) {
+      out.status = FeatureStatus::unexplained_moments;
+      has_previous_ = false;
+      return out;
+    }
+    out.rotation = rotation_of(p);
+    out.scaled_translation << p[0], p[1], p[2];
+    previous_ = p;
+    has_previous_ = true;
+    out.status = FeatureStatus::ok;
+    return out;
+  }
+
+ private:
+  template <int N>
+  using Parameters = std::array<S, static_cast<std::size_t>(N)>;
+  using PoseParameters = Parameters<6>;  // τ, θu
+  using FreeParameters = Parameters<8>;  // H's entries with H(2, 2) = 1
+
+  static FeatureStatus centroid_frame(const MomentSet<S>& m, MomentFrame<S>& frame) {
+    using std::isfinite;
+    using std::sqrt;
+    for (const S& v : m.m) {
+      if (!isfinite(v)) return FeatureStatus::non_finite_input;
+    }
+    const S m00 = m(0, 0);
+    if (!(m00 > S(0))) return FeatureStatus::empty_region;
+    frame.x0 = m(1, 0) / m00;
+    frame.y0 = m(0, 1) / m00;
+    const S spread = (m(2, 0) + m(0, 2)) / m00 - frame.x0 * frame.x0 - frame.y0 * frame.y0;
+    if (!(spread > S(0))) return FeatureStatus::degenerate_spread;
+    // Dense: the scale of the area; points: of the spread (m00 counts points, not area).
+    frame.r = m.kind == MomentKind::dense ? sqrt(m00) : sqrt(spread);
+    return isfinite(frame.r) && frame.r > S(0) ? FeatureStatus::ok : FeatureStatus::non_finite_input;
+  }
+
+  // Each order weighs the same: 1/rms of the desired moments of that order (orders 0 and 1,
+  // normalised to 1 and 0 by the frames, weigh 1).
+  void set_weights() {
+    using std::sqrt;
+    for (int n = 0; n <= kWarpedOrder; ++n) {
+      S sum_squares = S(0);
+      for (int j = 0; j <= n; ++j) sum_squares += desired_(n - j, j) * desired_(n - j, j);
+      const S rms = sqrt(sum_squares / S(n + 1));
+      const S w = n < 2 ? S(1) : S(1) / (rms > S(1e-6) ? rms : S(1e-6));
+      for (int j = 0; j <= n; ++j) weights_[static_cast<std::size_t>(moment_index(n - j, j))] = w;
+    }
+  }
+
+  // H in the two frames, A_c (R + τ e3ᵀ) A_d⁻¹, scaled to H(2, 2) = 1; T is S or a Jet.
+  template <typename T>
+  HomographyEntries<T> warp_of_pose(const std::array<T, 6>& p, const MomentFrame<S>& frame) const {
+    Eigen::Matrix<T, 3, 3> h = rodrigues(p[3], p[4], p[5]);
+    h(0, 2) += p[0];
+    h(1, 2) += p[1];
+    h(2, 2) += p[2];
+    const Eigen::Matrix<T, 3, 3> framed =
+        frame.matrix().template cast<T>() * h * desired_frame_.inverse_matrix().template cast<T>();
+    HomographyEntries<T> entries;
+    for (int k = 0; k < 8; ++k) entries[static_cast<std::size_t>(k)] = framed(k / 3, k % 3) / framed(2, 2);
+    return entries;
+  }
+
+  template <typename T>
+  static Eigen::Matrix<T, 3, 3> rodrigues(const T& wx, const T& wy, const T& wz) {
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const T theta2 = wx * wx + wy * wy + wz * wz;
+    Eigen::Matrix<T, 3, 3> k;
+    k << T(0), -wz, wy, wz, T(0), -wx, -wy, wx, T(0);
+    T a;  // sin θ / θ
+    T b;  // (1 − cos θ) / θ²
+    if (value_of(theta2) < S(1e-8)) {
+      a = T(1) - theta2 / S(6);
+      b = T(0.5) - theta2 / S(24);
+    } else {
+      const T theta = sqrt(theta2);
+      a = sin(theta) / theta;
+      b = (T(1) - cos(theta)) / theta2;
+    }
+    return Eigen::Matrix<T, 3, 3>::Identity() + a * k + b * (k * k);
+  }
+
+  static Eigen::Matrix<S, 3, 3> rotation_of(const PoseParameters& p) { return rodrigues(p[3], p[4], p[5]); }
+
+  // Weighted residuals r and their Jacobian for parameters p under the warp `warp`.
+  template <int N, typename Warp>
+  S residuals(const Parameters<N>& p, const Warp& warp, const MomentSet<S>& measured,
+              Eigen::Matrix<S, kWarpedMomentCount, 1>& r, Eigen::Matrix<S, kWarpedMomentCount, N>& jacobian) const {
+    using J = Jet<S, N>;
+    std::array<J, static_cast<std::size_t>(N)> seeded;
+    for (int k = 0; k < N; ++k) {
+      seeded[static_cast<std::size_t>(k)] = J(p[static_cast<std::size_t>(k)]);
+      seeded[static_cast<std::size_t>(k)].v[k] = S(1);
+    }
+    const auto predicted = warped_moments(warp(seeded), desired_);
+    S cost = S(0);
+    for_each_moment(kWarpedOrder, [&](int i, int j, int index) {
+      const auto u = static_cast<std::size_t>(index);
+      r(index) = weights_[u] * (predicted[u].a - measured(i, j));
+      jacobian.row(index) = weights_[u] * predicted[u].v.transpose();
+      cost += r(index) * r(index);
+    });
+    return cost;
+  }
+
+  // Levenberg–Marquardt (Marquardt's diagonal scaling), at most `max_iterations` accepted steps.
+  template <int N, typename Warp>
+  Parameters<N> refine(Parameters<N> p, S& cost, int& iterations, int max_iterations, const Warp& warp,
+                          const MomentSet<S>& measured) const {
+    using std::isfinite;
+    Eigen::Matrix<S, kWarpedMomentCount, 1> r;
+    Eigen::Matrix<S, kWarpedMomentCount, N> jacobian;
+    cost = residuals<N>(p, warp, measured, r, jacobian);
+    S damping = S(1e-3);
+    for (iterations = 0; iterations < max_iterations && isfinite(cost); ++iterations) {
+      const Eigen::Matrix<S, N, N> normal = jacobian.transpose() * jacobian;
+      const Eigen::Matrix<S, N, 1> gradient = jacobian.transpose() * r;
+      bool accepted = false;
+      for (int attempt = 0; attempt < 10 && !accepted; ++attempt, damping *= S(4)) {
+        Eigen::Matrix<S, N, N> damped = normal;
+        damped.diagonal() += damping * (normal.diagonal().array() + S(1e-9)).matrix();
+        const Eigen::Matrix<S, N, 1> step = -damped.ldlt().solve(gradient);
+        Parameters<N> trial = p;
+        for (int k = 0; k < N; ++k) trial[static_cast<std::size_t>(k)] += step(k);
+        Eigen::Matrix<S, kWarpedMomentCount, 1> trial_r;
+        Eigen::Matrix<S, kWarpedMomentCount, N> trial_jacobian;
+        const S trial_cost = residuals<N>(trial, warp, measured, trial_r, trial_jacobian);
+        if (!(isfinite(trial_cost) && trial_cost < cost)) continue;
+        const bool negligible = cost - trial_cost <= std::numeric_limits<S>::epsilon() * S(100) * (S(1) + cost);
+        p = trial;
+        r = trial_r;
+        jacobian = trial_jacobian;
+        cost = trial_cost;
+        accepted = true;
+        damping = damping / S(12) > S(1e-9) ? damping / S(12) : S(1e-9);
+        if (negligible) return p;
+      }
+      if (!accepted) break;
+    }
+    return p;
+  }
+
+  // The first image: affine starts swept over the rotation, the best as a pose.
+  PoseParameters global_start(const MomentFrame<S>& frame, const MomentSet<S>& measured, S& cost,
+                              int& iterations) const {
+    const auto free_warp = [](const auto& h) { return h; };
+    const Eigen::Matrix<S, 2, 2> desired_inverse_root = inverse_root(second_moments(desired_));
+    const Eigen::Matrix<S, 2, 2> current_root = root(second_moments(measured));
+    FreeParameters best{};
+    S best_cost = std::numeric_limits<S>::max();
+    for (int k = 0; k < kSweep; ++k) {
+      using std::cos;
+      using std::sin;
+      const S phi = S(2) * kPi<S> * S(k) / S(kSweep);
+      Eigen::Matrix<S, 2, 2> q;
+      q << cos(phi), -sin(phi), sin(phi), cos(phi);
+      const Eigen::Matrix<S, 2, 2> a = current_root * q * desired_inverse_root;
+      const FreeParameters start{a(0, 0), a(0, 1), S(0), a(1, 0), a(1, 1), S(0), S(0), S(0)};
+      S c = S(0);
+      int n = 0;
+      const FreeParameters fitted = refine<8>(start, c, n, kGlobalIterations, free_warp, measured);
+      if (c < best_cost) {
+        best_cost = c;
+        best = fitted;
+      }
+    }
+    const PoseParameters start = pose_of_free_homography(best, frame);
+    return refine<6>(start, cost, iterations, kGlobalIterations,
+                     [&](const auto& q) { return warp_of_pose(q, frame); }, measured);
+  }
+
+  // The pose nearest a free H (in the frames): H's first two columns are λ r1, λ r2, the third
+  // λ (r3 + τ); r1, r2 by Gram–Schmidt.
+  PoseParameters pose_of_free_homography(const FreeParameters& e, const MomentFrame<S>& frame) const {
+    Eigen::Matrix<S, 3, 3> framed;
+    framed << e[0], e[1], e[2], e[3], e[4], e[5], e[6], e[7], S(1);
+    const Eigen::Matrix<S, 3, 3> h = frame.inverse_matrix() * framed * desired_frame_.matrix();
+    const S lambda = S(0.5) * (h.col(0).norm() + h.col(1).norm());
+    Eigen::Matrix<S, 3, 3> r;
+    r.col(0) = h.col(0).normalized();
+    r.col(1) = (h.col(1) - r.col(0).dot(h.col(1)) * r.col(0)).normalized();
+    r.col(2) = r.col(0).cross(r.col(1));
+    const Eigen::Matrix<S, 3, 1> tau = h.col(2) / lambda - r.col(2);
+    const Eigen::Matrix<S, 3, 1> w = theta_u(r);
+    return {tau(0), tau(1), tau(2), w(0), w(1), w(2)};
+  }
+
+  static Eigen::Matrix<S, 2, 2> second_moments(const MomentSet<S>& m) {
+    Eigen::Matrix<S, 2, 2> sigma;
+    sigma << m(2, 0), m(1, 1), m(1, 1), m(0, 2);
+    return sigma / m(0, 0);
+  }
+  static Eigen::Matrix<S, 2, 2> root(const Eigen::Matrix<S, 2, 2>& sigma) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, 2, 2>> e(sigma);
+    return e.eigenvectors() * e.eigenvalues().cwiseMax(S(0)).cwiseSqrt().asDiagonal() * e.eigenvectors().transpose();
+  }
+  static Eigen::Matrix<S, 2, 2> inverse_root(const Eigen::Matrix<S, 2, 2>& sigma) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, 2, 2>> e(sigma);
+    const Eigen::Matrix<S, 2, 1> d = e.eigenvalues().cwiseMax(std::numeric_limits<S>::min()).cwiseSqrt().cwiseInverse();
+    return e.eigenvectors() * d.asDiagonal() * e.eigenvectors().transpose();
+  }
+
+  MomentFrame<S> desired_frame_{};
+  MomentSet<S> desired_{};
+  std::array<S, kWarpedMomentCount> weights_{};
+  PoseParameters previous_{};
+  bool has_previous_ = false;
+  bool ready_ = false;
+};
+
+}  // namespace vservo
