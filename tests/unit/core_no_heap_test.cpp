@@ -17,6 +17,7 @@ static int g_eigen_heap_uses = 0;
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/interaction_model.hpp"
 #include "vservo/core/invariant_selection.hpp"
+#include "vservo/core/moment_servo.hpp"
 
 #include "allocation_counter.hpp"
 
@@ -51,6 +52,38 @@ TEMPLATE_TEST_CASE("control_step_math_does_not_allocate", "[no_heap]", double, f
   REQUIRE(command.status == ControlStatus::ok);
   CHECK(new_calls == 0);
   CHECK(g_eigen_heap_uses == 0);
+}
+
+TEMPLATE_TEST_CASE("plane_pose_law_step_does_not_allocate", "[no_heap]", double, float) {
+  // The plane-pose law's reference, its first (global) estimate and a warm-started one: the
+  // Levenberg–Marquardt normal equations are the products most likely to reach Eigen's heap path.
+  using S = TestType;
+  auto to = [](const MomentSet<double>& m) {
+    MomentSet<S> out;
+    out.kind = m.kind;
+    for (std::size_t k = 0; k < m.m.size(); ++k) out.m[k] = static_cast<S>(m.m[k]);
+    return out;
+  };
+  const MomentSet<S> desired = to(test::image_polygon_moments(test::camera_pose(0.5), test::complex_shape()));
+  const MomentSet<S> current =
+      to(test::image_polygon_moments(test::camera_pose(0.6, Eigen::Vector3d(0.2, -0.1, 0.4), 0.03, 0.0), test::complex_shape()));
+  MomentServoSettings settings;
+  settings.law = MomentLaw::plane_pose;
+  MomentServo<S> servo;
+
+  const int new_before = test::g_allocations;
+  const int eigen_before = g_eigen_heap_uses;
+  test::g_count_allocations = true;
+  const FeatureStatus reference = servo.set_desired(desired, S(0.5), settings);
+  const MomentServoStep<S> global = servo.step(current, ControlLawConfig<S>{});
+  const MomentServoStep<S> warm = servo.step(current, ControlLawConfig<S>{});
+  test::g_count_allocations = false;
+
+  REQUIRE(reference == FeatureStatus::ok);
+  REQUIRE(global.ok());
+  REQUIRE(warm.ok());
+  CHECK(test::g_allocations == new_before);
+  CHECK(g_eigen_heap_uses == eigen_before);
 }
 
 TEST_CASE("heap_checks_detect_an_allocation", "[no_heap]") {

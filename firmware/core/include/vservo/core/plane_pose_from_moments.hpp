@@ -227,8 +227,10 @@ class PlanePoseFromMoments {
     cost = residuals<N>(p, warp, measured, r, jacobian);
     S damping = S(1e-3);
     for (iterations = 0; iterations < max_iterations && isfinite(cost); ++iterations) {
-      const Eigen::Matrix<S, N, N> normal = jacobian.transpose() * jacobian;
-      const Eigen::Matrix<S, N, 1> gradient = jacobian.transpose() * r;
+      // Coefficient-wise products: Eigen's blocked product of these sizes would take its workspace
+      // from the heap.
+      const Eigen::Matrix<S, N, N> normal = jacobian.transpose().lazyProduct(jacobian);
+      const Eigen::Matrix<S, N, 1> gradient = jacobian.transpose().lazyProduct(r);
       bool accepted = false;
       for (int attempt = 0; attempt < 10 && !accepted; ++attempt, damping *= S(4)) {
         Eigen::Matrix<S, N, N> damped = normal;
