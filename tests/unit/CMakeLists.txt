@@ -2,6 +2,7 @@
 vservo_add_test(moment_set_test moment_set_test.cpp LABEL unit)
 vservo_add_test(polygon_moments_test polygon_moments_test.cpp LABEL unit)
 vservo_add_test(point_moments_test point_moments_test.cpp LABEL unit)
+vservo_add_test(bivariate_polynomial_test bivariate_polynomial_test.cpp LABEL unit)
 vservo_add_test(moment_interaction_test moment_interaction_test.cpp LABEL unit)
 vservo_add_test(feature_interaction_test feature_interaction_test.cpp LABEL unit)
 vservo_add_test(invariant_test invariant_test.cpp LABEL unit)
