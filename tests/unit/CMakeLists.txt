@@ -13,6 +13,7 @@ vservo_add_test(jacobi_svd_test jacobi_svd_test.cpp LABEL unit)
 vservo_add_test(control_law_test control_law_test.cpp LABEL unit)
 vservo_add_test(error_rate_estimator_test error_rate_estimator_test.cpp LABEL unit)
 vservo_add_test(se3_test se3_test.cpp LABEL unit)
+vservo_add_test(plane_pose_from_moments_test plane_pose_from_moments_test.cpp LABEL unit)
 vservo_add_test(core_no_heap_test core_no_heap_test.cpp LABEL unit)
 vservo_add_test(float_pipeline_test float_pipeline_test.cpp LABEL unit)
 

@@ -1,0 +1,356 @@
+// PlanePoseFromMoments: the pose cMc* of the camera relative to its desired pose, from the moments
+// of a planar object seen fronto-parallel at depth Z* in the desired image. The oracle: the object's
+// polygon placed on the plane Z = Z* of the desired camera frame, projected into the current camera
+// for a known cMc*; polygon_moments of the projected polygon are the exact current moments.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "vservo/common/polygon_moments.hpp"
+#include "vservo/common/se3.hpp"
+#include "vservo/common/warped_moments.hpp"
+#include "vservo/core/plane_pose_from_moments.hpp"
+#include "vservo/sim/planar_shapes.hpp"
+
+using namespace vservo;
+
+namespace {
+
+constexpr double kDepth = 0.5;  // Z*, m
+
+using Ring = std::vector<Eigen::Vector2d>;
+
+// The object's vertices (X, Y) at (X, Y, Z*) in the desired camera frame, projected by cMc*.
+MomentSet<double> image_moments(const Pose<double>& c_M_desired, const Ring& ring) {
+  std::vector<double> x, y;
+  for (const Eigen::Vector2d& v : ring) {
+    const Eigen::Vector3d p = c_M_desired * Eigen::Vector3d(v.x(), v.y(), kDepth);
+    REQUIRE(p.z() > 0.05);
+    x.push_back(p.x() / p.z());
+    y.push_back(p.y() / p.z());
+  }
+  return polygon_moments(x.data(), y.data(), x.size());
+}
+
+MomentSet<double> desired_moments(const Ring& ring) { return image_moments(Pose<double>::Identity(), ring); }
+
+// cMc* for a camera that turned by `tilt` about an axis in the image plane at azimuth `azimuth`,
+// orbiting the object's centre (0, 0, Z*) so that it stays in view, rolled by `roll` about its
+// optical axis, then moved by `offset` (in the desired frame).
+Pose<double> camera_displacement(double tilt, double azimuth, double roll, const Eigen::Vector3d& offset) {
+  const Eigen::Matrix3d turn = rotation_exp<double>(tilt * Eigen::Vector3d(std::cos(azimuth), std::sin(azimuth), 0.0));
+  Pose<double> desired_M_c = Pose<double>::Identity();
+  desired_M_c.linear() = turn * rotation_exp<double>(Eigen::Vector3d(0.0, 0.0, roll));
+  desired_M_c.translation() = Eigen::Vector3d(0.0, 0.0, kDepth) - turn * Eigen::Vector3d(0.0, 0.0, kDepth) + offset;
+  return desired_M_c.inverse();
+}
+
+// Twenty displacements with a fixed seed: tilt 30°–45°, any azimuth and roll in ±180°, offsets of
+// up to 3 cm on each axis.
+std::vector<Pose<double>> random_displacements(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Pose<double>> poses;
+  for (int k = 0; k < count; ++k) {
+    const double tilt = (37.5 + 7.5 * unit(rng)) * M_PI / 180.0;
+    const double azimuth = M_PI * unit(rng);
+    const double roll = M_PI * unit(rng);
+    const Eigen::Vector3d offset(0.03 * unit(rng), 0.03 * unit(rng), 0.03 * unit(rng));
+    poses.push_back(camera_displacement(tilt, azimuth, roll, offset));
+  }
+  return poses;
+}
+
+double rotation_error(const Eigen::Matrix3d& estimated, const Pose<double>& truth) {
+  return theta_u<double>(Eigen::Matrix3d(estimated.transpose() * truth.linear())).norm();
+}
+
+double translation_error(const Eigen::Vector3d& estimated, const Pose<double>& truth) {
+  return (estimated - truth.translation() / kDepth).norm();
+}
+
+// The current moments the warp model itself predicts for cMc* (orders 0 … 4; the estimator reads
+// no others): the desired moments in their centroid frame warped by the true homography between
+// the frames, brought back to image coordinates. The current frame depends on the predicted moments,
+// so it is found by a fixed-point iteration (it moves by the model's truncation, ~1e-5 of the
+// object's size, and settles to rounding in a few passes). The estimator sees data its model fits
+// exactly, so whatever error remains is the solver's.
+MomentSet<double> model_moments(const Pose<double>& c_M_desired, const MomentSet<double>& desired,
+                                const MomentSet<double>& start) {
+  auto frame_of = [](const MomentSet<double>& m) {
+    MomentFrame<double> f;
+    f.x0 = m(1, 0) / m(0, 0);
+    f.y0 = m(0, 1) / m(0, 0);
+    f.r = std::sqrt(m(0, 0));
+    return f;
+  };
+  const MomentFrame<double> fd = frame_of(desired);
+  const MomentSet<double> framed_desired = moments_in_frame(desired, fd.x0, fd.y0, fd.r);
+  Eigen::Matrix3d h = c_M_desired.linear();
+  h.col(2) += c_M_desired.translation() / kDepth;
+  MomentSet<double> current = start;
+  for (int pass = 0; pass < 8; ++pass) {
+    const MomentFrame<double> fc = frame_of(current);
+    Eigen::Matrix3d framed = fc.matrix() * h * fd.inverse_matrix();
+    framed /= framed(2, 2);
+    HomographyEntries<double> entries;
+    for (std::size_t k = 0; k < 8; ++k) entries[k] = framed(static_cast<Eigen::Index>(k / 3), static_cast<Eigen::Index>(k % 3));
+    const auto predicted = warped_moments(entries, framed_desired);
+    MomentSet<double> in_frame;
+    for_each_moment(kWarpedOrder, [&](int, int, int index) {
+      in_frame.m[static_cast<std::size_t>(index)] = predicted[static_cast<std::size_t>(index)];
+    });
+    // x = r x' + x0: the frame x' = (x − (−x0/r)) / (1/r) of the image coordinates.
+    current = moments_in_frame(in_frame, -fc.x0 / fc.r, -fc.y0 / fc.r, 1.0 / fc.r);
+    for_each_moment(kMaxMomentOrder, [&](int i, int j, int index) {
+      if (i + j > kWarpedOrder) current.m[static_cast<std::size_t>(index)] = 0.0;
+    });
+  }
+  return current;
+}
+
+}  // namespace
+
+TEST_CASE("estimate_of_the_desired_moments_is_the_identity_pose", "[plane_pose]") {
+  // H = I: the warp is exact there (no perspective term), so the global solve lands on the identity
+  // to the solver's convergence: 1e-9 in θ and τ (the cost is ~θ² times weights of order 1, and LM
+  // stops once a step gains less than 100 ε (1 + cost), i.e. at θ ≲ 1e-7 … 1e-9 by Gauss–Newton's
+  // quadratic convergence). The residual is rounding.
+  const Ring ring = sim::complex_shape();
+  PlanePoseFromMoments<double> estimator;
+  REQUIRE(estimator.set_desired(desired_moments(ring)) == FeatureStatus::ok);
+  const PlanePoseEstimate<double> e = estimator.estimate(desired_moments(ring));
+  REQUIRE(e.status == FeatureStatus::ok);
+  CHECK(e.global);
+  CHECK(rotation_error(e.rotation, Pose<double>::Identity()) < 1e-9);
+  CHECK(e.scaled_translation.norm() < 1e-9);
+  CHECK(e.residual < 1e-20);
+}
+
+TEST_CASE("global_estimate_recovers_affine_poses_exactly_from_polygon_moments", "[plane_pose]") {
+  // Rolls about the optical axis (any angle to ±180°) and translations of a few cm: the bottom row
+  // of H = R + τ e3ᵀ is (0, 0, 1 + τz), so the warp between the frames is affine, the series of
+  // warped_moments is exact and the polygon moments are explained exactly. The estimate must then
+  // be the truth to the solver's convergence: 1e-6 rad and 1e-6 in τ (1e-6 · Z* = 0.5 µm), and the
+  // residual at it rounding-level (< 1e-12, the cost of a 1e-6 error).
+  const Ring ring = sim::complex_shape();
+  PlanePoseFromMoments<double> estimator;
+  REQUIRE(estimator.set_desired(desired_moments(ring)) == FeatureStatus::ok);
+  for (double roll_deg : {-179.0, -120.0, -45.0, 0.0, 10.0, 90.0, 150.0, 180.0}) {
+    for (const Eigen::Vector3d& offset : {Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.03, -0.02, 0.04),
+                                          Eigen::Vector3d(-0.02, 0.01, -0.05)}) {
+      const Pose<double> truth = camera_displacement(0.0, 0.0, roll_deg * M_PI / 180.0, offset);
+      estimator.restart();
+      const PlanePoseEstimate<double> e = estimator.estimate(image_moments(truth, ring));
+      INFO("roll " << roll_deg << "°, offset " << offset.transpose() << ", residual " << e.residual);
+      REQUIRE(e.status == FeatureStatus::ok);
+      CHECK(e.global);
+      CHECK(rotation_error(e.rotation, truth) < 1e-6);
+      CHECK(translation_error(e.scaled_translation, truth) < 1e-6);
+      CHECK(e.residual < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("global_estimate_recovers_tilted_poses_from_moments_the_warp_model_predicts", "[plane_pose]") {
+  // The solver alone: twenty seeded poses at 30°–45° tilt, any roll, with the current moments those
+  // the warp model predicts (see model_moments), so the truth has zero residual and the global
+  // sweep plus LM must find it: 1e-6 rad and 1e-6 in τ, residual below 1e-12.
+  for (const Ring& ring : {sim::complex_shape(), sim::l_bracket_shape()}) {
+    const MomentSet<double> desired = desired_moments(ring);
+    PlanePoseFromMoments<double> estimator;
+    REQUIRE(estimator.set_desired(desired) == FeatureStatus::ok);
+    int pose_index = 0;
+    for (const Pose<double>& truth : random_displacements(20260117, 20)) {
+      const MomentSet<double> current = model_moments(truth, desired, image_moments(truth, ring));
+      estimator.restart();
+      const PlanePoseEstimate<double> e = estimator.estimate(current);
+      INFO("pose " << pose_index << " θu " << theta_u<double>(truth.linear()).transpose() << " t "
+                   << truth.translation().transpose() << ": residual " << e.residual << ", "
+                   << e.iterations << " iterations");
+      ++pose_index;
+      REQUIRE(e.status == FeatureStatus::ok);
+      CHECK(e.global);
+      CHECK(rotation_error(e.rotation, truth) < 1e-6);
+      CHECK(translation_error(e.scaled_translation, truth) < 1e-6);
+      CHECK(e.residual < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("global_estimate_recovers_tilted_poses_from_exact_polygon_moments", "[plane_pose][!shouldfail]") {
+  // The same twenty poses with the exact moments of the projected polygon. The header claims the
+  // estimate is exact wherever the series converges; held to the same 1e-6 rad / 1e-6 τ. It is not:
+  // the series of warped_moments is truncated at degree 6 (three terms for order 4), whose error at
+  // these tilts is ~1e-2 of the order-3/4 moments for an object of this size, and the estimate is
+  // biased by up to ~2e-2 rad. Marked shouldfail so that the suite stays green and turns red when
+  // the bias is fixed; the tolerance is deliberately not loosened.
+  for (const Ring& ring : {sim::complex_shape(), sim::l_bracket_shape()}) {
+    PlanePoseFromMoments<double> estimator;
+    REQUIRE(estimator.set_desired(desired_moments(ring)) == FeatureStatus::ok);
+    int pose_index = 0;
+    for (const Pose<double>& truth : random_displacements(20260117, 20)) {
+      estimator.restart();
+      const PlanePoseEstimate<double> e = estimator.estimate(image_moments(truth, ring));
+      INFO("pose " << pose_index << " θu " << theta_u<double>(truth.linear()).transpose() << " t "
+                   << truth.translation().transpose() << ": residual " << e.residual << ", rotation error "
+                   << rotation_error(e.rotation, truth) << ", τ error " << translation_error(e.scaled_translation, truth));
+      ++pose_index;
+      REQUIRE(e.status == FeatureStatus::ok);
+      CHECK(rotation_error(e.rotation, truth) < 1e-6);
+      CHECK(translation_error(e.scaled_translation, truth) < 1e-6);
+    }
+  }
+}
+
+TEST_CASE("tracking_estimates_follow_a_sequence_of_nearby_poses_from_the_last_one", "[plane_pose]") {
+  // After the first (global) image every estimate starts from the previous pose: along a path of
+  // 40 steps from the identity to a 40° tilt with a 150° roll and a few cm of offset, each estimate
+  // must be warm-started (global false), within the tracking budget, and the truth to 1e-6, both
+  // for moments the model explains exactly (the solver) and for the exact polygon moments of an
+  // affine path (rolls and translations only, where the model is exact).
+  const Ring ring = sim::complex_shape();
+  const MomentSet<double> desired = desired_moments(ring);
+  for (const bool tilted : {true, false}) {
+    PlanePoseFromMoments<double> estimator;
+    REQUIRE(estimator.set_desired(desired) == FeatureStatus::ok);
+    for (int step = 0; step <= 40; ++step) {
+      const double s = step / 40.0;
+      const Pose<double> truth = camera_displacement(tilted ? s * 40.0 * M_PI / 180.0 : 0.0, 0.6, s * 150.0 * M_PI / 180.0,
+                                                     s * Eigen::Vector3d(0.02, -0.03, 0.04));
+      const MomentSet<double> exact = image_moments(truth, ring);
+      const PlanePoseEstimate<double> e = estimator.estimate(tilted ? model_moments(truth, desired, exact) : exact);
+      INFO((tilted ? "tilted" : "affine") << " step " << step << ": residual " << e.residual << ", " << e.iterations
+                                          << " iterations");
+      REQUIRE(e.status == FeatureStatus::ok);
+      CHECK(e.global == (step == 0));
+      CHECK(e.iterations <= PlanePoseFromMoments<double>::kTrackingIterations);
+      CHECK(rotation_error(e.rotation, truth) < 1e-6);
+      CHECK(translation_error(e.scaled_translation, truth) < 1e-6);
+    }
+  }
+}
+
+TEST_CASE("restart_makes_the_next_estimate_global", "[plane_pose]") {
+  const Ring ring = sim::complex_shape();
+  PlanePoseFromMoments<double> estimator;
+  REQUIRE(estimator.set_desired(desired_moments(ring)) == FeatureStatus::ok);
+  CHECK(estimator.estimate(desired_moments(ring)).global);
+  CHECK_FALSE(estimator.estimate(desired_moments(ring)).global);
+  estimator.restart();
+  CHECK(estimator.estimate(desired_moments(ring)).global);
+}
+
+TEST_CASE("centro_symmetric_object_is_not_reported_ok", "[plane_pose][!shouldfail]") {
+  // A centro-symmetric object (a 20 × 10 cm rectangle) looks the same after the point reflection
+  // about its centre S: H S = R Rz(π) + (τ + R c) e3ᵀ is another pose explaining every moment
+  // exactly, so the pose is ambiguous and an ok estimate would be a guess between two poses.
+  // Fails today: the first pose (a 0.5 rad roll) is reported ok with the pose turned by π (rotation
+  // error 3.14159); the estimator has no check of the third-order signature. Marked shouldfail until
+  // it refuses such objects.
+  const Ring rectangle{{-0.10, -0.05}, {0.10, -0.05}, {0.10, 0.05}, {-0.10, 0.05}};
+  PlanePoseFromMoments<double> estimator;
+  const FeatureStatus desired_status = estimator.set_desired(desired_moments(rectangle));
+  if (desired_status != FeatureStatus::ok) return;  // refusing the desired image is a refusal too
+  for (const Pose<double>& truth : {camera_displacement(0.0, 0.0, 0.5, Eigen::Vector3d(0.01, 0.0, 0.0)),
+                                    camera_displacement(0.3, 1.0, 2.0, Eigen::Vector3d(0.0, 0.02, 0.01))}) {
+    estimator.restart();
+    const PlanePoseEstimate<double> e = estimator.estimate(image_moments(truth, rectangle));
+    INFO("status " << to_string(e.status) << ", rotation error " << rotation_error(e.rotation, truth));
+    CHECK(e.status != FeatureStatus::ok);
+  }
+}
+
+TEST_CASE("non_finite_or_empty_moments_are_refused", "[plane_pose]") {
+  // Garbage in: NaN or infinite moments, an empty region, moments of the other kind, or an estimate
+  // before any desired image — never an ok status.
+  const Ring ring = sim::complex_shape();
+  const MomentSet<double> good = desired_moments(ring);
+  PlanePoseFromMoments<double> estimator;
+  CHECK(estimator.estimate(good).status != FeatureStatus::ok);  // no desired moments yet
+
+  MomentSet<double> nan_desired = good;
+  nan_desired.at(2, 1) = std::numeric_limits<double>::quiet_NaN();
+  CHECK(estimator.set_desired(nan_desired) == FeatureStatus::non_finite_input);
+  CHECK(estimator.estimate(good).status != FeatureStatus::ok);
+
+  REQUIRE(estimator.set_desired(good) == FeatureStatus::ok);
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()}) {
+    for (const auto& [i, j] : {std::pair{0, 0}, std::pair{1, 0}, std::pair{2, 2}, std::pair{0, 4}, std::pair{3, 3}}) {
+      MomentSet<double> m = good;
+      m.at(i, j) = bad;
+      INFO("m" << i << j << " = " << bad);
+      CHECK(estimator.estimate(m).status == FeatureStatus::non_finite_input);
+    }
+  }
+  MomentSet<double> empty;
+  CHECK(estimator.estimate(empty).status == FeatureStatus::empty_region);
+  MomentSet<double> points = good;
+  points.kind = MomentKind::discrete;
+  CHECK(estimator.estimate(points).status != FeatureStatus::ok);
+  // The estimator still works after the refusals.
+  CHECK(estimator.estimate(good).status == FeatureStatus::ok);
+}
+
+namespace {
+
+MomentSet<float> to_float(const MomentSet<double>& m) {
+  MomentSet<float> f;
+  f.kind = m.kind;
+  for (std::size_t k = 0; k < m.m.size(); ++k) f.m[k] = static_cast<float>(m.m[k]);
+  return f;
+}
+
+const double kFloatRolls[] = {-179.0, -170.0, -155.0, -30.0, 0.0, 60.0, 155.0, 175.0, 179.0};
+
+}  // namespace
+
+TEST_CASE("float_estimator_accepts_affine_poses_with_small_residual", "[plane_pose][float]") {
+  // S = float compiles and runs: on the exact moments of affine poses (rolls to ±179°, a few cm of
+  // offset), rounded to float, every estimate is ok, global, with a residual far below the
+  // 1e-2 refusal threshold (1e-6: the cost of a ~1e-3 error in weighted moment units; measured at
+  // most 6e-8), and the desired image gives the identity to 1e-4 (~1000 ε_float).
+  const Ring ring = sim::complex_shape();
+  PlanePoseFromMoments<float> estimator;
+  REQUIRE(estimator.set_desired(to_float(desired_moments(ring))) == FeatureStatus::ok);
+  for (double roll_deg : kFloatRolls) {
+    const Pose<double> truth = camera_displacement(0.0, 0.0, roll_deg * M_PI / 180.0, Eigen::Vector3d(0.02, -0.01, 0.03));
+    estimator.restart();
+    const PlanePoseEstimate<float> e = estimator.estimate(to_float(image_moments(truth, ring)));
+    INFO("roll " << roll_deg << "°, residual " << e.residual);
+    REQUIRE(e.status == FeatureStatus::ok);
+    CHECK(e.global);
+    CHECK(e.residual < 1e-6f);
+  }
+  estimator.restart();
+  const PlanePoseEstimate<float> identity = estimator.estimate(to_float(desired_moments(ring)));
+  REQUIRE(identity.status == FeatureStatus::ok);
+  CHECK(rotation_error(identity.rotation.cast<double>(), Pose<double>::Identity()) < 1e-4);
+  CHECK(identity.scaled_translation.cast<double>().norm() < 1e-4);
+}
+
+TEST_CASE("float_estimator_recovers_affine_poses_to_float_precision", "[plane_pose][float][!shouldfail]") {
+  // The same poses held to 1e-4 rad and 1e-4 in τ (50 µm at Z*): the float moments carry relative
+  // rounding ~1e-7 and the cost floor is ~1e-12, so ~1000 ε_float is what float data supports (most
+  // rolls land at 1e-7 … 1e-6 rad). Fails today at rolls such as 155°, 175°, ±179° and −170°: errors of
+  // 1e-4 … 7e-4 rad with residuals 1e-9 … 6e-8. The final LM stops on a gain below
+  // 100 ε (1 + cost), which in float is an absolute 1.2e-5 — above the whole cost of these starts, so
+  // it returns after the first accepted step however far from the minimum. Not loosened; shouldfail
+  // until the stopping rule is relative to the cost.
+  const Ring ring = sim::complex_shape();
+  PlanePoseFromMoments<float> estimator;
+  REQUIRE(estimator.set_desired(to_float(desired_moments(ring))) == FeatureStatus::ok);
+  for (double roll_deg : kFloatRolls) {
+    const Pose<double> truth = camera_displacement(0.0, 0.0, roll_deg * M_PI / 180.0, Eigen::Vector3d(0.02, -0.01, 0.03));
+    estimator.restart();
+    const PlanePoseEstimate<float> e = estimator.estimate(to_float(image_moments(truth, ring)));
+    INFO("roll " << roll_deg << "°, residual " << e.residual);
+    REQUIRE(e.status == FeatureStatus::ok);
+    CHECK(rotation_error(e.rotation.cast<double>(), truth) < 1e-4);
+    CHECK(translation_error(e.scaled_translation.cast<double>(), truth) < 1e-4);
+  }
+}
