@@ -16,9 +16,10 @@ vservo_add_test(can_filter_test can_filter_test.cpp LABEL unit LIBS vservo::hal_
 vservo_add_test(bus_only_arm_test bus_only_arm_test.cpp LABEL unit LIBS vservo::hal)
 
 # The simulated arm backend (hal/simulated_arm): kinematics against finite differences and closed
-# forms, the camera-twist resolver, the arm behind the HAL, and its parameter file.
+# forms, the camera-twist resolver, the inverse kinematics, the arm behind the HAL, and its parameter file.
 vservo_add_test(arm_kinematics_test arm_kinematics_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
 vservo_add_test(camera_velocity_resolver_test camera_velocity_resolver_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
+vservo_add_test(inverse_kinematics_test inverse_kinematics_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
 vservo_add_test(simulated_arm_test simulated_arm_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
 vservo_add_test(arm_parameters_test arm_parameters_test.cpp LABEL sim LIBS vservo::hal_simulated_arm)
 # The source tree's paths only where a test reads its files: an absolute path in a compile command
