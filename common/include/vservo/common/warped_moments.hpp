@@ -8,8 +8,9 @@
 // and w^−n = Σ_k C(−n, k) (g x + h y)^k, the binomial series, converges where |g x + h y| < 1. Each
 // term is a polynomial, whose integral is a combination of the moments of D (bivariate_polynomial.hpp);
 // moments up to order 6 give the series of m'_pq to degree 6 − (p + q). In the centred, scaled frame
-// where vservo uses it (|x|, |y| ≲ 2, |g|, |h| ≲ 0.1 for tilts up to 45°) the first dropped term is
-// below 1e-3 of the moment, and it vanishes with (g, h): the moments of D itself (H = I) are exact.
+// where vservo uses it the dropped terms reach about 1e-2 of the order-3 and order-4 moments at 30°
+// of tilt and 3e-2 at 45° (for objects of a few cm at 0.5 m; they grow with the size), and they
+// vanish with (g, h): the moments of D itself (H affine) are exact.
 // [`warped_moments_test`: against the exact moments of the warped polygon.]
 #pragma once
 

@@ -9,9 +9,10 @@
 // (Malis et al. 1999, with the plane normal n* = e3), six parameters: θu of cRc* and τ. They are
 // found by least squares on the moments of orders 0 … 4 the warp predicts (warped_moments.hpp)
 // against the measured ones, both in centred, scaled frames; Levenberg–Marquardt on derivatives
-// by Jets. Unlike the invariants of the decoupled features, the estimate has no limited range of
-// linearity: it is exact at any pose the series converges for (tilts beyond 45°), which is what
-// lets the 2½D law that uses it converge from wherever the object is in view.
+// by Jets. Unlike the decoupled features' invariants, the estimate needs no linearisation about the
+// goal: its only error is the series' truncation, a bias of up to a few 1e-2 rad at 45° of tilt
+// that vanishes as the camera nears the desired pose (the warp there is affine), which is what
+// lets the 2½D law that uses it converge, exactly, from wherever the object is in view.
 //
 // The first image after set_desired is solved globally: an affine start from the second moments
 // (Σ = A Σ* Aᵀ fixes A up to a rotation) swept over 24 rotations, each refined with H free (eight
@@ -24,13 +25,14 @@
 #include <limits>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include "vservo/common/jet.hpp"
 #include "vservo/common/moment_set.hpp"
 #include "vservo/common/se3.hpp"
 #include "vservo/common/warped_moments.hpp"
+#include "vservo/common/centred_moments.hpp"
 #include "vservo/core/feature_set.hpp"
+#include "vservo/core/orientation.hpp"
 
 namespace vservo {
 
@@ -79,6 +81,11 @@ class PlanePoseFromMoments {
     has_previous_ = false;
     const FeatureStatus status = centroid_frame(desired, desired_frame_);
     if (status != FeatureStatus::ok) return status;
+    // A centro-symmetric object's moments are explained as well by the pose turned by π about
+    // the plane normal: refused by the criterion of the decoupled law's oriented α.
+    const MomentArray<S> mu_all = centred_moments(desired.m, kMaxInteractionOrder);
+    const OrientationSignature<S> signature = orientation_signature(mu_all, desired.m[0], principal_axis_angle(mu_all));
+    if (!(signature_norm(signature) > kMinSignature<S>)) return FeatureStatus::ambiguous_orientation;
     desired_ = moments_in_frame(desired, desired_frame_.x0, desired_frame_.y0, desired_frame_.r);
     set_weights();
     ready_ = true;
@@ -242,7 +249,9 @@ class PlanePoseFromMoments {
         Eigen::Matrix<S, kWarpedMomentCount, N> trial_jacobian;
         const S trial_cost = residuals<N>(trial, warp, measured, trial_r, trial_jacobian);
         if (!(isfinite(trial_cost) && trial_cost < cost)) continue;
-        const bool negligible = cost - trial_cost <= std::numeric_limits<S>::epsilon() * S(100) * (S(1) + cost);
+        // Relative: the converged costs (1e-12 … 1e-4) are far below 1, where an absolute test in
+        // float would stop after the first step.
+        const bool negligible = cost - trial_cost <= std::numeric_limits<S>::epsilon() * S(100) * cost;
         p = trial;
         r = trial_r;
         jacobian = trial_jacobian;
@@ -306,14 +315,26 @@ class PlanePoseFromMoments {
     sigma << m(2, 0), m(1, 1), m(1, 1), m(0, 2);
     return sigma / m(0, 0);
   }
+  // The square root of a symmetric positive semi-definite 2 × 2 matrix in closed form:
+  // √Σ = (Σ + s I)/t with s = √det Σ, t = √(tr Σ + 2 s) (Cayley–Hamilton; Eigen's eigensolver
+  // would take its workspace from the heap). Σ = 0 gives 0.
   static Eigen::Matrix<S, 2, 2> root(const Eigen::Matrix<S, 2, 2>& sigma) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, 2, 2>> e(sigma);
-    return e.eigenvectors() * e.eigenvalues().cwiseMax(S(0)).cwiseSqrt().asDiagonal() * e.eigenvectors().transpose();
+    using std::sqrt;
+    const S det = sigma(0, 0) * sigma(1, 1) - sigma(0, 1) * sigma(1, 0);
+    const S s = sqrt(det > S(0) ? det : S(0));
+    const S trace = sigma(0, 0) + sigma(1, 1) + S(2) * s;
+    if (!(trace > S(0))) return Eigen::Matrix<S, 2, 2>::Zero();
+    return (sigma + s * Eigen::Matrix<S, 2, 2>::Identity()) / sqrt(trace);
   }
+  // (√Σ)⁻¹, the adjugate of √Σ over its determinant; a singular Σ gives the largest finite values
+  // rather than infinities (the caller's sweep then loses that start, not the estimate).
   static Eigen::Matrix<S, 2, 2> inverse_root(const Eigen::Matrix<S, 2, 2>& sigma) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, 2, 2>> e(sigma);
-    const Eigen::Matrix<S, 2, 1> d = e.eigenvalues().cwiseMax(std::numeric_limits<S>::min()).cwiseSqrt().cwiseInverse();
-    return e.eigenvectors() * d.asDiagonal() * e.eigenvectors().transpose();
+    const Eigen::Matrix<S, 2, 2> r = root(sigma);
+    S det = r(0, 0) * r(1, 1) - r(0, 1) * r(1, 0);
+    if (!(det > std::numeric_limits<S>::min())) det = std::numeric_limits<S>::min();
+    Eigen::Matrix<S, 2, 2> adjugate;
+    adjugate << r(1, 1), -r(0, 1), -r(1, 0), r(0, 0);
+    return adjugate / det;
   }
 
   MomentFrame<S> desired_frame_{};
