@@ -2,8 +2,9 @@
 # Every test: set up a fresh Debian 12 machine, build the release preset and run all its tests,
 # (the static analysis among them: label lint, docs/static-analysis.md), then build the Debug preset
 # with AddressSanitizer + UndefinedBehaviorSanitizer and run every test but the benchmark smoke run
-# (timings mean nothing there), the fuzzer (it has its own sanitizers) and the static analysis
-# (already run on the same sources) under it; then cross-compile the firmware: the Cortex-M7 image
+# (timings mean nothing there), the fuzzer (it has its own sanitizers), the static analysis
+# (already run on the same sources) and the basin rates (label basin: forty closed-loop runs, whose
+# code the shorter closed-loop tests run under the sanitizers) under it; then cross-compile the firmware: the Cortex-M7 image
 # and its target tests run in QEMU (all of them), the Cortex-M4F and Cortex-M3 images with their
 # heap, stack, size and replay checks, the aarch64 Linux port compiled and its vs-controller run in
 # qemu-aarch64-static (--help and a replay). A missing cross compiler or qemu-system-arm fails the
@@ -20,7 +21,7 @@ ctest --preset release
 echo "== debug build (ASan + UBSan)"
 ./scripts/build.sh debug
 echo "== debug tests (ASan + UBSan)"
-ctest --preset debug -LE "bench|fuzz|lint|^hil_processes$"
+ctest --preset debug -LE "bench|fuzz|lint|basin|^hil_processes$"
 echo "== Cortex-M7 image and target tests (QEMU mps2-an500)"
 cmake --preset cortex-m7
 cmake --build --preset cortex-m7

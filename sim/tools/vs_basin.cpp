@@ -61,9 +61,9 @@ options:
   --out DIR                   write DIR/basin.json and the picture DIR/basin.png (default: the
                               JSON on stdout, no picture)
   --shape NAME                replace the scenario's object: complex, lbracket, hexagon, triangle,
-                              quadrilateral, near_symmetric (sim/planar_shapes.hpp), rectangle,
-                              ellipse (the scenario file's default sizes); a points scenario then
-                              tracks the new polygon's vertices
+                              quadrilateral, near_symmetric, arrow, pentagon (sim/planar_shapes.hpp),
+                              rectangle, ellipse (the scenario file's default sizes); a points
+                              scenario then tracks the new polygon's vertices
   --defaults                  the controller's default settings instead of the scenario's
                               controller section (its period_ms kept)
   --arm-home WHERE             start or desired: the arm's home configuration holds the camera at

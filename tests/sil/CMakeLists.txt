@@ -24,3 +24,10 @@ vservo_add_test(start_distribution_test start_distribution_test.cpp LABEL unit L
 add_test(NAME vs_basin_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vs_basin_cli_test.py
   ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties(vs_basin_cli PROPERTIES LABELS tools)
+
+# The basin with the defaults on fixed seeded starts and the 16 calibration errors (about 40
+# closed-loop runs, ~1 min on two cores): label basin too, left out of the sanitizer build, where
+# the shorter closed-loop tests run the same code.
+add_test(NAME basin_rates COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/basin_rates_test.py
+  ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/scenarios)
+set_tests_properties(basin_rates PROPERTIES LABELS "sil;basin" TIMEOUT 1200)

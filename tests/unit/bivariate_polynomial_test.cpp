@@ -122,3 +122,19 @@ TEST_CASE("integral_of_product_matches_polygon_moments_of_expanded_integrand", "
                          m(0, 2) + 0.3 * m(0, 1) - 0.05 * m(0, 1) - 0.015 * m(0, 0);
   CHECK(integral(p, m) == Approx(by_hand).epsilon(1e-13));
 }
+
+TEST_CASE("multiplying_in_place_by_a_linear_factor_equals_the_product", "[polynomial]") {
+  // multiply_by_linear overwrites from the highest degree down: it must give exactly what the
+  // product with linear(a, b, c0) gives, including the truncation at degree 6, at every degree.
+  Polynomial in_place = Polynomial::linear(0.3, -1.2, 0.7);
+  Polynomial product = in_place;
+  const double factors[][3] = {{1.5, 0.25, -0.5}, {-0.75, 2.0, 0.1}, {0.2, 0.0, 1.0}, {0.0, -0.4, 0.0}};
+  for (int step = 0; step < 8; ++step) {
+    const double* f = factors[step % 4];
+    multiply_by_linear(in_place, f[0], f[1], f[2]);
+    product = product * Polynomial::linear(f[0], f[1], f[2]);
+    INFO("step " << step);
+    CHECK(in_place.degree == product.degree);
+    for (std::size_t k = 0; k < in_place.c.size(); ++k) CHECK(in_place.c[k] == Approx(product.c[k]).margin(1e-15));
+  }
+}

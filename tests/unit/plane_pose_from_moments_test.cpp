@@ -237,7 +237,8 @@ TEST_CASE("tracking_estimates_follow_a_sequence_of_nearby_poses_from_the_last_on
                                           << " iterations");
       REQUIRE(e.status == FeatureStatus::ok);
       CHECK(e.global == (step == 0));
-      CHECK(e.iterations <= PlanePoseFromMoments<double>::kTrackingIterations);
+      // The global estimate counts the iterations of all its starts; a warm start has its own budget.
+      if (!e.global) CHECK(e.iterations <= PlanePoseFromMoments<double>::kTrackingIterations);
       CHECK(rotation_error(e.rotation, truth) < 1e-6);
       CHECK(translation_error(e.scaled_translation, truth) < 1e-6);
     }

@@ -55,6 +55,24 @@ BivariatePolynomial<T> operator*(const BivariatePolynomial<T>& p, const Bivariat
   return r;
 }
 
+// p ← p · (a x + b y + c0) in place, the terms of degree above 6 dropped: each new coefficient
+// c'_ij = c0 c_ij + a c_(i−1)j + b c_i(j−1) reads only its own and lower degrees, so going from the
+// highest degree down needs no copy (the stack of a Jet-valued polynomial is what this saves).
+template <typename T>
+void multiply_by_linear(BivariatePolynomial<T>& p, const T& a, const T& b, const T& c0) {
+  const int degree = p.degree < kMaxMomentOrder ? p.degree + 1 : kMaxMomentOrder;
+  for (int n = degree; n >= 0; --n) {
+    for (int j = 0; j <= n; ++j) {
+      const int i = n - j;
+      T value = n <= p.degree ? c0 * p.c[static_cast<std::size_t>(moment_index(i, j))] : T(0);
+      if (i > 0) value += a * p.c[static_cast<std::size_t>(moment_index(i - 1, j))];
+      if (j > 0) value += b * p.c[static_cast<std::size_t>(moment_index(i, j - 1))];
+      p.c[static_cast<std::size_t>(moment_index(i, j))] = value;
+    }
+  }
+  p.degree = degree;
+}
+
 // ∫ p over the region whose moments are m (or Σ over the points of a point set): Σ c_ij m_ij.
 template <typename T, typename S>
 T integral(const BivariatePolynomial<T>& p, const MomentSet<S>& m) {

@@ -34,22 +34,20 @@ template <typename T, typename S>
 std::array<T, kWarpedMomentCount> warped_moments(const HomographyEntries<T>& h, const MomentSet<S>& region) {
   const bool dense = region.kind == MomentKind::dense;
   using Polynomial = BivariatePolynomial<T>;
-  const Polynomial numerator_x = Polynomial::linear(h[0], h[1], h[2]);
-  const Polynomial numerator_y = Polynomial::linear(h[3], h[4], h[5]);
-  const Polynomial perspective = Polynomial::linear(h[6], h[7], T(0));
   const T det = h[0] * (h[4] - h[5] * h[7]) - h[1] * (h[3] - h[5] * h[6]) + h[2] * (h[3] * h[7] - h[4] * h[6]);
   std::array<T, kWarpedMomentCount> out{};
+  Polynomial term;  // one polynomial, multiplied in place: the Cortex-M stack holds no other
   for_each_moment(kWarpedOrder, [&](int p, int q, int index) {
-    Polynomial term = Polynomial::constant(T(1));
-    for (int k = 0; k < p; ++k) term = term * numerator_x;
-    for (int k = 0; k < q; ++k) term = term * numerator_y;
+    term = Polynomial::constant(T(1));
+    for (int k = 0; k < p; ++k) multiply_by_linear(term, h[0], h[1], h[2]);
+    for (int k = 0; k < q; ++k) multiply_by_linear(term, h[3], h[4], h[5]);
     const int n = p + q + (dense ? 3 : 0);
     T sum = T(0);
     S coefficient = S(1);  // C(−n, k)
     for (int k = 0; p + q + k <= kMaxMomentOrder; ++k) {
       sum += coefficient * integral(term, region);
       coefficient *= -S(n + k) / S(k + 1);
-      if (p + q + k < kMaxMomentOrder) term = term * perspective;
+      if (p + q + k < kMaxMomentOrder) multiply_by_linear(term, h[6], h[7], T(0));
     }
     out[static_cast<std::size_t>(index)] = dense ? det * sum : sum;
   });

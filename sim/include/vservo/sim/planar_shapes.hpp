@@ -49,6 +49,18 @@ inline std::vector<Eigen::Vector2d> near_symmetric_shape() {
   return {{-0.10, -0.05}, {0.10, -0.05}, {0.105, 0.05}, {-0.10, 0.05}};
 }
 
+// An arrow 20 × 12 cm pointing along +x: non-convex, mirror-symmetric about the x axis but not
+// centro-symmetric (a mirror is no rotation, so the plane's pose is still unique).
+inline std::vector<Eigen::Vector2d> arrow_shape() {
+  return {{-0.10, -0.025}, {0.02, -0.025}, {0.02, -0.06}, {0.10, 0.0},
+          {0.02, 0.06},    {0.02, 0.025},  {-0.10, 0.025}};
+}
+
+// A convex pentagon about 18 × 15 cm with unequal sides and angles.
+inline std::vector<Eigen::Vector2d> pentagon_shape() {
+  return {{-0.07, -0.07}, {0.06, -0.06}, {0.09, 0.02}, {0.00, 0.08}, {-0.09, 0.01}};
+}
+
 // The named test shapes: {name, ring}.
 struct NamedShape {
   std::string name;
@@ -58,7 +70,8 @@ struct NamedShape {
 inline std::vector<NamedShape> shape_catalogue() {
   return {{"complex", complex_shape()},         {"lbracket", l_bracket_shape()},
           {"hexagon", irregular_hexagon_shape()}, {"triangle", triangle_shape()},
-          {"quadrilateral", quadrilateral_shape()}, {"near_symmetric", near_symmetric_shape()}};
+          {"quadrilateral", quadrilateral_shape()}, {"near_symmetric", near_symmetric_shape()},
+          {"arrow", arrow_shape()},               {"pentagon", pentagon_shape()}};
 }
 
 }  // namespace vservo::sim

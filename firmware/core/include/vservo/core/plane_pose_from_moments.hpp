@@ -15,8 +15,9 @@
 // lets the 2½D law that uses it converge, exactly, from wherever the object is in view.
 //
 // The first image after set_desired is solved globally: an affine start from the second moments
-// (Σ = A Σ* Aᵀ fixes A up to a rotation) swept over 24 rotations, each refined with H free (eight
-// entries), the best decomposed and refined as a pose. Later images start from the previous pose.
+// (Σ = A Σ* Aᵀ fixes A up to a rotation) swept over 24 rotations, each lifted to the two poses of
+// which it is the scaled orthographic image and refined as a pose, the best kept. Later images
+// start from the previous pose.
 // Bounded work, no heap.
 #pragma once
 
@@ -42,7 +43,7 @@ struct PlanePoseEstimate {
   Eigen::Matrix<S, 3, 3> rotation = Eigen::Matrix<S, 3, 3>::Identity();  // cRc*
   Eigen::Matrix<S, 3, 1> scaled_translation = Eigen::Matrix<S, 3, 1>::Zero();  // τ = ct_c* / Z*
   S residual = S(0);  // weighted sum of squared moment errors at the estimate
-  int iterations = 0;
+  int iterations = 0;  // Levenberg–Marquardt steps, of every start for a global estimate
   bool global = false;  // solved from scratch (the first image) rather than from the last pose
 };
 
@@ -105,8 +106,7 @@ class PlanePoseFromMoments {
     PoseParameters p{};
     S cost = std::numeric_limits<S>::max();
     if (has_previous_) {
-      p = refine<6>(previous_, cost, out.iterations, kTrackingIterations,
-                    [&](const auto& q) { return warp_of_pose(q, frame); }, measured);
+      p = refine<6>(previous_, cost, out.iterations, kTrackingIterations, PoseWarp{this, &frame}, measured);
     } else {
       out.global = true;
       p = global_start(frame, measured, cost, out.iterations);
@@ -134,7 +134,17 @@ class PlanePoseFromMoments {
   template <int N>
   using Parameters = std::array<S, static_cast<std::size_t>(N)>;
   using PoseParameters = Parameters<6>;  // τ, θu
-  using FreeParameters = Parameters<8>;  // H's entries with H(2, 2) = 1
+
+  // The warp of a pose in the frames, for refine: one type for every caller, so that the
+  // Levenberg–Marquardt loop is compiled once (its Jet code is most of the estimator's flash).
+  struct PoseWarp {
+    const PlanePoseFromMoments* self;
+    const MomentFrame<S>* frame;
+    template <typename T>
+    HomographyEntries<T> operator()(const std::array<T, 6>& q) const {
+      return self->warp_of_pose(q, *frame);
+    }
+  };
 
   static FeatureStatus centroid_frame(const MomentSet<S>& m, MomentFrame<S>& frame) {
     using std::isfinite;
@@ -265,14 +275,17 @@ class PlanePoseFromMoments {
     return p;
   }
 
-  // The first image: affine starts swept over the rotation, the best as a pose.
+  // The first image: affine starts swept over the rotation, each lifted to the two poses whose
+  // scaled orthographic image it is, refined as a pose; the best is kept. (Six parameters only:
+  // the Jets and the stack of an eight-parameter fit of H would not fit the Cortex-M budgets.)
   PoseParameters global_start(const MomentFrame<S>& frame, const MomentSet<S>& measured, S& cost,
                               int& iterations) const {
-    const auto free_warp = [](const auto& h) { return h; };
     const Eigen::Matrix<S, 2, 2> desired_inverse_root = inverse_root(second_moments(desired_));
     const Eigen::Matrix<S, 2, 2> current_root = root(second_moments(measured));
-    FreeParameters best{};
-    S best_cost = std::numeric_limits<S>::max();
+    const PoseWarp pose_warp{this, &frame};
+    PoseParameters best{};
+    cost = std::numeric_limits<S>::max();
+    iterations = 0;
     for (int k = 0; k < kSweep; ++k) {
       using std::cos;
       using std::sin;
@@ -280,26 +293,57 @@ class PlanePoseFromMoments {
       Eigen::Matrix<S, 2, 2> q;
       q << cos(phi), -sin(phi), sin(phi), cos(phi);
       const Eigen::Matrix<S, 2, 2> a = current_root * q * desired_inverse_root;
-      const FreeParameters start{a(0, 0), a(0, 1), S(0), a(1, 0), a(1, 1), S(0), S(0), S(0)};
-      S c = S(0);
-      int n = 0;
-      const FreeParameters fitted = refine<8>(start, c, n, kGlobalIterations, free_warp, measured);
-      if (c < best_cost) {
-        best_cost = c;
-        best = fitted;
+      for (const S tilt_sign : {S(1), S(-1)}) {
+        S c = S(0);
+        int n = 0;
+        const PoseParameters fitted =
+            refine<6>(pose_of_affine(a, tilt_sign, frame), c, n, kGlobalIterations, pose_warp, measured);
+        iterations += n;
+        if (c < cost) {
+          cost = c;
+          best = fitted;
+        }
       }
     }
-    const PoseParameters start = pose_of_free_homography(best, frame);
-    return refine<6>(start, cost, iterations, kGlobalIterations,
-                     [&](const auto& q) { return warp_of_pose(q, frame); }, measured);
+    return best;
   }
 
-  // The pose nearest a free H (in the frames): H's first two columns are λ r1, λ r2, the third
-  // λ (r3 + τ); r1, r2 by Gram–Schmidt.
-  PoseParameters pose_of_free_homography(const FreeParameters& e, const MomentFrame<S>& frame) const {
-    Eigen::Matrix<S, 3, 3> framed;
-    framed << e[0], e[1], e[2], e[3], e[4], e[5], e[6], e[7], S(1);
-    const Eigen::Matrix<S, 3, 3> h = frame.inverse_matrix() * framed * desired_frame_.matrix();
+  // The pose whose homography's 2 × 2 block is the affine map `a` (in the frames): in the image
+  // coordinates that block is λ times the upper 2 × 2 block of cRc*, completed to a rotation with
+  // the third components of its first two columns (their sign, the tilt's, is the one thing an
+  // affine image cannot tell: both are tried).
+  PoseParameters pose_of_affine(const Eigen::Matrix<S, 2, 2>& a, S tilt_sign, const MomentFrame<S>& frame) const {
+    using std::sqrt;
+    Eigen::Matrix<S, 3, 3> framed = Eigen::Matrix<S, 3, 3>::Identity();
+    framed.template topLeftCorner<2, 2>() = a;
+    Eigen::Matrix<S, 3, 3> h = frame.inverse_matrix() * framed * desired_frame_.matrix();
+    const Eigen::Matrix<S, 2, 2> b = h.template topLeftCorner<2, 2>() / h(2, 2);
+    const S frobenius = b.squaredNorm();
+    const S det = b.determinant();
+    const S discriminant = frobenius * frobenius - S(4) * det * det;
+    const S largest = sqrt(S(0.5) * (frobenius + sqrt(discriminant > S(0) ? discriminant : S(0))));
+    if (!(largest > S(0))) return {};
+    const Eigen::Matrix<S, 2, 2> top = b / largest;  // the upper block of cRc*
+    const S z1_squared = S(1) - top.col(0).squaredNorm();
+    const S z2_squared = S(1) - top.col(1).squaredNorm();
+    const S z1 = tilt_sign * sqrt(z1_squared > S(0) ? z1_squared : S(0));
+    S z2 = sqrt(z2_squared > S(0) ? z2_squared : S(0));
+    // Orthogonal columns: b1·b2 + z1 z2 = 0 fixes z2's sign (and, away from z1 = 0, its value).
+    const S dot = top.col(0).dot(top.col(1));
+    if (z1 * z1 > S(1e-6)) {
+      z2 = -dot / z1;
+    } else if (dot * tilt_sign > S(0)) {
+      z2 = -z2;
+    }
+    h /= h(2, 2);
+    h(2, 0) = largest * z1;
+    h(2, 1) = largest * z2;
+    return pose_of_homography(h);
+  }
+
+  // The pose nearest a homography h ∝ R + τ e3ᵀ (image coordinates): its first two columns are
+  // λ r1, λ r2, the third λ (r3 + τ); r1, r2 by Gram–Schmidt.
+  static PoseParameters pose_of_homography(const Eigen::Matrix<S, 3, 3>& h) {
     const S lambda = S(0.5) * (h.col(0).norm() + h.col(1).norm());
     Eigen::Matrix<S, 3, 3> r;
     r.col(0) = h.col(0).normalized();
