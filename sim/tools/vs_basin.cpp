@@ -465,8 +465,10 @@ void write_summary(JsonWriter& json, const std::vector<sil::StartOutcome>& outco
   std::vector<double> iterations;
   std::vector<double> walls;
   int successes = 0;
+  int out_of_reach = 0;
   for (const sil::StartOutcome& o : outcomes) {
     walls.push_back(o.wall_s);
+    if (o.cause == sil::kOutOfReach) ++out_of_reach;
     if (!o.success) {
       ++causes[o.cause];
       continue;
@@ -478,6 +480,10 @@ void write_summary(JsonWriter& json, const std::vector<sil::StartOutcome>& outco
   json.key("runs").value(static_cast<int>(outcomes.size()));
   json.key("successes").value(successes);
   json.key("success_rate").value(outcomes.empty() ? 0.0 : static_cast<double>(successes) / static_cast<double>(outcomes.size()));
+  // The starts the arm can hold: the servo's own rate, without the workspace's.
+  const int reachable = static_cast<int>(outcomes.size()) - out_of_reach;
+  json.key("reachable_runs").value(reachable);
+  json.key("success_rate_of_reachable").value(reachable == 0 ? 0.0 : static_cast<double>(successes) / reachable);
   json.key("causes").begin_object();
   for (const auto& [cause, count] : causes) json.key(cause).value(count);
   json.end_object();

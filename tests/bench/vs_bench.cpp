@@ -25,6 +25,8 @@
 #include "vservo/core/control_law.hpp"
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/invariant_selection.hpp"
+#include "vservo/core/moment_servo.hpp"
+#include "vservo/core/plane_pose_from_moments.hpp"
 #include "vservo/host/dense_moments.hpp"
 #include "vservo/host/fast_point_moments.hpp"
 #include "vservo/host/graded_moments.hpp"
@@ -290,6 +292,48 @@ void bench_control_step(const char* scalar) {
   report(std::string("pseudo_inverse_6x6_") + scalar, median_us([&] { keep(pseudo_inverse(desired_sample.interaction)); }));
 }
 
+// The plane-pose law's estimate from the moments (firmware/core/plane_pose_from_moments.hpp) of the
+// complex shape seen with 30° of tilt and 40° of roll: the first image's global start, and a warm
+// start from the previous image's pose (two views 1 mm and 0.1° apart, alternated), then the whole
+// law's step (estimate, 2½D features, control law).
+template <typename S>
+void bench_plane_pose(const char* scalar) {
+  const auto moments_at = [](const Pose<double>& cMo) {
+    std::vector<S> x, y;
+    for (const auto& p : sim::complex_shape()) {
+      const Eigen::Vector3d c = cMo * Eigen::Vector3d(p.x(), p.y(), 0.0);
+      x.push_back(static_cast<S>(c.x() / c.z()));
+      y.push_back(static_cast<S>(c.y() / c.z()));
+    }
+    return polygon_moments(x.data(), y.data(), x.size());
+  };
+  Pose<double> desired = Pose<double>::Identity();
+  desired.translation() << 0.0, 0.0, 0.5;
+  Pose<double> view = Pose<double>::Identity();
+  view.linear() = rotation_exp<double>(Eigen::Vector3d(0.0, 0.0, 40.0 * M_PI / 180.0)) *
+                  rotation_exp<double>(Eigen::Vector3d(30.0 * M_PI / 180.0, 0.0, 0.0));
+  view.translation() << 0.02, -0.01, 0.55;
+  Pose<double> next = view;
+  next.translation().x() += 0.001;
+  next.linear() = rotation_exp<double>(Eigen::Vector3d(0.0, 0.1 * M_PI / 180.0, 0.0)) * next.linear();
+  const MomentSet<S> reference = moments_at(desired);
+  const MomentSet<S> current[2] = {moments_at(view), moments_at(next)};
+  PlanePoseFromMoments<S> estimator;
+  estimator.set_desired(reference);
+  report(std::string("plane_pose_global_start_") + scalar, median_us([&] {
+           estimator.restart();
+           keep(estimator.estimate(current[0]));
+         }));
+  int k = 0;
+  report(std::string("plane_pose_warm_start_") + scalar, median_us([&] { keep(estimator.estimate(current[k++ & 1])); }));
+  MomentServoSettings settings;
+  settings.law = MomentLaw::plane_pose;
+  MomentServo<S> servo;
+  servo.set_desired(reference, S(0.5), settings);
+  const ControlLawConfig<S> law;
+  report(std::string("plane_pose_law_step_") + scalar, median_us([&] { keep(servo.step(current[k++ & 1], law)); }));
+}
+
 // An arm that accepts every command and never moves: the step's cost without the arm's.
 class StillArm final : public vservo::hal::Arm {
   vservo::hal::ArmStatus do_enable() override { enabled_ = true; return vservo::hal::ArmStatus::ok; }
@@ -400,6 +444,8 @@ int main(int argc, char** argv) {
   if (wanted("control")) {
     bench_control_step<double>("double");
     bench_control_step<float>("float");
+    bench_plane_pose<double>("double");
+    bench_plane_pose<float>("float");
   }
   if (wanted("controller")) {
     bench_controller_step<double>("double");

@@ -12,6 +12,7 @@
 #include "vservo/common/polygon_moments.hpp"
 #include "vservo/common/se3.hpp"
 #include "vservo/common/warped_moments.hpp"
+#include "vservo/core/moment_servo.hpp"
 #include "vservo/core/plane_pose_from_moments.hpp"
 #include "vservo/sim/planar_shapes.hpp"
 
@@ -354,4 +355,29 @@ TEST_CASE("float_estimator_recovers_affine_poses_to_float_precision", "[plane_po
     CHECK(rotation_error(e.rotation.cast<double>(), truth) < 1e-4);
     CHECK(translation_error(e.scaled_translation.cast<double>(), truth) < 1e-4);
   }
+}
+
+TEST_CASE("plane_pose_law_centres_an_unexplained_object_by_translation_then_refuses_it", "[plane_pose][moment_servo]") {
+  // Moments no pose of the desired object explains (here another object: a triangle, as a clipped
+  // view is) get the centring step: a pure translation (ω = 0) that moves the centroid toward
+  // its desired image point, for at most kMaxCentringSteps images in a row; then the law refuses
+  // them. An explained image in between starts the count again.
+  const Ring ring = sim::complex_shape();
+  MomentServoSettings settings;
+  settings.law = MomentLaw::plane_pose;
+  MomentServo<double> servo;
+  REQUIRE(servo.set_desired(desired_moments(ring), kDepth, settings) == FeatureStatus::ok);
+  const Ring other{{0.02, -0.01}, {0.09, 0.00}, {0.05, 0.06}};  // centroid right of and below the desired one
+  const MomentSet<double> unexplained = desired_moments(other);
+  const ControlLawConfig<double> law;
+  MomentServoStep<double> step = servo.step(unexplained, law);
+  REQUIRE(step.ok());
+  // ω = 0 up to the rounding of the SVD pseudo-inverse of [L_xyn; 0 I].
+  CHECK(step.command.velocity.tail<3>().norm() < 1e-12 * step.command.velocity.head<3>().norm());
+  CHECK(step.command.velocity.x() > 0.0);  // the camera moves right: the centroid's image moves left
+  CHECK(servo.step(desired_moments(ring), law).ok());  // explained: the count starts again
+  int accepted = 0;
+  while (servo.step(unexplained, law).ok() && accepted <= 1000) ++accepted;
+  CHECK(accepted == 100);
+  CHECK(servo.step(unexplained, law).feature_status == FeatureStatus::unexplained_moments);
 }

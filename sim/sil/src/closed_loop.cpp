@@ -25,7 +25,7 @@ hal::SimulatedArm make_arm(const Scenario& s) {
   const std::optional<hal::Vector6d> start =
       hal::reach_camera_pose(arm.parameters, base_M_object * s.initial_pose.inverse(), arm.home);
   if (!start) {
-    throw SetupError("the arm cannot reach the initial pose from its home at the desired pose (arm.home_at)");
+    throw UnreachableStart("the arm cannot reach the initial pose from its home at the desired pose (arm.home_at)");
   }
   return hal::SimulatedArm(arm.parameters, *start);
 }

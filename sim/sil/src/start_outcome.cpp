@@ -139,6 +139,11 @@ StartOutcome run_start(const Scenario& scenario, const StartTolerance& tolerance
   std::optional<ClosedLoop> loop;
   try {
     loop.emplace(scenario);
+  } catch (const UnreachableStart& e) {
+    out.cause = kOutOfReach;
+    out.detail = e.what();
+    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
   } catch (const SetupError& e) {
     out.cause = "setup refused";
     out.detail = e.what();

@@ -126,6 +126,16 @@ class MomentServo {
   FeatureStatus set_desired_plane_pose(const MomentSet<S>& desired, S desired_depth) {
     const FeatureStatus status = plane_pose_.set_desired(desired);
     if (status != FeatureStatus::ok) return status;
+    // The centring step's features: xn, yn, an of the decoupled set (any invariant pair will do,
+    // their rows are not used).
+    config_ = FeatureConfig::for_object(ObjectSymmetry::non_symmetric, desired.kind);
+    const ReferenceResult<S> reference = make_feature_reference(desired, desired_depth, config_);
+    if (reference.status != FeatureStatus::ok) return reference.status;
+    reference_ = reference.reference;
+    const FeatureEvaluation<S> star = compute_features(desired, config_, reference_);
+    if (star.status != FeatureStatus::ok) return star.status;
+    desired_features_ = star.s;
+    centring_steps_ = 0;
     reference_point_ << desired_depth * desired(1, 0) / desired(0, 0), desired_depth * desired(0, 1) / desired(0, 0),
         desired_depth;
     desired_depth_ = desired_depth;
@@ -137,8 +147,13 @@ class MomentServo {
   MomentServoStep<S> step_plane_pose(const MomentSet<S>& current, const ControlLawConfig<S>& law) {
     MomentServoStep<S> out;
     const PlanePoseEstimate<S> estimate = plane_pose_.estimate(current);
+    if (estimate.status == FeatureStatus::unexplained_moments && centring_steps_ < kMaxCentringSteps) {
+      ++centring_steps_;
+      return centring_step(current, law);
+    }
     out.feature_status = estimate.status;
     if (estimate.status != FeatureStatus::ok) return out;
+    centring_steps_ = 0;
     // cMo = cMc* · c*Mo with c*Mo = (I, P*).
     const Vector3<S> translation = estimate.rotation * reference_point_ + desired_depth_ * estimate.scaled_translation;
     const PoseFeatures<S> f =
@@ -153,7 +168,29 @@ class MomentServo {
     return out;
   }
 
+  // When no pose explains the moments — the object partly out of the image, as at the start of
+  // paper §2.2.2 — a translation brings its centroid to the desired image point at the desired area:
+  // the rows of xn, yn, an (paper eq. 5–7) with the rotation held, [L_xyn; 0 I] v = −λ (e_xyn, 0).
+  // For at most kMaxCentringSteps images in a row (2 s at 50 Hz): an object that no pose explains
+  // for longer (another object, a lasting occlusion) is refused.
+  static constexpr int kMaxCentringSteps = 100;
+
+  MomentServoStep<S> centring_step(const MomentSet<S>& current, const ControlLawConfig<S>& law) {
+    MomentServoStep<S> out;
+    const FeatureSample<S> sample = compute_features_and_interaction(current, plane_, config_, reference_);
+    out.feature_status = sample.status;
+    if (sample.status != FeatureStatus::ok) return out;
+    InteractionMatrix<S> interaction = InteractionMatrix<S>::Zero();
+    interaction.template topRows<3>() = sample.interaction.template topRows<3>();
+    interaction.template bottomRightCorner<3, 3>().setIdentity();
+    out.error.template head<3>() = sample.s.template head<3>() - desired_features_.template head<3>();
+    out.error_norm = out.error.norm();
+    out.command = compute_velocity(out.error, interaction, law);
+    return out;
+  }
+
   MomentServoSettings settings_{};
+  int centring_steps_ = 0;
   PlanePoseFromMoments<S> plane_pose_{};
   Vector3<S> reference_point_ = Vector3<S>::Zero();
   S desired_depth_ = S(1);

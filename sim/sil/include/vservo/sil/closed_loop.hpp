@@ -30,6 +30,13 @@ class SetupError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The arm cannot hold the camera at the initial pose (arm.home_at desired): the start is outside
+// the arm's workspace, not a case the servo was given.
+class UnreachableStart : public SetupError {
+ public:
+  using SetupError::SetupError;
+};
+
 class ClosedLoop {
  public:
   // Builds the world: the arm at its home configuration, the object placed so that the camera

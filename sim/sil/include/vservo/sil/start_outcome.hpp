@@ -15,6 +15,9 @@ struct StartTolerance {
   double rotation_deg = 0.3;
 };
 
+// The cause of a start the arm cannot hold (arm.home_at desired): outside its workspace.
+inline constexpr const char* kOutOfReach = "start out of the arm's reach";
+
 struct StartOutcome {
   bool success = false;
   // "none" on success; otherwise the controller's reason ("interaction matrix ill-conditioned",
