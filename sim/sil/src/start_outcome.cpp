@@ -116,19 +116,42 @@ void judge(const ClosedLoop& loop, const RunEnd& end, const StartTolerance& tole
   }
 }
 
-int settled_at(const std::vector<runner::IterationRecord>& records, const StartTolerance& tolerance) {
+// The camera's distance to the desired pose: translation (m) and rotation (deg). For a
+// centro-symmetric object (controller.centro_symmetric) the desired pose turned by π about the
+// object's normal shows the same image, and the nearer of the two counts.
+struct PoseDistance {
+  double translation_m;
+  double rotation_deg;
+};
+
+PoseDistance distance_to_desired(const Scenario& scenario, const Pose<double>& cMo) {
+  const auto distance = [&](const Pose<double>& desired) {
+    const Pose<double> cdMc = desired * cMo.inverse();
+    return PoseDistance{cdMc.translation().norm(), theta_u(Eigen::Matrix3d(cdMc.linear())).norm() * 180.0 / M_PI};
+  };
+  const PoseDistance direct = distance(scenario.desired_pose);
+  if (!scenario.controller.centro_symmetric) return direct;
+  Pose<double> half_turn = Pose<double>::Identity();
+  half_turn.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  const PoseDistance turned = distance(scenario.desired_pose * half_turn);
+  return turned.rotation_deg < direct.rotation_deg ? turned : direct;
+}
+
+int settled_at(const Scenario& scenario, const std::vector<runner::IterationRecord>& records,
+               const StartTolerance& tolerance) {
   int settled = -1;
   for (auto r = records.rbegin(); r != records.rend(); ++r) {
-    if (!(r->translation_error_m <= tolerance.translation_m && r->rotation_error_rad * 180.0 / M_PI <= tolerance.rotation_deg)) break;
+    const PoseDistance d = distance_to_desired(scenario, r->cMo);
+    if (!(d.translation_m <= tolerance.translation_m && d.rotation_deg <= tolerance.rotation_deg)) break;
     settled = r->iteration;
   }
   return settled;
 }
 
 void measure_end(const ClosedLoop& loop, StartOutcome& out) {
-  const Pose<double> cdMc = loop.scenario().desired_pose * loop.camera_to_object().inverse();
-  out.translation_error_mm = cdMc.translation().norm() * 1e3;
-  out.rotation_error_deg = theta_u(Eigen::Matrix3d(cdMc.linear())).norm() * 180.0 / M_PI;
+  const PoseDistance d = distance_to_desired(loop.scenario(), loop.camera_to_object());
+  out.translation_error_mm = d.translation_m * 1e3;
+  out.rotation_error_deg = d.rotation_deg;
 }
 
 }  // namespace
@@ -167,7 +190,7 @@ StartOutcome run_start(const Scenario& scenario, const StartTolerance& tolerance
     out.final_error_norm = loop->records().back().error_norm;
   }
   measure_end(*loop, out);
-  out.settled_at = settled_at(loop->records(), tolerance);
+  out.settled_at = settled_at(loop->scenario(), loop->records(), tolerance);
   judge(*loop, end, tolerance, out);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

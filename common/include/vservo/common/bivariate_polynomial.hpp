@@ -34,7 +34,7 @@ struct BivariatePolynomial {
   }
   static BivariatePolynomial zero() {
     BivariatePolynomial p;
-    for (T& v : p.c) v = T(0);
+    p.c.fill(T(0));
     return p;
   }
 };

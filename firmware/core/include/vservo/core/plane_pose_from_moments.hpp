@@ -249,7 +249,7 @@ class PlanePoseFromMoments {
       const Eigen::Matrix<S, N, N> normal = jacobian.transpose().lazyProduct(jacobian);
       const Eigen::Matrix<S, N, 1> gradient = jacobian.transpose().lazyProduct(r);
       bool accepted = false;
-      for (int attempt = 0; attempt < 10 && !accepted; ++attempt, damping *= S(4)) {
+      for (int attempt = 0; attempt < 10 && !accepted; ++attempt) {
         Eigen::Matrix<S, N, N> damped = normal;
         damped.diagonal() += damping * (normal.diagonal().array() + S(1e-9)).matrix();
         const Eigen::Matrix<S, N, 1> step = -damped.ldlt().solve(gradient);
@@ -258,7 +258,10 @@ class PlanePoseFromMoments {
         Eigen::Matrix<S, kWarpedMomentCount, 1> trial_r;
         Eigen::Matrix<S, kWarpedMomentCount, N> trial_jacobian;
         const S trial_cost = residuals<N>(trial, warp, measured, trial_r, trial_jacobian);
-        if (!(isfinite(trial_cost) && trial_cost < cost)) continue;
+        if (!(isfinite(trial_cost) && trial_cost < cost)) {
+          damping *= S(4);  // a rejected step: more damping
+          continue;
+        }
         // Relative: the converged costs (1e-12 … 1e-4) are far below 1, where an absolute test in
         // float would stop after the first step.
         const bool negligible = cost - trial_cost <= std::numeric_limits<S>::epsilon() * S(100) * cost;
@@ -267,7 +270,8 @@ class PlanePoseFromMoments {
         jacobian = trial_jacobian;
         cost = trial_cost;
         accepted = true;
-        damping = damping / S(12) > S(1e-9) ? damping / S(12) : S(1e-9);
+        // An accepted step: a third of the damping (the next attempt starts from it), at least 4e-9.
+        damping = damping / S(3) > S(4e-9) ? damping / S(3) : S(4e-9);
         if (negligible) return p;
       }
       if (!accepted) break;
