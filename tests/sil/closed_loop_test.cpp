@@ -109,6 +109,10 @@ TEST_CASE("paper_2_2_1_start_converges_with_the_default_plane_pose_law", "[sil]"
   check_run({"paper_2_2_1_plane_pose.yaml", 550, 1.0, 0.1, true});  // measured 420, 0.15 mm, 0.016°
 }
 
+TEST_CASE("plate_with_holes_from_a_bitmap_converges_with_the_default_plane_pose_law", "[sil]") {
+  check_run({"plate_with_holes.yaml", 570, 0.6, 0.07, true});  // measured 438, 0.25 mm, 0.030°
+}
+
 TEST_CASE("paper_2_2_2_converges_despite_calibration_depth_lighting_and_field_of_view_errors", "[sil]") {
   check_run({"paper_2_2_2_calibration_errors.yaml", 550, 2.0, 0.2, false, true});  // measured 409, 0.78 mm, 0.088°
 }
