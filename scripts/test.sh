@@ -3,13 +3,14 @@
 # (the static analysis among them: label lint, docs/static-analysis.md), then build the Debug preset
 # with AddressSanitizer + UndefinedBehaviorSanitizer and run every test but the benchmark smoke run
 # (timings mean nothing there), the fuzzer (it has its own sanitizers), the static analysis
-# (already run on the same sources) and the basin rates (label basin: forty closed-loop runs, whose
-# code the shorter closed-loop tests run under the sanitizers) under it; then cross-compile the firmware: the Cortex-M7 image
-# and its target tests run in QEMU (all of them), the Cortex-M4F and Cortex-M3 images with their
-# heap, stack, size and replay checks, the aarch64 Linux port compiled and its vs-controller run in
-# qemu-aarch64-static (--help and a replay). A missing cross compiler or qemu-system-arm fails the
-# configure (find_program REQUIRED), a missing qemu-aarch64-static the stage, never skips. Run as
-# root (or it asks sudo for the setup). Exit status non-zero on any failure.
+# (already run on the same sources) and the basin rates (label basin: 36 closed-loop runs, whose
+# code the shorter closed-loop tests run under the sanitizers) under it; then cross-compile the
+# firmware: the Cortex-M7 image and its target tests run in QEMU (all of them), the Cortex-M4F and
+# Cortex-M3 images with their heap, stack, size and replay checks, the aarch64 Linux port compiled
+# and its vs-controller run in qemu-aarch64-static (--help and a replay). A missing cross compiler
+# or qemu-system-arm fails the configure (find_program REQUIRED), a missing qemu-aarch64-static the
+# stage, never skips. Run as root (or it asks sudo for the setup). Exit status non-zero on any
+# failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)

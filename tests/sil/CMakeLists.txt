@@ -25,7 +25,7 @@ add_test(NAME vs_basin_cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_
   ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties(vs_basin_cli PROPERTIES LABELS tools)
 
-# The basin with the defaults on fixed seeded starts and the 16 calibration errors (about 40
+# The basin with the defaults on fixed seeded starts and the 16 calibration errors (36
 # closed-loop runs, ~1 min on two cores): label basin too, left out of the sanitizer build, where
 # the shorter closed-loop tests run the same code.
 add_test(NAME basin_rates COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/basin_rates_test.py
