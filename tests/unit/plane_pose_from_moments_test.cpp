@@ -259,13 +259,41 @@ TEST_CASE("restart_makes_the_next_estimate_global", "[plane_pose]") {
 TEST_CASE("centro_symmetric_desired_object_is_refused_as_ambiguous", "[plane_pose]") {
   // A centro-symmetric object (a 20 × 10 cm rectangle) looks the same after the point reflection
   // about its centre: the pose turned by π about the plane normal explains every moment exactly,
-  // so no estimate could be trusted. The reference is refused, with the decoupled law's criterion
-  // for oriented α (the third-order signature), and no estimate is ok.
+  // so without being told the object is symmetric the estimator cannot tell which it sees. The
+  // reference is refused, with the decoupled law's criterion for oriented α (the third-order
+  // signature), and no estimate is ok.
   const Ring rectangle{{-0.10, -0.05}, {0.10, -0.05}, {0.10, 0.05}, {-0.10, 0.05}};
   PlanePoseFromMoments<double> estimator;
   CHECK(estimator.set_desired(desired_moments(rectangle)) == FeatureStatus::ambiguous_orientation);
   const Pose<double> truth = camera_displacement(0.0, 0.0, 0.5, Eigen::Vector3d(0.01, 0.0, 0.0));
   CHECK(estimator.estimate(image_moments(truth, rectangle)).status != FeatureStatus::ok);
+}
+
+TEST_CASE("centro_symmetric_object_gives_the_nearer_of_the_two_poses_a_half_turn_apart", "[plane_pose]") {
+  // Told the object is centro-symmetric, the estimator returns, of the two poses that explain the
+  // moments — the truth and the truth turned by π about the normal through the object's centre —
+  // the one with the smaller rotation: the truth for rolls within ±90°, its twin beyond. Both are
+  // exact for affine views (rolls and translations, where the warp series is exact): 1e-6. The
+  // rectangle is off the optical axis (its centre at (2, −1) cm) so that the twin's translation
+  // differs from the truth's.
+  Ring rectangle{{-0.10, -0.05}, {0.10, -0.05}, {0.10, 0.05}, {-0.10, 0.05}};
+  for (Eigen::Vector2d& v : rectangle) v += Eigen::Vector2d(0.02, -0.01);
+  PlanePoseFromMoments<double> estimator;
+  REQUIRE(estimator.set_desired(desired_moments(rectangle), true) == FeatureStatus::ok);
+  const Eigen::Vector3d centre(0.02, -0.01, kDepth);
+  for (const double roll_deg : {30.0, -70.0, 120.0, -160.0}) {
+    const Pose<double> truth = camera_displacement(0.0, 0.0, roll_deg * M_PI / 180.0, Eigen::Vector3d(0.01, 0.02, -0.01));
+    Pose<double> half_turn = Pose<double>::Identity();
+    half_turn.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+    half_turn.translation() = centre - half_turn.linear() * centre;
+    const Pose<double> expected = std::abs(roll_deg) < 90.0 ? truth : Pose<double>(truth * half_turn);
+    estimator.restart();
+    const PlanePoseEstimate<double> e = estimator.estimate(image_moments(truth, rectangle));
+    INFO("roll " << roll_deg << "°: rotation error " << rotation_error(e.rotation, expected));
+    REQUIRE(e.status == FeatureStatus::ok);
+    CHECK(rotation_error(e.rotation, expected) < 1e-6);
+    CHECK(translation_error(e.scaled_translation, expected) < 1e-6);
+  }
 }
 
 TEST_CASE("non_finite_or_empty_moments_are_refused", "[plane_pose]") {

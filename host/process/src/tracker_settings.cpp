@@ -97,10 +97,10 @@ void write_tracker_settings(const TrackerSettings& s, const std::string& comment
       << "\n  gain_at_infinity: " << k.gain_at_infinity << "\n  gain_slope: " << k.gain_slope
       << "\n  max_linear_speed: " << k.max_linear_speed << "\n  max_angular_speed: " << k.max_angular_speed
       << "\n  max_condition_number: " << k.max_condition_number
-      << "\n  moment_law: " << (k.moment_law == runner::MomentLawChoice::plane_pose ? "plane_pose" : "decoupled");
+      << "\n  moment_law: " << (k.moment_law == runner::MomentLawChoice::plane_pose ? "plane_pose" : "decoupled")
+      << "\n  centro_symmetric: " << k.centro_symmetric;
   if (k.moment_law == runner::MomentLawChoice::decoupled) {
     out << "\n  interaction: " << kInteractionNames.at(static_cast<std::size_t>(k.interaction_model))
-        << "\n  centro_symmetric: " << k.centro_symmetric
         << "\n  first_invariant: " << kInvariantNames.at(static_cast<std::size_t>(k.first_invariant))
         << "\n  second_invariant: " << kInvariantNames.at(static_cast<std::size_t>(k.second_invariant));
   }

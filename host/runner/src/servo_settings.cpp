@@ -25,11 +25,13 @@ ServoSettings read_servo_settings(FieldReader r) {
   if ((c.first_invariant == 0) != (c.second_invariant == 0)) {
     r.fail("second_invariant", "give both invariants or neither (auto)");
   }
-  const bool paper_features_named = r.has("interaction") || c.first_invariant != 0 || c.centro_symmetric;
+  // centro_symmetric belongs to both laws (the plane-pose law then takes the nearer of the two poses
+  // a half-turn apart); an interaction model or invariants only to the decoupled one.
+  const bool paper_features_named = r.has("interaction") || c.first_invariant != 0;
   const MomentLawChoice implied = paper_features_named ? MomentLawChoice::decoupled : MomentLawChoice::plane_pose;
   c.moment_law = static_cast<MomentLawChoice>(r.choice("moment_law", static_cast<int>(implied), {"decoupled", "plane_pose"}));
   if (c.moment_law == MomentLawChoice::plane_pose && paper_features_named) {
-    r.fail("moment_law", "plane_pose takes no interaction, invariants or centro_symmetric: those are the decoupled law's");
+    r.fail("moment_law", "plane_pose takes no interaction or invariants: those are the decoupled law's");
   }
   c.feed_forward = r.boolean("feed_forward", c.feed_forward);
   c.convergence_threshold = r.number("convergence_threshold", c.convergence_threshold, 0.0, 0.6);

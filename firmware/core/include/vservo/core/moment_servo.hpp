@@ -124,11 +124,12 @@ class MomentServo {
   // The object's reference point is its desired centroid on the plane, P* = Z* (xg*, yg*, 1): the
   // 2½D law moves its image on a straight line, which keeps the object in view.
   FeatureStatus set_desired_plane_pose(const MomentSet<S>& desired, S desired_depth) {
-    const FeatureStatus status = plane_pose_.set_desired(desired);
+    const bool centro_symmetric = settings_.symmetry == ObjectSymmetry::centro_symmetric;
+    const FeatureStatus status = plane_pose_.set_desired(desired, centro_symmetric);
     if (status != FeatureStatus::ok) return status;
     // The centring step's features: xn, yn, an of the decoupled set (any invariant pair will do,
     // their rows are not used).
-    config_ = FeatureConfig::for_object(ObjectSymmetry::non_symmetric, desired.kind);
+    config_ = FeatureConfig::for_object(settings_.symmetry, desired.kind);
     const ReferenceResult<S> reference = make_feature_reference(desired, desired_depth, config_);
     if (reference.status != FeatureStatus::ok) return reference.status;
     reference_ = reference.reference;

@@ -77,16 +77,22 @@ class PlanePoseFromMoments {
   // Converged fits of rendered images stay below 1e-4.
   static constexpr S kMaxResidual = S(1e-2);
 
-  FeatureStatus set_desired(const MomentSet<S>& desired) {
+  // A centro-symmetric object's moments are explained as well by the pose turned by π about the
+  // plane normal through its centroid, and both show the desired image: with `centro_symmetric`
+  // the estimate is the one of the two nearer the desired pose; without it such an object is
+  // refused, by the criterion of the decoupled law's oriented α.
+  FeatureStatus set_desired(const MomentSet<S>& desired, bool centro_symmetric = false) {
     ready_ = false;
     has_previous_ = false;
+    centro_symmetric_ = centro_symmetric;
     const FeatureStatus status = centroid_frame(desired, desired_frame_);
     if (status != FeatureStatus::ok) return status;
-    // A centro-symmetric object's moments are explained as well by the pose turned by π about
-    // the plane normal: refused by the criterion of the decoupled law's oriented α.
     const MomentArray<S> mu_all = centred_moments(desired.m, kMaxInteractionOrder);
     const OrientationSignature<S> signature = orientation_signature(mu_all, desired.m[0], principal_axis_angle(mu_all));
-    if (!(signature_norm(signature) > kMinSignature<S>)) return FeatureStatus::ambiguous_orientation;
+    if (!centro_symmetric && !(signature_norm(signature) > kMinSignature<S>)) return FeatureStatus::ambiguous_orientation;
+    // The desired centroid in the plane's scaled coordinates, (xg*, yg*): the half-turn's axis.
+    centroid_x_ = desired(1, 0) / desired(0, 0);
+    centroid_y_ = desired(0, 1) / desired(0, 0);
     desired_ = moments_in_frame(desired, desired_frame_.x0, desired_frame_.y0, desired_frame_.r);
     set_weights();
     ready_ = true;
@@ -110,6 +116,7 @@ class PlanePoseFromMoments {
     } else {
       out.global = true;
       p = global_start(frame, measured, cost, out.iterations);
+      if (centro_symmetric_) p = nearer_of_the_half_turn_twins(p);
     }
     using std::isfinite;
     if (!isfinite(cost)) {
@@ -164,14 +171,21 @@ class PlanePoseFromMoments {
   }
 
   // Each order weighs the same: 1/rms of the desired moments of that order (orders 0 and 1,
-  // normalised to 1 and 0 by the frames, weigh 1).
+  // normalised to 1 and 0 by the frames, weigh 1). An order whose desired moments nearly vanish
+  // (the odd ones of a centro-symmetric object) weighs as if its rms were 1e-2 of order 2's: its
+  // residuals still count, without rounding noise amplified a millionfold.
   void set_weights() {
     using std::sqrt;
+    std::array<S, kWarpedOrder + 1> rms{};
     for (int n = 0; n <= kWarpedOrder; ++n) {
       S sum_squares = S(0);
       for (int j = 0; j <= n; ++j) sum_squares += desired_(n - j, j) * desired_(n - j, j);
-      const S rms = sqrt(sum_squares / S(n + 1));
-      const S w = n < 2 ? S(1) : S(1) / (rms > S(1e-6) ? rms : S(1e-6));
+      rms[static_cast<std::size_t>(n)] = sqrt(sum_squares / S(n + 1));
+    }
+    const S floor = S(1e-2) * rms[2] > S(1e-6) ? S(1e-2) * rms[2] : S(1e-6);
+    for (int n = 0; n <= kWarpedOrder; ++n) {
+      const S r = rms[static_cast<std::size_t>(n)];
+      const S w = n < 2 ? S(1) : S(1) / (r > floor ? r : floor);
       for (int j = 0; j <= n; ++j) weights_[static_cast<std::size_t>(moment_index(n - j, j))] = w;
     }
   }
@@ -385,6 +399,26 @@ class PlanePoseFromMoments {
     return adjugate / det;
   }
 
+  // The pose turned by π about the plane normal through the desired centroid c* = Z*(xg*, yg*, 1):
+  // cMc*' = cMc* · (Rz(π), c* − Rz(π) c*), so R' = R Rz(π) and τ' = τ + R (2 xg*, 2 yg*, 0). Of the
+  // two, the one with the smaller rotation angle.
+  PoseParameters nearer_of_the_half_turn_twins(const PoseParameters& p) const {
+    const Eigen::Matrix<S, 3, 3> r = rotation_of(p);
+    Eigen::Matrix<S, 3, 3> half_turn = Eigen::Matrix<S, 3, 3>::Identity();
+    half_turn(0, 0) = S(-1);
+    half_turn(1, 1) = S(-1);
+    const Eigen::Matrix<S, 3, 3> twin_rotation = r * half_turn;
+    const Eigen::Matrix<S, 3, 1> w = theta_u(twin_rotation);
+    using std::sqrt;
+    const S angle = sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
+    if (!(w.norm() < angle)) return p;
+    const Eigen::Matrix<S, 3, 1> shift = r * Eigen::Matrix<S, 3, 1>(S(2) * centroid_x_, S(2) * centroid_y_, S(0));
+    return {p[0] + shift(0), p[1] + shift(1), p[2] + shift(2), w(0), w(1), w(2)};
+  }
+
+  bool centro_symmetric_ = false;
+  S centroid_x_ = S(0);
+  S centroid_y_ = S(0);
   MomentFrame<S> desired_frame_{};
   MomentSet<S> desired_{};
   std::array<S, kWarpedMomentCount> weights_{};
