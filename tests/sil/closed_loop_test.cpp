@@ -121,6 +121,10 @@ TEST_CASE("symmetric_rectangle_converges", "[sil]") {
   check_run({"symmetric_rectangle.yaml", 600, 5.0, 0.6, false});  // measured 432, 2.6 mm, 0.30°
 }
 
+TEST_CASE("symmetric_rectangle_converges_with_the_plane_pose_law_to_a_quarter_of_the_symmetric_features_error", "[sil]") {
+  check_run({"symmetric_rectangle_plane_pose.yaml", 480, 1.3, 0.17, true});  // measured 368, 0.62 mm, 0.081°
+}
+
 TEST_CASE("point_set_converges_with_discrete_moments", "[sil]") {
   check_run({"point_set.yaml", 450, 1.5, 0.17, false});  // measured 338, 0.70 mm, 0.084°
 }
