@@ -175,19 +175,20 @@ class PlanePoseFromMoments {
   // (the odd ones of a centro-symmetric object) weighs as if its rms were 1e-2 of order 2's: its
   // residuals still count, without rounding noise amplified a millionfold.
   void set_weights() {
-    using std::sqrt;
-    std::array<S, kWarpedOrder + 1> rms{};
+    const S floor = S(1e-2) * order_rms(2) > S(1e-6) ? S(1e-2) * order_rms(2) : S(1e-6);
     for (int n = 0; n <= kWarpedOrder; ++n) {
-      S sum_squares = S(0);
-      for (int j = 0; j <= n; ++j) sum_squares += desired_(n - j, j) * desired_(n - j, j);
-      rms[static_cast<std::size_t>(n)] = sqrt(sum_squares / S(n + 1));
-    }
-    const S floor = S(1e-2) * rms[2] > S(1e-6) ? S(1e-2) * rms[2] : S(1e-6);
-    for (int n = 0; n <= kWarpedOrder; ++n) {
-      const S r = rms[static_cast<std::size_t>(n)];
+      const S r = order_rms(n);
       const S w = n < 2 ? S(1) : S(1) / (r > floor ? r : floor);
       for (int j = 0; j <= n; ++j) weights_[static_cast<std::size_t>(moment_index(n - j, j))] = w;
     }
+  }
+
+  // The rms of the desired moments of order n (in the desired frame).
+  S order_rms(int n) const {
+    using std::sqrt;
+    S sum_squares = S(0);
+    for (int j = 0; j <= n; ++j) sum_squares += desired_(n - j, j) * desired_(n - j, j);
+    return sqrt(sum_squares / S(n + 1));
   }
 
   // H in the two frames, A_c (R + τ e3ᵀ) A_d⁻¹, scaled to H(2, 2) = 1; T is S or a Jet.
