@@ -14,6 +14,10 @@ vservo_add_test(control_law_test control_law_test.cpp LABEL unit)
 vservo_add_test(error_rate_estimator_test error_rate_estimator_test.cpp LABEL unit)
 vservo_add_test(se3_test se3_test.cpp LABEL unit)
 vservo_add_test(plane_pose_from_moments_test plane_pose_from_moments_test.cpp LABEL unit)
+# Its hundred global estimates (48 Levenberg–Marquardt starts on Jets each) take over 10 min at
+# -O0 under the sanitizers, 5 min at -O1: the Debug build optimises this test lightly, as it does
+# the simulated arm, sanitizers still on.
+target_compile_options(plane_pose_from_moments_test PRIVATE $<$<CONFIG:Debug>:-O1>)
 vservo_add_test(core_no_heap_test core_no_heap_test.cpp LABEL unit)
 vservo_add_test(float_pipeline_test float_pipeline_test.cpp LABEL unit)
 
