@@ -34,6 +34,12 @@ class ScriptedHost {
     selection.second_invariant = second;
     require(link_.select(selection));
   }
+  // The moment servo's plane-pose law (SelectMode.MomentLaw = 1): 2½D on the pose from the moments.
+  void select_plane_pose_law() {
+    MomentServoSelection selection;
+    selection.plane_pose_law = true;
+    require(link_.select(selection));
+  }
   void set_gain(double lambda) { require(link_.set_gain(lambda, lambda, 0.0)); }
   void set_limits(double linear, double angular, double condition) {
     require(link_.set_limits(linear, angular, condition));

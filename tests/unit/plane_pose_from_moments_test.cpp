@@ -188,9 +188,10 @@ TEST_CASE("exact_moments_of_tilted_views_give_the_pose_within_the_series_bias_wh
   // the perspective entries g, h of the homography in the centred frames, i.e. with the tilt. The
   // servo needs two things of it: a bias small enough at the start for the 2½D law to head the
   // right way (below 0.06 rad at 30°–45°: measured 1e-3 … 3.7e-2 over these twenty poses), and none
-  // at the goal, where g = h = 0 and the series is exact (1e-8 at 0°, the solver's precision on
-  // 15 moments, and below 1e-4 at 1°, where the dropped term is (1/45)³ of its 45° value).
-  for (const Ring& ring : {sim::complex_shape(), sim::l_bracket_shape()}) {
+  // at the goal, where g = h = 0 and the series is exact (below 1e-7 at 0°, where the solver stops
+  // after a step under 1e-6, and below 1e-4 at 1°, where the dropped term is (1/45)³ of its 45°
+  // value).
+  for (const Ring& ring : {sim::complex_shape(), sim::l_bracket_shape(), sim::arrow_shape()}) {
     PlanePoseFromMoments<double> estimator;
     REQUIRE(estimator.set_desired(desired_moments(ring)) == FeatureStatus::ok);
     int pose_index = 0;
@@ -210,7 +211,7 @@ TEST_CASE("exact_moments_of_tilted_views_give_the_pose_within_the_series_bias_wh
       const PlanePoseEstimate<double> e = estimator.estimate(image_moments(truth, ring));
       INFO("tilt " << tilt_deg << "°: rotation error " << rotation_error(e.rotation, truth));
       REQUIRE(e.status == FeatureStatus::ok);
-      const double tolerance = tilt_deg > 0.0 ? 1e-4 : 1e-8;
+      const double tolerance = tilt_deg > 0.0 ? 1e-4 : 1e-7;
       CHECK(rotation_error(e.rotation, truth) < tolerance);
       CHECK(translation_error(e.scaled_translation, truth) < tolerance);
     }
@@ -239,10 +240,35 @@ TEST_CASE("tracking_estimates_follow_a_sequence_of_nearby_poses_from_the_last_on
       REQUIRE(e.status == FeatureStatus::ok);
       CHECK(e.global == (step == 0));
       // The global estimate counts the iterations of all its starts; a warm start has its own budget.
-      if (!e.global) CHECK(e.iterations <= PlanePoseFromMoments<double>::kTrackingIterations);
+      // Up to 4° of roll and 1° of tilt from one image to the next: 3 to 7 iterations measured.
+      if (!e.global) CHECK(e.iterations <= 8);
       CHECK(rotation_error(e.rotation, truth) < 1e-6);
       CHECK(translation_error(e.scaled_translation, truth) < 1e-6);
     }
+  }
+}
+
+TEST_CASE("warm_starts_along_a_servo_path_take_at_most_three_iterations", "[plane_pose]") {
+  // A servo moves the camera by ~1/60 of the remaining displacement a period (here from 0.3, -0.2,
+  // 0.6 rad and a few cm, decaying as e^(−k/60)); from the last pose, each estimate converges in
+  // at most 3 iterations (measured: 2.6 on average). Those few iterations are what keep the law
+  // within the control period on a Cortex-M (docs/benchmarks.md); a damping of 1e-3 at the first
+  // step, as the global start uses, took 17 on this path.
+  const Ring ring = sim::complex_shape();
+  PlanePoseFromMoments<double> estimator;
+  REQUIRE(estimator.set_desired(desired_moments(ring)) == FeatureStatus::ok);
+  const Eigen::Vector3d translation(0.03, -0.02, 0.05);
+  const Eigen::Vector3d rotation(0.3, -0.2, 0.6);
+  for (int k = 0; k < 300; k += 1) {
+    const double remaining = std::exp(-k / 60.0);
+    Pose<double> desired_M_c = Pose<double>::Identity();
+    desired_M_c.linear() = rotation_exp<double>(Eigen::Vector3d(remaining * rotation));
+    desired_M_c.translation() = remaining * translation;
+    const PlanePoseEstimate<double> e = estimator.estimate(image_moments(desired_M_c.inverse(), ring));
+    INFO("image " << k << ": " << e.iterations << " iterations, residual " << e.residual);
+    REQUIRE(e.status == FeatureStatus::ok);
+    CHECK(e.global == (k == 0));
+    if (k > 0) CHECK(e.iterations <= 3);
   }
 }
 

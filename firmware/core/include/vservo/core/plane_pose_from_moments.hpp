@@ -72,7 +72,19 @@ class PlanePoseFromMoments {
  public:
   static constexpr int kSweep = 24;          // rotations tried by the global start
   static constexpr int kGlobalIterations = 30;
+  static constexpr std::size_t kRefinedAgain = 3;  // the global start's best, refined once more
   static constexpr int kTrackingIterations = 20;
+  // Damping of the first step: a start from the affine sweep may be far from the pose; the last
+  // image's pose is near, and this problem is ill-conditioned (a tilt and a translation across it
+  // move the low orders alike), where damping of 1e-3 held each warm start for ten iterations on
+  // a plateau before it fell to the floor.
+  static constexpr S kGlobalDamping = S(1e-3);
+  static constexpr S kMinDamping = S(4e-9);
+  static constexpr S kGaussNewtonDamping = S(1e-6);
+  // An accepted step below this (rad, or τ in units of Z*: 1 µm at 1 m) ends the refinement: the
+  // series' own bias is above it, and so is float's resolution of the pose (its 100 ε).
+  static constexpr S kStepTolerance =
+      std::numeric_limits<S>::epsilon() * S(100) > S(1e-6) ? std::numeric_limits<S>::epsilon() * S(100) : S(1e-6);
   // Above this weighted residual no pose explains the moments (another object, an occlusion).
   // Converged fits of rendered images stay below 1e-4.
   static constexpr S kMaxResidual = S(1e-2);
@@ -112,7 +124,7 @@ class PlanePoseFromMoments {
     PoseParameters p{};
     S cost = std::numeric_limits<S>::max();
     if (has_previous_) {
-      p = refine<6>(previous_, cost, out.iterations, kTrackingIterations, PoseWarp{this, &frame}, measured);
+      p = refine<6>(previous_, cost, out.iterations, kTrackingIterations, kMinDamping, PoseWarp{this, &frame}, measured);
     } else {
       out.global = true;
       p = global_start(frame, measured, cost, out.iterations);
@@ -249,15 +261,29 @@ class PlanePoseFromMoments {
     return cost;
   }
 
-  // Levenberg–Marquardt (Marquardt's diagonal scaling), at most `max_iterations` accepted steps.
+  // The weighted cost alone (no Jets: a seventh of the work), for trial steps, most of which are
+  // either rejected or the last.
   template <int N, typename Warp>
-  Parameters<N> refine(Parameters<N> p, S& cost, int& iterations, int max_iterations, const Warp& warp,
-                          const MomentSet<S>& measured) const {
+  S cost_at(const Parameters<N>& p, const Warp& warp, const MomentSet<S>& measured) const {
+    const auto predicted = warped_moments(warp(p), desired_);
+    S cost = S(0);
+    for_each_moment(kWarpedOrder, [&](int i, int j, int index) {
+      const auto u = static_cast<std::size_t>(index);
+      const S r = weights_[u] * (predicted[u] - measured(i, j));
+      cost += r * r;
+    });
+    return cost;
+  }
+
+  // Levenberg–Marquardt (Marquardt's diagonal scaling), at most `max_iterations` accepted steps,
+  // the first tried with `damping`.
+  template <int N, typename Warp>
+  Parameters<N> refine(Parameters<N> p, S& cost, int& iterations, int max_iterations, S damping, const Warp& warp,
+                       const MomentSet<S>& measured) const {
     using std::isfinite;
     Eigen::Matrix<S, kWarpedMomentCount, 1> r;
     Eigen::Matrix<S, kWarpedMomentCount, N> jacobian;
     cost = residuals<N>(p, warp, measured, r, jacobian);
-    S damping = S(1e-3);
     for (iterations = 0; iterations < max_iterations && isfinite(cost); ++iterations) {
       // Coefficient-wise products: Eigen's blocked product of these sizes would take its workspace
       // from the heap.
@@ -270,24 +296,26 @@ class PlanePoseFromMoments {
         const Eigen::Matrix<S, N, 1> step = -damped.ldlt().solve(gradient);
         Parameters<N> trial = p;
         for (int k = 0; k < N; ++k) trial[static_cast<std::size_t>(k)] += step(k);
-        Eigen::Matrix<S, kWarpedMomentCount, 1> trial_r;
-        Eigen::Matrix<S, kWarpedMomentCount, N> trial_jacobian;
-        const S trial_cost = residuals<N>(trial, warp, measured, trial_r, trial_jacobian);
+        const S trial_cost = cost_at<N>(trial, warp, measured);
+        // A nearly Gauss–Newton step (under heavy damping a step is short because damped) below
+        // what the pose is known to: converged, whether or not rounding let it lower the cost.
+        const bool short_step =
+            damping <= kGaussNewtonDamping && step.template lpNorm<Eigen::Infinity>() < kStepTolerance;
         if (!(isfinite(trial_cost) && trial_cost < cost)) {
+          if (short_step) return p;
           damping *= S(4);  // a rejected step: more damping
           continue;
         }
-        // Relative: the converged costs (1e-12 … 1e-4) are far below 1, where an absolute test in
-        // float would stop after the first step.
+        // Converged too: a gain in cost negligible relative to it (the converged costs, 1e-12 …
+        // 1e-4, are far below 1, where an absolute test in float would stop after the first step).
         const bool negligible = cost - trial_cost <= std::numeric_limits<S>::epsilon() * S(100) * cost;
         p = trial;
-        r = trial_r;
-        jacobian = trial_jacobian;
         cost = trial_cost;
+        if (short_step || negligible) return p;
+        cost = residuals<N>(p, warp, measured, r, jacobian);
         accepted = true;
-        // An accepted step: a third of the damping (the next attempt starts from it), at least 4e-9.
-        damping = damping / S(3) > S(4e-9) ? damping / S(3) : S(4e-9);
-        if (negligible) return p;
+        // An accepted step: a third of the damping (the next attempt starts from it), at least the floor.
+        damping = damping / S(3) > kMinDamping ? damping / S(3) : kMinDamping;
       }
       if (!accepted) break;
     }
@@ -295,15 +323,19 @@ class PlanePoseFromMoments {
   }
 
   // The first image: affine starts swept over the rotation, each lifted to the two poses whose
-  // scaled orthographic image it is, refined as a pose; the best is kept. (Six parameters only:
-  // the Jets and the stack of an eight-parameter fit of H would not fit the Cortex-M budgets.)
+  // scaled orthographic image it is, refined as a pose; the few best are refined once more from
+  // fresh damping (a start whose damping grew on its way in can stall short of its minimum: the
+  // arrow shape's global estimates within 0.1 rad went from 52 to 60 of 60 views, at 2 % more
+  // iterations), and the best of those is kept. (Six parameters only: the Jets and the stack of
+  // an eight-parameter fit of H would not fit the Cortex-M budgets.)
   PoseParameters global_start(const MomentFrame<S>& frame, const MomentSet<S>& measured, S& cost,
                               int& iterations) const {
     const Eigen::Matrix<S, 2, 2> desired_inverse_root = inverse_root(second_moments(desired_));
     const Eigen::Matrix<S, 2, 2> current_root = root(second_moments(measured));
     const PoseWarp pose_warp{this, &frame};
-    PoseParameters best{};
-    cost = std::numeric_limits<S>::max();
+    std::array<PoseParameters, kRefinedAgain> kept{};
+    std::array<S, kRefinedAgain> kept_cost{};
+    kept_cost.fill(std::numeric_limits<S>::max());
     iterations = 0;
     for (int k = 0; k < kSweep; ++k) {
       using std::cos;
@@ -316,12 +348,27 @@ class PlanePoseFromMoments {
         S c = S(0);
         int n = 0;
         const PoseParameters fitted =
-            refine<6>(pose_of_affine(a, tilt_sign, frame), c, n, kGlobalIterations, pose_warp, measured);
+            refine<6>(pose_of_affine(a, tilt_sign, frame), c, n, kGlobalIterations, kGlobalDamping, pose_warp, measured);
         iterations += n;
-        if (c < cost) {
-          cost = c;
-          best = fitted;
+        std::size_t worst = 0;
+        for (std::size_t i = 1; i < kept.size(); ++i) worst = kept_cost[i] > kept_cost[worst] ? i : worst;
+        if (c < kept_cost[worst]) {
+          kept_cost[worst] = c;
+          kept[worst] = fitted;
         }
+      }
+    }
+    PoseParameters best{};
+    cost = std::numeric_limits<S>::max();
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      if (!(kept_cost[i] < std::numeric_limits<S>::max())) continue;
+      S c = S(0);
+      int n = 0;
+      const PoseParameters fitted = refine<6>(kept[i], c, n, kGlobalIterations, kGlobalDamping, pose_warp, measured);
+      iterations += n;
+      if (c < cost) {
+        cost = c;
+        best = fitted;
       }
     }
     return best;
