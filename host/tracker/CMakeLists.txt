@@ -28,5 +28,5 @@ target_link_libraries(vservo_tracker PUBLIC vservo::common vservo::host Eigen3::
 vservo_warnings(vservo_tracker)
 
 add_executable(vs-track tools/vs_track.cpp)
-target_link_libraries(vs-track PRIVATE vservo::tracker vservo::hal_posix opencv_imgcodecs opencv_highgui opencv_videoio)
+target_link_libraries(vs-track PRIVATE vservo::tracker vservo::source vservo::hal_posix opencv_imgcodecs opencv_highgui opencv_videoio)
 vservo_warnings(vs-track)

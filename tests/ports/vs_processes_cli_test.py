@@ -86,6 +86,9 @@ with tempfile.TemporaryDirectory() as d:
                        (["--settings", settings, "--images", images], "--desired-image"),
                        (["--settings", settings, "--images", "a%d.png", "--video", "b.mp4"], "one image source"),
                        (["--settings", settings, "--images", images, "--watchdog-periods", "0"], "--watchdog-periods"),
+                       # The pattern is parsed, never a printf format: one integer conversion.
+                       (["--settings", settings, "--images", os.path.join(d, "image%s.png")], "other than %d"),
+                       (["--settings", settings, "--images", os.path.join(d, "image0000.png")], "no conversion"),
                        (["--scenario", settings], "'--scenario'")):
         r = t.run(*args)
         t.check(r.returncode == 2 and what in r.stderr, f"vs-tracker {' '.join(args)}: exit 2 naming {what}")

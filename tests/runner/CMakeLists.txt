@@ -9,3 +9,5 @@ target_compile_definitions(run_plots_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRE
 vservo_add_test(pose_overlay_test pose_overlay_test.cpp LABEL unit LIBS vservo::runner)
 target_compile_definitions(pose_overlay_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"
   VSERVO_MODEL_DIR="${PROJECT_SOURCE_DIR}/tests/data/models")
+vservo_add_test(image_sequence_pattern_test image_sequence_pattern_test.cpp LABEL unit LIBS vservo::source)
+target_compile_definitions(image_sequence_pattern_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")

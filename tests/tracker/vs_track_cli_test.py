@@ -69,6 +69,17 @@ with tempfile.TemporaryDirectory() as d:
           "unknown config key: one-line error, exit 1")
     r = run("--model", f"{d}/model.cao")
     check(r.returncode == 2 and "required" in r.stderr, "missing options: usage error, exit 2")
+    # The image pattern is parsed, not used as a printf format: a conversion other than one integer
+    # is refused (it once read a missing argument), and so is a pattern naming one file (it once
+    # tracked that file forever).
+    images = base.index("--images") + 1
+    for pattern, why in ((f"{d}/image%s.png", "other than %d"), (f"{d}/image0000.png", "no conversion"),
+                         (f"{d}/image%04d%04d.png", "more than one conversion")):
+        args = list(base)
+        args[images] = pattern
+        r = run(*args)
+        check(r.returncode == 2 and why in r.stderr and r.stderr.count("\n") == 1,
+              f"--images {os.path.basename(pattern)}: one-line usage error ({why}), exit 2: {r.stderr.strip()}")
     r = run(*base[:-1], f"{d}/missing.pos")
     check(r.returncode == 1 and "missing.pos" in r.stderr, "missing pose file named, exit 1")
     env = dict(os.environ)

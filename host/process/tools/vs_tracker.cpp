@@ -21,6 +21,7 @@
 #include "vservo/runner/run_loop.hpp"
 #include "vservo/runner/pose_overlay.hpp"
 #include "vservo/runner/run_outputs.hpp"
+#include "vservo/source/image_sequence_pattern.hpp"
 #include "vservo/source/video_source.hpp"
 #include "vservo/tracker/cao_model.hpp"
 #include "vservo/tracker/pose_file.hpp"
@@ -44,7 +45,9 @@ the settings' extra iterations), a fault, the iteration limit or the end of the 
 disables the controller (zero velocity). For simulated images over CAN, see vs-sim --can.
 
 images:
-  --images PATTERN     an image sequence, printf pattern with one integer (seq/image%04d.png)
+  --images PATTERN     an image sequence: one integer conversion %d, %Nd or %0Nd names the frames
+                       (seq/image%04d.png; %% for a percent sign), read from index 0 or 1 to the
+                       first missing file
   --video FILE         a video file
   --camera N           camera device N (OpenCV VideoCapture)
   --camera-model FILE  intrinsics YAML of the camera (OpenCV calibration format; default: the
@@ -100,7 +103,10 @@ void read_option(Options& o, ArgumentReader& args, const std::string& arg) {
   } else if (process::read_socketcan_option(args, arg, o.bus)) {
     return;
   } else if (arg == "--images") {
-    set_source(o, source::VideoKind::images, args.value(arg));
+    const std::string pattern = args.value(arg);
+    const source::ImageSequencePatternResult parsed = source::ImageSequencePattern::parse(pattern);
+    if (!parsed.pattern) throw UsageError{"--images: " + parsed.error};
+    set_source(o, source::VideoKind::images, pattern);
   } else if (arg == "--video") {
     set_source(o, source::VideoKind::video, args.value(arg));
   } else if (arg == "--camera") {

@@ -3,6 +3,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace vservo::source {
@@ -18,14 +21,28 @@ int device_index(const std::string& path) {
   return static_cast<int>(index);
 }
 
+ImageSequencePattern sequence_pattern(const std::string& text) {
+  ImageSequencePatternResult parsed = ImageSequencePattern::parse(text);
+  if (!parsed.pattern) throw std::runtime_error(parsed.error);
+  return *parsed.pattern;
+}
+
+bool file_exists(const std::string& path) { return static_cast<bool>(std::ifstream(path)); }
+
 }  // namespace
 
 VideoSource::VideoSource(VideoKind kind, const std::string& path) {
   switch (kind) {
     case VideoKind::images:
-      capture_.open(path, cv::CAP_IMAGES);
+      pattern_ = sequence_pattern(path);
       description_ = "images " + path;
-      break;
+      // A sequence numbered from 0 or from 1.
+      next_file_ = file_exists(pattern_->path(0)) ? 0 : 1;
+      if (!file_exists(pattern_->path(next_file_))) {
+        throw std::runtime_error("cannot open " + description_ + ": no file " + pattern_->path(0) + " or " +
+                                 pattern_->path(1));
+      }
+      return;
     case VideoKind::video:
       capture_.open(path, cv::CAP_ANY);
       description_ = "video " + path;
@@ -38,9 +55,20 @@ VideoSource::VideoSource(VideoKind kind, const std::string& path) {
   if (!capture_.isOpened()) throw std::runtime_error("cannot open " + description_);
 }
 
+bool VideoSource::read(cv::Mat& image) {
+  if (!pattern_) return capture_.read(image) && !image.empty();
+  // The first missing index ends the sequence; a file there that is not an image is an error.
+  const std::string path = pattern_->path(next_file_);
+  if (!file_exists(path)) return false;
+  image = cv::imread(path, cv::IMREAD_COLOR);
+  if (image.empty()) throw std::runtime_error(path + ": cannot read the image");
+  ++next_file_;
+  return true;
+}
+
 bool VideoSource::next(Frame& frame) {
   cv::Mat image;
-  if (!capture_.read(image) || image.empty()) return false;
+  if (!read(image)) return false;
   frame = Frame{};
   frame.index = count_++;
   if (image.channels() == 1) {

@@ -23,6 +23,7 @@
 #include "vservo/tracker/tracker_parameters.hpp"
 #include "vservo/hal/tool_main.hpp"
 #include "vservo/host/opencv_log.hpp"
+#include "vservo/source/image_sequence_pattern.hpp"
 
 using vservo::hal::DataError;
 using vservo::hal::UsageError;
@@ -39,8 +40,8 @@ Tracks a known object in an image sequence with Moving Edges and robust virtual 
   --model M.cao        the object's model, ViSP .cao V1 format, metres
   --camera CAMERA.yaml OpenCV calibration file (camera_matrix, image_width, image_height); the
                        images must be undistorted
-  --images PATTERN     printf pattern of the frames, e.g. seq/image%04d.png, read from index 0
-                       (or 1 when 0 is missing) until the first missing index
+  --images PATTERN     the frames: one integer conversion %d, %Nd or %0Nd (e.g. seq/image%04d.png;
+                       %% for a percent sign), read from index 0 or 1 to the first missing file
   --init-pose P.pos    the object's pose in the camera frame at the first frame:
                        tx ty tz θux θuy θuz (metres, radians)
   --config PARAMS.yaml tracker parameters (keys in docs/tracker.md; unknown keys are errors)
@@ -88,19 +89,18 @@ Pose<double> read_pose_file(const std::string& path) {
   return *result.pose;
 }
 
-std::string frame_path(const std::string& pattern, int index) {
-  std::vector<char> buffer(pattern.size() + 64);
-  const int n = std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), index);
-  if (n < 0 || static_cast<std::size_t>(n) >= buffer.size()) throw UsageError{"bad --images pattern " + pattern};
-  return buffer.data();
+source::ImageSequencePattern image_pattern(const std::string& text) {
+  source::ImageSequencePatternResult parsed = source::ImageSequencePattern::parse(text);
+  if (!parsed.pattern) throw UsageError{"--images: " + parsed.error};
+  return *parsed.pattern;
 }
 
-int first_index(const std::string& pattern) {
-  for (int i : {0, 1}) {
-    std::ifstream probe(frame_path(pattern, i));
-    if (probe) return i;
+// A sequence numbered from 0 or from 1.
+std::size_t first_index(const source::ImageSequencePattern& pattern) {
+  for (const std::size_t i : {std::size_t{0}, std::size_t{1}}) {
+    if (std::ifstream(pattern.path(i))) return i;
   }
-  throw DataError{"no image at " + frame_path(pattern, 0) + " or " + frame_path(pattern, 1)};
+  throw DataError{"no image at " + pattern.path(0) + " or " + pattern.path(1)};
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -164,8 +164,9 @@ int run(const Options& o) {
   open_outputs(o, camera, out);
   std::vector<double> times;
   int lost = 0;
-  for (int index = first_index(o.images);; ++index) {
-    const std::string path = frame_path(o.images, index);
+  const source::ImageSequencePattern images = image_pattern(o.images);
+  for (std::size_t index = first_index(images);; ++index) {
+    const std::string path = images.path(index);
     if (!std::ifstream(path)) break;
     const cv::Mat gray = cv::imread(path, cv::IMREAD_GRAYSCALE);
     if (gray.empty()) throw DataError{path + ": cannot read the image"};
@@ -175,7 +176,7 @@ int run(const Options& o) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     times.push_back(ms);
     if (q.status != TrackingStatus::ok) ++lost;
-    if (out.csv.is_open()) write_row(out.csv, index, tracker.pose(), ms, q);
+    if (out.csv.is_open()) write_row(out.csv, static_cast<int>(index), tracker.pose(), ms, q);
     show(out, gray, tracker);
   }
   std::printf("vs-track: %zu frames, %d lost, median %.3f ms, p90 %.3f ms per frame\n", times.size(), lost,
