@@ -51,8 +51,34 @@ TEST_CASE("candump_log_reports_the_first_bad_line") {
   CHECK(log.error_line == 4);
   CHECK(log.error.find(":4:") != std::string::npos);
   CHECK(log.frames.empty());
-  std::remove(path.c_str());
+  static_cast<void>(std::remove(path.c_str()));
   CHECK(read_candump_log("no/such/file.log").error.find("cannot open") != std::string::npos);
+}
+
+TEST_CASE("candump_log_refuses_what_is_not_a_regular_file_and_lines_without_end") {
+  // A missing file, a directory (it opens as a stream that reads nothing) and a device (it may
+  // never end) are errors, not empty logs; so is a line far longer than any candump line.
+  const CandumpLog missing = read_candump_log("no/such/file.log");
+  CHECK_FALSE(missing.ok());
+  CHECK(missing.error.find("no such file") != std::string::npos);
+  CHECK(read_candump_log(".").error.find("not a regular file") != std::string::npos);
+  CHECK(read_candump_log("/dev/zero").error.find("not a regular file") != std::string::npos);
+  const std::string path = "candump_long_line.log";
+  {
+    std::ofstream out(path);
+    out << "(10.000000) vcan0 100#01\n" << std::string(257, '0') << "\n";
+  }
+  const CandumpLog log = read_candump_log(path);
+  CHECK_FALSE(log.ok());
+  CHECK(log.error_line == 2);
+  CHECK(log.error.find("longer than 256") != std::string::npos);
+  CHECK(log.frames.empty());
+  {
+    std::ofstream out(path);
+    out << "(10.000000) vcan0 100#01\n(10.010000) vcan0 101#02";  // the last line without its newline
+  }
+  CHECK(read_candump_log(path).frames.size() == 2);
+  static_cast<void>(std::remove(path.c_str()));
 }
 
 TEST_CASE("candump_writer_and_reader_round_trip_a_recording") {
@@ -73,7 +99,7 @@ TEST_CASE("candump_writer_and_reader_round_trip_a_recording") {
   REQUIRE(log.frames.size() == 10);
   CHECK(log.frames[9].frame.id == 0x109);
   CHECK(log.frames[9].timestamp_us == 5090000U);
-  std::remove(path.c_str());
+  static_cast<void>(std::remove(path.c_str()));
 }
 
 TEST_CASE("replay_bus_releases_frames_at_their_recorded_intervals") {

@@ -1,6 +1,7 @@
 // The lockstep bus (firmware/ports/linux): which frames end a lockstep period, that frames are
 // queued in order until one does, that the controller's acceptance filters apply to pushed frames
-// as the kernel applies them to live ones, that a full queue drops and counts, and that queued
+// as the kernel applies them to live ones, that a full queue drops and counts its oldest frames
+// (a trigger always gets in), and that queued
 // frames carry no real-time stamp into simulated time.
 #include <catch2/catch.hpp>
 
@@ -66,12 +67,35 @@ TEST_CASE("lockstep_bus_applies_the_acceptance_filters_to_pushed_frames") {
   CHECK(bus.queued() == 1);
 }
 
-TEST_CASE("lockstep_bus_drops_and_counts_what_its_queue_cannot_hold") {
+TEST_CASE("lockstep_bus_full_queue_drops_and_counts_its_oldest_frames") {
   RecordingBus inner;
   LockstepBus bus(inner, -1);
-  for (std::size_t k = 0; k < LockstepBus::kCapacity + 5; ++k) bus.push_frame(frame_of(protocol::kMomentSample));
+  for (std::size_t k = 0; k < LockstepBus::kCapacity + 5; ++k) {
+    bus.push_frame(frame_of(protocol::kMomentSample, static_cast<std::uint8_t>(k % 256)));
+  }
   CHECK(bus.queued() == LockstepBus::kCapacity);
   CHECK(bus.counters().dropped == 5);
+  hal::ReceivedFrame first;
+  REQUIRE(bus.receive(first));
+  CHECK(first.frame.data[2] == 5);  // frames 0 … 4 gave way
+}
+
+TEST_CASE("lockstep_bus_full_of_other_frames_still_takes_the_trigger_and_drains") {
+  // A flood of non-trigger frames fills the queue; the tracker's TrackingStatus must still end the
+  // period (a step drains the queue), or nothing would ever drain it again.
+  RecordingBus inner;
+  LockstepBus bus(inner, -1);
+  for (std::size_t k = 0; k < LockstepBus::kCapacity; ++k) {
+    CHECK(bus.push_frame(frame_of(protocol::kMomentSample)) == StepTrigger::none);
+  }
+  CHECK(bus.push_frame(frame_of(protocol::kTrackingStatus, 7)) == StepTrigger::measurement);
+  CHECK(bus.queued() == LockstepBus::kCapacity);
+  hal::ReceivedFrame f;
+  std::size_t drained = 0;
+  while (bus.receive(f)) ++drained;
+  CHECK(drained == LockstepBus::kCapacity);
+  CHECK(f.frame.id == protocol::id_of(protocol::kTrackingStatus));
+  CHECK(f.frame.data[2] == 7);
 }
 
 TEST_CASE("lockstep_bus_sends_through_to_the_inner_bus") {

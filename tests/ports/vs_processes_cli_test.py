@@ -63,6 +63,16 @@ with tempfile.TemporaryDirectory() as d:
         f.write("(1.000000) vcan0 123#00\nthis is not a candump line\n")
     r = c.run("--replay", bad, "--config", sitl)
     c.check(r.returncode == 1 and "capture.log:2" in r.stderr, "vs-controller --replay: a malformed capture names its line")
+    # A capture that is not there, a directory, a device and a line without end: each refused with
+    # one line naming it (a missing file or a directory once replayed to "identical").
+    long_line = os.path.join(d, "long.log")
+    with open(long_line, "w") as f:
+        f.write("(1.000000) vcan0 123#00\n" + "(" * 100000 + "\n")
+    for path, why in ((os.path.join(d, "missing.log"), "no such file"), (d, "not a regular file"),
+                      ("/dev/zero", "not a regular file"), (long_line, "long.log:2: a line longer than 256")):
+        r = c.run("--replay", path, "--config", sitl, "--quiet")
+        c.check(r.returncode == 1 and why in r.stderr and "identical" not in r.stderr and r.stderr.count("\n") == 1,
+                f"vs-controller --replay {os.path.basename(path)}: refused ({why}), exit 1: {r.stderr.strip()}")
     empty = os.path.join(d, "empty.log")
     open(empty, "w").close()
     r = c.run("--replay", empty, "--config", sitl, "--quiet")

@@ -2,7 +2,10 @@
 
 #include <cctype>
 #include <cinttypes>
+#include <filesystem>
 #include <fstream>
+#include <istream>
+#include <system_error>
 
 namespace vservo::hal {
 
@@ -97,16 +100,52 @@ CandumpLine parse_candump_line(const std::string& line) {
   return out;
 }
 
+namespace {
+
+// A candump line of a classic frame is under 60 characters (an interface name has at most 15):
+// anything much longer is not a capture, and reading it whole would take unbounded memory.
+constexpr std::size_t kMaxLineLength = 256;
+
+// Reads one line of at most kMaxLineLength characters; false at the end of the input or on a line
+// longer than that (`too_long` set).
+bool read_bounded_line(std::istream& in, std::string& line, bool& too_long) {
+  line.clear();
+  too_long = false;
+  for (int c = in.get(); c != std::char_traits<char>::eof(); c = in.get()) {
+    if (c == '\n') return true;
+    if (line.size() == kMaxLineLength) {
+      too_long = true;
+      return false;
+    }
+    line += static_cast<char>(c);
+  }
+  return !line.empty();
+}
+
+}  // namespace
+
 CandumpLog read_candump_log(const std::string& path) {
   CandumpLog log;
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) {
+    log.error = "cannot open '" + path + "': no such file";
+    return log;
+  }
+  // A directory opens as a stream that reads nothing; a device or a FIFO may never end.
+  if (!std::filesystem::is_regular_file(status)) {
+    log.error = "'" + path + "' is not a regular file";
+    return log;
+  }
   std::ifstream in(path);
   if (!in) {
     log.error = "cannot open '" + path + "'";
     return log;
   }
   std::string line;
+  bool too_long = false;
   int number = 0;
-  while (std::getline(in, line)) {
+  while (read_bounded_line(in, line, too_long)) {
     ++number;
     if (line.empty() || line[0] == '#') continue;
     const CandumpLine parsed = parse_candump_line(line);
@@ -117,6 +156,15 @@ CandumpLog read_candump_log(const std::string& path) {
       return log;
     }
     log.frames.push_back(parsed.frame);
+  }
+  if (too_long) {
+    log.error_line = number + 1;
+    log.error = path + ":" + std::to_string(number + 1) + ": a line longer than " + std::to_string(kMaxLineLength) +
+                " characters: not a candump log";
+    log.frames.clear();
+  } else if (in.bad()) {
+    log.error = path + ": read error after line " + std::to_string(number);
+    log.frames.clear();
   }
   return log;
 }

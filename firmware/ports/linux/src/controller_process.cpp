@@ -112,9 +112,7 @@ void ControllerProcess::lockstep_step(StepTrigger trigger) {
 // controller sent: the same code on the same inputs must give the same frames, bit for bit.
 int ControllerProcess::run_replay() {
   const hal::CandumpLog capture = hal::read_candump_log(options_.replay);
-  if (capture.error_line != 0) {
-    throw std::runtime_error(options_.replay + ":" + std::to_string(capture.error_line) + ": " + capture.error);
-  }
+  if (!capture.ok()) throw std::runtime_error(capture.error);
   std::vector<protocol::CanFrame> expected;
   for (const hal::ReceivedFrame& f : capture.frames) {
     const protocol::MessageSpec* spec = protocol::find_message(f.frame.id);

@@ -41,9 +41,12 @@ StepTrigger LockstepBus::take_from_socket() {
 
 StepTrigger LockstepBus::push_frame(const hal::ReceivedFrame& frame) {
   if (!accepts(frame.frame.id)) return StepTrigger::none;
+  // Full: the oldest frame gives way. Dropping the newest instead would drop the trigger too, and
+  // with no step to drain the queue every later frame, for ever.
   if (size_ == kCapacity) {
     ++mutable_counters().dropped;
-    return StepTrigger::none;
+    head_ = (head_ + 1) % kCapacity;
+    --size_;
   }
   // Lockstep time is simulated: the socket's real-time stamp means nothing to the controller, whose
   // watchdog then counts from the step that drains the frame.

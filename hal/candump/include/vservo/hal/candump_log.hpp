@@ -28,9 +28,11 @@ CandumpLine parse_candump_line(const std::string& line);
 
 struct CandumpLog {
   std::vector<ReceivedFrame> frames;
-  int error_line = 0;  // 1-based line of the first error, 0 if none
-  std::string error;
+  int error_line = 0;  // 1-based line of the first error, 0 if none or if the file could not be read
+  std::string error;   // empty when the whole file was read
+  bool ok() const { return error.empty(); }
 };
+// A regular file only (a directory or a device is refused), lines of at most 256 characters.
 CandumpLog read_candump_log(const std::string& path);
 
 class CandumpWriter {

@@ -25,8 +25,8 @@ class LockstepBus final : public hal::CanBus {
   LockstepBus(hal::CanBus& socket, int poll_fd) : socket_(&socket), poll_fd_(poll_fd) {}
 
   // Moves frames from the socket into the queue until a trigger frame arrives (returns its kind)
-  // or `timeout_ms` passes with none (returns none). Frames beyond the queue's capacity are
-  // dropped and counted in counters().dropped.
+  // or `timeout_ms` passes with none (returns none). A frame that finds the queue full pushes
+  // out the oldest, counted in counters().dropped: a trigger always gets in.
   StepTrigger wait_for_trigger(int timeout_ms);
 
   // Queues one frame as if it had arrived from the socket; returns its trigger.
