@@ -10,6 +10,7 @@ add_library(vservo_host STATIC
   src/dense_moments.cpp
   src/field_reader.cpp
   src/file_next_to.cpp
+  src/yaml_file_check.cpp
   src/opencv_log.cpp
   src/graded_moments.cpp)
 add_library(vservo::host ALIAS vservo_host)

@@ -5,6 +5,8 @@
 
 #include <opencv2/core/persistence.hpp>
 
+#include "vservo/host/yaml_file_check.hpp"
+
 namespace vservo {
 
 bool CameraIntrinsics::has_distortion() const {
@@ -48,6 +50,7 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const ch
 }  // namespace
 
 CameraIntrinsics load_camera_intrinsics(const std::string& path) {
+  if (const YamlFileCheck check = check_yaml_file(path); !check.ok) throw CameraFileError(check.error);
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ)) fail(path, "cannot open camera file");

@@ -34,6 +34,13 @@ with tempfile.TemporaryDirectory() as tmp:
 
     r = c.run(os.path.join(tmp, "missing.yaml"), "--out", out)
     c.check(r.returncode == 1 and "missing.yaml" in r.stderr, "missing scenario file: exit 1 naming it")
+    # Nested two hundred thousand levels deep, a scenario once crashed OpenCV's parser (SIGSEGV).
+    nested = os.path.join(tmp, "nested.yaml")
+    with open(nested, "w") as f:
+        f.write("%YAML:1.0\n---\nname: x\ninitial_pose: " + "[" * 200000 + "]" * 200000 + "\n")
+    r = c.run(nested, "--out", out, "--quiet")
+    c.check(r.returncode == 1 and "nested.yaml:4: collections nested deeper than 64 levels" in r.stderr
+            and r.stderr.count("\n") == 1, f"deeply nested scenario: exit 1, one line naming its line: {r.stderr.strip()}")
 
     out = os.path.join(tmp, "short")
     r = c.run(os.path.join(scenario_dir, "paper_2_2_1_complex_object.yaml"), "--out", out, "--max-iterations", "30")

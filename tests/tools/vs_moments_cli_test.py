@@ -45,13 +45,18 @@ with tempfile.TemporaryDirectory() as d:
 
     with open(f"{d}/bad_points.txt", "w") as f:
         f.write("1 2\n3 x\n")
+    # Nested two hundred thousand levels deep, a camera file once crashed OpenCV's parser.
+    with open(f"{d}/nested.yaml", "w") as f:
+        f.write("%YAML:1.0\n---\nimage_width: " + "[" * 200000 + "]" * 200000 + "\n")
     for args, code, words in [
         ([img], 2, "--camera is required"),
         ([img, "--camera", cam, "--threshold", "300"], 2, "--threshold"),
         ([img, "--camera", cam, "--bogus"], 2, "unknown option"),
         ([img, "--camera", cam, "--plane", "1,2"], 2, "--plane"),
         ([f"{d}/missing.png", "--camera", cam], 1, "cannot read image"),
-        ([img, "--camera", f"{d}/missing.yaml"], 1, "cannot open camera file"),
+        ([img, "--camera", f"{d}/missing.yaml"], 1, "missing.yaml: no such file"),
+        ([img, "--camera", f"{d}/nested.yaml"], 1, "nested.yaml:3: collections nested deeper than 64 levels"),
+        ([img, "--camera", d], 1, "not a regular file"),
         (["--points", f"{d}/bad_points.txt", "--camera", cam], 1, "bad_points.txt:2"),
         ([img, "--camera", cam, "--threshold", "255"], 1, "no object pixels"),
     ]:

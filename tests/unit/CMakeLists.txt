@@ -26,6 +26,8 @@ vservo_add_test(dense_moments_test dense_moments_test.cpp LABEL unit LIBS vservo
 vservo_add_test(graded_moments_test graded_moments_test.cpp LABEL unit LIBS vservo::host vservo::sim)
 vservo_add_test(image_features_test image_features_test.cpp LABEL unit LIBS vservo::host vservo::sim)
 vservo_add_test(camera_intrinsics_test camera_intrinsics_test.cpp LABEL unit LIBS vservo::host)
+vservo_add_test(yaml_file_check_test yaml_file_check_test.cpp LABEL unit LIBS vservo::host)
+target_compile_definitions(yaml_file_check_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 vservo_add_test(fast_point_moments_test fast_point_moments_test.cpp LABEL unit LIBS vservo::host)
 vservo_add_test(image_moments_test image_moments_test.cpp LABEL unit LIBS vservo::host vservo::sim opencv_calib3d)
 

@@ -6,6 +6,7 @@
 #include "vservo/host/camera_section.hpp"
 #include "vservo/host/field_reader.hpp"
 #include "vservo/host/file_next_to.hpp"
+#include "vservo/host/yaml_file_check.hpp"
 
 namespace vservo::process {
 
@@ -41,6 +42,7 @@ void check_measurement(FieldReader& top, const TrackerSettings& s) {
 }  // namespace
 
 TrackerSettings load_tracker_settings(const std::string& path) {
+  if (const YamlFileCheck check = check_yaml_file(path); !check.ok) throw SettingsError(check.error);
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML)) {

@@ -6,6 +6,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "vservo/host/yaml_file_check.hpp"
+
 namespace vservo::tracker {
 namespace {
 
@@ -74,6 +76,7 @@ TrackerParameterError unknown_key(const std::string& path, const std::string& ke
 }  // namespace
 
 TrackerParameters load_tracker_parameters(const std::string& path) {
+  if (const YamlFileCheck check = check_yaml_file(path); !check.ok) throw TrackerParameterError(check.error);
   cv::FileStorage file;
   try {
     file.open(path, cv::FileStorage::READ);

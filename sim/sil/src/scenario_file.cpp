@@ -5,6 +5,7 @@
 
 #include "vservo/host/camera_section.hpp"
 #include "vservo/host/field_reader.hpp"
+#include "vservo/host/yaml_file_check.hpp"
 
 namespace vservo::sil {
 
@@ -195,6 +196,7 @@ ObjectMotionSpec read_motion(FieldReader r) {
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
+  if (const YamlFileCheck check = check_yaml_file(path); !check.ok) throw ScenarioError(check.error);
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML)) {

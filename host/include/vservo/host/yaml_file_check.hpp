@@ -1,0 +1,23 @@
+// A YAML file checked before cv::FileStorage reads it. OpenCV 4.6's parser recurses once per level
+// of flow nesting ('[' and '{') with no limit: a file nested some hundred thousand levels deep
+// overflows the stack (a crash, not an error). This scan is iterative and bounded: a regular file
+// (not a directory, device or FIFO), at most kMaxYamlFileBytes, flow collections nested at most
+// kMaxYamlFlowDepth deep (settings files here nest three or four).
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace vservo {
+
+inline constexpr std::size_t kMaxYamlFileBytes = std::size_t{4} << 20U;  // 4 MiB
+inline constexpr int kMaxYamlFlowDepth = 64;
+
+struct YamlFileCheck {
+  bool ok = false;
+  std::string error;  // why not, naming the file (and the line, for nesting)
+};
+
+YamlFileCheck check_yaml_file(const std::string& path);
+
+}  // namespace vservo

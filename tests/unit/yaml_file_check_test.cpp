@@ -1,0 +1,51 @@
+// check_yaml_file: what cv::FileStorage is never given — files nested deeper than it can parse
+// without overflowing its stack, directories, devices, oversized files — and what it is (settings
+// files as the project writes them, brackets in quotes and comments).
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <string>
+
+#include "vservo/host/yaml_file_check.hpp"
+
+using namespace vservo;
+
+namespace {
+
+std::string written(const std::string& name, const std::string& text) {
+  std::string path = std::string(VSERVO_TEST_TMP) + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+std::string nested(int depth) { return std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']'); }
+
+}  // namespace
+
+TEST_CASE("yaml_check_accepts_settings_files_and_brackets_that_are_not_nesting", "[yaml_check]") {
+  const std::string ok = written("ok.yaml",
+                                 "%YAML:1.0\n---\nname: a [not] {nested} name\ncamera: { px: 600, size: [640, 480] }\n"
+                                 "title: \"" + std::string(200, '[') + "\"\nother: '" + std::string(200, '{') +
+                                     "'\n# " + std::string(200, '[') + "\ndeep: " + nested(kMaxYamlFlowDepth) + "\n");
+  const YamlFileCheck check = check_yaml_file(ok);
+  INFO(check.error);
+  CHECK(check.ok);
+}
+
+TEST_CASE("yaml_check_refuses_flow_nesting_beyond_the_limit_naming_the_line", "[yaml_check]") {
+  // Two hundred thousand levels crash cv::FileStorage (a stack overflow in OpenCV 4.6); the limit
+  // is far below that and far above any settings file.
+  for (const int depth : {kMaxYamlFlowDepth + 1, 200000}) {
+    const YamlFileCheck check = check_yaml_file(written("deep.yaml", "%YAML:1.0\n---\nname: x\nbad: " + nested(depth) + "\n"));
+    CHECK_FALSE(check.ok);
+    CHECK(check.error.find("deep.yaml:4: collections nested deeper than 64 levels") != std::string::npos);
+  }
+}
+
+TEST_CASE("yaml_check_refuses_what_is_not_a_regular_file_of_settings_size", "[yaml_check]") {
+  CHECK(check_yaml_file("no/such/file.yaml").error.find("no such file") != std::string::npos);
+  CHECK(check_yaml_file(VSERVO_TEST_TMP).error.find("not a regular file") != std::string::npos);
+  CHECK(check_yaml_file("/dev/zero").error.find("not a regular file") != std::string::npos);
+  const YamlFileCheck big = check_yaml_file(written("big.yaml", std::string(kMaxYamlFileBytes + 1, ' ')));
+  CHECK(big.error.find("more than a settings file's") != std::string::npos);
+}
