@@ -10,9 +10,50 @@ namespace {
 
 YamlFileCheck refused(std::string why) { return {false, std::move(why)}; }
 
-// The deepest flow nesting of `text`, or the line where it first exceeds the limit (0 if never).
-// Brackets in quoted scalars and in comments do not count.
-int line_too_deep(const std::string& text) {
+constexpr long long kIntMagnitudeLimit = 2147483648LL;  // |INT_MIN|
+
+struct Problem {
+  int line = 0;  // 0: none
+  std::string what;
+};
+
+bool ends_token(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ',' || c == ']' || c == '}' || c == '#'; }
+bool starts_token(char c) { return c == ' ' || c == '\t' || c == ':' || c == ',' || c == '[' || c == '{' || c == '\n'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// An integer literal at text[i] (a sign or a digit after a token boundary): its end, and whether
+// it fits an int. cv::FileStorage reads a larger one wrapped (4294967326 as 30), silently.
+bool integer_fits(const std::string& text, std::size_t& i) {
+  std::size_t j = i + ((text[i] == '-' || text[i] == '+') ? 1 : 0);
+  const std::size_t first_digit = j;
+  long long magnitude = 0;
+  bool fits = true;
+  for (; j < text.size() && is_digit(text[j]); ++j) {
+    magnitude = magnitude * 10 + (text[j] - '0');
+    if (magnitude > kIntMagnitudeLimit) {  // held there: no overflow however many digits follow
+      fits = false;
+      magnitude = kIntMagnitudeLimit;
+    }
+  }
+  const bool integer = j > first_digit && (j == text.size() || text[j] == '\n' || ends_token(text[j]));
+  if (!integer) return true;  // a real, a date, a word: not an integer literal
+  if (text[i] != '-' && magnitude == kIntMagnitudeLimit) fits = false;
+  i = j - 1;
+  return fits;
+}
+
+std::string line_text(const std::string& text, std::size_t at) {
+  const std::size_t begin = text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1;
+  const std::size_t end = text.find('\n', at);
+  std::string line = text.substr(begin, (end == std::string::npos ? text.size() : end) - begin);
+  const std::size_t first = line.find_first_not_of(" \t");
+  line = first == std::string::npos ? "" : line.substr(first);
+  return line.size() > 60 ? line.substr(0, 60) + "…" : line;
+}
+
+// The first line nested too deep or holding an integer that does not fit an int. Brackets and
+// digits in quoted scalars and in comments do not count.
+Problem first_problem(const std::string& text) {
   int depth = 0;
   int line = 1;
   char quote = 0;  // ' or " while inside a quoted scalar
@@ -30,15 +71,25 @@ int line_too_deep(const std::string& text) {
       else if (c == quote) quote = 0;
       continue;
     }
-    if (c == '"' || c == '\'') quote = c;
-    else if (c == '#') comment = true;
-    else if (c == '[' || c == '{') {
-      if (++depth > kMaxYamlFlowDepth) return line;
+    const bool boundary = i == 0 || starts_token(text[i - 1]);
+    if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      comment = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxYamlFlowDepth) {
+        return {line, "collections nested deeper than " + std::to_string(kMaxYamlFlowDepth) + " levels"};
+      }
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
+    } else if (boundary && (is_digit(c) || ((c == '-' || c == '+') && i + 1 < text.size() && is_digit(text[i + 1])))) {
+      const std::size_t start = i;
+      if (!integer_fits(text, i)) {
+        return {line, "an integer beyond 32 bits, which the reader would wrap (" + line_text(text, start) + ")"};
+      }
     }
   }
-  return 0;
+  return {};
 }
 
 }  // namespace
@@ -58,9 +109,8 @@ YamlFileCheck check_yaml_file(const std::string& path) {
   if (!in) return refused(path + ": cannot open");
   std::string text(static_cast<std::size_t>(size), '\0');
   if (!in.read(text.data(), static_cast<std::streamsize>(size))) return refused(path + ": cannot read");
-  if (const int line = line_too_deep(text); line != 0) {
-    return refused(path + ":" + std::to_string(line) + ": collections nested deeper than " +
-                   std::to_string(kMaxYamlFlowDepth) + " levels");
+  if (const Problem problem = first_problem(text); problem.line != 0) {
+    return refused(path + ":" + std::to_string(problem.line) + ": " + problem.what);
   }
   return {true, ""};
 }

@@ -41,6 +41,14 @@ with tempfile.TemporaryDirectory() as tmp:
     r = c.run(nested, "--out", out, "--quiet")
     c.check(r.returncode == 1 and "nested.yaml:4: collections nested deeper than 64 levels" in r.stderr
             and r.stderr.count("\n") == 1, f"deeply nested scenario: exit 1, one line naming its line: {r.stderr.strip()}")
+    # An iteration limit of 2³² + 30 once ran 30 iterations (OpenCV wraps it to an int).
+    wrapped = os.path.join(tmp, "wrapped.yaml")
+    with open(wrapped, "w") as f:
+        f.write("%YAML:1.0\n---\ndesired_pose: [0, 0, 0.5, 0, 0, 0]\ninitial_pose: [0, 0, 0.6, 0, 0, 5]\n"
+                "run:\n  max_iterations: 4294967326\n")
+    r = c.run(wrapped, "--out", out, "--quiet")
+    c.check(r.returncode == 1 and "wrapped.yaml:6: an integer beyond 32 bits" in r.stderr and "max_iterations" in r.stderr
+            and r.stderr.count("\n") == 1, f"an integer that would wrap: exit 1, one line naming it: {r.stderr.strip()}")
 
     out = os.path.join(tmp, "short")
     r = c.run(os.path.join(scenario_dir, "paper_2_2_1_complex_object.yaml"), "--out", out, "--max-iterations", "30")

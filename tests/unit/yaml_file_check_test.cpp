@@ -42,6 +42,23 @@ TEST_CASE("yaml_check_refuses_flow_nesting_beyond_the_limit_naming_the_line", "[
   }
 }
 
+TEST_CASE("yaml_check_refuses_integers_that_the_reader_would_wrap_and_keeps_the_others", "[yaml_check]") {
+  // cv::FileStorage reads 4294967326 as 30: every integer literal must fit an int.
+  const std::string fine = "%YAML:1.0\n---\na: 2147483647\nb: -2147483648\nc: [1, -2, +3]\nd: 4294967326.5\n"
+                           "e: 1e12\nf: 2026-12-23\ng: \"4294967326\"\nh: v4294967326\n# 4294967326\n";
+  const YamlFileCheck ok = check_yaml_file(written("ints.yaml", fine));
+  INFO(ok.error);
+  CHECK(ok.ok);
+  for (const char* value : {"2147483648", "4294967326", "-2147483649", "+2147483648", "99999999999999999999999"}) {
+    const YamlFileCheck check = check_yaml_file(written("wrap.yaml", "%YAML:1.0\n---\nrun:\n  max_iterations: " + std::string(value) + "\n"));
+    INFO(value);
+    CHECK_FALSE(check.ok);
+    CHECK(check.error.find("wrap.yaml:4: an integer beyond 32 bits") != std::string::npos);
+    CHECK(check.error.find("max_iterations") != std::string::npos);
+  }
+  CHECK_FALSE(check_yaml_file(written("wrap.yaml", "%YAML:1.0\n---\nsize: [640, 4294967776]\n")).ok);
+}
+
 TEST_CASE("yaml_check_refuses_what_is_not_a_regular_file_of_settings_size", "[yaml_check]") {
   CHECK(check_yaml_file("no/such/file.yaml").error.find("no such file") != std::string::npos);
   CHECK(check_yaml_file(VSERVO_TEST_TMP).error.find("not a regular file") != std::string::npos);

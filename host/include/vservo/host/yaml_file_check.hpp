@@ -1,8 +1,10 @@
 // A YAML file checked before cv::FileStorage reads it. OpenCV 4.6's parser recurses once per level
 // of flow nesting ('[' and '{') with no limit: a file nested some hundred thousand levels deep
-// overflows the stack (a crash, not an error). This scan is iterative and bounded: a regular file
-// (not a directory, device or FIFO), at most kMaxYamlFileBytes, flow collections nested at most
-// kMaxYamlFlowDepth deep (settings files here nest three or four).
+// overflows the stack (a crash, not an error); and it reads an integer literal beyond int's range
+// wrapped (4294967326 iterations as 30), silently. This scan is iterative and bounded: a regular
+// file (not a directory, device or FIFO), at most kMaxYamlFileBytes, flow collections nested at
+// most kMaxYamlFlowDepth deep (settings files here nest three or four), every integer literal
+// within a 32-bit int.
 #pragma once
 
 #include <cstddef>
