@@ -1,7 +1,9 @@
 #include "vservo/host/camera_intrinsics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <sstream>
 
 #include <opencv2/core/persistence.hpp>
 
@@ -47,7 +49,51 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const ch
   return m;
 }
 
+std::string pixels(double v) {
+  std::ostringstream out;
+  out << v << " px";
+  return out.str();
+}
+
+// The focal length (px) at which `side` pixels span `degrees` of field of view.
+double focal_for_field_of_view(int side, double degrees) {
+  return 0.5 * side / std::tan(0.5 * degrees * M_PI / 180.0);
+}
+
+CameraProblem focal_problem(const char* name, double focal, int side) {
+  if (!(focal >= focal_for_field_of_view(side, 170.0))) {
+    return {name, std::string(name) + " " + pixels(focal) + " gives a field of view above 170° over " +
+                      std::to_string(side) + " pixels (at least " + pixels(focal_for_field_of_view(side, 170.0)) + ")"};
+  }
+  if (!(focal <= focal_for_field_of_view(side, 0.01))) {
+    return {name, std::string(name) + " " + pixels(focal) + " gives a field of view below 0.01° over " +
+                      std::to_string(side) + " pixels"};
+  }
+  return {};
+}
+
+CameraProblem side_problem(const char* name, int side) {
+  if (side >= 16 && side <= 8192) return {};
+  return {name, std::string(name) + " " + std::to_string(side) + " pixels: must be 16 … 8192"};
+}
+
 }  // namespace
+
+CameraProblem camera_problem(const CameraIntrinsics& c) {
+  const std::array<CameraProblem, 4> each = {side_problem("width", c.width), side_problem("height", c.height),
+                                              focal_problem("px", c.px, c.width), focal_problem("py", c.py, c.height)};
+  const auto* const first = std::find_if(each.begin(), each.end(), [](const CameraProblem& p) { return !p.field.empty(); });
+  if (first != each.end()) return *first;
+  if (!(c.px <= 2.0 * c.py && c.py <= 2.0 * c.px)) {
+    return {"py", "px " + pixels(c.px) + " and py " + pixels(c.py) + ": pixels more than twice as wide as high or high as wide"};
+  }
+  if (!(c.u0 >= 0.0 && c.u0 <= c.width - 1.0 && c.v0 >= 0.0 && c.v0 <= c.height - 1.0)) {
+    std::ostringstream out;
+    out << "principal point (" << c.u0 << ", " << c.v0 << ") outside the " << c.width << "x" << c.height << " image";
+    return {"principal_point", out.str()};
+  }
+  return {};
+}
 
 CameraIntrinsics load_camera_intrinsics(const std::string& path) {
   if (const YamlFileCheck check = check_yaml_file(path); !check.ok) throw CameraFileError(check.error);
@@ -76,6 +122,10 @@ CameraIntrinsics load_camera_intrinsics(const std::string& path) {
     fail(path, "field 'distortion_coefficients' must have 4, 5 or 8 entries");
   }
   camera.distortion.assign(d.begin<double>(), d.end<double>());
+  if (const CameraProblem problem = camera_problem(camera); !problem.field.empty()) {
+    const bool size = problem.field == "width" || problem.field == "height";
+    fail(path, (size ? "field 'image_" + problem.field + "'" : std::string("field 'camera_matrix'")) + ": " + problem.what);
+  }
   return camera;
 }
 

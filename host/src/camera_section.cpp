@@ -25,6 +25,13 @@ CameraIntrinsics read_camera_section(FieldReader r, const CameraIntrinsics& fall
   const std::array<double, 2> shift = r.numbers<2>("principal_point_shift", {0.0, 0.0});
   c.u0 += shift[0];
   c.v0 += shift[1];
+  // The camera as used, after the deliberate errors, blamed on the field that made it implausible.
+  if (const CameraProblem problem = camera_problem(c); !problem.field.empty()) {
+    std::string field = problem.field;
+    if (field == "principal_point") field = shift[0] != 0.0 || shift[1] != 0.0 ? "principal_point_shift" : "u0";
+    if ((field == "px" || field == "py") && focal_scale != 1.0) field = "focal_scale";
+    r.fail(field, problem.what);
+  }
   r.finish();
   return c;
 }

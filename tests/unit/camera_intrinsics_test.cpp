@@ -90,3 +90,36 @@ TEST_CASE("camera_file_errors_name_the_field", "[host][camera]") {
   CHECK_THROWS_AS(load_camera_intrinsics("/nonexistent/camera.yaml"), CameraFileError);
   CHECK_THROWS_AS(load_camera_intrinsics(write_file("garbage.yaml", "{{{ not yaml")), CameraFileError);
 }
+
+TEST_CASE("implausible_finite_cameras_are_refused_naming_the_value", "[host][camera]") {
+  // Finite but no camera anyone has: a 1 px focal length (a field of view of 179.8°), one of
+  // 10⁷ px (0.004°), a principal point far outside the image or in normalised units, pixels three
+  // times as wide as high. The limits: 170° ≥ field of view ≥ 0.01°, aspect 1:2 … 2:1, principal
+  // point in the image; the default camera and the paper's 20 px shifts pass.
+  CHECK(camera_problem(CameraIntrinsics{}).field.empty());
+  const auto problem = [](void (*change)(CameraIntrinsics&)) {
+    CameraIntrinsics c;
+    change(c);
+    return camera_problem(c);
+  };
+  CHECK(problem([](CameraIntrinsics& c) {
+    c.u0 += 20.0;
+    c.v0 -= 20.0;
+  }).field.empty());
+  CHECK(problem([](CameraIntrinsics& c) { c.px = c.py = 1.0; }).what.find("above 170°") != std::string::npos);
+  CHECK(problem([](CameraIntrinsics& c) { c.px = c.py = 28.5; }).field.empty());  // 170.0° over 640 px: 28.0
+  CHECK(problem([](CameraIntrinsics& c) { c.px = c.py = 1e7; }).what.find("below 0.01°") != std::string::npos);
+  CHECK(problem([](CameraIntrinsics& c) { c.py = c.px / 3.0; }).field == "py");
+  CHECK(problem([](CameraIntrinsics& c) { c.u0 = 5000.0; }).field == "principal_point");
+  CHECK(problem([](CameraIntrinsics& c) {
+    c.u0 = 0.5;
+    c.v0 = 0.5;
+  }).field.empty());  // a corner: odd, but inside
+  CHECK(problem([](CameraIntrinsics& c) { c.v0 = -0.5; }).what.find("outside the 640x480 image") != std::string::npos);
+  try {
+    load_camera_intrinsics(write_file("outside.yaml", replace(kGood, "321.25", "3212.5")));
+    FAIL("accepted a principal point outside the image");
+  } catch (const CameraFileError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("camera_matrix") && Catch::Matchers::Contains("principal point (3212.5"));
+  }
+}

@@ -17,6 +17,10 @@ Pose<double> read_pose(FieldReader& r, const std::string& key) {
   Pose<double> pose = pose_from_vector(v);
   if (!(pose.translation().z() > 0.0)) r.fail(key, "the object origin must be in front of the camera (tz > 0)");
   if (Eigen::Vector3d(v[3], v[4], v[5]).norm() >= 180.0) r.fail(key, "|θu| must be below 180°");
+  // An arm's camera works within metres of its object: kilometres are a unit mistake.
+  if (!(pose.translation().norm() <= 10.0)) {
+    r.fail(key, "the object must be within 10 m of the camera, got " + std::to_string(pose.translation().norm()) + " m");
+  }
   return pose;
 }
 

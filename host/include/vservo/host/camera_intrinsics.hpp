@@ -33,6 +33,17 @@ class CameraFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Why `camera` is not a camera anyone has (empty when it is plausible): an image of 16 … 8192 pixels
+// a side, a field of view between 0.01° and 170° on each axis, pixels of aspect 1:2 … 2:1, the
+// principal point inside the image. Finite values outside these are typos or unit mistakes (a
+// focal length in millimetres, a principal point in normalised units) that would otherwise run.
+struct CameraProblem {
+  std::string field;  // "width", "height", "px", "py" or "principal_point"; empty: none
+  std::string what;
+};
+CameraProblem camera_problem(const CameraIntrinsics& camera);
+
+// Throws CameraFileError naming the file and the field, also for an implausible camera.
 CameraIntrinsics load_camera_intrinsics(const std::string& path);
 void save_camera_intrinsics(const CameraIntrinsics& camera, const std::string& path);
 
