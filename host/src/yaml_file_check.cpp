@@ -43,7 +43,8 @@ bool integer_fits(const std::string& text, std::size_t& i) {
 }
 
 std::string line_text(const std::string& text, std::size_t at) {
-  const std::size_t begin = text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1;
+  const std::size_t newline = text.rfind('\n', at);
+  const std::size_t begin = newline == std::string::npos ? 0 : newline + 1;
   const std::size_t end = text.find('\n', at);
   std::string line = text.substr(begin, (end == std::string::npos ? text.size() : end) - begin);
   const std::size_t first = line.find_first_not_of(" \t");

@@ -43,15 +43,14 @@ with tempfile.TemporaryDirectory() as tmp:
             and r.stderr.count("\n") == 1, f"deeply nested scenario: exit 1, one line naming its line: {r.stderr.strip()}")
     # Absurd but finite: a principal point far outside the image, a 1 px focal length (through the
     # deliberate calibration error's scale), an object a kilometre away — each blamed on its field.
-    for text, field in (("camera: { u0: 5000 }\n", "camera.u0: principal point (5000"),
-                        ("camera: { px: 10, py: 10, focal_scale: 0.1 }\n", "camera.focal_scale: px 1 px"),
-                        ("camera: { principal_point_shift: [0, -900] }\n", "camera.principal_point_shift"),
-                        ("", "")):
+    near, far = "initial_pose: [0, 0, 0.6, 0, 0, 5]\n", "initial_pose: [0, 0, 1000, 0, 0, 5]\n"
+    for pose, text, field in ((near, "camera: { u0: 5000 }\n", "camera.u0: principal point (5000"),
+                              (near, "camera: { px: 10, py: 10, focal_scale: 0.1 }\n", "camera.focal_scale: px 1 px"),
+                              (near, "camera: { principal_point_shift: [0, -900] }\n", "camera.principal_point_shift"),
+                              (far, "", "initial_pose: the object must be within 10 m of the camera, got 1000")):
         absurd = os.path.join(tmp, "absurd.yaml")
         with open(absurd, "w") as f:
-            f.write("%YAML:1.0\n---\ndesired_pose: [0, 0, 0.5, 0, 0, 0]\n" +
-                    ("initial_pose: [0, 0, 0.6, 0, 0, 5]\n" if field else "initial_pose: [0, 0, 1000, 0, 0, 5]\n") + text)
-        field = field or "initial_pose: the object must be within 10 m of the camera, got 1000"
+            f.write("%YAML:1.0\n---\ndesired_pose: [0, 0, 0.5, 0, 0, 0]\n" + pose + text)
         r = c.run(absurd, "--out", out, "--quiet")
         c.check(r.returncode == 1 and field in r.stderr and r.stderr.count("\n") == 1,
                 f"absurd scenario: exit 1, one line naming {field}: {r.stderr.strip()}")

@@ -1,6 +1,7 @@
 #include "vservo/source/image_sequence_pattern.hpp"
 
 #include <cstddef>
+#include <fstream>
 
 namespace vservo::source {
 
@@ -58,6 +59,13 @@ std::string ImageSequencePattern::path(std::size_t index) const {
     digits.insert(0, static_cast<std::size_t>(width_) - digits.size(), zero_padded_ ? '0' : ' ');
   }
   return prefix_ + digits + suffix_;
+}
+
+std::optional<std::size_t> ImageSequencePattern::first_index() const {
+  for (const std::size_t i : {std::size_t{0}, std::size_t{1}}) {
+    if (std::ifstream(path(i))) return i;
+  }
+  return std::nullopt;
 }
 
 }  // namespace vservo::source

@@ -36,13 +36,12 @@ VideoSource::VideoSource(VideoKind kind, const std::string& path) {
     case VideoKind::images:
       pattern_ = sequence_pattern(path);
       description_ = "images " + path;
-      // A sequence numbered from 0 or from 1.
-      next_file_ = file_exists(pattern_->path(0)) ? 0 : 1;
-      if (!file_exists(pattern_->path(next_file_))) {
-        throw std::runtime_error("cannot open " + description_ + ": no file " + pattern_->path(0) + " or " +
-                                 pattern_->path(1));
+      if (const std::optional<std::size_t> first = pattern_->first_index()) {
+        next_file_ = *first;
+        return;
       }
-      return;
+      throw std::runtime_error("cannot open " + description_ + ": no file " + pattern_->path(0) + " or " +
+                               pattern_->path(1));
     case VideoKind::video:
       capture_.open(path, cv::CAP_ANY);
       description_ = "video " + path;

@@ -95,11 +95,8 @@ source::ImageSequencePattern image_pattern(const std::string& text) {
   return *parsed.pattern;
 }
 
-// A sequence numbered from 0 or from 1.
 std::size_t first_index(const source::ImageSequencePattern& pattern) {
-  for (const std::size_t i : {std::size_t{0}, std::size_t{1}}) {
-    if (std::ifstream(pattern.path(i))) return i;
-  }
+  if (const std::optional<std::size_t> first = pattern.first_index()) return *first;
   throw DataError{"no image at " + pattern.path(0) + " or " + pattern.path(1)};
 }
 

@@ -324,9 +324,8 @@ class PlanePoseFromMoments {
 
   // The first image: affine starts swept over the rotation, each lifted to the two poses whose
   // scaled orthographic image it is, refined as a pose; the few best are refined once more from
-  // fresh damping (a start whose damping grew on its way in can stall short of its minimum: the
-  // arrow shape's global estimates within 0.1 rad went from 52 to 60 of 60 views, at 2 % more
-  // iterations), and the best of those is kept. (Six parameters only: the Jets and the stack of
+  // fresh damping (a start whose damping grew on its way in can stall short of its minimum; the
+  // arrow shape's seeded views in plane_pose_from_moments_test need it), and the best is kept. (Six parameters only: the Jets and the stack of
   // an eight-parameter fit of H would not fit the Cortex-M budgets.)
   PoseParameters global_start(const MomentFrame<S>& frame, const MomentSet<S>& measured, S& cost,
                               int& iterations) const {

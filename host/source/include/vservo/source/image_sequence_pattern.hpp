@@ -19,6 +19,8 @@ class ImageSequencePattern {
 
   // The file name of frame `index`.
   std::string path(std::size_t index) const;
+  // Where the sequence starts: 0, or 1 when there is no file 0; empty when neither file exists.
+  std::optional<std::size_t> first_index() const;
   const std::string& text() const { return text_; }
 
  private:
