@@ -11,7 +11,7 @@ target_include_directories(vservo_hal INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/loopback/include
   ${CMAKE_CURRENT_SOURCE_DIR}/simulated/include
   ${CMAKE_CURRENT_SOURCE_DIR}/slcan/include)
-target_link_libraries(vservo_hal INTERFACE vservo::common)
+target_link_libraries(vservo_hal INTERFACE vservo::common vservo::crypto)
 
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   # The POSIX process: stop signals, the monotonic clock, the command line, the tools' exit status
@@ -19,13 +19,15 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_library(vservo_hal_posix STATIC
     posix/src/argument_reader.cpp
     posix/src/stop_signal.cpp
+    posix/src/system_random_source.cpp
+    posix/src/key_file.cpp
     posix/src/tool_main.cpp
     posix/src/yaml_document.cpp
     posix/src/yaml_field_reader.cpp
     posix/src/yaml_node.cpp)
   add_library(vservo::hal_posix ALIAS vservo_hal_posix)
   target_include_directories(vservo_hal_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/posix/include)
-  target_link_libraries(vservo_hal_posix PUBLIC vservo::hal)
+  target_link_libraries(vservo_hal_posix PUBLIC vservo::hal vservo::crypto)
   vservo_warnings(vservo_hal_posix)
 
   # The Linux CAN backends: SocketCAN, candump logs and their replay.

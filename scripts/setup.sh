@@ -10,6 +10,9 @@ packages=(
   ccache
   # libraries: Eigen (fixed-size, everywhere), OpenCV (host and sim only), Catch2 v2 (tests)
   libeigen3-dev libopencv-dev catch2
+  # the bus's AES-128-CMAC: Mbed TLS's AES (the host links libmbedcrypto; the cross builds compile
+  # the same library's source, fetched below) and dpkg-source to unpack that source
+  libmbedtls-dev dpkg-dev
   # the command-line tool tests are Python scripts (standard library only)
   python3
   # the fuzzers (scripts/fuzz.sh): clang with its libFuzzer and sanitizer runtimes
@@ -48,6 +51,36 @@ fi
 # ccache's objects (CMakeLists.txt) and the static analysis's clean results
 # (scripts/static-analysis.sh). Both are optional: a build without them does all the work.
 mkdir -p /var/cache/vservo/ccache /var/cache/vservo/lint
+
+# Mbed TLS's source, for the cross builds (common/CMakeLists.txt): Debian's source package of the
+# version the host links, from a deb-src entry of the same archive, unpacked into a cache. The
+# Cortex-M and aarch64 images compile its aes.c, so every build runs the same AES.
+mbedtls_cache=/var/cache/vservo/mbedtls
+mbedtls_version=$(dpkg-query -W -f='${source:Upstream-Version}' libmbedtls-dev)
+if [ -f "${mbedtls_cache}/mbedtls-${mbedtls_version}/library/aes.c" ]; then
+  echo "setup: Mbed TLS ${mbedtls_version} source already in ${mbedtls_cache}"
+else
+  echo "setup: fetching Debian's mbedtls ${mbedtls_version} source into ${mbedtls_cache}"
+  src_list=/etc/apt/sources.list.d/vservo-deb-src.sources
+  if ! apt-get source --print-uris -q mbedtls >/dev/null 2>&1; then
+    cat >"${src_list}" <<'SOURCES'
+Types: deb-src
+URIs: http://deb.debian.org/debian
+Suites: bookworm
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+SOURCES
+    apt-get update -q
+  fi
+  mkdir -p "${mbedtls_cache}"
+  rm -rf "${mbedtls_cache}/partial"
+  mkdir "${mbedtls_cache}/partial"
+  chown _apt "${mbedtls_cache}/partial" 2>/dev/null || true
+  (cd "${mbedtls_cache}/partial" && apt-get source -q "mbedtls=$(dpkg-query -W -f='${source:Version}' libmbedtls-dev)")
+  rm -rf "${mbedtls_cache}/mbedtls-${mbedtls_version}"
+  mv "${mbedtls_cache}/partial/mbedtls-${mbedtls_version}" "${mbedtls_cache}/"
+  rm -rf "${mbedtls_cache}/partial"
+fi
 
 # The HIL VM's kernel (tests/hil/with_vcan.sh): Debian's stock kernel, the version linux-image-amd64
 # depends on, downloaded and unpacked with dpkg -x into a cache. Nothing is installed: the host's

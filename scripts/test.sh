@@ -40,12 +40,14 @@ cmake --build --preset aarch64
 # capture with no CAN (the controller must send the captured frames bit for bit: exit 0).
 aarch64_run=(qemu-aarch64-static -L /usr/aarch64-linux-gnu build-aarch64/bin/vs-controller)
 "${aarch64_run[@]}" --help >/dev/null
-"${aarch64_run[@]}" --replay tests/data/replay/lockstep_paper_2_2_1.log --config firmware/ports/linux/sitl.yaml --quiet
+"${aarch64_run[@]}" --replay tests/data/replay/lockstep_paper_2_2_1.log --config firmware/ports/linux/sitl.yaml \
+  --key tests/data/keys/test.key --quiet
 # The negative control: one MomentSample frame less must not replay identically (exit 3).
 altered=$(mktemp)
 awk 'NR > 100 && !cut && / 100#/ { cut = 1; next } { print }' tests/data/replay/lockstep_paper_2_2_1.log >"${altered}"
 status=0
-"${aarch64_run[@]}" --replay "${altered}" --config firmware/ports/linux/sitl.yaml --quiet 2>/dev/null || status=$?
+"${aarch64_run[@]}" --replay "${altered}" --config firmware/ports/linux/sitl.yaml --key tests/data/keys/test.key \
+  --quiet 2>/dev/null || status=$?
 rm -f "${altered}"
 [ "${status}" -eq 3 ] || { echo "aarch64 vs-controller: an altered capture replayed with exit ${status}, not 3" >&2; exit 1; }
 echo "== all tests passed in $(( $(date +%s) - start )) s"

@@ -10,7 +10,7 @@ target_link_libraries(vservo_catch_main PUBLIC Catch2::Catch2)
 add_library(vservo_test_support INTERFACE)
 target_include_directories(vservo_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support
   ${PROJECT_SOURCE_DIR}/sim/include)
-target_link_libraries(vservo_test_support INTERFACE vservo::core Catch2::Catch2)
+target_link_libraries(vservo_test_support INTERFACE vservo::core vservo::app Catch2::Catch2)
 
 # vservo_add_test(NAME source.cpp LABEL label [LIBS lib...])
 function(vservo_add_test name source)

@@ -10,6 +10,7 @@
 #include "vservo/protocol/bus_load.hpp"
 #include "vservo/protocol/message_catalogue.hpp"
 #include "vservo/protocol/message_frames.hpp"
+#include "vservo/protocol/sample_authentication.hpp"
 #include "vservo/protocol/wire_enums.hpp"
 
 namespace vservo {
@@ -28,9 +29,14 @@ std::string number(double value) {
   return text;
 }
 
+// Signals that travel in one frame of a multi-frame message (the E2E ones are in every frame).
+bool multiplexed_signal(const SignalSpec& s) {
+  return s.role == SignalRole::value || s.role == SignalRole::freshness || s.role == SignalRole::mac;
+}
+
 std::string multiplex_indicator(const MessageSpec& m, const SignalSpec& s) {
   if (s.role == SignalRole::multiplexor) return " M";
-  if (m.multiplexed() && s.role == SignalRole::value) return " m" + std::to_string(s.mux);
+  if (m.multiplexed() && multiplexed_signal(s)) return " m" + std::to_string(s.mux);
   return "";
 }
 
@@ -141,7 +147,7 @@ std::string catalogue_markdown() {
         "| signal | frame | bits | type | resolution | range | unit | meaning |\n|---|---|---|---|---|---|---|---|\n";
     for (int k = 0; k < m.signal_count; ++k) {
       const SignalSpec& s = m.signals[k];
-      const std::string frame = s.role == SignalRole::value && m.multiplexed() ? std::to_string(s.mux) : "all";
+      const std::string frame = multiplexed_signal(s) && m.multiplexed() ? std::to_string(s.mux) : "all";
       out += "| " + std::string(s.name) + " | " + frame + " | " + std::to_string(s.start) + "–" +
              std::to_string(s.start + s.length - 1) + " | " + (s.is_signed ? "s" : "u") + std::to_string(s.length) +
              " | " + number(s.factor) + " | " + number(s.minimum) + " … " + number(s.maximum) + " | " + s.unit + " | " +
@@ -157,6 +163,12 @@ std::string example_log() {
       "# One sample of every message, as candump -l writes it; before each frame, the\n"
       "# physical values it carries (checked against the DBC by tests/tools/dbc_check.py).\n";
   std::uint64_t time_us = 1000000;
+  // Authenticated messages carry real authenticators, with a key and a session of this example
+  // only (key 00 01 … 0f, session 0x12345678).
+  AesKey example_key{};
+  for (std::size_t k = 0; k < example_key.size(); ++k) example_key[k] = static_cast<std::uint8_t>(k);
+  SecureChannel channel(example_key);
+  channel.set_session(0x12345678U);
   for (const MessageSpec& m : kMessages) {
     SignalValues<double> values{};
     for (int k = 0; k < m.signal_count; ++k) {
@@ -168,12 +180,19 @@ std::string example_log() {
       if (s.factor == 1.0) v = static_cast<double>(static_cast<long long>(v));
       values[static_cast<std::size_t>(k)] = v;
     }
-    const EncodedSample sample = encode_sample(m, values, static_cast<std::uint8_t>(m.id % 16));
+    EncodedSample sample = encode_sample(m, values, static_cast<std::uint8_t>(m.id % 16));
+    const std::uint32_t freshness = 1000U + m.id;
+    if (m.authenticated()) authenticate(m, sample.frames.data(), channel, freshness);
     for (int f = 0; f < sample.frame_count; ++f) {
       std::string comment = std::string("# ") + m.name + " frame " + std::to_string(f) + ":";
       for (int k = 0; k < m.signal_count; ++k) {
-        if (!carried_in(m.signals[k], m, f)) continue;
-        comment += std::string(" ") + m.signals[k].name + "=" + number(values[static_cast<std::size_t>(k)]);
+        const SignalSpec& s = m.signals[k];
+        if (carried_in(s, m, f)) {
+          comment += std::string(" ") + s.name + "=" + number(values[static_cast<std::size_t>(k)]);
+        } else if ((s.role == SignalRole::freshness || s.role == SignalRole::mac) && s.mux == f) {
+          const auto raw = read_bits(sample.frames[static_cast<std::size_t>(f)].data, s.start, s.length);
+          comment += std::string(" ") + s.name + "=" + std::to_string(raw);
+        }
       }
       out += comment + "\n";
       hal::ReceivedFrame frame{sample.frames[static_cast<std::size_t>(f)], time_us};

@@ -63,6 +63,7 @@ options:
   --rate HZ             with --can --mode free: image rate (default: one per control period)
   --watchdog-periods N  with --can: measurement watchdog told to the controller (default 3)
   --timeout S           with --can: how long to wait for the controller (default 10 s)
+  --key FILE            with --can: the installation's bus key, the controller's too (required)
   -h, --help            this text
 
 exit status: 0 converged, 3 ran but did not converge (fault or iteration limit),

@@ -11,6 +11,7 @@
 #include "planar_scene.hpp"
 #include "scripted_host.hpp"
 #include "vservo/app/controller.hpp"
+#include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 
 using namespace vservo;
@@ -38,11 +39,21 @@ struct Rig {
   hal::LoopbackNode controller_node{bus};
   test::FakeArm arm;
   test::ScriptedHost host{bus};
+  hal::SeededRandomSource random{7};
   app::Controller<S> controller;
   std::vector<Eigen::Vector2d> object = test::complex_shape();
 
-  explicit Rig(const Pose<double>& start = kStart, const app::ControllerConfig<S>& config = {})
-      : arm(start), controller(controller_node, arm, clock, config) {}
+  // The controller with the tests' key, and (unless told not to) the host's session with it open:
+  // the request, one step at the start time, the announcement; a period passes.
+  explicit Rig(const Pose<double>& start = kStart, const app::ControllerConfig<S>& config = test::with_test_key<S>(),
+               bool open_session = true)
+      : arm(start), controller(controller_node, arm, clock, random, config) {
+    if (open_session) this->open_session();
+  }
+  void open_session() {
+    host.open_session([this] { controller.step(); });
+    clock.advance(static_cast<std::uint64_t>(kDt * 1e6));
+  }
 
   void configure_moments(double gain = 2.0) {
     host.select_mode(ServoMode::moments);
@@ -220,7 +231,7 @@ TEST_CASE("controller_counts_and_ignores_bad_frames_and_still_converges") {
 }
 
 TEST_CASE("controller_counts_unknown_identifiers_without_filters") {
-  app::ControllerConfig<double> config;
+  app::ControllerConfig<double> config = test::with_test_key<double>();
   config.install_filters = false;
   Rig<double> rig(kStart, config);
   protocol::CanFrame garbage;
@@ -236,13 +247,18 @@ TEST_CASE("controller_rejects_repeated_and_jumping_measurement_counters") {
   rig.configure_moments();
   const MomentSet<double> m = test::image_polygon_moments(rig.arm.camera_to_object(), rig.object);
   const auto& spec = protocol::message(protocol::kMomentSample);
-  rig.host.send_frames(protocol::encode_moments(spec, m, 3));
-  rig.host.send_frames(protocol::encode_moments(spec, m, 3));  // repeated
-  rig.host.send_frames(protocol::encode_moments(spec, m, 9));  // jump of 6 > max delta 2
+  // Authentic samples (fresh, good MACs) whose alive counters repeat or jump: the E2E check still
+  // refuses them.
+  const auto send = [&](std::uint8_t counter) {
+    REQUIRE(rig.host.link().send_encoded(protocol::kMomentSample, protocol::encode_moments(spec, m, counter)).ok());
+  };
+  send(3);
+  send(3);  // repeated
+  send(9);  // jump of 6 > max delta 2
   protocol::EncodedSample partial = protocol::encode_moments(spec, m, 10);
   partial.frame_count = 7;  // the rest never comes
   rig.host.send_frames(partial);
-  rig.host.send_frames(protocol::encode_moments(spec, m, 11));
+  send(11);
   rig.period(false);
   const auto& rx = rig.controller.counters().rx;
   CHECK(rx.counter_repeats == 1);
@@ -368,10 +384,40 @@ TEST_CASE("controller_refuses_invalid_settings_and_settings_while_moving") {
   rig.period();
   CHECK(refused() == 4);
   CHECK(rig.controller.config().desired_depth == 0.5);
-  rig.host.set_gain(1.0);  // the gain can
+  rig.host.set_gain(1.0);  // nor the gain, nor the limits
+  rig.host.set_limits(0.1, 0.5, 100.0);
   rig.period();
-  CHECK(refused() == 4);
-  CHECK(rig.controller.config().law.gain.at_zero == Approx(1.0));
+  CHECK(refused() == 6);
+  CHECK(rig.controller.config().law.gain.at_zero == Approx(2.0));
+  CHECK(rig.controller.config().law.limits.max_translation == Approx(0.3));
+}
+
+TEST_CASE("controller_refuses_gain_and_limits_beyond_the_installation_maxima") {
+  app::ControllerConfig<double> config = test::with_test_key<double>();
+  config.installation.max_gain = 3.0;
+  config.installation.max_linear_speed = 0.25;
+  config.installation.max_angular_speed = 1.0;
+  config.law.limits = {0.2, 0.7};
+  Rig<double> rig(kStart, config);
+  const auto refused = [&] { return rig.controller.counters().commands_refused; };
+  rig.host.set_gain(4.0);                   // above max_gain
+  rig.host.set_limits(6.5, 0.5, 100.0);     // 6.5 m/s: above max_linear_speed
+  rig.host.set_limits(0.2, 6.5, 100.0);     // 6.5 rad/s: above max_angular_speed
+  rig.period(false);
+  CHECK(refused() == 3);
+  CHECK(rig.controller.config().law.gain.at_zero == Approx(0.5));
+  CHECK(rig.controller.config().law.limits.max_translation == Approx(0.2));
+  rig.host.set_gain(3.0);  // at the maxima: taken
+  rig.host.set_limits(0.25, 1.0, 100.0);
+  rig.period(false);
+  CHECK(refused() == 3);
+  CHECK(rig.controller.config().law.gain.at_zero == Approx(3.0));
+  CHECK(rig.controller.config().law.limits.max_rotation == Approx(1.0));
+  // A configuration whose own law is beyond its maxima is invalid: the controller stays in fault.
+  config.law.gain = AdaptiveGain<double>::constant(3.5);
+  Rig<double> beyond(kStart, config);
+  beyond.period(false);
+  CHECK(beyond.controller.fault() == FaultCode::not_configured);
 }
 
 TEST_CASE("controller_pose_servo_converges") {
@@ -424,7 +470,7 @@ TEST_CASE("controller_step_never_allocates") {
 }
 
 TEST_CASE("controller_with_an_invalid_configuration_stays_in_fault") {
-  app::ControllerConfig<double> config;
+  app::ControllerConfig<double> config = test::with_test_key<double>();
   config.period_us = 0;
   Rig<double> rig(kStart, config);
   rig.period(false);
@@ -455,11 +501,12 @@ TEST_CASE("controller_replayed_from_a_candump_log_commands_the_same_velocities")
   const std::string log_path = "controller_replay_test.log";
   std::vector<protocol::CanFrame> original_velocities;
   {
-    Rig<double> rig;
+    Rig<double> rig(kStart, test::with_test_key<double>(), false);
     CandumpTap tap;
     tap.clock = &rig.clock;
     REQUIRE(tap.writer.open(log_path, "vcan0"));
     rig.bus.set_injector(&tap);
+    rig.open_session();  // in the log: the replayed controller draws the same session for it
     rig.configure_moments();
     rig.host.command(CommandCode::enable);
     for (int k = 0; k < 200; ++k) rig.period();
@@ -480,7 +527,8 @@ TEST_CASE("controller_replayed_from_a_candump_log_commands_the_same_velocities")
   hal::SimulatedClock clock(log.frames.front().timestamp_us);
   hal::ReplayBus replay(host_frames, clock, host_frames.front().timestamp_us);
   test::FakeArm arm(kStart);
-  app::Controller<double> controller(replay, arm, clock, {});
+  hal::SeededRandomSource random{7};  // the original's seed: the same sessions, so the log's MACs hold
+  app::Controller<double> controller(replay, arm, clock, random, test::with_test_key<double>());
   const std::size_t original_steps =
       original_velocities.size() / protocol::message(protocol::kCameraVelocity).frame_count;
   for (std::size_t step = 0; step < original_steps + 1; ++step) {  // one more: the log's end is no fault yet
@@ -505,9 +553,12 @@ TEST_CASE("controller_replayed_from_a_candump_log_commands_the_same_velocities")
 
 TEST_CASE("controller_publishes_telemetry_at_the_catalogue_periods") {
   Rig<double> rig;
+  // The session handshake's step published once already (heartbeat due at the start).
+  REQUIRE(rig.host.velocities == 1);
+  REQUIRE(rig.host.heartbeats == 1);
   for (int k = 0; k < 100; ++k) rig.period(false);  // 1 s at 100 Hz, idle, no state change
-  CHECK(rig.host.velocities == 100);                // every step
-  CHECK(rig.host.heartbeats == 20);                 // every 50 ms
+  CHECK(rig.host.velocities == 101);                // every step
+  CHECK(rig.host.heartbeats == 21);                 // every 50 ms
   CHECK(rig.host.crc_errors_reported == 0.0);       // FaultCounters came (once a second)
   CHECK(rig.host.counters().crc_errors == 0);
   CHECK(rig.host.counters().counter_repeats == 0);  // the controller's counters advance by one:
@@ -515,6 +566,200 @@ TEST_CASE("controller_publishes_telemetry_at_the_catalogue_periods") {
   CHECK(rig.host.counters().counter_jumps == 0);
   rig.host.command(CommandCode::enable);            // enable without reference: a fault
   rig.period(false);
-  CHECK(rig.host.heartbeats == 21);  // a state change is published at once
+  CHECK(rig.host.heartbeats == 22);  // a state change is published at once
   CHECK(rig.host.heartbeat_fault == FaultCode::not_configured);
+}
+
+// --- The bus without the key (docs/safety.md, "What the bus can and cannot do") ------------------
+
+namespace {
+
+// A node on the bus with the public DBC and everything on the wire — the session value announced
+// in the clear among it — but not the key: it builds every frame right (lengths, CRC, counters,
+// freshness) and authenticates with a key of its own.
+class Attacker {
+ public:
+  Attacker(hal::LoopbackBus& bus, std::uint32_t session) : node_(bus), channel_(protocol::AesKey{0xBA, 0xD}) {
+    channel_.set_session(session);
+  }
+
+  void send(protocol::MessageIndex index, const protocol::SignalValues<double>& values, std::uint8_t counter) {
+    const protocol::MessageSpec& spec = protocol::message(index);
+    send_sample(index, protocol::encode_sample(spec, values, counter));
+  }
+  void send_sample(protocol::MessageIndex index, protocol::EncodedSample sample) {
+    const protocol::MessageSpec& spec = protocol::message(index);
+    REQUIRE(sample.status == protocol::FrameStatus::ok);
+    protocol::authenticate(spec, sample.frames.data(), channel_, freshness_++);
+    for (int f = 0; f < sample.frame_count; ++f) node_.send(sample.frames[static_cast<std::size_t>(f)]);
+  }
+  void command(CommandCode code, std::uint8_t counter) {
+    protocol::SignalValues<double> v{};
+    v[protocol::kCommandCode] = static_cast<double>(code);
+    send(protocol::kControllerCommand, v, counter);
+  }
+  // A stop as one frame: no authenticator at all.
+  void bare_stop(std::uint8_t counter) {
+    protocol::SignalValues<double> v{};
+    v[protocol::kCommandCode] = static_cast<double>(CommandCode::stop);
+    protocol::CanFrame frame;
+    REQUIRE(protocol::encode_frame(protocol::message(protocol::kControllerCommand), 0, v, counter, frame) ==
+            protocol::FrameStatus::ok);
+    node_.send(frame);
+  }
+
+ private:
+  hal::LoopbackNode node_;
+  protocol::SecureChannel channel_;
+  std::uint32_t freshness_ = 0;
+};
+
+void attack_with_pose_servo_settings(Attacker& attacker, const Pose<double>& fake_pose, std::uint8_t counter) {
+  using namespace protocol;
+  SignalValues<double> v{};
+  v[kSelectServoMode] = static_cast<double>(ServoMode::pose);
+  attacker.send(kSelectMode, v, counter);
+  v = {};
+  v[kGainZero] = 4.0;
+  v[kGainInfinity] = 4.0;
+  attacker.send(kSetGain, v, counter);
+  v = {};
+  v[kMaxLinearSpeed] = 6.5;
+  v[kMaxAngularSpeed] = 6.5;
+  v[kMaxCondition] = 1000.0;
+  attacker.send(kSetLimits, v, counter);
+  PoseSample<double> pose;
+  pose.translation = fake_pose.translation();
+  pose.theta_u = theta_u(Eigen::Matrix3d(fake_pose.linear()));
+  pose.inlier_ratio = 1.0;
+  attacker.send_sample(kDesiredPose, encode_pose(message(kDesiredPose), pose, counter));
+}
+
+}  // namespace
+
+TEST_CASE("controller_ignores_frames_forged_from_the_dbc") {
+  Rig<double> rig;
+  Attacker attacker(rig.bus, rig.controller.session());
+  const Pose<double> far_away = test::camera_pose(2.0, {1.0, 1.0, 0.0});
+  // Idle: the attacker configures a pose servo with a high gain and limits, enables it and feeds
+  // 40 fake poses far from the desired one.
+  attack_with_pose_servo_settings(attacker, kDesired, 0);
+  attacker.command(CommandCode::enable, 0);
+  rig.period(false);
+  for (std::uint8_t k = 1; k <= 40; ++k) {
+    protocol::PoseSample<double> pose;
+    pose.translation = far_away.translation();
+    pose.inlier_ratio = 1.0;
+    attacker.send_sample(protocol::kObjectPose,
+                         protocol::encode_pose(protocol::message(protocol::kObjectPose), pose, k % 16));
+    rig.period(false);
+  }
+  CHECK(rig.controller.state() == protocol::SupervisorState::idle);
+  CHECK(rig.controller.mode() == ServoMode::none);
+  CHECK(rig.controller.config().law.gain.at_zero == Approx(0.5));
+  CHECK(rig.controller.config().law.limits.max_translation == Approx(0.3));
+  CHECK(rig.arm.last_command().isZero());
+  CHECK(rig.controller.counters().rx.authentication_failures == 5 + 40);  // 4 settings, enable, poses
+  CHECK(rig.controller.counters().measurements == 0);
+
+  // Servoing for the real host: the same attack changes nothing; the servo converges as if alone.
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  rig.period();
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  attack_with_pose_servo_settings(attacker, kDesired, 1);
+  attacker.command(CommandCode::disable, 1);
+  const int periods = rig.run_until_converged(1500);
+  REQUIRE(periods > 0);
+  CHECK(rig.controller.mode() == ServoMode::moments);
+  CHECK(rig.controller.config().law.gain.at_zero == Approx(2.0));
+  CHECK(rig.controller.counters().rx.authentication_failures == 5 + 40 + 5);
+  CHECK(translation_error(rig.arm.camera_to_object(), kDesired) < 1e-3);
+}
+
+TEST_CASE("controller_honours_a_stop_from_anyone_and_a_forged_command_takes_no_counter") {
+  Rig<double> rig;
+  Attacker attacker(rig.bus, rig.controller.session());
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  for (int k = 0; k < 5; ++k) rig.period();
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  // A forged command with every counter the host could use next: none is taken, so the host's
+  // next command is not a "repeat".
+  for (std::uint8_t c = 0; c < 16; ++c) attacker.command(CommandCode::enable, c);
+  rig.period();
+  CHECK(rig.controller.counters().rx.authentication_failures == 16);
+  CHECK(rig.controller.counters().rx.counter_repeats == 0);
+  rig.host.command(CommandCode::disable);
+  rig.period();
+  CHECK(rig.controller.state() == protocol::SupervisorState::idle);
+  rig.host.command(CommandCode::enable);
+  rig.period();
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+
+  // A stop of one frame, from a node without the key, with an arbitrary counter: it stops, in the
+  // step that drains it, with zero velocity on the bus.
+  attacker.bare_stop(11);
+  rig.period();
+  CHECK(rig.controller.fault() == FaultCode::emergency_stop);
+  CHECK(rig.arm.emergency_stops() == 1);
+  CHECK(rig.controller.velocity().isZero());
+  CHECK(rig.arm.last_command().isZero());
+  CHECK(rig.host.heartbeat_fault == FaultCode::emergency_stop);
+  CHECK(rig.host.velocity.isZero());
+}
+
+TEST_CASE("controller_clears_an_emergency_stop_only_authenticated_at_standstill") {
+  Rig<double> rig;
+  Attacker attacker(rig.bus, rig.controller.session());
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  for (int k = 0; k < 5; ++k) rig.period();
+  rig.host.command(CommandCode::stop);
+  rig.period();
+  REQUIRE(rig.controller.fault() == FaultCode::emergency_stop);
+  // Another node: clear fault, then enable. Neither is taken.
+  attacker.command(CommandCode::clear_fault, 2);
+  attacker.command(CommandCode::enable, 3);
+  rig.period();
+  CHECK(rig.controller.state() == protocol::SupervisorState::fault);
+  // The host's authentic clear while a joint still moves (the arm coasting down): refused.
+  rig.arm.joints.velocity(2) = 0.05F;
+  const std::uint32_t refused = rig.controller.counters().commands_refused;
+  rig.host.command(CommandCode::clear_fault);
+  rig.period();
+  CHECK(rig.controller.state() == protocol::SupervisorState::fault);
+  CHECK(rig.controller.counters().commands_refused == refused + 1);
+  // At standstill: cleared to idle, and nothing moves until a separate enable.
+  rig.arm.joints.velocity.setZero();
+  rig.host.command(CommandCode::clear_fault);
+  for (int k = 0; k < 3; ++k) rig.period();
+  CHECK(rig.controller.state() == protocol::SupervisorState::idle);
+  CHECK(rig.arm.last_command().isZero());
+  rig.host.command(CommandCode::enable);
+  rig.period();
+  CHECK(rig.controller.state() == protocol::SupervisorState::servoing);
+}
+
+TEST_CASE("controller_refuses_a_new_session_while_moving") {
+  Rig<double> rig;
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  for (int k = 0; k < 3; ++k) rig.period();
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  const std::uint32_t session = rig.controller.session();
+  ControllerLink& link = rig.host.link();
+  REQUIRE(link.open_session(0x5EC0D).ok());
+  rig.period(false);
+  CHECK(rig.controller.session() == session);
+  CHECK(rig.controller.state() == protocol::SupervisorState::servoing);
+  CHECK(link.session_state() == SessionState::requested);  // never announced
+  CHECK(rig.host.link().command(CommandCode::stop).ok());  // a stop goes out anyway, and stops
+  rig.period(false);
+  CHECK(rig.controller.fault() == FaultCode::emergency_stop);
+  // Stopped: a new session is granted.
+  REQUIRE(link.open_session(0x5EC0E).ok());
+  rig.period(false);
+  CHECK(rig.controller.session() != session);
+  CHECK(link.session_state() == SessionState::established);
 }

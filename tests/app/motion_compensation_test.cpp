@@ -17,6 +17,7 @@
 #include "scripted_host.hpp"
 #include "vservo/app/controller.hpp"
 #include "vservo/core/pose_servo.hpp"
+#include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 
 using namespace vservo;
@@ -117,11 +118,14 @@ struct Loop {
   hal::LoopbackNode controller_node{bus};
   KinematicWorld world;
   test::ScriptedHost host{bus};
+  hal::SeededRandomSource sessions{7};
   app::Controller<double> controller;
   std::mt19937 random{7};
 
   Loop(ObjectTrajectory object, const Pose<double>& start, bool feed_forward)
-      : world(std::move(object), start), controller(controller_node, world, clock, {}) {
+      : world(std::move(object), start),
+        controller(controller_node, world, clock, sessions, test::with_test_key<double>()) {
+    host.open_session([this] { controller.step(); });
     host.select_mode(ServoMode::pose, 0, 0, 2, feed_forward);
     host.set_target(0.5, 1e-4, 10, 3);
     host.set_gain(kGain);

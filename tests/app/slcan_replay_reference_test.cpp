@@ -19,6 +19,7 @@
 #include "scripted_host.hpp"
 #include "vservo/app/controller.hpp"
 #include "vservo/hal/candump_log.hpp"
+#include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 
 using namespace vservo;
@@ -51,11 +52,15 @@ std::string run_scenario(const std::string& log_path) {
   hal::LoopbackNode controller_node{bus};
   test::FakeArm arm(start);
   test::ScriptedHost host{bus};
-  app::Controller<float> controller(controller_node, arm, clock, {});
+  // The image's session source (controller_image.cpp), so that the image replaying these frames
+  // draws the sessions their MACs were made in.
+  hal::SeededRandomSource random(0x5EED);
+  app::Controller<float> controller(controller_node, arm, clock, random, test::with_test_key<float>());
   HostFrameTap tap;
   tap.clock = &clock;
   REQUIRE(tap.writer.open(log_path, "can0"));
   bus.set_injector(&tap);
+  host.open_session([&] { controller.step(); });
 
   std::ostringstream velocities;
   velocities.precision(9);

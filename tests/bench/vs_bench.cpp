@@ -19,6 +19,8 @@
 #include "vservo/app/controller.hpp"
 #include "vservo/common/point_moments.hpp"
 #include "vservo/hal/loopback_bus.hpp"
+#include "vservo/hal/seeded_random_source.hpp"
+#include "vservo/host/controller_link.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 #include "vservo/protocol/moment_codec.hpp"
 #include "vservo/common/polygon_moments.hpp"
@@ -359,10 +361,15 @@ void bench_controller_step(const char* scalar) {
   hal::LoopbackBus bus(clock);
   hal::LoopbackNode controller_node(bus);
   hal::LoopbackNode host(bus);
-  const hal::CanFilter nothing{0x7FF, 0x7FF};  // the host ignores the telemetry
-  host.set_filters(&nothing, 1);
+  // The host ignores the telemetry; it takes only the session announcement.
+  const hal::CanFilter announcements{proto::id_of(proto::kSessionAnnounce), proto::kMaxStandardId};
+  host.set_filters(&announcements, 1);
   StillArm arm;
-  app::Controller<S> controller(controller_node, arm, clock, {});
+  hal::SeededRandomSource random(1);
+  const proto::AesKey key = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  app::ControllerConfig<S> config;
+  config.key = key;
+  app::Controller<S> controller(controller_node, arm, clock, random, config);
   const auto object = sim::complex_shape();
   const auto moments_at = [&](const Pose<double>& cMo) {
     std::vector<double> x, y;
@@ -378,29 +385,36 @@ void bench_controller_step(const char* scalar) {
   Pose<double> current = desired;
   current.linear() = rotation_exp(Eigen::Vector3d(0.1, -0.1, 0.3));
   current.translation() = Eigen::Vector3d(0.02, -0.01, 0.55);
-  std::uint8_t counter = 0;
-  const auto send = [&](proto::MessageIndex index, const proto::SignalValues<double>& v) {
-    const proto::EncodedSample sample = proto::encode_sample(proto::message(index), v, counter++);
-    for (int f = 0; f < sample.frame_count; ++f) host.send(sample.frames[static_cast<std::size_t>(f)]);
+  ControllerLink link(host, key);
+  const auto sent = [](const LinkStatus& status) {
+    if (!status.ok()) {
+      std::fprintf(stderr, "vs-bench: cannot send to the benchmarked controller: %s\n", describe(status));
+      std::exit(1);
+    }
   };
-  proto::SignalValues<double> v{};
-  v[proto::kSelectServoMode] = 1;
-  v[proto::kSelectInteraction] = 2;
-  send(proto::kSelectMode, v);
-  const proto::EncodedSample desired_frames =
-      proto::encode_moments(proto::message(proto::kDesiredMoments), moments_at(desired), 0);
-  for (int f = 0; f < desired_frames.frame_count; ++f) host.send(desired_frames.frames[static_cast<std::size_t>(f)]);
-  v = {};
-  v[proto::kCommandCode] = 1;
-  send(proto::kControllerCommand, v);
+  sent(link.open_session());
   controller.step();
-  std::array<proto::EncodedSample, 16> samples;
-  for (std::uint8_t k = 0; k < 16; ++k) {
-    samples[k] = proto::encode_moments(proto::message(proto::kMomentSample), moments_at(current), k);
+  link.poll();
+  MomentServoSelection selection;
+  selection.interaction_model = 2;
+  sent(link.select(selection));
+  sent(link.desired_moments(moments_at(desired)));
+  sent(link.command(proto::CommandCode::enable));
+  controller.step();
+  // The samples of the timed steps, authenticated beforehand (fresh values, one a step), so that
+  // the figure is the controller's step with its MAC check, not the host's encoding.
+  proto::SecureChannel channel(key);
+  channel.set_session(link.session());
+  std::vector<proto::EncodedSample> samples(1U << 15U);
+  const proto::MessageSpec& spec = proto::message(proto::kMomentSample);
+  const MomentSet<double> measured = moments_at(current);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    samples[k] = proto::encode_moments(spec, measured, static_cast<std::uint8_t>(k % 16));
+    proto::authenticate(spec, samples[k].frames.data(), channel, static_cast<std::uint32_t>(k));
   }
   std::size_t next = 0;
   report(std::string("controller_step_moments_current_L_") + scalar, median_us([&] {
-           const proto::EncodedSample& sample = samples[next++ % samples.size()];
+           const proto::EncodedSample& sample = samples[std::min(next++, samples.size() - 1)];
            for (int f = 0; f < sample.frame_count; ++f) host.send(sample.frames[static_cast<std::size_t>(f)]);
            clock.advance(10000);
            controller.step();

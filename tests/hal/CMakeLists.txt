@@ -36,3 +36,8 @@ vservo_add_test(yaml_project_files_test yaml_project_files_test.cpp LABEL unit L
 target_compile_definitions(yaml_project_files_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
   VSERVO_VIPER850_YAML="${PROJECT_SOURCE_DIR}/hal/simulated_arm/viper850.yaml"
   VSERVO_SITL_YAML="${PROJECT_SOURCE_DIR}/firmware/ports/linux/sitl.yaml")
+# The bus key file and the random sources of the session values.
+vservo_add_test(key_file_test key_file_test.cpp LABEL unit LIBS vservo::hal_posix)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/keys)
+target_compile_definitions(key_file_test PRIVATE VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/keys"
+  VSERVO_TEST_KEY="${PROJECT_SOURCE_DIR}/tests/data/keys/test.key")

@@ -26,6 +26,8 @@ PERIOD_MS = 20  # the free-running cases' period: 50 Hz, as the issue asks
 # configuration, 20 ms), as the SIL loop runs the scenarios.
 CONTROLLER_CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "firmware", "ports", "linux",
                                  "sitl.yaml")
+# The tests' bus key (docs/protocol.md, "Authentication"): both processes need the same one.
+TEST_KEY = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "keys", "test.key")
 INJECTION_ROUNDS = 30
 
 
@@ -76,7 +78,8 @@ def inject(out):
     socket (cansend would fork a process per frame): MomentSample and TrackingStatus frames with a
     CRC that is certainly wrong, MomentSample frames of the wrong length, frames on an identifier
     nobody listens to (the kernel filter drops them), and the tracker's own enable command sent
-    again (captured at the start: a repeated counter, refused). Stops when OUT/stop-injecting
+    again, both its frames (captured at the start: an authentic sample once, stale now — its
+    freshness value was used — so its MAC fails and it is counted as an authentication failure). Stops when OUT/stop-injecting
     exists; writes what it sent into OUT/injected.txt."""
     rng = random.Random(5)
     s = can_socket()
@@ -88,17 +91,18 @@ def inject(out):
     listen.bind(("vcan0",))
     listen.settimeout(120)
     open(os.path.join(out, "injector.ready"), "w").close()
-    can_id = None
-    while can_id != 0x010:
+    enable = []  # its data frame (frame index 0), then its authenticator (frame index 1)
+    while len(enable) < 2:
         can_id, length, data = struct.unpack("=IB3x8s", listen.recv(16))
-    enable = data[:length]
+        if can_id == 0x010 and length == 8 and data[1] >> 4 == len(enable) and (enable or data[2] == 1):
+            enable.append(data[:length])
     sent = {"bad_crc": 0, "wrong_length": 0, "replayed_enable": 0, "unlistened": 0, "cansend": 0}
     # 30 rounds of 0.1 s: well inside the servo phase (~7 s for the point set at 50 Hz), so every
     # replayed enable is a repeat of the last accepted command (the tracker's disable comes later).
     for round_index in range(INJECTION_ROUNDS):
         if os.path.exists(os.path.join(out, "stop-injecting")):
             break
-        for frame_id, n in ((0x100, 8), (0x120, 7)):
+        for frame_id, n in ((0x100, 8), (0x120, 8)):
             frame = [rng.randrange(256) for _ in range(n)]
             frame[1] = rng.randrange(16) | (rng.randrange(15) << 4 if frame_id == 0x100 else 0)
             frame[0] = crc8_sae_j1850([frame_id & 0xFF, frame_id >> 8] + frame[1:]) ^ 0x5A
@@ -108,12 +112,13 @@ def inject(out):
         sent["wrong_length"] += 1
         send(s, 0x7AB, [rng.randrange(256) for _ in range(8)])
         sent["unlistened"] += 1
-        send(s, 0x010, enable)
+        for frame in enable:
+            send(s, 0x010, frame)
         sent["replayed_enable"] += 1
         if round_index % 6 == 0:
             # Every sixth round one more bad-CRC TrackingStatus, from can-utils' cansend as an operator
             # would type it (one process each: ~50 ms in the VM, so not for the bulk of the frames).
-            frame = [0x00, rng.randrange(16), 1, 0, 0, 0, 0]
+            frame = [0x00, rng.randrange(16), 1, 0, 0, 0, 0, 0]
             frame[0] = crc8_sae_j1850([0x20, 0x01] + frame[1:]) ^ 0xA5
             subprocess.run(["cansend", "vcan0", "120#" + bytes(frame).hex().upper()], check=True)
             sent["bad_crc"] += 1
@@ -136,7 +141,7 @@ def main():
     candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), "vcan0"], stdout=capture)
     lockstep = case in ("lockstep", "images", "pose_lockstep", "pose_images")
     mode = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--period-ms", str(PERIOD_MS)]
-    controller, cerr = start([f"{bin_dir}/vs-controller", "--config", CONTROLLER_CONFIG, "--log", f"{out}/controller.csv"] +
+    controller, cerr = start([f"{bin_dir}/vs-controller", "--config", CONTROLLER_CONFIG, "--key", TEST_KEY, "--log", f"{out}/controller.csv"] +
                              mode, out, "controller")
     if not wait_for_line(f"{out}/controller.err", "listening on", 60):
         print("hil_case: the controller did not start", file=sys.stderr)
@@ -152,7 +157,7 @@ def main():
     else:
         # The simulated camera, rendered at the pose of the controller's joint telemetry.
         tracker_args = [f"{bin_dir}/vs-sim", scenario, "--can", "vcan0", "--no-plots"]
-    tracker_args += ["--out", f"{out}/tracker", "--timeout", "60"] + timing
+    tracker_args += ["--out", f"{out}/tracker", "--timeout", "60", "--key", TEST_KEY] + timing
     if case == "kill":
         tracker_args += ["--watchdog-periods", "1"]
     if case == "pose_free":

@@ -39,6 +39,8 @@ PERIOD_S = 0.020  # hil_case.py's free-running period
 # The controller's configuration hil_case.py starts it with, for the replays.
 CONTROLLER_CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "firmware", "ports", "linux",
                                  "sitl.yaml")
+# The tests' bus key (docs/protocol.md, "Authentication"): both processes need the same one.
+TEST_KEY = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "keys", "test.key")
 SCENARIOS = {"lockstep": "paper_2_2_1_complex_object.yaml", "free": "point_set.yaml", "kill": "point_set.yaml",
              "inject": "point_set.yaml", "images": "paper_2_2_1_complex_object.yaml",
              "pose_lockstep": "paper_3_pose_positioning.yaml", "pose_free": "paper_3_pose_positioning.yaml",
@@ -93,7 +95,7 @@ def lockstep(bin_dir, src, out, scenario, dbc, measurement="MomentSample", measu
     check(len(decoded.samples.get(measurement, [])) == hil["iterations"],
           f"one {measurement} per image on the bus ({len(decoded.samples.get(measurement, []))})")
     capture = os.path.join(out, "capture.log")
-    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", capture, "--config", CONTROLLER_CONFIG, "--quiet"],
+    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", capture, "--config", CONTROLLER_CONFIG, "--key", TEST_KEY, "--quiet"],
                             capture_output=True, text=True)
     print(replay.stderr.strip())
     check(replay.returncode == 0, "replayed into the controller, the capture gives the captured frames bit for bit")
@@ -103,7 +105,7 @@ def lockstep(bin_dir, src, out, scenario, dbc, measurement="MomentSample", measu
     altered = os.path.join(out, "capture_one_frame_removed.log")
     with open(altered, "w") as f:
         f.write("\n".join(lines[:cut] + lines[cut + 1:]) + "\n")
-    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", altered, "--config", CONTROLLER_CONFIG, "--quiet"],
+    replay = subprocess.run([f"{bin_dir}/vs-controller", "--replay", altered, "--config", CONTROLLER_CONFIG, "--key", TEST_KEY, "--quiet"],
                             capture_output=True, text=True)
     check(replay.returncode == 3, f"a capture with one {measurement} frame removed does not replay identically")
 
@@ -158,7 +160,8 @@ def inject(bin_dir, src, out, scenario, dbc):
     check(int(sent["cansend"]) > 0, f"{sent['cansend']} of the frames sent with cansend")
     check(counters.get("CRC errors") == int(sent["bad_crc"]), "every bad-CRC frame counted as a CRC error")
     check(counters.get("wrong length") == int(sent["wrong_length"]), "every short frame counted as wrong length")
-    check(counters.get("counter repeats") == int(sent["replayed_enable"]), "every replayed enable counted as a repeat")
+    check(counters.get("authentication failures") == int(sent["replayed_enable"]),
+          "every replayed enable (both frames, its freshness used) counted as an authentication failure")
     check(counters.get("refused") == 0 and counters.get("unknown ids") == 0,
           "no replayed command acted on (none refused), the unlistened identifier filtered")
 

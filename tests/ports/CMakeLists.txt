@@ -15,5 +15,5 @@ set_tests_properties(vs_processes_cli PROPERTIES LABELS tools)
 # (label tools); scripts/test.sh replays the same file into the aarch64 build under QEMU.
 add_test(NAME vs_controller_replays_a_lockstep_capture COMMAND vs-controller
   --replay ${PROJECT_SOURCE_DIR}/tests/data/replay/lockstep_paper_2_2_1.log
-  --config ${PROJECT_SOURCE_DIR}/firmware/ports/linux/sitl.yaml --quiet)
+  --config ${PROJECT_SOURCE_DIR}/firmware/ports/linux/sitl.yaml --key ${PROJECT_SOURCE_DIR}/tests/data/keys/test.key --quiet)
 set_tests_properties(vs_controller_replays_a_lockstep_capture PROPERTIES LABELS tools)

@@ -69,7 +69,12 @@ TEST_CASE("defaults_are_the_simulated_viper850_at_its_ready_configuration_every_
   CHECK(s.config.joint_lower == viper.joint_lower.cast<float>());
   CHECK(s.config.joint_upper == viper.joint_upper.cast<float>());
   CHECK(s.config.max_joint_speed == viper.max_joint_speed.cast<float>());
-  CHECK(s.config.valid());
+  // No key by default (there is no default key): valid once one is given.
+  CHECK_FALSE(s.config.has_key());
+  CHECK_FALSE(s.config.valid());
+  app::ControllerConfig<double> keyed = s.config;
+  keyed.key[5] = 1;
+  CHECK(keyed.valid());
 }
 
 TEST_CASE("shipped_sitl_file_gives_the_defaults") {

@@ -17,10 +17,15 @@ using linux_port::StepTrigger;
 
 namespace {
 
-hal::ReceivedFrame frame_of(protocol::MessageIndex message, std::uint8_t tag = 0) {
+// The last frame of a sample of `message` (its authenticator, the frame that completes it), or frame
+// `index`.
+hal::ReceivedFrame frame_of(protocol::MessageIndex message, std::uint8_t tag = 0, int index = -1) {
   hal::ReceivedFrame r;
-  r.frame.id = protocol::id_of(message);
-  r.frame.length = protocol::message(message).length;
+  const protocol::MessageSpec& spec = protocol::message(message);
+  r.frame.id = spec.id;
+  r.frame.length = spec.length;
+  const int frame = index >= 0 ? index : spec.frame_count - 1;
+  r.frame.data[1] = static_cast<std::uint8_t>(frame << 4);
   r.frame.data[2] = tag;
   protocol::protect_frame(r.frame);
   r.timestamp_us = 123456789;
@@ -32,6 +37,12 @@ hal::ReceivedFrame frame_of(protocol::MessageIndex message, std::uint8_t tag = 0
 TEST_CASE("lockstep_trigger_is_the_tracking_status_or_a_command_with_a_good_crc") {
   CHECK(linux_port::trigger_of(frame_of(protocol::kTrackingStatus).frame) == StepTrigger::measurement);
   CHECK(linux_port::trigger_of(frame_of(protocol::kControllerCommand).frame) == StepTrigger::command);
+  CHECK(linux_port::trigger_of(frame_of(protocol::kSessionRequest).frame) == StepTrigger::command);
+  // A sample's first frame does not complete it, but for a stop, which acts at its first frame.
+  CHECK(linux_port::trigger_of(frame_of(protocol::kTrackingStatus, 0, 0).frame) == StepTrigger::none);
+  CHECK(linux_port::trigger_of(frame_of(protocol::kControllerCommand, 1, 0).frame) == StepTrigger::none);
+  const auto stop = static_cast<std::uint8_t>(protocol::CommandCode::stop);
+  CHECK(linux_port::trigger_of(frame_of(protocol::kControllerCommand, stop, 0).frame) == StepTrigger::command);
   CHECK(linux_port::trigger_of(frame_of(protocol::kMomentSample).frame) == StepTrigger::none);
   CHECK(linux_port::trigger_of(frame_of(protocol::kSetGain).frame) == StepTrigger::none);
   hal::ReceivedFrame corrupted = frame_of(protocol::kTrackingStatus);

@@ -14,6 +14,7 @@ from cli_checks import CliChecks  # noqa: E402
 bin_dir, scenario_dir = sys.argv[1], sys.argv[2]
 scenario = os.path.join(scenario_dir, "paper_2_2_1_complex_object.yaml")
 sitl = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "firmware", "ports", "linux", "sitl.yaml")
+key = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "keys", "test.key")
 
 
 def write_png(path, width, height, pixel):
@@ -51,17 +52,37 @@ with tempfile.TemporaryDirectory() as d:
         c.check(r.returncode == 1 and where in r.stderr and "nosuchcan0" not in r.stderr,
                 f"vs-controller: a bad configuration named with its line and field ({where.strip()}), "
                 "before the interface, exit 1")
-r = c.run("--config", sitl, "--can", "nosuchcan0")
+r = c.run("--config", sitl, "--key", key, "--can", "nosuchcan0")
 c.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
         "vs-controller: the configuration read, then an interface that cannot be opened reported, exit 1")
-r = c.run("--can", "nosuchcan0")
+r = c.run("--key", key, "--can", "nosuchcan0")
 c.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
         "vs-controller: without --config (the defaults), an interface that cannot be opened reported, exit 1")
+# There is no default key: without one the controller does not start, saying how to give it; a bad
+# key file is named with what is wrong, before the interface.
+r = c.run("--config", sitl, "--can", "nosuchcan0")
+c.check(r.returncode == 1 and "no bus key" in r.stderr and "--key FILE" in r.stderr and "nosuchcan0" not in r.stderr,
+        "vs-controller: without a key, refused before the interface, exit 1")
+with tempfile.TemporaryDirectory() as d:
+    for text, why, mode in (("00112233445566778899aabbccddeeff00\n", "expected 32 hex digits", 0o600),
+                            ("00000000 00000000 00000000 00000000\n", "all-zero key", 0o600),
+                            ("0011223344556677889gaabbccddeeff\n", "'g' is not a hex digit", 0o600),
+                            ("00112233445566778899aabbccddeeff\n", "others may write it", 0o666)):
+        bad_key = os.path.join(d, "bad.key")
+        with open(bad_key, "w") as f:
+            f.write(text)
+        os.chmod(bad_key, mode)
+        r = c.run("--key", bad_key, "--config", sitl, "--can", "nosuchcan0")
+        c.check(r.returncode == 1 and "bad.key: " in r.stderr and why in r.stderr and "nosuchcan0" not in r.stderr,
+                f"vs-controller: a key file refused ({why}), naming it, exit 1")
+    r = c.run("--key", os.path.join(d, "missing.key"), "--can", "nosuchcan0")
+    c.check(r.returncode == 1 and "missing.key: cannot read the key file" in r.stderr,
+            "vs-controller: a missing key file named, exit 1")
 with tempfile.TemporaryDirectory() as d:
     bad = os.path.join(d, "capture.log")
     with open(bad, "w") as f:
         f.write("(1.000000) vcan0 123#00\nthis is not a candump line\n")
-    r = c.run("--replay", bad, "--config", sitl)
+    r = c.run("--replay", bad, "--config", sitl, "--key", key)
     c.check(r.returncode == 1 and "capture.log:2" in r.stderr, "vs-controller --replay: a malformed capture names its line")
     # A capture that is not there, a directory, a device and a line without end: each refused with
     # one line naming it (a missing file or a directory once replayed to "identical").
@@ -70,12 +91,12 @@ with tempfile.TemporaryDirectory() as d:
         f.write("(1.000000) vcan0 123#00\n" + "(" * 100000 + "\n")
     for path, why in ((os.path.join(d, "missing.log"), "no such file"), (d, "not a regular file"),
                       ("/dev/zero", "not a regular file"), (long_line, "long.log:2: a line longer than 256")):
-        r = c.run("--replay", path, "--config", sitl, "--quiet")
+        r = c.run("--replay", path, "--config", sitl, "--key", key, "--quiet")
         c.check(r.returncode == 1 and why in r.stderr and "identical" not in r.stderr and r.stderr.count("\n") == 1,
                 f"vs-controller --replay {os.path.basename(path)}: refused ({why}), exit 1: {r.stderr.strip()}")
     empty = os.path.join(d, "empty.log")
     open(empty, "w").close()
-    r = c.run("--replay", empty, "--config", sitl, "--quiet")
+    r = c.run("--replay", empty, "--config", sitl, "--key", key, "--quiet")
     c.check(r.returncode == 0 and "0 frames captured from the controller, 0 sent now: identical" in r.stderr,
             "vs-controller --replay: an empty capture replays to nothing")
 
@@ -121,14 +142,18 @@ with tempfile.TemporaryDirectory() as d:
     r = t.run("--settings", settings, "--images", images, "--desired-image", missing)
     t.check(r.returncode == 1 and "cannot open images" in r.stderr, "vs-tracker: an image sequence that is not there, exit 1")
     write_png(os.path.join(d, "image0000.png"), 640, 480, lambda x, y: 220 if 260 < x < 400 and 170 < y < 290 else 30)
-    r = t.run("--settings", settings, "--images", images, "--desired-image", missing, "--can", "nosuchcan0")
+    r = t.run("--settings", settings, "--images", images, "--desired-image", missing, "--can", "nosuchcan0",
+              "--key", key)
     t.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
             "vs-tracker: files read and checked, then the interface reported, exit 1")
+    r = t.run("--settings", settings, "--images", images, "--desired-image", missing, "--can", "nosuchcan0")
+    t.check(r.returncode == 1 and "no bus key" in r.stderr and "nosuchcan0" not in r.stderr,
+            "vs-tracker: without --key, refused before the interface, exit 1")
 
 s = CliChecks(bin_dir, "vs-sim")
 s.passed, s.failures = t.passed, t.failures
 with tempfile.TemporaryDirectory() as d:
-    r = s.run(scenario, "--can", "nosuchcan0", "--quiet", "--out", d)
+    r = s.run(scenario, "--can", "nosuchcan0", "--key", key, "--quiet", "--out", d)
     s.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
             "vs-sim --can: the scenario read, then the interface reported, exit 1")
 r = s.run(scenario, "--mode", "sometimes")

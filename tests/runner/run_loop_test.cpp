@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "controller_session.hpp"
 #include "vservo/hal/loopback_bus.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 #include "vservo/protocol/sample_assembler.hpp"
@@ -66,7 +67,9 @@ class ScriptedMeasurement final : public measurement::Measurement {
 // `silent_at` (−1: never); it reads what the host sent on a loopback bus.
 class ScriptedController final : public runner::ControllerConnection {
  public:
-  ScriptedController() : clock_(0), bus_(clock_), host_(bus_), controller_(bus_), link_(host_) {}
+  ScriptedController() : clock_(0), bus_(clock_), host_(bus_), controller_(bus_), link_(host_, test::kTestKey) {
+    session_.open(link_, controller_);
+  }
   int converge_at = -1;
   int fault_at = -1;
   int silent_at = -1;
@@ -106,7 +109,8 @@ class ScriptedController final : public runner::ControllerConnection {
   hal::LoopbackNode host_;
   hal::LoopbackNode controller_;
   ControllerLink link_;
-  protocol::SampleAssembler<double> status_rx_{protocol::message(protocol::kTrackingStatus), 2};
+  test::ControllerSession session_;
+  protocol::SampleAssembler<double> status_rx_{protocol::message(protocol::kTrackingStatus), 2, &session_.channel()};
   protocol::ReceiveCounters counters_;
   int images_ = 0;
 };

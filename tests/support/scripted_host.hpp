@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "planar_scene.hpp"
+#include "test_key.hpp"
 #include "vservo/hal/loopback_bus.hpp"
 #include "vservo/host/controller_link.hpp"
 #include "vservo/protocol/message_frames.hpp"
@@ -14,7 +15,19 @@ namespace vservo::test {
 
 class ScriptedHost {
  public:
-  explicit ScriptedHost(hal::LoopbackBus& bus) : node_(bus), link_(node_) {}
+  explicit ScriptedHost(hal::LoopbackBus& bus, const protocol::AesKey& key = kTestKey) : node_(bus), link_(node_, key) {}
+
+  // The session handshake: the request (a fixed nonce: the tests' captures are reproducible), one
+  // controller step (`step`), the announcement.
+  static constexpr std::uint32_t kTestNonce = 0x7E57A11CU;
+  template <typename Step>
+  void open_session(Step&& step) {
+    require(link_.open_session(kTestNonce));
+    step();
+    receive();
+    REQUIRE(link_.session_state() == SessionState::established);
+  }
+  ControllerLink& link() { return link_; }
 
   // Frames as given, for tests that inject bad or out-of-sequence samples.
   void send_frames(const protocol::EncodedSample& s) {

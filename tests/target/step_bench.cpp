@@ -11,6 +11,7 @@
 
 #include "fake_arm.hpp"
 #include "scripted_host.hpp"
+#include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/app/controller.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 #include "vservo/port/semihosting.hpp"
@@ -40,7 +41,9 @@ StepFigures run(const port::SysTickClock& timer, Law law) {
   hal::LoopbackNode controller_node{bus};
   test::FakeArm arm(test::camera_pose(0.56, {0.12, -0.1, 0.35}, 0.03, -0.02));
   test::ScriptedHost host{bus};
-  app::Controller<float> controller(controller_node, arm, clock, {});
+  hal::SeededRandomSource random(1);
+  app::Controller<float> controller(controller_node, arm, clock, random, test::with_test_key<float>());
+  host.open_session([&] { controller.step(); });
   if (law == Law::plane_pose) {
     host.select_plane_pose_law();
   } else {

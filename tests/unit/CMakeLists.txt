@@ -33,6 +33,7 @@ vservo_add_test(image_moments_test image_moments_test.cpp LABEL unit LIBS vservo
 
 # The CAN protocol (common/include/vservo/protocol).
 vservo_add_test(crc8_test crc8_test.cpp LABEL unit)
+vservo_add_test(aes128_cmac_test aes128_cmac_test.cpp LABEL unit LIBS vservo::crypto)
 vservo_add_test(message_catalogue_test message_catalogue_test.cpp LABEL unit)
 vservo_add_test(frame_codec_test frame_codec_test.cpp LABEL unit)
 vservo_add_test(sample_assembler_test sample_assembler_test.cpp LABEL unit)

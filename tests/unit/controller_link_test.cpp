@@ -4,6 +4,8 @@
 // 655.36 ms measurement). The count wraps with its 16-bit field, the time saturates at its maximum.
 #include <catch2/catch.hpp>
 
+#include "controller_session.hpp"
+
 #include "vservo/hal/loopback_bus.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 #include "vservo/host/controller_link.hpp"
@@ -25,12 +27,16 @@ Received send_and_decode(int images, double time_ms) {
   hal::LoopbackBus bus(clock);
   hal::LoopbackNode host(bus);
   hal::LoopbackNode controller(bus);
-  ControllerLink link(host);
+  ControllerLink link(host, test::kTestKey);
+  test::ControllerSession session;
+  session.open(link, controller);
   REQUIRE(link.tracking(protocol::TrackingState::tracking, images, time_ms).ok());
-  protocol::SampleAssembler<double> rx(protocol::message(protocol::kTrackingStatus), 1);
+  protocol::SampleAssembler<double> rx(protocol::message(protocol::kTrackingStatus), 1, &session.channel());
   protocol::ReceiveCounters counters;
   hal::ReceivedFrame f;
   REQUIRE(controller.receive(f));
+  REQUIRE(rx.accept(f.frame, counters) == protocol::SampleEvent::pending);
+  REQUIRE(controller.receive(f));  // the authenticator
   REQUIRE(rx.accept(f.frame, counters) == protocol::SampleEvent::complete);
   return {rx.values()[protocol::kTrackingImages], rx.values()[protocol::kTrackingTime],
           rx.values()[protocol::kTrackingState]};

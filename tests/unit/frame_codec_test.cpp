@@ -10,6 +10,7 @@
 #include "vservo/protocol/message_catalogue.hpp"
 #include "vservo/protocol/message_frames.hpp"
 #include "vservo/protocol/sample_assembler.hpp"
+#include "vservo/protocol/sample_authentication.hpp"
 
 using namespace vservo::protocol;
 
@@ -44,10 +45,13 @@ SampleEvent receive(const EncodedSample& sample, SampleAssembler<double>& rx,
 
 void check_round_trip(const MessageSpec& m, const SignalValues<double>& values, std::uint8_t counter) {
   INFO(m.name);
-  const EncodedSample sample = encode_sample(m, values, counter);
+  EncodedSample sample = encode_sample(m, values, counter);
   REQUIRE(sample.status == FrameStatus::ok);
   REQUIRE(sample.frame_count == m.frame_count);
-  SampleAssembler<double> rx(m, 1);
+  SecureChannel channel(AesKey{7, 7, 7});
+  channel.set_session(0x00C0FFEEU);
+  if (m.authenticated()) authenticate(m, sample.frames.data(), channel, 1);
+  SampleAssembler<double> rx(m, 1, &channel);
   ReceiveCounters counters;
   REQUIRE(receive(sample, rx, counters) == SampleEvent::complete);
   REQUIRE(rx.counter() == counter);

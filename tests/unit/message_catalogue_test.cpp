@@ -43,14 +43,19 @@ TEST_CASE("catalogue_signals_fit_their_frames_without_overlap") {
       for (int k = 0; k < m.signal_count; ++k) {
         const SignalSpec& s = m.signals[k];
         INFO(s.name);
-        const bool in_frame = s.role != SignalRole::value || (m.multiplexed() ? s.mux == frame : true);
+        const bool every_frame =
+            s.role == SignalRole::crc || s.role == SignalRole::counter || s.role == SignalRole::multiplexor;
+        const bool in_frame = every_frame || (m.multiplexed() ? s.mux == frame : true);
         if (!in_frame) continue;
         if (s.role == SignalRole::multiplexor) REQUIRE(m.multiplexed());
+        // The authenticator frame carries the freshness and the MAC and nothing else.
+        const bool authenticator = m.authenticated() && frame == m.authenticator_frame();
+        if (!every_frame) CHECK(authenticator == (s.role == SignalRole::freshness || s.role == SignalRole::mac));
         REQUIRE(static_cast<unsigned>(s.start) + s.length <= 8U * m.length);
         const std::uint64_t bits = field_mask(s.length) << s.start;
         CHECK((used & bits) == 0);
         used |= bits;
-        if (s.role == SignalRole::value) ++data_signals;
+        if (!every_frame) ++data_signals;
       }
       CHECK(data_signals > 0);
       CHECK(data_signals <= 8);  // decode_frame's scratch list
@@ -91,9 +96,11 @@ TEST_CASE("worst_case_bus_load_stays_under_30_percent_at_100_hz") {
   // docs/protocol.md: an 8-byte standard frame is 111 bits nominal, 135 with worst-case stuffing.
   CHECK(worst_case_frame_bits(8) == 135);
   CHECK(worst_case_frame_bits(0) == 55);
-  // Moment servo at 100 Hz: 15 + 2 + 3 frames a step, plus the periodic telemetry.
+  // Moment servo at 100 Hz: 16 (15 and the authenticator) + 2 + 3 frames a step, plus the periodic
+  // messages: heartbeat (20/s), TrackingStatus and JointVelocity (10/s, 2 frames), FaultCounters
+  // (1/s, 4 frames), SessionAnnounce (1/s, 3 frames).
   const double moments = worst_case_bus_load(ServoMode::moments, 100.0);
-  CHECK(moments == Approx((20 * 135 * 100 + 20 * 135 + 10 * 125 + 10 * 2 * 135 + 3 * 135) / 1e6));
+  CHECK(moments == Approx((21 * 135 * 100 + 20 * 135 + 10 * 2 * 135 + 10 * 2 * 135 + 4 * 135 + 3 * 135) / 1e6));
   CHECK(moments < 0.30);
   CHECK(worst_case_bus_load(ServoMode::pose, 100.0) < 0.30);
 }
@@ -103,7 +110,7 @@ TEST_CASE("worst_case_bus_load_stays_under_30_percent_at_100_hz") {
 
 TEST_CASE("select_mode_feed_forward_is_bit_21_and_a_frame_without_it_reads_off") {
   const MessageSpec& m = message(kSelectMode);
-  CHECK(m.length == 6);  // the bit was free: the frame keeps its length
+  CHECK(m.length == 8);  // authenticated: every frame of it as long as the authenticator
   const SignalSpec& bit = m.signals[kSelectFeedForward];
   CHECK(std::string(bit.name) == "FeedForward");
   CHECK(bit.start == 21);
@@ -132,7 +139,7 @@ TEST_CASE("select_mode_feed_forward_is_bit_21_and_a_frame_without_it_reads_off")
 
 TEST_CASE("select_mode_moment_law_is_bit_22_and_a_frame_without_it_reads_decoupled") {
   const MessageSpec& m = message(kSelectMode);
-  CHECK(m.length == 6);  // the bit was free: the frame keeps its length
+  CHECK(m.length == 8);  // authenticated: every frame of it as long as the authenticator
   const SignalSpec& bit = m.signals[kSelectMomentLaw];
   CHECK(std::string(bit.name) == "MomentLaw");
   CHECK(bit.start == 22);
@@ -154,4 +161,35 @@ TEST_CASE("select_mode_moment_law_is_bit_22_and_a_frame_without_it_reads_decoupl
   REQUIRE(decode_frame(m, on.frames[0], decoded).status == FrameStatus::ok);
   CHECK(decoded[kSelectMomentLaw] == 1.0);
   CHECK(decoded[kSelectFeedForward] == 0.0);
+}
+
+TEST_CASE("everything_the_controller_acts_on_is_authenticated_and_its_telemetry_is_not") {
+  for (const MessageSpec& m : kMessages) {
+    INFO(m.name);
+    const bool handshake = std::string(m.name) == "SessionRequest" || std::string(m.name) == "SessionAnnounce";
+    if (handshake) {
+      CHECK(m.authentication == Authentication::handshake);
+    } else if (m.receiver == Node::controller) {
+      CHECK(m.authentication == Authentication::session);
+    } else {
+      CHECK(m.authentication == Authentication::none);
+    }
+    if (!m.authenticated()) continue;
+    CHECK(m.length == 8);
+    CHECK(m.frame_count >= 2);
+    int freshness = 0;
+    int mac = 0;
+    for (int k = 0; k < m.signal_count; ++k) {
+      const SignalSpec& s = m.signals[k];
+      if (s.role == SignalRole::freshness) {
+        ++freshness;
+        CHECK((s.start == 16 && s.length == 16 && s.mux == m.authenticator_frame()));
+      }
+      if (s.role == SignalRole::mac) {
+        ++mac;
+        CHECK((s.start == 32 && s.length == 32 && s.mux == m.authenticator_frame()));
+      }
+    }
+    CHECK((freshness == 1 && mac == 1));
+  }
 }

@@ -13,6 +13,7 @@
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/protocol/moment_codec.hpp"
 #include "vservo/protocol/sample_assembler.hpp"
+#include "vservo/protocol/sample_authentication.hpp"
 
 using namespace vservo;
 using namespace vservo::protocol;
@@ -21,10 +22,12 @@ namespace {
 
 MomentSet<double> through_the_wire(const MomentSet<double>& m, std::uint8_t counter = 0) {
   const MessageSpec& spec = message(kMomentSample);
-  const EncodedSample sample = encode_moments(spec, m, counter);
+  EncodedSample sample = encode_moments(spec, m, counter);
   REQUIRE(sample.status == FrameStatus::ok);
   REQUIRE(sample.frame_count == kMomentFrames);
-  SampleAssembler<double> rx(spec, 1);
+  SecureChannel channel(AesKey{3, 1, 4});
+  authenticate(spec, sample.frames.data(), channel, 0);
+  SampleAssembler<double> rx(spec, 1, &channel);
   ReceiveCounters counters;
   SampleEvent event = SampleEvent::pending;
   for (int f = 0; f < sample.frame_count; ++f) event = rx.accept(sample.frames[static_cast<std::size_t>(f)], counters);

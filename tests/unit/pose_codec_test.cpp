@@ -8,6 +8,7 @@
 #include "vservo/common/se3.hpp"
 #include "vservo/protocol/pose_codec.hpp"
 #include "vservo/protocol/sample_assembler.hpp"
+#include "vservo/protocol/sample_authentication.hpp"
 
 using namespace vservo;
 using namespace vservo::protocol;
@@ -25,9 +26,11 @@ TEST_CASE("pose_sample_round_trip_is_far_below_the_servo_target") {
     pose.theta_u = Eigen::Vector3d(r(rng), r(rng), r(rng));
     if (pose.theta_u.norm() > 3.1) continue;
     pose.inlier_ratio = 0.8;
-    const EncodedSample sample = encode_pose(message(kObjectPose), pose, static_cast<std::uint8_t>(trial % 16));
+    EncodedSample sample = encode_pose(message(kObjectPose), pose, static_cast<std::uint8_t>(trial % 16));
     REQUIRE(sample.status == FrameStatus::ok);
-    SampleAssembler<double> rx(message(kObjectPose), 1);
+    SecureChannel channel(AesKey{3, 1, 4});
+  authenticate(message(kObjectPose), sample.frames.data(), channel, 0);
+  SampleAssembler<double> rx(message(kObjectPose), 1, &channel);
     ReceiveCounters counters;
     SampleEvent event = SampleEvent::pending;
     for (int f = 0; f < sample.frame_count; ++f) event = rx.accept(sample.frames[static_cast<std::size_t>(f)], counters);

@@ -32,6 +32,20 @@ function(vservo_add_image name)
   endif()
 endfunction()
 
+# The bus key of the image's .bus_key flash section, from a key file (32 hex digits, '#' comments):
+# by default the tests' key, since the QEMU image is a test image.
+set(VSERVO_IMAGE_KEY_FILE ${PROJECT_SOURCE_DIR}/tests/data/keys/test.key CACHE FILEPATH "Bus key programmed into the image")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VSERVO_IMAGE_KEY_FILE})
+file(STRINGS ${VSERVO_IMAGE_KEY_FILE} vservo_key_lines REGEX "^[ \t]*[0-9a-fA-F]")
+string(REGEX REPLACE "[^0-9a-fA-F]" "" vservo_key_hex "${vservo_key_lines}")
+string(LENGTH "${vservo_key_hex}" vservo_key_digits)
+if(NOT vservo_key_digits EQUAL 32)
+  message(FATAL_ERROR "${VSERVO_IMAGE_KEY_FILE}: expected 32 hex digits, found ${vservo_key_digits}")
+endif()
+string(REGEX REPLACE "([0-9a-fA-F][0-9a-fA-F])" "0x\\1, " VSERVO_IMAGE_KEY_BYTES "${vservo_key_hex}")
+configure_file(src/bus_key.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/bus_key.cpp @ONLY)
+
 # The controller image.
-vservo_add_image(vservo_controller SOURCES src/controller_image.cpp LIBS vservo::app HEAP_FREE)
+vservo_add_image(vservo_controller SOURCES src/controller_image.cpp ${CMAKE_CURRENT_BINARY_DIR}/bus_key.cpp
+  LIBS vservo::app HEAP_FREE)
 vservo_firmware_warnings(vservo_controller)

@@ -48,6 +48,15 @@ SECTIONS
     __init_array_end = .;
   } > FLASH
 
+  /* The installation's bus key (docs/protocol.md, "Authentication"): 16 bytes in a flash page of
+   * its own, the last 4 KiB of the region, so that an installer programs it without rebuilding or
+   * reflashing the image. An all-zero key is no key: the controller then stays in its
+   * configuration fault and never moves. */
+  .bus_key ORIGIN(FLASH) + LENGTH(FLASH) - 4K : ALIGN(4)
+  {
+    KEEP(*(.bus_key))
+  } > FLASH
+
   .data : ALIGN(4)
   {
     __data_start = .;

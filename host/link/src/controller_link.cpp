@@ -26,17 +26,52 @@ Eigen::Matrix<double, 6, 1> six_values(const SignalValues<double>& values, int f
 }  // namespace
 
 const char* describe(const LinkStatus& status) {
+  if (status.no_session) return "no session with the controller (it has not announced the one asked for)";
   if (status.encoding != protocol::FrameStatus::ok) return protocol::to_string(status.encoding);
   return hal::to_string(status.bus);
 }
 
-ControllerLink::ControllerLink(hal::CanBus& bus)
+const char* to_string(SessionState state) {
+  switch (state) {
+    case SessionState::none: return "none";
+    case SessionState::requested: return "requested";
+    case SessionState::established: return "established";
+    case SessionState::lost: return "lost";
+  }
+  return "unknown";
+}
+
+ControllerLink::ControllerLink(hal::CanBus& bus, const protocol::AesKey& key)
     : bus_(&bus),
+      channel_(key),
       heartbeat_rx_(protocol::message(protocol::kControllerHeartbeat), kTelemetryCounterDelta),
       velocity_rx_(protocol::message(protocol::kCameraVelocity), kTelemetryCounterDelta),
       joint_position_rx_(protocol::message(protocol::kJointPosition), kTelemetryCounterDelta),
       joint_velocity_rx_(protocol::message(protocol::kJointVelocity), kTelemetryCounterDelta),
-      counters_rx_(protocol::message(protocol::kFaultCounters), kTelemetryCounterDelta) {}
+      counters_rx_(protocol::message(protocol::kFaultCounters), kTelemetryCounterDelta),
+      announce_rx_(protocol::message(protocol::kSessionAnnounce), kTelemetryCounterDelta, &channel_) {}
+
+LinkStatus ControllerLink::open_session(std::uint32_t nonce) {
+  requested_nonce_ = nonce;
+  session_state_ = SessionState::requested;
+  SignalValues<double> v{};
+  v[protocol::kRequestNonceLow] = static_cast<double>(nonce & 0xFFFFU);
+  v[protocol::kRequestNonceHigh] = static_cast<double>(nonce >> 16U);
+  return send(protocol::kSessionRequest, v);
+}
+
+void ControllerLink::on_announce(const SignalValues<double>& v) {
+  const auto half = [&](int k) { return static_cast<std::uint32_t>(v[static_cast<std::size_t>(k)]); };
+  const std::uint32_t session = half(protocol::kAnnounceSessionLow) | (half(protocol::kAnnounceSessionHigh) << 16U);
+  const std::uint32_t nonce = half(protocol::kAnnounceNonceLow) | (half(protocol::kAnnounceNonceHigh) << 16U);
+  if (session_state_ == SessionState::requested && nonce == requested_nonce_) {
+    channel_.set_session(session);
+    tx_freshness_.fill(0);
+    session_state_ = SessionState::established;
+  } else if (session_state_ == SessionState::established && session != channel_.session()) {
+    session_state_ = SessionState::lost;
+  }
+}
 
 std::uint8_t ControllerLink::next_counter(MessageIndex index) {
   std::uint8_t& counter = tx_counters_[static_cast<std::size_t>(index)];
@@ -45,10 +80,25 @@ std::uint8_t ControllerLink::next_counter(MessageIndex index) {
   return current;
 }
 
-LinkStatus ControllerLink::send_frames(const protocol::EncodedSample& sample) {
+LinkStatus ControllerLink::send_frames(MessageIndex index, protocol::EncodedSample sample) {
   LinkStatus status;
   status.encoding = sample.status;
   if (sample.status != protocol::FrameStatus::ok) return status;
+  const protocol::MessageSpec& spec = protocol::message(index);
+  if (spec.authentication == protocol::Authentication::session) {
+    // A stop needs no session: the controller honours its first frame unauthenticated.
+    const bool stop = index == protocol::kControllerCommand &&
+                      static_cast<protocol::CommandCode>(protocol::read_bits(
+                          sample.frames[0].data, spec.signals[protocol::kCommandCode].start,
+                          spec.signals[protocol::kCommandCode].length)) == protocol::CommandCode::stop;
+    if (session_state_ != SessionState::established && !stop) {
+      status.no_session = true;
+      return status;
+    }
+    protocol::authenticate(spec, sample.frames.data(), channel_, tx_freshness_[static_cast<std::size_t>(index)]++);
+  } else if (spec.authentication == protocol::Authentication::handshake) {
+    protocol::authenticate(spec, sample.frames.data(), channel_, 0);
+  }
   for (int f = 0; f < sample.frame_count; ++f) {
     status.bus = bus_->send(sample.frames[static_cast<std::size_t>(f)]);
     if (status.bus != hal::SendStatus::ok) break;
@@ -57,7 +107,7 @@ LinkStatus ControllerLink::send_frames(const protocol::EncodedSample& sample) {
 }
 
 LinkStatus ControllerLink::send(MessageIndex index, const SignalValues<double>& values) {
-  return send_frames(protocol::encode_sample(protocol::message(index), values, next_counter(index)));
+  return send_frames(index, protocol::encode_sample(protocol::message(index), values, next_counter(index)));
 }
 
 LinkStatus ControllerLink::command(protocol::CommandCode code) {
@@ -105,12 +155,12 @@ LinkStatus ControllerLink::set_target(const TargetSettings& target) {
 
 LinkStatus ControllerLink::desired_moments(const MomentSet<double>& moments) {
   const MessageIndex index = protocol::kDesiredMoments;
-  return send_frames(protocol::encode_moments(protocol::message(index), moments, next_counter(index)));
+  return send_frames(index, protocol::encode_moments(protocol::message(index), moments, next_counter(index)));
 }
 
 LinkStatus ControllerLink::moments(const MomentSet<double>& moments) {
   const MessageIndex index = protocol::kMomentSample;
-  return send_frames(protocol::encode_moments(protocol::message(index), moments, next_counter(index)));
+  return send_frames(index, protocol::encode_moments(protocol::message(index), moments, next_counter(index)));
 }
 
 namespace {
@@ -124,7 +174,7 @@ protocol::PoseSample<double> pose_sample(const Pose<double>& cMo) {
 
 LinkStatus ControllerLink::desired_pose(const Pose<double>& cdMo) {
   const MessageIndex index = protocol::kDesiredPose;
-  return send_frames(protocol::encode_pose(protocol::message(index), pose_sample(cdMo), next_counter(index)));
+  return send_frames(index, protocol::encode_pose(protocol::message(index), pose_sample(cdMo), next_counter(index)));
 }
 
 LinkStatus ControllerLink::pose(const Pose<double>& cMo, double inlier_ratio, double residual_px, int sites) {
@@ -133,7 +183,7 @@ LinkStatus ControllerLink::pose(const Pose<double>& cMo, double inlier_ratio, do
   p.residual_px = residual_px;
   p.sites = sites;
   const MessageIndex index = protocol::kObjectPose;
-  return send_frames(protocol::encode_pose(protocol::message(index), p, next_counter(index)));
+  return send_frames(index, protocol::encode_pose(protocol::message(index), p, next_counter(index)));
 }
 
 LinkStatus ControllerLink::tracking(protocol::TrackingState state, int images, double time_ms) {
@@ -201,9 +251,15 @@ bool ControllerLink::route(const protocol::CanFrame& frame) {
       t.range_errors = v[protocol::kRangeErrors];
       t.stale_measurements = v[protocol::kStaleMeasurements];
       t.bus_errors = v[protocol::kBusErrors];
+      t.authentication_failures = v[protocol::kAuthenticationFailures];
+      t.sessions_started = v[protocol::kSessionsStarted];
       ++t.counter_reports;
       return true;
     }
+    case id_of(protocol::kSessionAnnounce):
+      if (!complete(announce_rx_)) return false;
+      on_announce(announce_rx_.values());
+      return true;
     default: return false;  // the host's own frames echoed back, other nodes' traffic
   }
 }

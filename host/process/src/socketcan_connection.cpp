@@ -7,6 +7,7 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "vservo/hal/key_file.hpp"
 #include "vservo/hal/stop_signal.hpp"
 #include "vservo/hal/tool_main.hpp"
 #include "vservo/runner/servo_settings_sender.hpp"
@@ -50,6 +51,8 @@ bool read_socketcan_option(hal::ArgumentReader& args, const std::string& arg, So
     o.watchdog_periods = static_cast<int>(args.integer(arg, 1, 255));
   } else if (arg == "--timeout") {
     o.timeout_s = args.number(arg, 0.0, 3600.0);
+  } else if (arg == "--key") {
+    o.key_path = args.value(arg);
   } else {
     return false;
   }
@@ -57,10 +60,15 @@ bool read_socketcan_option(hal::ArgumentReader& args, const std::string& arg, So
 }
 
 SocketCanConnection::SocketCanConnection(const SocketCanOptions& options) : options_(options) {
+  if (options_.key_path.empty()) {
+    throw std::runtime_error("no bus key: give the installation's key file with --key FILE (the controller's "
+                             "key_file; docs/protocol.md, \"Authentication\")");
+  }
+  const protocol::AesKey key = hal::read_key_file(options_.key_path);
   if (!bus_.open(options_.interface)) {
     throw std::runtime_error("cannot open CAN interface " + options_.interface + ": " + bus_.error());
   }
-  link_ = std::make_unique<ControllerLink>(bus_);
+  link_ = std::make_unique<ControllerLink>(bus_, key);
   hal::install_stop_handlers();
 }
 
@@ -88,6 +96,18 @@ bool SocketCanConnection::wait_for_telemetry(int joint_positions_after, double t
   return arrived;
 }
 
+// Asks for a new session and waits until the controller announces it (or the time is up).
+bool SocketCanConnection::open_session(double until_s) {
+  if (link_->session_state() == SessionState::established) return true;
+  const LinkStatus request = link_->open_session();
+  if (!request.ok()) throw runner::StartError(std::string("cannot send SessionRequest: ") + describe(request));
+  const bool established = wait_until([this](const ControllerTelemetry& /*t*/) {
+    return link_->session_state() == SessionState::established;
+  }, until_s - monotonic_s());
+  if (established) log("session %08x with the controller on %s", link_->session(), options_.interface.c_str());
+  return established;
+}
+
 bool SocketCanConnection::wait_for_heartbeat(int heartbeats_after, double timeout_s) {
   return wait_until([heartbeats_after](const ControllerTelemetry& t) { return t.heartbeats > heartbeats_after; },
                     timeout_s);
@@ -97,6 +117,7 @@ void SocketCanConnection::start(const runner::ServoSettings& settings, double de
                                 const measurement::Observation& desired) {
   const double deadline = monotonic_s() + options_.timeout_s;
   while (monotonic_s() < deadline && !hal::stop_requested()) {
+    if (!open_session(std::min(deadline, monotonic_s() + kStartRetryS))) continue;
     const runner::SettingsStatus sent =
         runner::send_servo_settings(*link_, settings, desired_depth, desired, options_.watchdog_periods);
     if (!sent.ok()) throw runner::StartError(std::string("cannot send ") + sent.message + ": " + describe(sent.status));

@@ -63,6 +63,8 @@ options:
   --rate HZ            free-running image rate (default: one per control period)
   --watchdog-periods N measurement watchdog told to the controller, 1..255 (default 3)
   --timeout S          how long to wait for the controller (default 10 s)
+  --key FILE           the installation's bus key, the controller's too (32 hex digits; required:
+                       docs/protocol.md, "Authentication")
   --max-iterations N   override the settings' run.max_iterations
   --out DIR            write log.csv, summary.json and the plots there; for a pose measurement
                        also overlay.avi (every image with the model at the measured pose in

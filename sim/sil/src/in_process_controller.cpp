@@ -1,5 +1,6 @@
 #include "vservo/sil/in_process_controller.hpp"
 
+#include <random>
 #include <string>
 
 #include "vservo/runner/servo_settings_sender.hpp"
@@ -24,8 +25,23 @@ InProcessController::InProcessController(hal::SimulatedArm& arm, const app::Cont
       bus_(clock_),
       controller_node_(bus_),
       host_node_(bus_),
-      controller_(std::make_unique<app::Controller<double>>(controller_node_, arm, clock_, config)),
-      link_(host_node_) {}
+      key_(config.has_key() ? config.key : ephemeral_key()),
+      controller_(std::make_unique<app::Controller<double>>(controller_node_, arm, clock_, random_, with_key(config))),
+      link_(host_node_, key_) {}
+
+// Host and controller in one process share a key made for the run: nothing to keep, nothing on disk.
+protocol::AesKey InProcessController::ephemeral_key() {
+  std::random_device entropy;
+  protocol::AesKey key{};
+  for (std::uint8_t& b : key) b = static_cast<std::uint8_t>(entropy() & 0xFFU);
+  key[0] = static_cast<std::uint8_t>(key[0] | 1U);  // never the zero key
+  return key;
+}
+
+app::ControllerConfig<double> InProcessController::with_key(app::ControllerConfig<double> config) const {
+  config.key = key_;
+  return config;
+}
 
 void InProcessController::exchange() {
   controller_->step();
@@ -34,6 +50,12 @@ void InProcessController::exchange() {
 
 void InProcessController::start(const runner::ServoSettings& settings, double desired_depth,
                                 const measurement::Observation& desired) {
+  const LinkStatus request = link_.open_session();
+  if (!request.ok()) throw runner::StartError(std::string("cannot send SessionRequest: ") + describe(request));
+  exchange();
+  if (link_.session_state() != SessionState::established) {
+    throw runner::StartError("the controller did not announce the session asked for");
+  }
   const runner::SettingsStatus sent = runner::send_servo_settings(link_, settings, desired_depth, desired);
   if (!sent.ok()) throw runner::StartError(std::string("cannot send ") + sent.message + ": " + describe(sent.status));
   exchange();

@@ -5,7 +5,10 @@
 //  - byte 0: …CRC, CRC-8 SAE J1850 over the data ID and bytes 1..n-1 (e2e_protection.hpp);
 //  - byte 1, bits 0-3: …Counter, the alive counter of the sample;
 //  - byte 1, bits 4-7: …Frame, the multiplexor of multi-frame messages (free in single frames);
-//  - bytes 2-7: the signals, little-endian (Intel), fixed point.
+//  - bytes 2-7: the signals, little-endian (Intel), fixed point;
+//  - what the controller acts on (commands, settings, references, measurements) is authenticated:
+//    its last frame is the authenticator, freshness (bytes 2-3) and truncated AES-128-CMAC
+//    (bytes 4-7) of the whole sample (sample_authentication.hpp).
 // Identifiers order priorities: commands and state first, then measurements, then telemetry and
 // set-points. Periods are those of a 100 Hz control loop (the rate is a configuration: 50-200 Hz).
 #pragma once
@@ -22,11 +25,60 @@ namespace vservo::protocol {
 inline constexpr std::uint16_t kControlPeriodMs = 10;
 
 // --- ControllerCommand (host → controller, on event) ------------------------------------------
-enum CommandSignal : int { kCommandCrc, kCommandCounter, kCommandCode };
+enum CommandSignal : int { kCommandCrc, kCommandCounter, kCommandFrame, kCommandCode, kCommandFreshness, kCommandMac };
 inline constexpr SignalSpec kCommandSignals[] = {
     crc_signal("CommandCRC"),
     counter_signal("CommandCounter"),
-    enum_signal("CommandCode", 16, 8, kMaxCommandCode, "1 enable, 2 disable, 3 stop, 4 clear fault"),
+    multiplexor_signal("CommandFrame"),
+    enum_signal("CommandCode", 16, 8, kMaxCommandCode, "1 enable, 2 disable, 3 stop, 4 clear fault", 0),
+    freshness_signal("CommandFreshness", 1),
+    mac_signal("CommandMAC", 1),
+};
+
+// --- SessionRequest (host → controller) and SessionAnnounce (controller → host) ------------------
+// The freshness handshake (docs/protocol.md, "Authentication"): a host asks for a new session with a
+// random nonce; the controller draws a new session value and announces it with the nonce echoed,
+// at once and then every second. 32-bit values travel as two 16-bit halves, which every scalar
+// the controller may run on (float among them) holds exactly.
+enum SessionRequestSignal : int {
+  kRequestCrc,
+  kRequestCounter,
+  kRequestFrame,
+  kRequestNonceLow,
+  kRequestNonceHigh,
+  kRequestFreshness,
+  kRequestMac
+};
+inline constexpr SignalSpec kSessionRequestSignals[] = {
+    crc_signal("RequestCRC"),
+    counter_signal("RequestCounter"),
+    multiplexor_signal("RequestFrame"),
+    unsigned_signal("RequestNonceLow", 16, 16, 1.0, "", "host's random nonce, bits 0-15", 0),
+    unsigned_signal("RequestNonceHigh", 32, 16, 1.0, "", "host's random nonce, bits 16-31", 0),
+    freshness_signal("RequestFreshness", 1),
+    mac_signal("RequestMAC", 1),
+};
+enum SessionAnnounceSignal : int {
+  kAnnounceCrc,
+  kAnnounceCounter,
+  kAnnounceFrame,
+  kAnnounceSessionLow,
+  kAnnounceSessionHigh,
+  kAnnounceNonceLow,
+  kAnnounceNonceHigh,
+  kAnnounceFreshness,
+  kAnnounceMac
+};
+inline constexpr SignalSpec kSessionAnnounceSignals[] = {
+    crc_signal("AnnounceCRC"),
+    counter_signal("AnnounceCounter"),
+    multiplexor_signal("AnnounceFrame"),
+    unsigned_signal("SessionLow", 16, 16, 1.0, "", "controller's session value, bits 0-15", 0),
+    unsigned_signal("SessionHigh", 32, 16, 1.0, "", "controller's session value, bits 16-31", 0),
+    unsigned_signal("EchoedNonceLow", 16, 16, 1.0, "", "nonce of the request that started the session, bits 0-15", 1),
+    unsigned_signal("EchoedNonceHigh", 32, 16, 1.0, "", "nonce of the request, bits 16-31 (0: started at boot)", 1),
+    freshness_signal("AnnounceFreshness", 2),
+    mac_signal("AnnounceMAC", 2),
 };
 
 // --- ControllerHeartbeat (controller → host, 50 ms and on every state change) -------------------
@@ -69,7 +121,7 @@ enum MomentSignal : int {
   kMomentEta30,
   kMomentFirstHigherEta  // then η21 … η06 in moment_index order
 };
-inline constexpr int kMomentFrames = 15;
+inline constexpr int kMomentFrames = 16;  // 15 of moments, the authenticator
 inline constexpr SignalSpec kMomentSignals[] = {
     crc_signal("MomentCRC"),
     counter_signal("MomentCounter"),
@@ -103,6 +155,8 @@ inline constexpr SignalSpec kMomentSignals[] = {
     signed_signal("MomentEta24", 16, 24, 0x1p-20, "", "normalised centred moment, order 6", 13),
     signed_signal("MomentEta15", 40, 24, 0x1p-20, "", "normalised centred moment, order 6", 13),
     signed_signal("MomentEta06", 16, 24, 0x1p-20, "", "normalised centred moment, order 6", 14),
+    freshness_signal("MomentFreshness", 15),
+    mac_signal("MomentMAC", 15),
 };
 
 // --- ObjectPose (tracker → controller, every image) and DesiredPose (host, on event) ------------
@@ -121,7 +175,7 @@ enum PoseSignal : int {
   kPoseResidual,
   kPoseSites
 };
-inline constexpr int kPoseFrames = 4;
+inline constexpr int kPoseFrames = 5;  // 4 of pose and quality, the authenticator
 inline constexpr SignalSpec kPoseSignals[] = {
     crc_signal("PoseCRC"),
     counter_signal("PoseCounter"),
@@ -135,16 +189,30 @@ inline constexpr SignalSpec kPoseSignals[] = {
     bounded_signal("PoseInlierRatio", 16, 16, 1e-4, 0.0, 1.0, "", "share of sites with robust weight > 0.5", 3),
     unsigned_signal("PoseResidual", 32, 16, 1e-3, "px", "robust RMS residual", 3),
     unsigned_signal("PoseSites", 48, 16, 1.0, "", "sites used by the estimator", 3),
+    freshness_signal("PoseFreshness", 4),
+    mac_signal("PoseMAC", 4),
 };
 
 // --- TrackingStatus (tracker → controller, 100 ms) ------------------------------------------------
-enum TrackingSignal : int { kTrackingCrc, kTrackingCounter, kTrackingState, kTrackingImages, kTrackingTime };
+enum TrackingSignal : int {
+  kTrackingCrc,
+  kTrackingCounter,
+  kTrackingFrame,
+  kTrackingState,
+  kTrackingImages,
+  kTrackingTime,
+  kTrackingFreshness,
+  kTrackingMac
+};
 inline constexpr SignalSpec kTrackingSignals[] = {
     crc_signal("TrackingCRC"),
     counter_signal("TrackingCounter"),
-    enum_signal("TrackingState", 16, 4, kMaxTrackingState, "0 initialising, 1 tracking, 2 lost"),
-    unsigned_signal("ImageCount", 24, 16, 1.0, "", "images processed, modulo 65536"),
-    unsigned_signal("ProcessingTime", 40, 16, 0.01, "ms", "time from image to measurement sent"),
+    multiplexor_signal("TrackingFrame"),
+    enum_signal("TrackingState", 16, 4, kMaxTrackingState, "0 initialising, 1 tracking, 2 lost", 0),
+    unsigned_signal("ImageCount", 24, 16, 1.0, "", "images processed, modulo 65536", 0),
+    unsigned_signal("ProcessingTime", 40, 16, 0.01, "ms", "time from image to measurement sent", 0),
+    freshness_signal("TrackingFreshness", 1),
+    mac_signal("TrackingMAC", 1),
 };
 
 // --- CameraVelocity (controller → host, every step) ---------------------------------------------
@@ -202,7 +270,9 @@ enum FaultCounterSignal : int {
   kPartialSamples,
   kRangeErrors,
   kStaleMeasurements,
-  kBusErrors
+  kBusErrors,
+  kAuthenticationFailures,
+  kSessionsStarted
 };
 inline constexpr SignalSpec kFaultCounterSignals[] = {
     crc_signal("CountersCRC"),
@@ -217,70 +287,109 @@ inline constexpr SignalSpec kFaultCounterSignals[] = {
     unsigned_signal("RangeErrors", 16, 16, 1.0, "", "frames with a signal out of range", 2),
     unsigned_signal("StaleMeasurements", 32, 16, 1.0, "", "watchdog expiries", 2),
     unsigned_signal("BusErrors", 48, 16, 1.0, "", "error frames and failed sends", 2),
+    unsigned_signal("AuthFailures", 16, 16, 1.0, "", "samples rejected for their authenticator", 3),
+    unsigned_signal("SessionsStarted", 32, 16, 1.0, "", "sessions drawn since start, the boot's among them", 3),
 };
 
 // --- Configuration (host → controller, on event) ----------------------------------------------
 enum SelectModeSignal : int {
   kSelectCrc,
   kSelectCounter,
+  kSelectFrame,
   kSelectServoMode,
   kSelectSymmetry,
   kSelectInteraction,
   kSelectFirstInvariant,
   kSelectSecondInvariant,
   kSelectFeedForward,
-  kSelectMomentLaw
+  kSelectMomentLaw,
+  kSelectFreshness,
+  kSelectMac
 };
 inline constexpr SignalSpec kSelectModeSignals[] = {
     crc_signal("SelectModeCRC"),
     counter_signal("SelectModeCounter"),
-    enum_signal("ServoMode", 16, 4, kMaxServoMode, "1 moments, 2 pose"),
-    enum_signal("ObjectSymmetry", 20, 1, 1, "0 non-symmetric, 1 centro-symmetric (alpha mod pi)"),
-    enum_signal("InteractionModel", 24, 2, 2, "0 desired L*, 1 current L, 2 their mean"),
-    enum_signal("FirstInvariant", 32, 8, 14, "0 automatic selection, 1..10 c1..c10, 11 sx, 12 sy, 13 px, 14 py"),
-    enum_signal("SecondInvariant", 40, 8, 14, "as FirstInvariant"),
-    enum_signal("FeedForward", 21, 1, 1, "pose servo: 0 off, 1 compensate the object's motion"),
-    enum_signal("MomentLaw", 22, 1, 1, "moment servo: 0 decoupled features (paper), 1 2.5D on the plane pose from the moments"),
+    multiplexor_signal("SelectModeFrame"),
+    enum_signal("ServoMode", 16, 4, kMaxServoMode, "1 moments, 2 pose", 0),
+    enum_signal("ObjectSymmetry", 20, 1, 1, "0 non-symmetric, 1 centro-symmetric (alpha mod pi)", 0),
+    enum_signal("InteractionModel", 24, 2, 2, "0 desired L*, 1 current L, 2 their mean", 0),
+    enum_signal("FirstInvariant", 32, 8, 14, "0 automatic selection, 1..10 c1..c10, 11 sx, 12 sy, 13 px, 14 py", 0),
+    enum_signal("SecondInvariant", 40, 8, 14, "as FirstInvariant", 0),
+    enum_signal("FeedForward", 21, 1, 1, "pose servo: 0 off, 1 compensate the object's motion", 0),
+    enum_signal("MomentLaw", 22, 1, 1,
+                "moment servo: 0 decoupled features (paper), 1 2.5D on the plane pose from the moments", 0),
+    freshness_signal("SelectModeFreshness", 1),
+    mac_signal("SelectModeMAC", 1),
 };
 
-enum SetGainSignal : int { kGainCrc, kGainCounter, kGainZero, kGainInfinity, kGainSlope };
+enum SetGainSignal : int {
+  kGainCrc,
+  kGainCounter,
+  kGainFrame,
+  kGainZero,
+  kGainInfinity,
+  kGainSlope,
+  kGainFreshness,
+  kGainMac
+};
 inline constexpr SignalSpec kSetGainSignals[] = {
     crc_signal("SetGainCRC"),
     counter_signal("SetGainCounter"),
-    unsigned_signal("GainZero", 16, 16, 1e-3, "1/s", "adaptive gain at zero error (lambda(0))"),
-    unsigned_signal("GainInfinity", 32, 16, 1e-3, "1/s", "adaptive gain at large error"),
-    unsigned_signal("GainSlope", 48, 16, 1e-2, "", "slope of the gain at zero error; 0 with equal gains: constant"),
+    multiplexor_signal("SetGainFrame"),
+    unsigned_signal("GainZero", 16, 16, 1e-3, "1/s", "adaptive gain at zero error (lambda(0))", 0),
+    unsigned_signal("GainInfinity", 32, 16, 1e-3, "1/s", "adaptive gain at large error", 0),
+    unsigned_signal("GainSlope", 48, 16, 1e-2, "", "slope of the gain at zero error; 0 with equal gains: constant", 0),
+    freshness_signal("SetGainFreshness", 1),
+    mac_signal("SetGainMAC", 1),
 };
 
-enum SetLimitsSignal : int { kLimitsCrc, kLimitsCounter, kMaxLinearSpeed, kMaxAngularSpeed, kMaxCondition };
+enum SetLimitsSignal : int {
+  kLimitsCrc,
+  kLimitsCounter,
+  kLimitsFrame,
+  kMaxLinearSpeed,
+  kMaxAngularSpeed,
+  kMaxCondition,
+  kLimitsFreshness,
+  kLimitsMac
+};
 inline constexpr SignalSpec kSetLimitsSignals[] = {
     crc_signal("SetLimitsCRC"),
     counter_signal("SetLimitsCounter"),
-    unsigned_signal("MaxLinearSpeed", 16, 16, 1e-4, "m/s", "camera translation speed limit"),
-    unsigned_signal("MaxAngularSpeed", 32, 16, 1e-4, "rad/s", "camera rotation speed limit"),
-    unsigned_signal("MaxConditionNumber", 48, 16, 1.0, "", "interaction matrices worse than this are refused"),
+    multiplexor_signal("SetLimitsFrame"),
+    unsigned_signal("MaxLinearSpeed", 16, 16, 1e-4, "m/s", "camera translation speed limit", 0),
+    unsigned_signal("MaxAngularSpeed", 32, 16, 1e-4, "rad/s", "camera rotation speed limit", 0),
+    unsigned_signal("MaxConditionNumber", 48, 16, 1.0, "", "interaction matrices worse than this are refused", 0),
+    freshness_signal("SetLimitsFreshness", 1),
+    mac_signal("SetLimitsMAC", 1),
 };
 
 enum SetTargetSignal : int {
   kTargetCrc,
   kTargetCounter,
+  kTargetFrame,
   kTargetDepth,
   kTargetThreshold,
   kTargetSteps,
-  kTargetWatchdog
+  kTargetWatchdog,
+  kTargetFreshness,
+  kTargetMac
 };
 inline constexpr SignalSpec kSetTargetSignals[] = {
     crc_signal("SetTargetCRC"),
     counter_signal("SetTargetCounter"),
-    unsigned_signal("DesiredDepth", 16, 16, 1e-4, "m", "Z*, depth of the object at the desired pose (moment servo)"),
-    unsigned_signal("ConvergenceThreshold", 32, 16, 1e-5, "", "|s - s*| below which a step counts as converged"),
-    unsigned_signal("ConvergenceSteps", 48, 8, 1.0, "", "consecutive converged steps to report convergence"),
-    unsigned_signal("WatchdogPeriods", 56, 8, 1.0, "", "control periods without a measurement before a fault"),
+    multiplexor_signal("SetTargetFrame"),
+    unsigned_signal("DesiredDepth", 16, 16, 1e-4, "m", "Z*, depth of the object at the desired pose (moment servo)", 0),
+    unsigned_signal("ConvergenceThreshold", 32, 16, 1e-5, "", "|s - s*| below which a step counts as converged", 0),
+    unsigned_signal("ConvergenceSteps", 48, 8, 1.0, "", "consecutive converged steps to report convergence", 0),
+    unsigned_signal("WatchdogPeriods", 56, 8, 1.0, "", "control periods without a measurement before a fault", 0),
+    freshness_signal("SetTargetFreshness", 1),
+    mac_signal("SetTargetMAC", 1),
 };
 
 // --- The catalogue ----------------------------------------------------------------------------
 template <typename T, std::size_t N>
-constexpr std::uint8_t count_of(const T (& /*unused*/)[N]) {
+constexpr std::uint8_t count_of(const T (&/*unused*/)[N]) {
   return static_cast<std::uint8_t>(N);
 }
 
@@ -300,40 +409,50 @@ enum MessageIndex : int {
   kDesiredPose,
   kJointVelocity,
   kFaultCounters,
+  kSessionRequest,
+  kSessionAnnounce,
   kMessageCount
 };
 
 inline constexpr MessageSpec kMessages[kMessageCount] = {
-    {"ControllerCommand", 0x010, 3, 0, Node::host, Node::controller, 1, kCommandSignals, count_of(kCommandSignals),
-     "enable, disable, stop, clear fault"},
+    {"ControllerCommand", 0x010, 8, 0, Node::host, Node::controller, 2, kCommandSignals, count_of(kCommandSignals),
+     "enable, disable, stop, clear fault", Authentication::session},
     {"ControllerHeartbeat", 0x020, 8, 50, Node::controller, Node::host, 1, kHeartbeatSignals,
-     count_of(kHeartbeatSignals), "supervisor state, mode, fault, error norm; also sent on every state change"},
+     count_of(kHeartbeatSignals), "supervisor state, mode, fault, error norm; also sent on every state change",
+     Authentication::none},
     {"MomentSample", 0x100, 8, kControlPeriodMs, Node::tracker, Node::controller, kMomentFrames, kMomentSignals,
-     count_of(kMomentSignals), "image moments of the tracked object, one sample per image"},
+     count_of(kMomentSignals), "image moments of the tracked object, one sample per image", Authentication::session},
     {"ObjectPose", 0x110, 8, kControlPeriodMs, Node::tracker, Node::controller, kPoseFrames, kPoseSignals,
-     count_of(kPoseSignals), "pose cMo of the tracked object with its quality, one sample per image"},
-    {"TrackingStatus", 0x120, 7, 100, Node::tracker, Node::controller, 1, kTrackingSignals, count_of(kTrackingSignals),
-     "state of the tracker"},
+     count_of(kPoseSignals), "pose cMo of the tracked object with its quality, one sample per image",
+     Authentication::session},
+    {"TrackingStatus", 0x120, 8, 100, Node::tracker, Node::controller, 2, kTrackingSignals, count_of(kTrackingSignals),
+     "state of the tracker", Authentication::session},
     {"CameraVelocity", 0x180, 8, kControlPeriodMs, Node::controller, Node::host, 2, kVelocitySignals,
-     count_of(kVelocitySignals), "camera velocity commanded to the arm in the last step"},
+     count_of(kVelocitySignals), "camera velocity commanded to the arm in the last step", Authentication::none},
     {"JointPosition", 0x190, 8, kControlPeriodMs, Node::controller, Node::host, 3, kJointPositionSignals,
-     count_of(kJointPositionSignals), "joint positions read in the last step"},
-    {"SelectMode", 0x200, 6, 0, Node::host, Node::controller, 1, kSelectModeSignals, count_of(kSelectModeSignals),
-     "servo mode, moment-feature choices, motion compensation"},
-    {"SetGain", 0x201, 8, 0, Node::host, Node::controller, 1, kSetGainSignals, count_of(kSetGainSignals),
-     "control gain"},
-    {"SetLimits", 0x202, 8, 0, Node::host, Node::controller, 1, kSetLimitsSignals, count_of(kSetLimitsSignals),
-     "velocity limits and conditioning bound"},
-    {"SetTarget", 0x203, 8, 0, Node::host, Node::controller, 1, kSetTargetSignals, count_of(kSetTargetSignals),
-     "desired depth, convergence test, watchdog"},
+     count_of(kJointPositionSignals), "joint positions read in the last step", Authentication::none},
+    {"SelectMode", 0x200, 8, 0, Node::host, Node::controller, 2, kSelectModeSignals, count_of(kSelectModeSignals),
+     "servo mode, moment-feature choices, motion compensation", Authentication::session},
+    {"SetGain", 0x201, 8, 0, Node::host, Node::controller, 2, kSetGainSignals, count_of(kSetGainSignals),
+     "control gain", Authentication::session},
+    {"SetLimits", 0x202, 8, 0, Node::host, Node::controller, 2, kSetLimitsSignals, count_of(kSetLimitsSignals),
+     "velocity limits and conditioning bound", Authentication::session},
+    {"SetTarget", 0x203, 8, 0, Node::host, Node::controller, 2, kSetTargetSignals, count_of(kSetTargetSignals),
+     "desired depth, convergence test, watchdog", Authentication::session},
     {"DesiredMoments", 0x210, 8, 0, Node::host, Node::controller, kMomentFrames, kMomentSignals,
-     count_of(kMomentSignals), "moments of the object in the desired image (s* and L*)"},
+     count_of(kMomentSignals), "moments of the object in the desired image (s* and L*)", Authentication::session},
     {"DesiredPose", 0x220, 8, 0, Node::host, Node::controller, kPoseFrames, kPoseSignals, count_of(kPoseSignals),
-     "desired pose c*Mo of the object for the 2-1/2D servo"},
+     "desired pose c*Mo of the object for the 2-1/2D servo", Authentication::session},
     {"JointVelocity", 0x300, 8, 100, Node::controller, Node::host, 2, kJointVelocitySignals,
-     count_of(kJointVelocitySignals), "joint velocities read in the last step"},
-    {"FaultCounters", 0x310, 8, 1000, Node::controller, Node::host, 3, kFaultCounterSignals,
-     count_of(kFaultCounterSignals), "receive-side error counters"},
+     count_of(kJointVelocitySignals), "joint velocities read in the last step", Authentication::none},
+    {"FaultCounters", 0x310, 8, 1000, Node::controller, Node::host, 4, kFaultCounterSignals,
+     count_of(kFaultCounterSignals), "receive-side error counters", Authentication::none},
+    {"SessionRequest", 0x011, 8, 0, Node::host, Node::controller, 2, kSessionRequestSignals,
+     count_of(kSessionRequestSignals), "asks for a new session (refused while the arm may move)",
+     Authentication::handshake},
+    {"SessionAnnounce", 0x021, 8, 1000, Node::controller, Node::host, 3, kSessionAnnounceSignals,
+     count_of(kSessionAnnounceSignals), "the controller's session value; also sent at once when a request starts one",
+     Authentication::handshake},
 };
 
 constexpr const MessageSpec& message(MessageIndex index) { return kMessages[index]; }

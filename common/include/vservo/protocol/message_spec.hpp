@@ -20,8 +20,16 @@ constexpr const char* to_string(Node node) {
   return "Unknown";
 }
 
-inline constexpr int kMaxSignalsPerMessage = 32;
+inline constexpr int kMaxSignalsPerMessage = 34;
 inline constexpr int kMaxFramesPerMessage = 16;  // the multiplexor has 4 bits
+
+// Whether a message carries an authenticator frame, and what its MAC binds it to
+// (docs/protocol.md, "Authentication").
+enum class Authentication : std::uint8_t {
+  none,       // telemetry: E2E protection only
+  session,    // bound to the controller's session and a fresh counter: commands, settings, measurements
+  handshake,  // the session handshake itself: bound to the key only (session 0, no freshness)
+};
 
 struct MessageSpec {
   const char* name;
@@ -34,8 +42,12 @@ struct MessageSpec {
   const SignalSpec* signals;
   std::uint8_t signal_count;
   const char* comment;
+  Authentication authentication;
 
   constexpr bool multiplexed() const { return frame_count > 1; }
+  constexpr bool authenticated() const { return authentication != Authentication::none; }
+  // The authenticator is the last frame of an authenticated sample.
+  constexpr int authenticator_frame() const { return frame_count - 1; }
 };
 
 }  // namespace vservo::protocol

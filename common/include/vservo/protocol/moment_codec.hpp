@@ -24,8 +24,9 @@ constexpr int eta_signal(int i, int j) {
   if (i + j == 2) return i == 2 ? kMomentEta20 : kMomentEta11;
   return kMomentEta30 + moment_index(i, j) - moment_index(3, 0);
 }
-static_assert(eta_signal(0, 6) == static_cast<int>(sizeof(kMomentSignals) / sizeof(SignalSpec)) - 1,
-              "the last signal of the moment message is η06");
+// η06 is the last value signal, before the authenticator's freshness and MAC.
+static_assert(eta_signal(0, 6) == static_cast<int>(sizeof(kMomentSignals) / sizeof(SignalSpec)) - 3,
+              "the last value signal of the moment message is η06");
 
 template <typename S>
 struct MomentValues {

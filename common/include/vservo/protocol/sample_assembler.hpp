@@ -1,14 +1,17 @@
 // Reassembly and validation of the samples of one catalogue message at a receiver. A sample is
 // delivered only when every frame of it arrived with a good CRC, the same alive counter, each frame
-// index once, every signal in range — and its counter passed the E2E check against the previous
+// index once, every signal in range — its authenticator checked out, for an authenticated
+// message (sample_authentication.hpp) — and its counter passed the E2E check against the previous
 // sample. Every rejection is counted by kind (libcanard-style named counters, no exceptions).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "vservo/protocol/e2e_protection.hpp"
 #include "vservo/protocol/frame_codec.hpp"
 #include "vservo/protocol/message_spec.hpp"
+#include "vservo/protocol/sample_authentication.hpp"
 
 namespace vservo::protocol {
 
@@ -25,6 +28,7 @@ struct ReceiveCounters {
   std::uint32_t samples_lost = 0;     // samples skipped by an accepted counter step of 2 … max_delta
   std::uint32_t partial_samples = 0;  // dropped incomplete, or with a frame index twice
   std::uint32_t unknown_id = 0;       // kept here for the receiver that routes by identifier
+  std::uint32_t authentication_failures = 0;  // complete samples whose MAC or freshness failed
 };
 
 inline void count(std::uint32_t& counter) {
@@ -36,8 +40,10 @@ enum class SampleEvent : std::uint8_t { pending, complete, rejected };
 template <typename S>
 class SampleAssembler {
  public:
-  SampleAssembler(const MessageSpec& message, std::uint8_t max_counter_delta)
-      : message_(&message), monitor_(max_counter_delta) {}
+  // An authenticated message needs the channel that checks it; without one its samples are all
+  // refused (counted as authentication failures), never taken unchecked.
+  SampleAssembler(const MessageSpec& message, std::uint8_t max_counter_delta, const SecureChannel* channel = nullptr)
+      : message_(&message), channel_(channel), monitor_(max_counter_delta) {}
 
   // Feeds one frame of this message's identifier.
   SampleEvent accept(const CanFrame& frame, ReceiveCounters& counters) {
@@ -64,8 +70,13 @@ class SampleAssembler {
       return SampleEvent::rejected;
     }
     received_mask_ = static_cast<std::uint16_t>(received_mask_ | bit);
+    payloads_[static_cast<std::size_t>(decoded.frame_index)] = frame.data;
     if (received_mask_ != full_mask()) return SampleEvent::pending;
     phase_ = Phase::idle;
+    if (message_->authenticated() && !authentic()) {
+      count(counters.authentication_failures);
+      return SampleEvent::rejected;
+    }
     return check_counter(counters);
   }
 
@@ -75,15 +86,28 @@ class SampleAssembler {
   std::uint8_t counter() const { return sample_counter_; }
   const MessageSpec& message() const { return *message_; }
 
-  // Forget the sample in progress and the counter reference (after a watchdog expiry).
+  // Forget the sample in progress and the counter reference (after a watchdog expiry). The
+  // freshness reference stays: within a session, no sample is ever fresh twice.
   void reset() {
     phase_ = Phase::idle;
     received_mask_ = 0;
     monitor_.reset();
   }
+  // A new session: every freshness value is new again.
+  void start_session() {
+    reset();
+    freshness_.reset();
+  }
 
  private:
   enum class Phase : std::uint8_t { idle, collecting, discarding };
+
+  bool authentic() {
+    std::uint32_t freshness = 0;
+    if (channel_ == nullptr || !verify(*message_, payloads_.data(), *channel_, freshness_, freshness)) return false;
+    if (message_->authentication == Authentication::session) freshness_.accept(freshness);
+    return true;
+  }
 
   std::uint16_t full_mask() const { return static_cast<std::uint16_t>((1U << message_->frame_count) - 1U); }
 
@@ -112,7 +136,10 @@ class SampleAssembler {
   }
 
   const MessageSpec* message_;
+  const SecureChannel* channel_;
   AliveCounterMonitor monitor_;
+  FreshnessWindow freshness_;
+  std::array<Payload, kMaxFramesPerMessage> payloads_{};  // the sample's frames' data, for its MAC
   SignalValues<S> working_{};
   Phase phase_ = Phase::idle;
   std::uint8_t sample_counter_ = 0;

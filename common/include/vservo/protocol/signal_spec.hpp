@@ -13,6 +13,8 @@ enum class SignalRole : std::uint8_t {
   crc,          // E2E CRC-8 of the frame (e2e_protection.hpp)
   counter,      // E2E 4-bit alive counter, one value per sample
   multiplexor,  // frame index of a multi-frame message (DBC "M")
+  freshness,    // authenticator frame: the low bits of the sample's freshness value
+  mac,          // authenticator frame: the truncated AES-128-CMAC of the sample
 };
 
 inline constexpr int kNotMultiplexed = -1;
@@ -74,6 +76,26 @@ constexpr SignalSpec multiplexor_signal(const char* name) {
           SignalRole::multiplexor,
           kNotMultiplexed,
           "frame index within the sample"};
+}
+// The two signals of an authenticated message's last frame, the authenticator
+// (sample_authentication.hpp): bytes 2-3 and 4-7.
+constexpr SignalSpec freshness_signal(const char* name, int mux) {
+  return {name, 16, 16, false, 1.0, 0.0, 0.0, 65535.0, "", SignalRole::freshness, mux,
+          "low 16 bits of the sample's freshness value (a counter per message and session)"};
+}
+constexpr SignalSpec mac_signal(const char* name, int mux) {
+  return {name,
+          32,
+          32,
+          false,
+          1.0,
+          0.0,
+          0.0,
+          4294967295.0,
+          "",
+          SignalRole::mac,
+          mux,
+          "AES-128-CMAC over id, session, freshness and the sample's frames, first 4 bytes"};
 }
 // Full-range fixed-point signals: the physical range is everything the raw field can hold.
 constexpr double max_unsigned_code(unsigned length) { return static_cast<double>((std::uint64_t{1} << length) - 1U); }

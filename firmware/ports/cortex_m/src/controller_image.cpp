@@ -2,9 +2,16 @@
 // hardware — SysTick for time, the CAN bus as SLCAN over UART0 (a host attaches it with slcand,
 // as it would a USB-CAN adapter), an arm reached only through the bus (hal/bus_only). One
 // control step per period, the core idle (WFI) in between. Links with the heap banned.
+//
+// The bus key comes from its flash section (bus_key.hpp). The session values come from a seeded
+// generator: QEMU's MPS2 boards have no random number generator, so this image draws the same
+// sessions at every boot (docs/safety.md, "What is not protected"); a board's port backs
+// hal::RandomSource with its TRNG.
 #include "vservo/app/controller.hpp"
 #include "vservo/hal/bus_only_arm.hpp"
+#include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/hal/slcan_bus.hpp"
+#include "vservo/port/bus_key.hpp"
 #include "vservo/port/cmsdk_uart.hpp"
 #include "vservo/port/systick_clock.hpp"
 
@@ -20,8 +27,10 @@ int main() {
   static port::CmsdkUart uart(kCoreHz, kBaud);
   static hal::SlcanBus bus(uart, clock);
   static hal::BusOnlyArm arm;
-  static const app::ControllerConfig<float> config{};
-  static app::Controller<float> controller(bus, arm, clock, config);
+  static hal::SeededRandomSource random(0x5EED);
+  static app::ControllerConfig<float> config{};
+  config.key = port::installed_bus_key();
+  static app::Controller<float> controller(bus, arm, clock, random, config);
   std::uint64_t next = clock.now_us();
   for (;;) {
     controller.step();

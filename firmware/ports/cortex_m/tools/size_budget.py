@@ -11,7 +11,7 @@ import argparse
 import subprocess
 import sys
 
-FLASH_SECTIONS = (".vectors", ".text", ".ARM.exidx", ".init_array", ".data")
+FLASH_SECTIONS = (".vectors", ".text", ".ARM.exidx", ".init_array", ".bus_key", ".data")
 RAM_SECTIONS = (".data", ".bss", ".stack")
 
 

@@ -7,7 +7,10 @@
 
 #include "vservo/hal/candump_log.hpp"
 
+#include "vservo/hal/key_file.hpp"
 #include "vservo/hal/stop_signal.hpp"
+#include "vservo/hal/system_random_source.hpp"
+#include "vservo/ports/linux/captured_session_source.hpp"
 
 namespace vservo::linux_port {
 
@@ -24,6 +27,11 @@ bool same_frame(const protocol::CanFrame& a, const protocol::CanFrame& b) {
 ControllerSettings settings_of(const ControllerProcessOptions& o) {
   ControllerSettings s = o.config.empty() ? default_controller_settings() : read_controller_settings(o.config);
   if (o.period_ms > 0) s.config.period_us = static_cast<std::uint32_t>(o.period_ms) * 1000U;
+  if (!o.key_path.empty()) s.config.key = hal::read_key_file(o.key_path);
+  if (!s.config.has_key()) {
+    throw std::runtime_error("no bus key: give the installation's key file with --key FILE or key_file: in the "
+                             "configuration (docs/controller.md)");
+  }
   return s;
 }
 
@@ -54,17 +62,21 @@ ControllerProcess::ControllerProcess(const ControllerProcessOptions& options)
   }
   if (!options_.replay.empty()) {
     options_.mode = TimeMode::lockstep;  // a capture is replayed step for step
+    capture_ = hal::read_candump_log(options_.replay);
+    if (!capture_.ok()) throw std::runtime_error(capture_.error);
+    random_ = std::make_unique<CapturedSessionSource>(capture_.frames);
     lockstep_bus_ = std::make_unique<LockstepBus>(recording_bus_, -1);
   } else if (socket_.open(options_.interface)) {
     lockstep_bus_ = std::make_unique<LockstepBus>(socket_, socket_.native_handle());
   } else {
     throw std::runtime_error("cannot open CAN interface " + options_.interface + ": " + socket_.error());
   }
+  if (!random_) random_ = std::make_unique<hal::SystemRandomSource>();
   const app::ControllerConfig<double>& config = settings_.config;
   if (options_.mode == TimeMode::lockstep) {
-    controller_ = std::make_unique<app::Controller<double>>(*lockstep_bus_, arm(), simulated_clock_, config);
+    controller_ = std::make_unique<app::Controller<double>>(*lockstep_bus_, arm(), simulated_clock_, *random_, config);
   } else {
-    controller_ = std::make_unique<app::Controller<double>>(socket_, arm(), posix_clock_, config);
+    controller_ = std::make_unique<app::Controller<double>>(socket_, arm(), posix_clock_, *random_, config);
   }
   if (!options_.log_path.empty()) {
     log_.open(options_.log_path);
@@ -111,10 +123,8 @@ void ControllerProcess::lockstep_step(StepTrigger trigger) {
 // at each trigger as the live process did, and compares what it sends with what the live
 // controller sent: the same code on the same inputs must give the same frames, bit for bit.
 int ControllerProcess::run_replay() {
-  const hal::CandumpLog capture = hal::read_candump_log(options_.replay);
-  if (!capture.ok()) throw std::runtime_error(capture.error);
   std::vector<protocol::CanFrame> expected;
-  for (const hal::ReceivedFrame& f : capture.frames) {
+  for (const hal::ReceivedFrame& f : capture_.frames) {
     const protocol::MessageSpec* spec = protocol::find_message(f.frame.id);
     if (spec != nullptr && spec->sender == protocol::Node::controller) {
       expected.push_back(f.frame);
@@ -215,9 +225,11 @@ void ControllerProcess::shut_down(StopReason reason) {
   std::fprintf(stderr,
                "vs-controller: %s: arm stopped after %" PRIu64
                " steps; measurements %u, CRC errors %u, counter repeats %u, counter jumps %u, "
-               "wrong length %u, partial samples %u, out of range %u, unknown ids %u, stale %u, refused %u\n",
+               "wrong length %u, partial samples %u, out of range %u, unknown ids %u, stale %u, refused %u, "
+               "authentication failures %u, sessions %u\n",
                to_string(reason), steps_, c.measurements, c.rx.crc_errors, c.rx.counter_repeats, c.rx.counter_jumps,
-               c.rx.wrong_length, c.rx.partial_samples, c.rx.out_of_range, c.rx.unknown_id, c.stale_measurements, c.commands_refused);
+               c.rx.wrong_length, c.rx.partial_samples, c.rx.out_of_range, c.rx.unknown_id, c.stale_measurements,
+               c.commands_refused, c.rx.authentication_failures, c.sessions_started);
 }
 
 }  // namespace vservo::linux_port

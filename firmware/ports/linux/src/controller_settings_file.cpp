@@ -4,6 +4,7 @@
 #include <string>
 
 #include "vservo/hal/yaml_document.hpp"
+#include "vservo/hal/key_file.hpp"
 #include "vservo/hal/yaml_field_reader.hpp"
 #include "vservo/ports/linux/controller_settings.hpp"
 #include "vservo/protocol/e2e_protection.hpp"
@@ -46,6 +47,32 @@ hal::ArmParameters arm_parameters_of(hal::YamlFieldReader& r, const std::string&
   std::filesystem::path file(name);
   if (file.is_relative()) file = std::filesystem::path(config_path).parent_path() / file;
   return hal::read_arm_parameters(file.string());
+}
+
+// What the installation allows whatever the bus asks (docs/safety.md): the control law's start
+// values must be inside, and SetGain/SetLimits beyond are refused.
+void read_installation(hal::YamlFieldReader r, app::ControllerConfig<double>& c) {
+  app::InstallationLimits<double>& limits = c.installation;
+  limits.max_gain = r.number("max_gain", limits.max_gain, 1e-3, 60.0);
+  limits.max_linear_speed = r.number("max_linear_speed", limits.max_linear_speed, 1e-3, 6.0);
+  limits.max_angular_speed = r.number("max_angular_speed", limits.max_angular_speed, 1e-3, 6.0);
+  r.finish();
+}
+
+void check_law_within_installation(hal::YamlFieldReader& r, const app::ControllerConfig<double>& c) {
+  if (!c.installation.allow(c.law.gain)) {
+    r.fail("control_law", "its gain is above installation.max_gain (" + std::to_string(c.installation.max_gain) + ")");
+  }
+  if (!c.installation.allow(c.law.limits)) {
+    r.fail("control_law", "its speed limits are above the installation's max_linear_speed or max_angular_speed");
+  }
+}
+
+protocol::AesKey key_of(hal::YamlFieldReader& r, const std::string& config_path) {
+  std::filesystem::path file(r.text("key_file", ""));
+  if (file.empty()) return {};
+  if (file.is_relative()) file = std::filesystem::path(config_path).parent_path() / file;
+  return hal::read_key_file(file.string());
 }
 
 void read_control_law(hal::YamlFieldReader law, app::ControllerConfig<double>& c) {
@@ -119,10 +146,16 @@ ControllerSettings read_controller_settings(const std::string& path) {
   c.max_counter_delta =
       static_cast<std::uint8_t>(r.integer("max_counter_delta", c.max_counter_delta, 1, kMaxCounterDelta));
   c.max_frames_per_step = static_cast<std::uint16_t>(r.integer("max_frames_per_step", c.max_frames_per_step, 1, 1024));
+  read_installation(r.child("installation"), c);
   read_control_law(r.child("control_law"), c);
+  check_law_within_installation(r, c);
+  c.key = key_of(r, path);
   r.finish();
-  // Every field was range-checked above; what remains is a programming error.
-  if (!c.valid()) throw hal::YamlError(path, 0, "", "the resulting controller configuration is not valid");
+  // Every field was range-checked above; what remains is a programming error. The key may still
+  // come from the command line (--key).
+  app::ControllerConfig<double> checked = c;
+  if (!checked.has_key()) checked.key[0] = 1;
+  if (!checked.valid()) throw hal::YamlError(path, 0, "", "the resulting controller configuration is not valid");
   return s;
 }
 

@@ -22,7 +22,8 @@ constexpr const char* kUsage = R"(usage: vs-controller [--can IFACE] [--mode loc
 The controller application (firmware/app) on Linux: it listens on a SocketCAN interface for the
 tracker's settings, commands and measurements, servoes the arm and publishes its velocity, joint
 state, heartbeat and counters (docs/protocol.md). Motion starts only when the tracker sends
-enable; SIGINT or SIGTERM stops the arm and exits.
+enable; SIGINT or SIGTERM stops the arm and exits. What moves the arm must be authenticated with
+the installation's bus key (docs/protocol.md, "Authentication"); a stop is honoured from anyone.
 
 options:
   --can IFACE          CAN interface (default vcan0)
@@ -32,6 +33,8 @@ options:
                        firmware/ports/linux/sitl.yaml): period, arm (simulated or bus_only), the
                        arm's parameter file and home, joint limits, watchdog, E2E tolerance;
                        default: the simulated Viper 850 at its ready configuration, 20 ms
+  --key FILE           the installation's bus key (32 hex digits; overrides the configuration's
+                       key_file); there is no default: without a key the controller does not start
   --period-ms N        control period, 1..1000 ms (overrides the configuration's)
   --max-steps N        exit after N steps (default: run until stopped)
   --idle-timeout S     lockstep: exit when nothing arrives for S seconds (default: wait forever)
@@ -42,7 +45,7 @@ options:
   -h, --help           this text
 
 exit status: 0 stopped by a signal or a limit (replay: identical frames), 1 cannot start
-             (interface, configuration, log file, capture), 2 bad usage, 3 replay: frames differ.
+             (interface, configuration, key, log file, capture), 2 bad usage, 3 replay: frames differ.
 )";
 
 ControllerProcessOptions parse(int argc, char** argv) {
@@ -61,6 +64,8 @@ ControllerProcessOptions parse(int argc, char** argv) {
       o.mode = mode == "lockstep" ? TimeMode::lockstep : TimeMode::free_running;
     } else if (arg == "--config") {
       o.config = args.value(arg);
+    } else if (arg == "--key") {
+      o.key_path = args.value(arg);
     } else if (arg == "--period-ms") {
       o.period_ms = static_cast<int>(args.integer(arg, 1, 1000));
     } else if (arg == "--max-steps") {

@@ -1,8 +1,9 @@
 // The controller application: one bounded step of the control loop, the same code on a PC and on a
 // microcontroller (it talks only to the HAL). Each step:
 //
-//   1. drain the bus (at most max_frames_per_step frames): reassemble, validate (E2E, ranges),
-//      apply commands and settings, keep the newest measurement of the active mode;
+//   1. drain the bus (at most max_frames_per_step frames): reassemble, validate (E2E, ranges,
+//      authenticator), apply commands and settings, keep the newest measurement of the active mode;
+//      a stop acts at its first well-formed frame, authenticated or not;
 //   2. supervise: bus state, measurement watchdog, tracking state, joint limits;
 //   3. on a new measurement while servoing: features, L̂, control law (core), with the pose servo's
 //      feed-forward ê_t when the host selected it (error_rate_estimator.hpp);
@@ -29,10 +30,12 @@
 #include "vservo/hal/arm.hpp"
 #include "vservo/hal/can_bus.hpp"
 #include "vservo/hal/clock.hpp"
+#include "vservo/hal/random_source.hpp"
 #include "vservo/protocol/message_catalogue.hpp"
 #include "vservo/protocol/moment_codec.hpp"
 #include "vservo/protocol/pose_codec.hpp"
 #include "vservo/protocol/sample_assembler.hpp"
+#include "vservo/protocol/sample_authentication.hpp"
 
 namespace vservo::app {
 
@@ -42,16 +45,27 @@ using protocol::ServoMode;
 template <typename S>
 class Controller {
  public:
-  Controller(hal::CanBus& bus, hal::Arm& arm, const hal::Clock& clock, const ControllerConfig<S>& config)
+  // `random` draws the session values (docs/protocol.md, "Authentication"): the first here.
+  Controller(hal::CanBus& bus, hal::Arm& arm, const hal::Clock& clock, hal::RandomSource& random,
+             const ControllerConfig<S>& config)
       : bus_(&bus),
         arm_(&arm),
         clock_(&clock),
+        random_(&random),
         config_(config),
         config_valid_(config_.valid()),
-        receivers_(make_receivers(config.max_counter_delta, std::make_index_sequence<kReceivedCount>{})) {
+        channel_(config_.key),
+        receivers_(make_receivers(config.max_counter_delta, &channel_, std::make_index_sequence<kReceivedCount>{})) {
     if (!config_valid_) supervisor_.raise(protocol::FaultCode::not_configured);
     if (config_.install_filters) install_filters();
+    start_session(0);
   }
+  // The receivers point at the channel: a controller stays where it was built.
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+  Controller(Controller&&) = delete;
+  Controller& operator=(Controller&&) = delete;
+  ~Controller() = default;
 
   void step() {
     const std::uint64_t now = clock_->now_us();
@@ -80,6 +94,7 @@ class Controller {
   const FeatureVector<S>& error() const { return error_; }
   const ControllerCounters& counters() const { return counters_; }
   const ControllerConfig<S>& config() const { return config_; }
+  std::uint32_t session() const { return channel_.session(); }
   const MomentServo<S>& moment_servo() const { return moment_servo_; }
   // ê_t, the pose servo's estimate of ∂e/∂t (zero unless feed-forward is on and running).
   const FeatureVector<S>& error_rate() const { return error_rate_.rate(); }
@@ -107,7 +122,30 @@ class Controller {
   // Returns true when the frame completed a measurement of the active mode. Out of line: the
   // image's stack report gives the receive path by this name (tests/target/CMakeLists.txt).
   [[gnu::noinline]] bool route(const protocol::CanFrame& frame, std::uint64_t now) {
+    if (is_stop(frame)) emergency_stop();
     return route_to(frame, now, std::make_index_sequence<kReceivedCount>{});
+  }
+
+  // A stop is always honoured (docs/safety.md): the first frame of a ControllerCommand sample with
+  // code stop, its length and CRC right, stops the arm whoever sent it and whatever its counter or
+  // authenticator — stopping is never dangerous. Every other command waits for its sample to be
+  // complete and authentic.
+  static bool is_stop(const protocol::CanFrame& frame) {
+    const protocol::MessageSpec& command = protocol::message(protocol::kControllerCommand);
+    if (frame.id != command.id || frame.length != command.length || !protocol::frame_crc_ok(frame)) return false;
+    const protocol::SignalSpec& index = command.signals[protocol::kCommandFrame];
+    const protocol::SignalSpec& code = command.signals[protocol::kCommandCode];
+    return protocol::read_bits(frame.data, index.start, index.length) == 0U &&
+           protocol::read_bits(frame.data, code.start, code.length) == static_cast<std::uint64_t>(CommandCode::stop);
+  }
+
+  // Idempotent: the stop's first frame and then its complete sample stop the arm once.
+  void emergency_stop() {
+    velocity_.setZero();
+    if (emergency_stopped_) return;
+    emergency_stopped_ = true;
+    arm_->emergency_stop();
+    supervisor_.raise(protocol::FaultCode::emergency_stop);
   }
 
   // The table unrolled at compile time, one identifier test per received message, so that every
@@ -156,18 +194,29 @@ class Controller {
     switch (code) {
       case CommandCode::enable: enable(); break;
       case CommandCode::disable: supervisor_.disable(); break;
-      case CommandCode::stop:
-        arm_->emergency_stop();
-        supervisor_.raise(protocol::FaultCode::emergency_stop);
-        break;
-      case CommandCode::clear_fault:
-        if (!config_valid_ || !supervisor_.clear_fault()) refuse();
-        reset_measurement_streams();
-        error_rate_.reset();
-        break;
+      case CommandCode::stop: emergency_stop(); break;
+      case CommandCode::clear_fault: clear_fault(); break;
       case CommandCode::none: refuse(); break;
     }
     return false;
+  }
+
+  // An authenticated reset, and only with the arm at standstill: a latched fault never clears under
+  // a moving arm, and clearing never restarts it (an enable must follow).
+  void clear_fault() {
+    if (!config_valid_ || !at_standstill() || !supervisor_.clear_fault()) {
+      refuse();
+      return;
+    }
+    emergency_stopped_ = false;
+    reset_measurement_streams();
+    error_rate_.reset();
+  }
+
+  bool at_standstill() {
+    hal::JointState now;
+    if (arm_->read_joint_state(now) != hal::ArmStatus::ok) return false;
+    return now.velocity.allFinite() && (now.velocity.cwiseAbs().array() <= config_.standstill_joint_speed).all();
   }
 
   void enable() {
@@ -225,7 +274,8 @@ class Controller {
         v[protocol::kSelectSymmetry] > S(0.5) ? ObjectSymmetry::centro_symmetric : ObjectSymmetry::non_symmetric;
     config_.moments.model = static_cast<InteractionModel>(static_cast<int>(v[protocol::kSelectInteraction]));
     config_.moments.automatic_invariants = automatic;
-    config_.moments.law = v[protocol::kSelectMomentLaw] > S(0.5) ? MomentLaw::plane_pose : MomentLaw::decoupled_features;
+    config_.moments.law =
+        v[protocol::kSelectMomentLaw] > S(0.5) ? MomentLaw::plane_pose : MomentLaw::decoupled_features;
     if (!automatic) {
       config_.moments.first = static_cast<Invariant>(first - 1);
       config_.moments.second = static_cast<Invariant>(second - 1);
@@ -235,7 +285,7 @@ class Controller {
 
   bool on_set_gain(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
     const AdaptiveGain<S> gain{v[protocol::kGainZero], v[protocol::kGainInfinity], v[protocol::kGainSlope]};
-    if (!gain.valid()) {
+    if (settings_locked() || !gain.valid() || !config_.installation.allow(gain)) {
       refuse();
       return false;
     }
@@ -246,7 +296,7 @@ class Controller {
   bool on_set_limits(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
     const VelocityLimits<S> limits{v[protocol::kMaxLinearSpeed], v[protocol::kMaxAngularSpeed]};
     const S condition = v[protocol::kMaxCondition];
-    if (!limits.valid() || !(condition >= S(1))) {
+    if (settings_locked() || !limits.valid() || !config_.installation.allow(limits) || !(condition >= S(1))) {
       refuse();
       return false;
     }
@@ -319,6 +369,34 @@ class Controller {
     return true;
   }
 
+  // A new session, asked for by a host that starts (its freshness counters start at 0 again).
+  // Refused while the arm may move: the session that is servoing stays until it stops.
+  bool on_session_request(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
+    if (supervisor_.motion_allowed()) {
+      refuse();
+      return false;
+    }
+    start_session(halves_to_u32(v[protocol::kRequestNonceLow], v[protocol::kRequestNonceHigh]));
+    return false;
+  }
+
+  static std::uint32_t halves_to_u32(S low, S high) {
+    return static_cast<std::uint32_t>(low) | (static_cast<std::uint32_t>(high) << 16U);
+  }
+
+  // Draws a session value (never 0, the handshake's) and forgets every freshness reference; the
+  // announcement goes out in this step's publish. `nonce` is the request's (0 at boot).
+  void start_session(std::uint32_t nonce) {
+    std::uint32_t drawn = 0;
+    while (drawn == 0) drawn = random_->random_u32();
+    channel_.set_session(drawn);
+    for (auto& receiver : receivers_) receiver.start_session();
+    announced_nonce_ = nonce;
+    announce_freshness_ = 0;
+    announce_pending_ = true;
+    protocol::count(counters_.sessions_started);
+  }
+
   bool on_tracking_status(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
     const auto tracking = static_cast<protocol::TrackingState>(static_cast<int>(v[protocol::kTrackingState]));
     if (tracking == protocol::TrackingState::lost && supervisor_.motion_allowed()) {
@@ -333,6 +411,7 @@ class Controller {
     setting,      // commands and set-points, on event: no lost sample tolerated
     measurement,  // every image: up to max_counter_delta, restarted when a fault is cleared
     status,       // the tracker's state: up to max_counter_delta
+    handshake,    // session requests: any counter (a new host counts from anywhere)
   };
   using Handler = bool (Controller::*)(const protocol::SignalValues<S>&, std::uint64_t);
   struct Received {
@@ -342,6 +421,7 @@ class Controller {
   };
   static constexpr Received kReceived[] = {
       {protocol::kControllerCommand, Stream::setting, &Controller::on_command},
+      {protocol::kSessionRequest, Stream::handshake, &Controller::on_session_request},
       {protocol::kSelectMode, Stream::setting, &Controller::on_select_mode},
       {protocol::kSetGain, Stream::setting, &Controller::on_set_gain},
       {protocol::kSetLimits, Stream::setting, &Controller::on_set_limits},
@@ -366,14 +446,16 @@ class Controller {
 
   // The E2E counter step a receiver tolerates (AUTOSAR's MaxDeltaCounter).
   static constexpr std::uint8_t counter_delta(Stream stream, std::uint8_t max_counter_delta) {
+    if (stream == Stream::handshake) return protocol::kCounterModulus - 1U;
     return stream == Stream::setting ? std::uint8_t{1} : max_counter_delta;
   }
 
   template <std::size_t... K>
   static std::array<protocol::SampleAssembler<S>, kReceivedCount> make_receivers(std::uint8_t max_counter_delta,
+                                                                                 const protocol::SecureChannel* channel,
                                                                                  std::index_sequence<K...> /*k*/) {
     return {{protocol::SampleAssembler<S>(protocol::message(kReceived[K].message),
-                                          counter_delta(kReceived[K].stream, max_counter_delta))...}};
+                                          counter_delta(kReceived[K].stream, max_counter_delta), channel)...}};
   }
 
   // --- 2. supervise -------------------------------------------------------------------------
@@ -388,7 +470,8 @@ class Controller {
       // late (or early) from deciding alone, so W silent periods are tolerated and the fault comes
       // at the next step, on a real clock as in lockstep.
       const std::uint64_t since = last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_ : watchdog_start_us_;
-      const std::uint64_t limit_x2 = (2U * static_cast<std::uint64_t>(config_.watchdog_periods) + 1U) * config_.period_us;
+      const std::uint64_t limit_x2 =
+          (2U * static_cast<std::uint64_t>(config_.watchdog_periods) + 1U) * config_.period_us;
       const std::uint64_t age = now > since ? now - since : 0U;  // an enable in this very step starts after `now`
       if (2U * age >= limit_x2) {
         protocol::count(counters_.stale_measurements);
@@ -508,6 +591,19 @@ class Controller {
       send(message(kJointVelocity), v, joint_velocity_counter_);
     }
     if (due(now, next_counters_us_, config_.counters_period_us)) publish_counters();
+    if (announce_pending_ || due(now, next_announce_us_, config_.counters_period_us)) publish_announce();
+  }
+
+  void publish_announce() {
+    using namespace protocol;
+    const std::uint32_t current = channel_.session();
+    SignalValues<S> v{};
+    v[kAnnounceSessionLow] = static_cast<S>(current & 0xFFFFU);
+    v[kAnnounceSessionHigh] = static_cast<S>(current >> 16U);
+    v[kAnnounceNonceLow] = static_cast<S>(announced_nonce_ & 0xFFFFU);
+    v[kAnnounceNonceHigh] = static_cast<S>(announced_nonce_ >> 16U);
+    send(message(kSessionAnnounce), v, announce_counter_);
+    announce_pending_ = false;
   }
 
   void publish_heartbeat() {
@@ -535,7 +631,9 @@ class Controller {
                                     rx.partial_samples,
                                     rx.out_of_range,
                                     counters_.stale_measurements,
-                                    counters_.send_failures + bus_->counters().error_frames};
+                                    counters_.send_failures + bus_->counters().error_frames,
+                                    rx.authentication_failures,
+                                    counters_.sessions_started};
     SignalValues<S> v{};
     for (std::size_t k = 0; k < sizeof(values) / sizeof(values[0]); ++k) {
       v[kCrcErrors + k] = static_cast<S>(values[k] < 65535U ? values[k] : 65535U);  // saturate on the wire
@@ -551,12 +649,13 @@ class Controller {
   }
 
   void send(const protocol::MessageSpec& message, const protocol::SignalValues<S>& values, std::uint8_t& counter) {
-    const protocol::EncodedSample sample = protocol::encode_sample(message, values, counter);
+    protocol::EncodedSample sample = protocol::encode_sample(message, values, counter);
     counter = protocol::next_counter(counter);
     if (sample.status != protocol::FrameStatus::ok) {
       protocol::count(counters_.send_failures);
       return;
     }
+    if (message.authenticated()) protocol::authenticate(message, sample.frames.data(), channel_, announce_freshness_++);
     for (std::uint8_t k = 0; k < sample.frame_count; ++k) {
       if (bus_->send(sample.frames[k]) != hal::SendStatus::ok) protocol::count(counters_.send_failures);
     }
@@ -565,8 +664,10 @@ class Controller {
   hal::CanBus* bus_;
   hal::Arm* arm_;
   const hal::Clock* clock_;
+  hal::RandomSource* random_;
   ControllerConfig<S> config_;
   bool config_valid_ = false;
+  protocol::SecureChannel channel_;  // the key and the current session; before receivers_
   Supervisor supervisor_;
   ControllerCounters counters_;
 
@@ -604,6 +705,12 @@ class Controller {
   std::uint8_t joint_velocity_counter_ = 0;
   std::uint8_t heartbeat_counter_ = 0;
   std::uint8_t counters_counter_ = 0;
+  std::uint8_t announce_counter_ = 0;
+  std::uint64_t next_announce_us_ = 0;
+  std::uint32_t announced_nonce_ = 0;
+  std::uint32_t announce_freshness_ = 0;  // the announcements' own freshness in this session
+  bool announce_pending_ = false;
+  bool emergency_stopped_ = false;  // since the last clear fault: the arm's stop called once
 };
 
 }  // namespace vservo::app

@@ -4,6 +4,7 @@
 // the host can change gain, limits and targets at run time over CAN.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -11,12 +12,33 @@
 #include "vservo/core/error_rate_estimator.hpp"
 #include "vservo/core/moment_servo.hpp"
 #include "vservo/hal/arm.hpp"
+#include "vservo/protocol/aes128_cmac.hpp"
 #include "vservo/protocol/message_catalogue.hpp"
 
 namespace vservo::app {
 
+// What the installation allows, whatever the bus asks: SetGain and SetLimits beyond these are
+// refused (docs/safety.md). They live in the controller's configuration, never on the bus.
+template <typename S>
+struct InstallationLimits {
+  S max_gain = S(20);            // 1/s, for λ(0) and λ(∞) (the §3 scenarios run λ(0) = 15)
+  S max_linear_speed = S(0.5);   // m/s
+  S max_angular_speed = S(2.0);  // rad/s
+
+  bool valid() const { return max_gain > S(0) && max_linear_speed > S(0) && max_angular_speed > S(0); }
+  bool allow(const AdaptiveGain<S>& gain) const { return gain.at_zero <= max_gain && gain.at_infinity <= max_gain; }
+  bool allow(const VelocityLimits<S>& limits) const {
+    return limits.max_translation <= max_linear_speed && limits.max_rotation <= max_angular_speed;
+  }
+};
+
 template <typename S>
 struct ControllerConfig {
+  // The bus key of the installation (docs/protocol.md, "Authentication"): from a key file on a
+  // PC, from its flash section on a board. The zero key is no key: such a configuration is invalid.
+  protocol::AesKey key{};
+  InstallationLimits<S> installation{};
+
   std::uint32_t period_us = 1000U * protocol::kControlPeriodMs;
   std::uint8_t watchdog_periods = 3;       // a measurement older than this many periods is a fault
   std::uint8_t max_counter_delta = 2;      // E2E: samples that may be lost between two accepted ones
@@ -37,18 +59,26 @@ struct ControllerConfig {
   hal::JointVector joint_lower = hal::JointVector::Constant(-6.3F);     // rad
   hal::JointVector joint_upper = hal::JointVector::Constant(6.3F);      // rad
   hal::JointVector max_joint_speed = hal::JointVector::Constant(3.0F);  // rad/s
+  // A stopped arm is at standstill when no joint moves faster than this: a latched fault is cleared
+  // only then (docs/safety.md).
+  float standstill_joint_speed = 0.01F;  // rad/s
 
   std::uint32_t heartbeat_period_us = 50000;
   std::uint32_t joint_velocity_period_us = 100000;
   std::uint32_t counters_period_us = 1000000;
 
+  bool has_key() const {
+    return std::any_of(key.begin(), key.end(), [](std::uint8_t b) { return b != 0; });
+  }
+
   bool valid() const {
     using std::isfinite;
-    return period_us > 0 && watchdog_periods > 0 && max_frames_per_step > 0 && isfinite(desired_depth) &&
-           desired_depth > S(0) && isfinite(convergence_threshold) && convergence_threshold >= S(0) &&
-           convergence_steps > 0 && law.gain.valid() && law.limits.valid() && law.max_condition_number >= S(1) &&
-           error_rate.valid() && (joint_lower.array() < joint_upper.array()).all() &&
-           (max_joint_speed.array() > 0.0F).all();
+    return has_key() && installation.valid() && installation.allow(law.gain) && installation.allow(law.limits) &&
+           standstill_joint_speed > 0.0F && period_us > 0 && watchdog_periods > 0 && max_frames_per_step > 0 &&
+           isfinite(desired_depth) && desired_depth > S(0) && isfinite(convergence_threshold) &&
+           convergence_threshold >= S(0) && convergence_steps > 0 && law.gain.valid() && law.limits.valid() &&
+           law.max_condition_number >= S(1) && error_rate.valid() &&
+           (joint_lower.array() < joint_upper.array()).all() && (max_joint_speed.array() > 0.0F).all();
   }
 };
 

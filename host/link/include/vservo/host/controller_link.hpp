@@ -3,6 +3,11 @@
 // — and the decoded telemetry the controller publishes. Works on any hal::CanBus (the loopback bus
 // of the one-process simulation, SocketCAN for separate processes), so the simulation and the real
 // host speak through the same code. Errors are values: every send returns the first failure.
+//
+// What it sends to the controller is authenticated with the installation's key in the controller's
+// session (docs/protocol.md, "Authentication"): open_session() asks for a new session, poll()
+// takes the controller's announcement, and only then do commands, settings and measurements go
+// out. A stop goes out whatever the session: the controller honours it unauthenticated.
 #pragma once
 
 #include <array>
@@ -15,6 +20,7 @@
 #include "vservo/protocol/message_catalogue.hpp"
 #include "vservo/protocol/message_frames.hpp"
 #include "vservo/protocol/sample_assembler.hpp"
+#include "vservo/protocol/sample_authentication.hpp"
 #include "vservo/protocol/wire_enums.hpp"
 
 namespace vservo {
@@ -23,7 +29,8 @@ namespace vservo {
 struct LinkStatus {
   protocol::FrameStatus encoding = protocol::FrameStatus::ok;
   hal::SendStatus bus = hal::SendStatus::ok;
-  bool ok() const { return encoding == protocol::FrameStatus::ok && bus == hal::SendStatus::ok; }
+  bool no_session = false;  // an authenticated message before the controller announced a session
+  bool ok() const { return !no_session && encoding == protocol::FrameStatus::ok && bus == hal::SendStatus::ok; }
 };
 const char* describe(const LinkStatus& status);
 
@@ -44,9 +51,31 @@ struct TargetSettings {
   int watchdog_periods = 3;
 };
 
+// Where the link stands with the controller's session.
+enum class SessionState : std::uint8_t {
+  none,         // no session asked for yet
+  requested,    // SessionRequest sent, waiting for the announcement that echoes its nonce
+  established,  // the controller announced the session this link asked for
+  lost,         // the controller announced another session (it restarted, or another host asked)
+};
+const char* to_string(SessionState state);
+
 class ControllerLink {
  public:
-  explicit ControllerLink(hal::CanBus& bus);
+  ControllerLink(hal::CanBus& bus, const protocol::AesKey& key);
+  // The link points into itself (its receivers at its channel): it stays where it was built.
+  ControllerLink(const ControllerLink&) = delete;
+  ControllerLink& operator=(const ControllerLink&) = delete;
+  ControllerLink(ControllerLink&&) = delete;
+  ControllerLink& operator=(ControllerLink&&) = delete;
+  ~ControllerLink() = default;
+
+  // Asks the controller for a new session (a random nonce, or the given one); poll() establishes it
+  // when the controller's announcement echoes the nonce.
+  LinkStatus open_session();
+  LinkStatus open_session(std::uint32_t nonce);
+  SessionState session_state() const { return session_state_; }
+  std::uint32_t session() const { return channel_.session(); }
 
   LinkStatus command(protocol::CommandCode code);
   LinkStatus select(const MomentServoSelection& selection);
@@ -59,6 +88,12 @@ class ControllerLink {
   LinkStatus pose(const Pose<double>& cMo, double inlier_ratio, double residual_px, int sites);
   LinkStatus tracking(protocol::TrackingState state, int images, double time_ms);
 
+  // A sample encoded by the caller (its own alive counter, say), authenticated and sent as the
+  // link's own: for tools and tests that probe the controller's receive checks.
+  LinkStatus send_encoded(protocol::MessageIndex index, const protocol::EncodedSample& sample) {
+    return send_frames(index, sample);
+  }
+
   // Decodes every frame received since the last call into telemetry(); returns how many
   // telemetry samples completed.
   int poll();
@@ -67,18 +102,24 @@ class ControllerLink {
 
  private:
   LinkStatus send(protocol::MessageIndex index, const protocol::SignalValues<double>& values);
-  LinkStatus send_frames(const protocol::EncodedSample& sample);
+  LinkStatus send_frames(protocol::MessageIndex index, protocol::EncodedSample sample);
   std::uint8_t next_counter(protocol::MessageIndex index);
   bool route(const protocol::CanFrame& frame);
+  void on_announce(const protocol::SignalValues<double>& values);
 
   hal::CanBus* bus_;
+  protocol::SecureChannel channel_;
+  SessionState session_state_ = SessionState::none;
+  std::uint32_t requested_nonce_ = 0;
   std::array<std::uint8_t, protocol::kMessageCount> tx_counters_{};
+  std::array<std::uint32_t, protocol::kMessageCount> tx_freshness_{};  // per message, from 0 in each session
   protocol::ReceiveCounters rx_counters_;
   protocol::SampleAssembler<double> heartbeat_rx_;
   protocol::SampleAssembler<double> velocity_rx_;
   protocol::SampleAssembler<double> joint_position_rx_;
   protocol::SampleAssembler<double> joint_velocity_rx_;
   protocol::SampleAssembler<double> counters_rx_;
+  protocol::SampleAssembler<double> announce_rx_;
   ControllerTelemetry telemetry_;
 };
 

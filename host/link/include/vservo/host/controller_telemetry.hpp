@@ -30,6 +30,8 @@ struct ControllerTelemetry {
   double range_errors = 0;
   double stale_measurements = 0;
   double bus_errors = 0;
+  double authentication_failures = 0;
+  double sessions_started = 0;
 
   int heartbeats = 0;
   int velocities = 0;

@@ -26,16 +26,17 @@ struct SocketCanOptions {
   bool quiet = false;            // no log lines on stderr
   const char* log_name = "vs-tracker";  // the prefix of the log lines
   double rate_hz = 0.0;          // free-running image rate asked for; 0: one image per control period
+  std::string key_path;          // the installation's bus key file (--key), which the controller has too
 };
 
 // Reads one of the bus options every host tool shares — --can IFACE, --mode lockstep|free,
-// --rate HZ, --watchdog-periods N, --timeout S — into `options`; false when `arg` is none of them.
+// --rate HZ, --watchdog-periods N, --timeout S, --key FILE — into `options`; false when `arg` is none of them.
 // Throws hal::UsageError for a bad value.
 bool read_socketcan_option(hal::ArgumentReader& args, const std::string& arg, SocketCanOptions& options);
 
 class SocketCanConnection final : public runner::ControllerConnection {
  public:
-  // Opens the interface; throws std::runtime_error saying why it cannot.
+  // Opens the interface and reads the key file; throws std::runtime_error saying why it cannot.
   explicit SocketCanConnection(const SocketCanOptions& options);
 
   ControllerLink& link() override { return *link_; }
@@ -52,6 +53,7 @@ class SocketCanConnection final : public runner::ControllerConnection {
   bool wait_until(const std::function<bool(const ControllerTelemetry&)>& arrived, double timeout_s);
   bool wait_for_telemetry(int joint_positions_after, double timeout_s);
   bool wait_for_heartbeat(int heartbeats_after, double timeout_s);
+  bool open_session(double until_s);
   // One line "NAME: …" on stderr unless quiet; `format` is always a literal of this class.
   template <typename... Args>
   void log(const char* format, Args... args) const {

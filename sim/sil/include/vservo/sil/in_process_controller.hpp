@@ -9,6 +9,7 @@
 
 #include "vservo/app/controller.hpp"
 #include "vservo/hal/loopback_bus.hpp"
+#include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/hal/simulated_arm.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 #include "vservo/runner/controller_connection.hpp"
@@ -31,6 +32,8 @@ class InProcessController final : public runner::ControllerConnection {
 
  private:
   void exchange();  // one controller step and the telemetry it publishes
+  static protocol::AesKey ephemeral_key();
+  app::ControllerConfig<double> with_key(app::ControllerConfig<double> config) const;
 
   hal::SimulatedArm* arm_;
   std::uint32_t period_us_;
@@ -38,6 +41,8 @@ class InProcessController final : public runner::ControllerConnection {
   hal::LoopbackBus bus_;
   hal::LoopbackNode controller_node_;
   hal::LoopbackNode host_node_;
+  hal::SeededRandomSource random_;  // lockstep simulation: reproducible sessions
+  protocol::AesKey key_;
   std::unique_ptr<app::Controller<double>> controller_;
   ControllerLink link_;
 };

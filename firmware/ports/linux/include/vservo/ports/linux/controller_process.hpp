@@ -19,6 +19,8 @@
 
 #include "vservo/app/controller.hpp"
 #include "vservo/hal/bus_only_arm.hpp"
+#include "vservo/hal/candump_log.hpp"
+#include "vservo/hal/random_source.hpp"
 #include "vservo/hal/lockstep_arm.hpp"
 #include "vservo/hal/posix_clock.hpp"
 #include "vservo/hal/simulated_arm.hpp"
@@ -41,6 +43,7 @@ struct ControllerProcessOptions {
   double idle_timeout_s = 0.0;     // lockstep: exit when no trigger for this long (0: never)
   std::string log_path;   // CSV of every step, empty for none
   std::string replay;     // a candump capture to replay in lockstep instead of listening
+  std::string key_path;   // the bus key file; empty: the configuration's key_file
   bool quiet = false;
 };
 
@@ -75,6 +78,8 @@ class ControllerProcess {
   ControllerProcessOptions options_;
   ControllerSettings settings_;
   std::uint32_t period_us_;
+  hal::CandumpLog capture_;                  // the replay's capture (empty when live)
+  std::unique_ptr<hal::RandomSource> random_;  // the session values: the kernel's, or the capture's
   hal::SocketCanBus socket_;
   RecordingBus recording_bus_;
   std::unique_ptr<LockstepBus> lockstep_bus_;
