@@ -1,5 +1,5 @@
 // SimulatedArm behind hal::Arm: the camera follows a held twist, joint limits stop it, commands
-// are checked, the emergency stop holds until enable().
+// are checked, the emergency stop holds until enable(), and without commands it stops by itself.
 #include <cmath>
 #include <stdexcept>
 
@@ -37,6 +37,13 @@ double rotation_error(const Pose<double>& a, const Pose<double>& b) {
   return theta_u<double>(a.linear().transpose() * b.linear()).norm();
 }
 
+// For the tests that hold one command for seconds: the command watchdog out of the way.
+ArmParameters held_command_parameters() {
+  ArmParameters p = viper850_parameters();
+  p.command_timeout = 1e3;
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("camera_follows_a_held_twist_along_the_exponential") {
@@ -45,7 +52,7 @@ TEST_CASE("camera_follows_a_held_twist_along_the_exponential") {
   // local error ~ h⁵ |q⁽⁵⁾|, far below rounding: measured 5e-16 m and 1.3e-15 rad after 0.5 s; the
   // bound 1e-11 leaves room for other compilers and is still 10⁶ below forward Euler at the same
   // 1 ms sub-step (measured 8e-6 m, 2.4e-5 rad).
-  SimulatedArm arm(viper850_parameters(), viper850_parameters().home);
+  SimulatedArm arm(held_command_parameters(), viper850_parameters().home);
   REQUIRE(arm.enable() == ArmStatus::ok);
   const hal::CameraTwist command = camera_twist(0.05F, -0.04F, 0.03F, 0.1F, -0.2F, 0.15F);
   const Twist<double> xi = command.cast<double>();
@@ -63,7 +70,7 @@ TEST_CASE("camera_follows_a_held_twist_along_the_exponential") {
 }
 
 TEST_CASE("joint_state_reports_position_and_applied_velocity") {
-  SimulatedArm arm(viper850_parameters(), viper850_parameters().home);
+  SimulatedArm arm(held_command_parameters(), viper850_parameters().home);
   arm.enable();
   REQUIRE(arm.command_joint_velocity(joint_velocity(0, 0.2F)) == ArmStatus::ok);
   arm.advance(0.5);
@@ -92,6 +99,7 @@ TEST_CASE("a_joint_driven_to_its_limit_stops_there_and_the_next_command_reports_
   // (100° + 0.5 · 0.02 rad is inside); one 1 s advance would overshoot; the arm stops with joint 5
   // exactly at its limit and the others moved by the same fraction of the sub-step (none here).
   ArmParameters p = viper850_parameters();
+  p.command_timeout = 1e3;  // one command held for seconds: the command watchdog out of the way
   Vector6d q0 = p.home;
   q0(4) = 100.0 * kDegree;
   SimulatedArm arm(p, q0);
@@ -141,6 +149,7 @@ TEST_CASE("a_camera_twist_that_drives_a_joint_into_its_limit_stops_the_arm_at_it
   // after about 1.2 s (the other joints drift as the twist is re-resolved); the arm stops with
   // some joint exactly at a limit, inside every other one, and reports it.
   ArmParameters p = viper850_parameters();
+  p.command_timeout = 1e3;  // one command held for seconds: the command watchdog out of the way
   Vector6d q0 = p.home;
   q0(4) = 100.0 * kDegree;
   SimulatedArm arm(p, q0);
@@ -218,4 +227,43 @@ TEST_CASE("advance_rejects_a_negative_or_non_finite_or_endless_dt") {
   CHECK_THROWS_AS(arm.advance(NAN), std::invalid_argument);
   CHECK_THROWS_AS(arm.advance(1e9), std::invalid_argument);
   CHECK_NOTHROW(arm.advance(0.0));
+}
+
+// The arm's own command watchdog: the controller may die, the arm must not keep moving.
+TEST_CASE("an_arm_left_without_commands_stops_by_itself_at_the_command_timeout") {
+  const ArmParameters parameters = viper850_parameters();
+  REQUIRE(parameters.command_timeout == Approx(0.25));
+  SimulatedArm arm(parameters, parameters.home);
+  REQUIRE(arm.enable() == ArmStatus::ok);
+  const float speed = 0.2F;  // rad/s on joint 1
+  // Commanded every 20 ms: it moves on, whatever the total time.
+  for (int k = 0; k < 50; ++k) {
+    REQUIRE(arm.command_joint_velocity(joint_velocity(0, speed)) == ArmStatus::ok);
+    arm.advance(0.02);
+  }
+  CHECK(arm.joint_positions()(0) == Approx(parameters.home(0) + 1.0 * speed).margin(1e-9));
+  CHECK(arm.command_watchdog_stops() == 0);
+  // Then silence: it moves until the timeout since the last command exactly (0.25 s, 0.02 of them
+  // already advanced above, across advance calls), then stops.
+  const double before = arm.joint_positions()(0);
+  const double moving = parameters.command_timeout - 0.02;
+  for (int k = 0; k < 40; ++k) arm.advance(0.02);
+  CHECK(arm.joint_positions()(0) == Approx(before + moving * speed).margin(1e-9));
+  CHECK(arm.joint_velocity().isZero());
+  CHECK(arm.command_watchdog_stops() == 1);
+  CHECK_FALSE(arm.enabled());
+  // Stopped as by an emergency stop: no command moves it until it is enabled again.
+  CHECK(arm.command_joint_velocity(joint_velocity(0, speed)) == ArmStatus::not_enabled);
+  REQUIRE(arm.enable() == ArmStatus::ok);
+  REQUIRE(arm.command_joint_velocity(joint_velocity(0, speed)) == ArmStatus::ok);
+  arm.advance(0.1);
+  CHECK(arm.joint_positions()(0) == Approx(before + (moving + 0.1) * speed).margin(1e-9));
+}
+
+TEST_CASE("a_command_timeout_that_is_not_positive_is_refused") {
+  ArmParameters parameters = viper850_parameters();
+  for (double bad : {0.0, -1.0, std::nan("")}) {
+    parameters.command_timeout = bad;
+    CHECK_THROWS_AS(SimulatedArm(parameters, parameters.home), ArmParameterError);
+  }
 }

@@ -58,6 +58,10 @@ c.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr
 r = c.run("--key", key, "--can", "nosuchcan0")
 c.check(r.returncode == 1 and "cannot open CAN interface nosuchcan0" in r.stderr,
         "vs-controller: without --config (the defaults), an interface that cannot be opened reported, exit 1")
+# A period the simulated arm's command watchdog would fire in between steps is refused.
+r = c.run("--config", sitl, "--key", key, "--period-ms", "300", "--can", "nosuchcan0")
+c.check(r.returncode == 1 and "command_timeout" in r.stderr and "nosuchcan0" not in r.stderr,
+        "vs-controller --period-ms 300: refused, the simulated arm's command watchdog named, exit 1")
 # There is no default key: without one the controller does not start, saying how to give it; a bad
 # key file is named with what is wrong, before the interface.
 r = c.run("--config", sitl, "--can", "nosuchcan0")

@@ -87,6 +87,7 @@ ArmParameters parameters_from(YamlFieldReader& r) {
   p.singular_tolerance = r.required_number("singular_tolerance", -kAny, kAny);
   p.limit_lookahead = r.required_number("limit_lookahead", -kAny, kAny);
   p.max_integration_step = r.required_number("max_integration_step", -kAny, kAny);
+  p.command_timeout = r.number("command_timeout", p.command_timeout, -kAny, kAny);
   r.finish();
   return p;
 }
@@ -184,6 +185,7 @@ void validate(const ArmParameters& p) {
   require(p.singular_tolerance < 1.0, "singular_tolerance", "must be < 1");
   require(std::isfinite(p.limit_lookahead) && p.limit_lookahead >= 0.0, "limit_lookahead", "must be >= 0");
   require_finite_positive(p.max_integration_step, "max_integration_step");
+  require_finite_positive(p.command_timeout, "command_timeout");
 }
 
 ArmParameters read_arm_parameters(const std::string& path) {
@@ -228,6 +230,7 @@ void write_arm_parameters(const ArmParameters& p, const std::string& path) {
   out << "singular_tolerance: " << number_text(p.singular_tolerance) << "\n";
   out << "limit_lookahead: " << number_text(p.limit_lookahead) << "\n";
   out << "max_integration_step: " << number_text(p.max_integration_step) << "\n";
+  out << "command_timeout: " << number_text(p.command_timeout) << "\n";
   out.flush();
   if (!out) throw ArmParameterError(path + ": cannot write");
 }

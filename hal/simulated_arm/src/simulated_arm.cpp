@@ -36,6 +36,7 @@ void SimulatedArm::stop() {
 
 hal::ArmStatus SimulatedArm::do_enable() {
   stop();
+  since_command_ = 0.0;
   limit_reached_ = false;
   enabled_ = true;
   return hal::ArmStatus::ok;
@@ -61,6 +62,7 @@ bool SimulatedArm::lookahead_crosses_limit(const Vector6d& joint_velocity) const
 }
 
 hal::ArmStatus SimulatedArm::do_command_camera_velocity(const hal::CameraTwist& twist) {
+  since_command_ = 0.0;
   if (limit_reached_) {
     limit_reached_ = false;
     stop();
@@ -84,6 +86,7 @@ hal::ArmStatus SimulatedArm::do_command_camera_velocity(const hal::CameraTwist& 
 }
 
 hal::ArmStatus SimulatedArm::do_command_joint_velocity(const hal::JointVector& velocity) {
+  since_command_ = 0.0;
   if (limit_reached_) {
     limit_reached_ = false;
     stop();
@@ -135,6 +138,20 @@ void SimulatedArm::advance(double dt) {
     throw std::invalid_argument("SimulatedArm::advance: dt must be finite, >= 0 and at most 1e7 sub-steps long");
   }
   if (!enabled_ || mode_ == Mode::stopped || dt == 0.0) return;
+  const double left = parameters_.command_timeout - since_command_;
+  since_command_ += dt;
+  if (dt < left) {
+    integrate(dt);
+    return;
+  }
+  integrate(std::max(left, 0.0));  // moving until the watchdog's time, then stopped
+  do_emergency_stop();
+  ++watchdog_stops_;
+}
+
+void SimulatedArm::integrate(double dt) {
+  if (mode_ == Mode::stopped || dt <= 0.0) return;
+  const double sub_steps = std::ceil(dt / parameters_.max_integration_step);
   const int steps = std::max(1, static_cast<int>(sub_steps));
   const double h = dt / steps;
   for (int k = 0; k < steps; ++k) {

@@ -27,6 +27,13 @@ bool same_frame(const protocol::CanFrame& a, const protocol::CanFrame& b) {
 ControllerSettings settings_of(const ControllerProcessOptions& o) {
   ControllerSettings s = o.config.empty() ? default_controller_settings() : read_controller_settings(o.config);
   if (o.period_ms > 0) s.config.period_us = static_cast<std::uint32_t>(o.period_ms) * 1000U;
+  // The simulated arm's command watchdog must not fire between two steps of a healthy controller.
+  const double period_s = static_cast<double>(s.config.period_us) * 1e-6;
+  if (s.arm == ArmChoice::simulated && period_s >= s.arm_parameters.command_timeout) {
+    throw std::runtime_error("the control period (" + std::to_string(s.config.period_us / 1000U) +
+                             " ms) is not shorter than the arm's command_timeout (" +
+                             std::to_string(s.arm_parameters.command_timeout) + " s): the arm would stop between steps");
+  }
   if (!o.key_path.empty()) s.config.key = hal::read_key_file(o.key_path);
   if (!s.config.has_key()) {
     throw std::runtime_error("no bus key: give the installation's key file with --key FILE or key_file: in the "

@@ -47,6 +47,10 @@ struct ArmParameters {
   double limit_lookahead = 0.02;  // s
   // advance() integrates in sub-steps no longer than this.
   double max_integration_step = 0.001;  // s
+  // The arm's own command watchdog: moving, with no command for this long, it stops by itself and
+  // refuses motion until enabled again (the controller may have died). Longer than any control
+  // period it is driven at (the linux port checks), short enough to stop within a few.
+  double command_timeout = 0.25;  // s
 };
 
 // A parameter file or parameter set that cannot be used; what() names the file and the field.

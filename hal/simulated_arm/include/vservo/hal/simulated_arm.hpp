@@ -14,7 +14,10 @@
 //   point of contact (every joint at the same fraction of the sub-step), holds zero velocity, and
 //   the next command returns ArmStatus::limit without moving; later commands are judged afresh;
 // - an emergency stop zeroes the velocity and refuses every command (not_enabled) until enable();
-//   enable() also starts from rest and clears a pending limit report.
+//   enable() also starts from rest and clears a pending limit report;
+// - command watchdog: moving, the arm stops by itself once command_timeout seconds of advance()
+//   passed without a command — exactly at that time, within a sub-step — and then behaves as after
+//   an emergency stop (a controller that died leaves no arm moving).
 #pragma once
 
 #include "vservo/common/se3.hpp"
@@ -44,6 +47,8 @@ class SimulatedArm final : public hal::Arm {
   const ResolvedVelocity& last_resolution() const { return resolution_; }
   // True from the moment a joint stopped at its limit until the next command reports it.
   bool stopped_at_limit() const { return limit_reached_; }
+  // How often the command watchdog stopped the arm.
+  int command_watchdog_stops() const { return watchdog_stops_; }
 
  private:
   enum class Mode { stopped, joint_velocity, camera_twist };
@@ -61,6 +66,7 @@ class SimulatedArm final : public hal::Arm {
   Vector6d camera_rate(const Vector6d& q) const;
   Vector6d step(double h) const;
   void stop_at_limit(const Vector6d& next);
+  void integrate(double dt);
 
   ArmParameters parameters_;
   CameraVelocityResolver resolver_;
@@ -71,6 +77,8 @@ class SimulatedArm final : public hal::Arm {
   Mode mode_ = Mode::stopped;
   bool enabled_ = false;
   bool limit_reached_ = false;
+  double since_command_ = 0.0;  // s of advance() since the last command
+  int watchdog_stops_ = 0;
 };
 
 }  // namespace vservo::hal
