@@ -59,7 +59,7 @@ void read_installation(hal::YamlFieldReader r, app::ControllerConfig<double>& c)
   r.finish();
 }
 
-void check_law_within_installation(hal::YamlFieldReader& r, const app::ControllerConfig<double>& c) {
+void check_law_within_installation(const hal::YamlFieldReader& r, const app::ControllerConfig<double>& c) {
   if (!c.installation.allow(c.law.gain)) {
     r.fail("control_law", "its gain is above installation.max_gain (" + std::to_string(c.installation.max_gain) + ")");
   }
