@@ -82,6 +82,25 @@ struct Rig {
   }
 };
 
+// The fault `expected` was raised in the step just run, and that very step commanded zero velocity
+// to the arm and published both the fault and the zero velocity on the bus (docs/safety.md).
+template <typename S>
+void check_stopped_in_this_step(Rig<S>& rig, FaultCode expected) {
+  CHECK(rig.controller.fault() == expected);
+  CHECK(rig.controller.velocity().isZero());
+  CHECK(rig.arm.last_command().isZero());
+  CHECK(rig.host.heartbeat_fault == expected);
+  CHECK(rig.host.velocity.isZero());
+}
+
+// Servoing and moving: the precondition of a fault test's "in this step".
+template <typename S>
+void require_moving(Rig<S>& rig) {
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  REQUIRE_FALSE(rig.arm.last_command().isZero());
+  REQUIRE_FALSE(rig.host.velocity.isZero());
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE("controller_enable_servo_converge_with_moments", "", double, float) {
@@ -177,10 +196,7 @@ TEST_CASE("controller_watchdog_faults_with_zero_velocity_and_clear_returns_to_id
     ++silent;
   }
   CHECK(silent == 4);
-  CHECK(rig.controller.fault() == FaultCode::stale_measurement);
-  CHECK(rig.arm.last_command().isZero());                           // zero velocity in the very step of the fault
-  CHECK(rig.host.heartbeat_fault == FaultCode::stale_measurement);  // published at once
-  CHECK(rig.host.velocity.isZero());
+  check_stopped_in_this_step(rig, FaultCode::stale_measurement);
   CHECK(rig.controller.counters().stale_measurements == 1);
   // Latched: measurements coming back do not restart motion.
   for (int k = 0; k < 5; ++k) rig.period();
@@ -272,8 +288,7 @@ TEST_CASE("controller_enable_without_reference_is_a_fault") {
   rig.host.command(CommandCode::enable);
   rig.period(false);
   CHECK(rig.controller.state() == protocol::SupervisorState::fault);
-  CHECK(rig.controller.fault() == FaultCode::not_configured);
-  CHECK(rig.arm.last_command().isZero());
+  check_stopped_in_this_step(rig, FaultCode::not_configured);
 }
 
 TEST_CASE("controller_stop_is_an_emergency_stop") {
@@ -281,9 +296,10 @@ TEST_CASE("controller_stop_is_an_emergency_stop") {
   rig.configure_moments();
   rig.host.command(CommandCode::enable);
   for (int k = 0; k < 10; ++k) rig.period();
+  require_moving(rig);
   rig.host.command(CommandCode::stop);
   rig.period();
-  CHECK(rig.controller.fault() == FaultCode::emergency_stop);
+  check_stopped_in_this_step(rig, FaultCode::emergency_stop);
   CHECK(rig.arm.emergency_stops() == 1);
   CHECK_FALSE(rig.arm.enabled());
 }
@@ -294,28 +310,30 @@ TEST_CASE("controller_faults_on_joint_limits_arm_failures_bus_off_and_lost_track
     rig.configure_moments();
     rig.host.command(CommandCode::enable);
     rig.period();
+    require_moving(rig);
     rig.arm.joints.position(2) = 7.0F;
     rig.period();
-    CHECK(rig.controller.fault() == FaultCode::joint_limit);
-    CHECK(rig.arm.last_command().isZero());
+    check_stopped_in_this_step(rig, FaultCode::joint_limit);
   }
   SECTION("joint too fast") {
     Rig<double> rig;
     rig.configure_moments();
     rig.host.command(CommandCode::enable);
     rig.period();
+    require_moving(rig);
     rig.arm.joints.velocity(4) = -3.5F;
     rig.period();
-    CHECK(rig.controller.fault() == FaultCode::joint_limit);
+    check_stopped_in_this_step(rig, FaultCode::joint_limit);
   }
   SECTION("arm refuses the command") {
     Rig<double> rig;
     rig.configure_moments();
     rig.host.command(CommandCode::enable);
     rig.period();
+    require_moving(rig);
     rig.arm.fail_commands_with = hal::ArmStatus::singular;
     rig.period();
-    CHECK(rig.controller.fault() == FaultCode::arm_fault);
+    check_stopped_in_this_step(rig, FaultCode::arm_fault);
   }
   SECTION("arm refuses to enable") {
     Rig<double> rig;
@@ -323,16 +341,19 @@ TEST_CASE("controller_faults_on_joint_limits_arm_failures_bus_off_and_lost_track
     rig.arm.fail_enable_with = hal::ArmStatus::fault;
     rig.host.command(CommandCode::enable);
     rig.period();
-    CHECK(rig.controller.fault() == FaultCode::arm_fault);
+    check_stopped_in_this_step(rig, FaultCode::arm_fault);
   }
   SECTION("bus-off") {
     Rig<double> rig;
     rig.configure_moments();
     rig.host.command(CommandCode::enable);
     rig.period();
+    require_moving(rig);
     rig.controller_node.set_state(hal::BusState::bus_off);
     rig.period();
+    // Its frames may not reach the bus: the arm and the controller's state are what counts.
     CHECK(rig.controller.fault() == FaultCode::bus_off);
+    CHECK(rig.controller.velocity().isZero());
     CHECK(rig.arm.last_command().isZero());
   }
   SECTION("tracker reports lost") {
@@ -340,9 +361,10 @@ TEST_CASE("controller_faults_on_joint_limits_arm_failures_bus_off_and_lost_track
     rig.configure_moments();
     rig.host.command(CommandCode::enable);
     rig.period();
+    require_moving(rig);
     rig.host.tracking(protocol::TrackingState::lost);
     rig.period();
-    CHECK(rig.controller.fault() == FaultCode::tracking_lost);
+    check_stopped_in_this_step(rig, FaultCode::tracking_lost);
   }
   SECTION("interaction matrix worse conditioned than allowed") {
     Rig<double> rig;
@@ -351,18 +373,19 @@ TEST_CASE("controller_faults_on_joint_limits_arm_failures_bus_off_and_lost_track
     rig.host.command(CommandCode::enable);
     rig.period();
     rig.period();
-    CHECK(rig.controller.fault() == FaultCode::ill_conditioned);
-    CHECK(rig.arm.last_command().isZero());
+    check_stopped_in_this_step(rig, FaultCode::ill_conditioned);
   }
   SECTION("measurement whose features are undefined") {
     Rig<double> rig;
     rig.configure_moments();
     rig.host.command(CommandCode::enable);
     rig.period();
+    require_moving(rig);
     const Pose<double> facing = test::camera_pose(0.5);
     rig.host.moments(test::image_polygon_moments(facing, test::rectangle(0.05, 0.05)));  // a square: no α
     rig.controller.step();
-    CHECK(rig.controller.fault() == FaultCode::invalid_measurement);
+    rig.host.receive();
+    check_stopped_in_this_step(rig, FaultCode::invalid_measurement);
   }
 }
 
@@ -448,7 +471,7 @@ TEST_CASE("controller_pose_servo_refuses_a_poor_pose") {
   rig.host.command(CommandCode::enable);
   rig.host.pose(protocol::kObjectPose, rig.arm.camera_to_object(), 0.1);  // 10% inliers
   rig.period(false);
-  CHECK(rig.controller.fault() == FaultCode::invalid_measurement);
+  check_stopped_in_this_step(rig, FaultCode::invalid_measurement);
 }
 
 TEST_CASE("controller_step_never_allocates") {
