@@ -27,8 +27,10 @@ import sys
 
 DIRS = ("common", "firmware", "hal", "host", "sim")
 # Target-specific code (register maps, semihosting, startup) is compiled only by the cross builds,
-# with the same warnings as errors; the host build that clang-tidy reads cannot include it.
-HEADER_CHECK_EXCLUDED = ("firmware/ports/cortex_m",)
+# with the same warnings as errors; the host build that clang-tidy reads cannot include it. So is
+# the Mbed TLS configuration of the cross builds' AES (a C header of that library's, read by its
+# aes.c only; the host links Debian's libmbedcrypto).
+HEADER_CHECK_EXCLUDED = ("firmware/ports/cortex_m", "common/mbedtls")
 
 
 def included_files(entry):
