@@ -423,6 +423,16 @@ void bench_controller_step(const char* scalar) {
     std::fprintf(stderr, "vs-bench: the benchmarked controller left servoing (%s)\n", proto::to_string(controller.fault()));
     std::exit(1);
   }
+  // The step's share of authentication: the AES-128-CMAC of one moment sample (116 bytes), which
+  // the receiver computes to check it (the same whatever the scalar: reported once).
+  if (std::string(scalar) == "double") {
+    std::array<proto::Payload, proto::kMaxFramesPerMessage> payloads{};
+    for (int f = 0; f < samples[0].frame_count; ++f) {
+      payloads[static_cast<std::size_t>(f)] = samples[0].frames[static_cast<std::size_t>(f)].data;
+    }
+    std::uint32_t freshness = 0;
+    report("moment_sample_mac", median_us([&] { keep(freshness ^= channel.mac(spec, payloads.data(), freshness)); }));
+  }
 }
 
 }  // namespace
