@@ -5,6 +5,7 @@
 #include "vservo/protocol/frame_codec.hpp"
 #include "vservo/protocol/moment_codec.hpp"
 #include "vservo/protocol/pose_codec.hpp"
+#include "vservo/protocol/stop_frame.hpp"
 
 namespace vservo {
 
@@ -87,11 +88,7 @@ LinkStatus ControllerLink::send_frames(MessageIndex index, protocol::EncodedSamp
   const protocol::MessageSpec& spec = protocol::message(index);
   if (spec.authentication == protocol::Authentication::session) {
     // A stop needs no session: the controller honours its first frame unauthenticated.
-    const bool stop = index == protocol::kControllerCommand &&
-                      static_cast<protocol::CommandCode>(protocol::read_bits(
-                          sample.frames[0].data, spec.signals[protocol::kCommandCode].start,
-                          spec.signals[protocol::kCommandCode].length)) == protocol::CommandCode::stop;
-    if (session_state_ != SessionState::established && !stop) {
+    if (session_state_ != SessionState::established && !protocol::is_stop_frame(sample.frames[0])) {
       status.no_session = true;
       return status;
     }

@@ -7,6 +7,7 @@
 #include "vservo/protocol/bit_field.hpp"
 #include "vservo/protocol/e2e_protection.hpp"
 #include "vservo/protocol/message_catalogue.hpp"
+#include "vservo/protocol/stop_frame.hpp"
 
 namespace vservo::linux_port {
 
@@ -23,14 +24,6 @@ bool completes(protocol::MessageIndex message, const protocol::CanFrame& frame) 
   return frame.id == spec.id && frame_index(spec, frame) == static_cast<std::uint64_t>(spec.authenticator_frame());
 }
 
-bool is_stop_request(const protocol::CanFrame& frame) {
-  const protocol::MessageSpec& spec = protocol::message(protocol::kControllerCommand);
-  const protocol::SignalSpec& code = spec.signals[protocol::kCommandCode];
-  return frame.id == spec.id && frame_index(spec, frame) == 0U &&
-         protocol::read_bits(frame.data, code.start, code.length) ==
-             static_cast<std::uint64_t>(protocol::CommandCode::stop);
-}
-
 }  // namespace
 
 // A sample's last frame (its authenticator) completes it, so that the step sees it whole; a stop
@@ -39,7 +32,7 @@ StepTrigger trigger_of(const protocol::CanFrame& frame) {
   if (!protocol::frame_crc_ok(frame)) return StepTrigger::none;
   if (completes(protocol::kTrackingStatus, frame)) return StepTrigger::measurement;
   if (completes(protocol::kControllerCommand, frame) || completes(protocol::kSessionRequest, frame) ||
-      is_stop_request(frame)) {
+      protocol::is_stop_frame(frame)) {
     return StepTrigger::command;
   }
   return StepTrigger::none;

@@ -36,6 +36,7 @@
 #include "vservo/protocol/pose_codec.hpp"
 #include "vservo/protocol/sample_assembler.hpp"
 #include "vservo/protocol/sample_authentication.hpp"
+#include "vservo/protocol/stop_frame.hpp"
 
 namespace vservo::app {
 
@@ -122,23 +123,13 @@ class Controller {
   // Returns true when the frame completed a measurement of the active mode. Out of line: the
   // image's stack report gives the receive path by this name (tests/target/CMakeLists.txt).
   [[gnu::noinline]] bool route(const protocol::CanFrame& frame, std::uint64_t now) {
-    if (is_stop(frame)) emergency_stop();
+    if (protocol::is_stop_frame(frame)) emergency_stop();
     return route_to(frame, now, std::make_index_sequence<kReceivedCount>{});
   }
 
-  // A stop is always honoured (docs/safety.md): the first frame of a ControllerCommand sample with
-  // code stop, its length and CRC right, stops the arm whoever sent it and whatever its counter or
-  // authenticator — stopping is never dangerous. Every other command waits for its sample to be
-  // complete and authentic.
-  static bool is_stop(const protocol::CanFrame& frame) {
-    const protocol::MessageSpec& command = protocol::message(protocol::kControllerCommand);
-    if (frame.id != command.id || frame.length != command.length || !protocol::frame_crc_ok(frame)) return false;
-    const protocol::SignalSpec& index = command.signals[protocol::kCommandFrame];
-    const protocol::SignalSpec& code = command.signals[protocol::kCommandCode];
-    return protocol::read_bits(frame.data, index.start, index.length) == 0U &&
-           protocol::read_bits(frame.data, code.start, code.length) == static_cast<std::uint64_t>(CommandCode::stop);
-  }
-
+  // A stop is always honoured (docs/safety.md): its first frame stops the arm whoever sent it and
+  // whatever its counter or authenticator — stopping is never dangerous. Every other command waits
+  // for its sample to be complete and authentic.
   // Idempotent: the stop's first frame and then its complete sample stop the arm once.
   void emergency_stop() {
     velocity_.setZero();
