@@ -41,6 +41,21 @@ TEST_CASE("candump_parser_rejects_what_is_not_a_classic_standard_frame") {
   }
 }
 
+TEST_CASE("candump_timestamps_beyond_64_bits_of_microseconds_are_refused_not_wrapped") {
+  // The largest timestamp that fits reads back exactly; one second more would wrap around to an
+  // arbitrary time (1790755978797550978 s read as a time in 1970), and a replay would follow it.
+  const CandumpLine last = parse_candump_line("(18446744073708.999999) can0 123#00");
+  REQUIRE(last.ok);
+  CHECK(last.frame.timestamp_us == 18446744073708999999ULL);
+  for (const char* beyond : {"(18446744073709.000000) can0 123#00", "(1790755978797550978.352477) vcan0 200#FD00",
+                             "(99999999999999999999999999.000000) can0 123#00"}) {
+    INFO(beyond);
+    const CandumpLine parsed = parse_candump_line(beyond);
+    CHECK_FALSE(parsed.ok);
+    CHECK(parsed.error.find("64 bits") != std::string::npos);
+  }
+}
+
 TEST_CASE("candump_log_reports_the_first_bad_line") {
   const std::string path = "candump_log_test.log";
   {

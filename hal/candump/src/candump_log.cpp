@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cinttypes>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <istream>
@@ -49,10 +50,13 @@ CandumpLine parse_candump_line(const std::string& line) {
   const std::size_t dot = line.find('.');
   if (close == std::string::npos || dot == std::string::npos || dot > close)
     return failure("timestamp not seconds.microseconds");
+  // Microseconds on 64 bits: a larger timestamp would wrap to an arbitrary one, silently.
+  constexpr std::uint64_t kMaxSeconds = (UINT64_MAX - 999999U) / 1000000U;
   std::uint64_t seconds = 0;
   for (std::size_t k = 1; k < dot; ++k) {
     if (std::isdigit(static_cast<unsigned char>(line[k])) == 0) return failure("timestamp not numeric");
     seconds = seconds * 10U + static_cast<std::uint64_t>(line[k] - '0');
+    if (seconds > kMaxSeconds) return failure("timestamp beyond 64 bits of microseconds");
   }
   const std::string fraction = line.substr(dot + 1, close - dot - 1);
   if (fraction.size() != 6) return failure("timestamp needs six digits of microseconds");
