@@ -102,6 +102,8 @@ CameraIntrinsics load_camera_intrinsics(const std::string& path) {
     if (!fs.open(path, cv::FileStorage::READ)) fail(path, "cannot open camera file");
   } catch (const cv::Exception& e) {
     fail(path, "not a valid OpenCV YAML/XML file (" + std::string(e.err) + ")");
+  } catch (const std::exception& e) {  // not only cv::Exception: yaml_file_check.hpp
+    fail(path, "not a valid OpenCV YAML/XML file (" + std::string(e.what()) + ")");
   }
   CameraIntrinsics camera;
   camera.width = read_positive_int(fs, path, "image_width");

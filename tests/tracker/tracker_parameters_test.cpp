@@ -71,3 +71,10 @@ TEST_CASE("invalid_values_are_errors") {
                     TrackerParameterError);
   REQUIRE_THROWS_AS(load_tracker_parameters(std::string(VSERVO_TEST_TMP) + "/missing.yaml"), TrackerParameterError);
 }
+
+TEST_CASE("a_parameter_file_that_makes_opencv_throw_a_standard_exception_is_a_parameter_error") {
+  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file (found by the
+  // camera fuzzer; the tracker's parameters are opened the same way).
+  CHECK_THROWS_AS(load_tracker_parameters(write_file("length_error.yaml", "%YAML:1.0\n f:2\n :")),
+                  TrackerParameterError);
+}

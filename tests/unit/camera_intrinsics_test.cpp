@@ -123,3 +123,15 @@ TEST_CASE("implausible_finite_cameras_are_refused_naming_the_value", "[host][cam
     CHECK_THAT(e.what(), Catch::Matchers::Contains("camera_matrix") && Catch::Matchers::Contains("principal point (3212.5"));
   }
 }
+
+TEST_CASE("camera_file_that_makes_opencv_throw_a_standard_exception_is_a_camera_file_error", "[host][camera]") {
+  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file (found by the
+  // camera fuzzer): the loader still gives its own error, naming the file.
+  const std::string path = write_file("length_error.yaml", "%YAML:1.0\n f:2\n :");
+  try {
+    load_camera_intrinsics(path);
+    FAIL("accepted a malformed camera file");
+  } catch (const CameraFileError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::StartsWith(path) && Catch::Matchers::Contains("not a valid OpenCV"));
+  }
+}

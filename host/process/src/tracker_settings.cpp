@@ -50,6 +50,8 @@ TrackerSettings load_tracker_settings(const std::string& path) {
     }
   } catch (const cv::Exception& e) {
     throw SettingsError(path + ": not a readable YAML file (" + e.err + ")");
+  } catch (const std::exception& e) {  // not only cv::Exception: yaml_file_check.hpp
+    throw SettingsError(path + ": not a readable YAML file (" + e.what() + ")");
   }
   TrackerSettings s;
   s.file = path;

@@ -80,7 +80,7 @@ TrackerParameters load_tracker_parameters(const std::string& path) {
   cv::FileStorage file;
   try {
     file.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, and not only: yaml_file_check.hpp
     throw TrackerParameterError(path + ": cannot parse: " + e.what());
   }
   if (!file.isOpened()) throw TrackerParameterError(path + ": cannot open the parameter file");

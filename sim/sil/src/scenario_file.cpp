@@ -208,6 +208,8 @@ Scenario load_scenario(const std::string& path) {
     }
   } catch (const cv::Exception& e) {
     throw ScenarioError(path + ": not a readable YAML file (" + e.err + ")");
+  } catch (const std::exception& e) {  // not only cv::Exception: yaml_file_check.hpp
+    throw ScenarioError(path + ": not a readable YAML file (" + e.what() + ")");
   }
   Scenario s;
   s.source = path;

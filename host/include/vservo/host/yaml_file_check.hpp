@@ -5,6 +5,10 @@
 // file (not a directory, device or FIFO), at most kMaxYamlFileBytes, flow collections nested at
 // most kMaxYamlFlowDepth deep (settings files here nest three or four), every integer literal
 // within a 32-bit int.
+// What the check cannot foresee, the readers catch: opening a malformed file throws cv::Exception,
+// and on some files std::length_error too ("%YAML:1.0\n f:2\n :", a string OpenCV computes of
+// negative length), so the readers that open a cv::FileStorage catch std::exception to give their
+// own error type.
 #pragma once
 
 #include <cstddef>
