@@ -1,12 +1,24 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer target of the .cao loader with clang (ASan + UBSan) and runs it from the
-# seed models for a bounded time; any crash, sanitizer report or broken invariant fails.
-# Usage: scripts/fuzz.sh [BUILD_DIR [SECONDS]]   (defaults: build-fuzz, 30)
+# Builds the libFuzzer targets with clang (ASan + UBSan), each from only the sources it needs, and
+# runs each from its seed corpus for a bounded time; any crash, sanitizer report, uncaught exception
+# or broken invariant fails (docs/fuzzing.md lists the targets and what each asserts).
+# Usage: scripts/fuzz.sh [BUILD_DIR [SECONDS [TARGET...]]]   (defaults: build-fuzz, 30, every target)
+#        scripts/fuzz.sh --list                              (the targets' names)
+# Targets: cao.
 # Exit 77 (reported as skipped by CTest) when clang or its libFuzzer runtime is missing.
+# Environment: CXX_FUZZ (default clang++).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+all_targets=(cao)
+if [ "${1:-}" = --list ]; then
+  printf '%s\n' "${all_targets[@]}"
+  exit 0
+fi
 out=$(mkdir -p "${1:-$root/build-fuzz}" && cd "${1:-$root/build-fuzz}" && pwd)
 seconds=${2:-30}
+shift $(($# < 2 ? $# : 2))
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
 cxx=${CXX_FUZZ:-clang++}
 
 if ! command -v "$cxx" >/dev/null; then
@@ -14,35 +26,156 @@ if ! command -v "$cxx" >/dev/null; then
   exit 77
 fi
 
-# Only the loader and Eigen's headers: the fuzzer needs nothing of OpenCV.
-sources=("$root/tests/fuzz/cao_fuzz.cpp" "$root/host/tracker/src/cao_model.cpp" "$root/host/tracker/src/text_fields.cpp")
-headers=("$root/host/tracker/include/vservo/tracker/cao_model.hpp" "$root/host/tracker/include/vservo/tracker/text_fields.hpp" "$root/common/include/vservo/common/se3.hpp")
-binary=$out/cao_fuzz
-if [ ! -x "$binary" ] || [ -n "$(find "${sources[@]}" "${headers[@]}" "$0" -newer "$binary" 2>/dev/null)" ]; then
-  echo "fuzz: building $binary"
-  if ! "$cxx" -std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined \
-      -fno-sanitize-recover=all -I"$root/host/tracker/include" -I"$root/common/include" \
-      -isystem /usr/include/eigen3 "${sources[@]}" -o "$binary.tmp"; then
+# Each target: its harness and the project sources it links (never a whole library: a one-reader
+# target compiles in seconds), include folders, libraries, seed directories and the longest input.
+define_target() {
+  local t=$1
+  sources=("tests/fuzz/${t}_fuzz.cpp")
+  includes=(common/include)
+  libs=()
+  seeds=("tests/fuzz/corpus/$t")
+  max_len=4096
+  timeout=10  # seconds an input may take before libFuzzer reports it
+  case "$t" in
+    cao)
+      sources+=(host/tracker/src/cao_model.cpp host/tracker/src/text_fields.cpp)
+      includes+=(host/tracker/include)
+      seeds=(tests/data/models) ;;
+    *) echo "fuzz: unknown target '$t' (scripts/fuzz.sh --list)" >&2; exit 2 ;;
+  esac
+}
+
+# ccache as the project's build uses it (CMakeLists.txt): the shared cache directory when it is
+# writable, paths relative to the tree so that another clone hits the same entries.
+launcher=()
+if command -v ccache >/dev/null; then
+  if [ -z "${CCACHE_DIR:-}" ] && [ -d /var/cache/vservo/ccache ] && [ -w /var/cache/vservo/ccache ]; then
+    export CCACHE_DIR=/var/cache/vservo/ccache
+  fi
+  if [ -z "${CCACHE_DIR:-}" ] || [ -w "$CCACHE_DIR" ]; then
+    export CCACHE_BASEDIR=$root CCACHE_DEPEND=1
+    launcher=(ccache)
+  fi
+fi
+
+flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+  -DEIGEN_NO_MALLOC "-DEIGEN_ALLOCA=__builtin_alloca" -isystem /usr/include/eigen3 "-ffile-prefix-map=$root/=")
+
+# An object is rebuilt when it is missing or older than a file of its dependency list (-MMD): the
+# project's headers are tracked, the system's are not (an OpenCV or Eigen upgrade: delete BUILD_DIR).
+stale() {
+  local object=$1 dep=$1.d
+  [ -f "$object" ] && [ -f "$dep" ] || return 0
+  local f
+  while read -r f; do
+    if [ -n "$f" ] && [ "$f" -nt "$object" ]; then return 0; fi
+  done < <(sed -e 's/^[^:]*://' -e 's/\\$//' "$dep" | tr ' ' '\n')
+  return 1
+}
+
+# Writes BUILD_DIR/compile_commands.json with every command compiled so far, so that
+# scripts/static-analysis.sh --build BUILD_DIR can analyse the harnesses.
+record_command() {
+  local file=$1
+  shift
+  # Under a lock: the CTest tests of several targets may compile at the same time.
+  flock "$out/compile_commands.lock" python3 - "$out/compile_commands.json" "$root" "$file" "$@" <<'EOF'
+import json, os, sys
+db_path, root, source, args = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+db = []
+if os.path.exists(db_path):
+    with open(db_path) as f:
+        db = json.load(f)
+db = [e for e in db if e["file"] != source or e["arguments"][-1] != args[-1]]
+db.append({"directory": root, "file": source, "arguments": args})
+with open(db_path + ".tmp", "w") as f:
+    json.dump(db, f, indent=1)
+os.replace(db_path + ".tmp", db_path)
+EOF
+}
+
+build_target() {
+  local t=$1
+  define_target "$t"
+  local include_flags=() link_flags=() objects=() relink=0
+  local i
+  for i in "${includes[@]}"; do include_flags+=("-I$root/$i"); done
+  if [ ${#libs[@]} -gt 0 ]; then
+    mapfile -t -d ' ' cv_cflags < <(pkg-config --cflags opencv4 | tr -d '\n')
+    mapfile -t -d ' ' cv_libs < <(pkg-config --libs opencv4 | tr -d '\n')
+    include_flags+=("${cv_cflags[@]}")
+    link_flags+=("${cv_libs[@]}")
+  fi
+  local binary=$out/${t}_fuzz objdir=$out/obj/$t
+  mkdir -p "$objdir"
+  local s
+  for s in "${sources[@]}"; do
+    local object
+    object=$objdir/$(basename "${s%.cpp}").o
+    objects+=("$object")
+    if stale "$object"; then
+      echo "fuzz: compiling $s"
+      local command=("$cxx" "${flags[@]}" "${include_flags[@]}" -MMD -MF "$object.d" -c "$root/$s" -o "$object")
+      record_command "$root/$s" "${command[@]}"
+      "${launcher[@]}" "${command[@]}" || return 1
+      relink=1
+    fi
+  done
+  [ -x "$binary" ] || relink=1
+  if [ $relink -eq 1 ]; then
+    echo "fuzz: linking $binary"
+    "$cxx" -fsanitize=fuzzer,address,undefined "${objects[@]}" "${link_flags[@]}" -o "$binary.tmp" || return 1
+    mv "$binary.tmp" "$binary"
+  fi
+}
+
+# libFuzzer adds what it finds to the first corpus directory: a scratch copy, never the seeds (kept
+# between runs in the same BUILD_DIR, so that a run starts from what the previous ones found). The
+# whole log is BUILD_DIR/logs/TARGET.log; the summary shows the last status line (coverage "cov",
+# features "ft", corpus, executions per second) and the final statistics.
+run_target() {
+  local t=$1
+  define_target "$t"
+  local binary=$out/${t}_fuzz corpus=$out/corpus/$t artifacts=$out/artifacts/$t/ work=$out/work/$t
+  local log=$out/logs/$t.log
+  rm -rf "$work"
+  mkdir -p "$corpus" "$artifacts" "$work" "$out/logs"
+  local d
+  for d in "${seeds[@]}"; do cp "$root/$d"/* "$corpus"/; done
+  echo "fuzz: running $t for $seconds s"
+  # The file-reading targets write their input to a file in the working directory; a loader that
+  # follows a relative path in a file (the controller's arm_parameters) finds only that directory.
+  local status=0
+  (cd "$work" && exec "$binary" -max_total_time="$seconds" -max_len="$max_len" -timeout="$timeout" \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts" "$corpus") >"$log" 2>&1 || status=$?
+  if [ "$status" -ne 0 ]; then
+    tail -n 60 "$log"
+    echo "fuzz: $t FAILED (exit $status); the input is in $artifacts, the log in $log"
+    return 1
+  fi
+  grep -E '^#[0-9]+' "$log" | tail -n 1
+  grep -E '^stat::' "$log"
+  echo "fuzz: $t: no crash in $seconds s"
+}
+
+failed=()
+for t in "${targets[@]}"; do
+  define_target "$t"  # an unknown name fails before anything is built
+done
+for t in "${targets[@]}"; do
+  if ! build_target "$t"; then
     if ! echo 'extern "C" int LLVMFuzzerTestOneInput(const char*, unsigned long) { return 0; }' |
-        "$cxx" -x c++ -fsanitize=fuzzer - -o "$out/probe" 2>/dev/null; then
+        "$cxx" -x c++ -fsanitize=fuzzer - -o "$out/probe-$t" 2>/dev/null; then
       echo "fuzz: $cxx cannot link libFuzzer (Debian: apt-get install libclang-rt-14-dev); skipped"
       exit 77
     fi
+    echo "fuzz: $t: build FAILED"
     exit 1
   fi
-  mv "$binary.tmp" "$binary"
-fi
-
-# libFuzzer adds what it finds to the first corpus directory: a scratch copy, never the seeds.
-corpus=$out/corpus
-mkdir -p "$corpus" "$out/artifacts"
-cp "$root"/tests/data/models/*.cao "$corpus"/
-echo "fuzz: running $binary for $seconds s"
-"$binary" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=1024 -print_final_stats=1 \
-  -artifact_prefix="$out/artifacts/" "$corpus" 2>&1 | tail -n 40
-status=${PIPESTATUS[0]}
-if [ "$status" -ne 0 ]; then
-  echo "fuzz: FAILED (exit $status); the input is in $out/artifacts/"
+  run_target "$t" || failed+=("$t")
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz: FAILED: ${failed[*]}"
   exit 1
 fi
-echo "fuzz: no crash in $seconds s"
+[ ${#targets[@]} -eq 1 ] || echo "fuzz: ${targets[*]}: no crash in $seconds s each"

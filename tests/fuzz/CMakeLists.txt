@@ -1,4 +1,9 @@
-# The fuzzers, built by clang in their own directory (the project may be compiled by gcc) and run
-# for a bounded time: 30 s of fuzzing plus a one-file build, within the 90 s the test may take.
-add_test(NAME cao_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 30)
-set_tests_properties(cao_fuzz PROPERTIES LABELS fuzz TIMEOUT 90 SKIP_RETURN_CODE 77)
+# The fuzzers (docs/fuzzing.md), built by clang in their own directory (the project may be compiled
+# by gcc), each from only the sources it needs, and run for a bounded time: 30 s of fuzzing plus
+# its build (seconds for most, up to a minute for the OpenCV readers on a cold cache) within the
+# test's timeout. The build directory is shared: a target's objects and binary are its own, so the
+# tests may run in parallel.
+foreach(target cao)
+  add_test(NAME ${target}_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 30 ${target})
+  set_tests_properties(${target}_fuzz PROPERTIES LABELS fuzz TIMEOUT 180 SKIP_RETURN_CODE 77)
+endforeach()
