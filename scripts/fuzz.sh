@@ -4,12 +4,12 @@
 # or broken invariant fails (docs/fuzzing.md lists the targets and what each asserts).
 # Usage: scripts/fuzz.sh [BUILD_DIR [SECONDS [TARGET...]]]   (defaults: build-fuzz, 30, every target)
 #        scripts/fuzz.sh --list                              (the targets' names)
-# Targets: cao.
+# Targets: cao sample_assembler.
 # Exit 77 (reported as skipped by CTest) when clang or its libFuzzer runtime is missing.
 # Environment: CXX_FUZZ (default clang++).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-all_targets=(cao)
+all_targets=(cao sample_assembler)
 if [ "${1:-}" = --list ]; then
   printf '%s\n' "${all_targets[@]}"
   exit 0
@@ -41,6 +41,8 @@ define_target() {
       sources+=(host/tracker/src/cao_model.cpp host/tracker/src/text_fields.cpp)
       includes+=(host/tracker/include)
       seeds=(tests/data/models) ;;
+    sample_assembler)
+      max_len=2048 ;;
     *) echo "fuzz: unknown target '$t' (scripts/fuzz.sh --list)" >&2; exit 2 ;;
   esac
 }
