@@ -4,12 +4,12 @@
 # or broken invariant fails (docs/fuzzing.md lists the targets and what each asserts).
 # Usage: scripts/fuzz.sh [BUILD_DIR [SECONDS [TARGET...]]]   (defaults: build-fuzz, 30, every target)
 #        scripts/fuzz.sh --list                              (the targets' names)
-# Targets: cao sample_assembler controller_input.
+# Targets: cao sample_assembler controller_input candump slcan.
 # Exit 77 (reported as skipped by CTest) when clang or its libFuzzer runtime is missing.
 # Environment: CXX_FUZZ (default clang++).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-all_targets=(cao sample_assembler controller_input)
+all_targets=(cao sample_assembler controller_input candump slcan)
 if [ "${1:-}" = --list ]; then
   printf '%s\n' "${all_targets[@]}"
   exit 0
@@ -50,6 +50,12 @@ define_target() {
       # Under the sanitizers an enable in the plane-pose law takes 2 s; the harness allows 3 per input.
       timeout=30
       max_len=8192 ;;
+    candump)
+      sources+=(hal/candump/src/candump_log.cpp)
+      includes+=(hal/include hal/candump/include tests/fuzz) ;;
+    slcan)
+      includes+=(hal/include hal/slcan/include hal/simulated/include)
+      max_len=2048 ;;
     *) echo "fuzz: unknown target '$t' (scripts/fuzz.sh --list)" >&2; exit 2 ;;
   esac
 }
