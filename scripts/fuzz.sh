@@ -4,12 +4,12 @@
 # or broken invariant fails (docs/fuzzing.md lists the targets and what each asserts).
 # Usage: scripts/fuzz.sh [BUILD_DIR [SECONDS [TARGET...]]]   (defaults: build-fuzz, 30, every target)
 #        scripts/fuzz.sh --list                              (the targets' names)
-# Targets: cao sample_assembler controller_input candump slcan.
+# Targets: cao sample_assembler controller_input candump slcan scenario camera controller_settings.
 # Exit 77 (reported as skipped by CTest) when clang or its libFuzzer runtime is missing.
 # Environment: CXX_FUZZ (default clang++).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-all_targets=(cao sample_assembler controller_input candump slcan)
+all_targets=(cao sample_assembler controller_input candump slcan scenario camera controller_settings)
 if [ "${1:-}" = --list ]; then
   printf '%s\n' "${all_targets[@]}"
   exit 0
@@ -56,6 +56,25 @@ define_target() {
     slcan)
       includes+=(hal/include hal/slcan/include hal/simulated/include)
       max_len=2048 ;;
+    scenario)
+      sources+=(sim/sil/src/scenario_file.cpp host/src/field_reader.cpp host/src/camera_section.cpp
+        host/src/camera_intrinsics.cpp host/src/yaml_file_check.cpp host/runner/src/servo_settings.cpp
+        host/measurement/src/binarization_settings.cpp sim/scene/src/object_catalogue.cpp host/src/opencv_log.cpp
+        sim/sil/src/scenario.cpp sim/scene/src/object_model.cpp)
+      includes+=(firmware/core/include hal/include host/include host/runner/include host/measurement/include
+        host/link/include host/source/include host/tracker/include sim/include sim/scene/include sim/sil/include
+        tests/fuzz)
+      libs=(opencv)
+      max_len=8192 ;;
+    camera)
+      sources+=(host/src/camera_intrinsics.cpp host/src/yaml_file_check.cpp host/src/opencv_log.cpp)
+      includes+=(host/include tests/fuzz)
+      libs=(opencv) ;;
+    controller_settings)
+      sources+=(firmware/ports/linux/src/controller_settings_file.cpp hal/posix/src/yaml_document.cpp
+        hal/posix/src/yaml_field_reader.cpp hal/posix/src/yaml_node.cpp hal/simulated_arm/src/arm_parameters.cpp)
+      includes+=(firmware/core/include firmware/app/include firmware/ports/linux/include hal/include
+        hal/posix/include hal/simulated_arm/include tests/fuzz) ;;
     *) echo "fuzz: unknown target '$t' (scripts/fuzz.sh --list)" >&2; exit 2 ;;
   esac
 }
