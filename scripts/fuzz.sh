@@ -47,8 +47,8 @@ define_target() {
       sources+=(host/link/src/controller_link.cpp)
       includes+=(firmware/core/include firmware/app/include hal/include hal/loopback/include hal/simulated/include
         host/link/include tests/fuzz)
-      # Under the sanitizers an enable in the plane-pose law takes 2 s; the harness allows 3 per input.
-      timeout=30
+      # Under the sanitizers the plane-pose law's global start takes 2 s (4 per input: the harness).
+      timeout=60
       max_len=8192 ;;
     candump)
       sources+=(hal/candump/src/candump_log.cpp)
@@ -151,7 +151,7 @@ build_target() {
       echo "fuzz: compiling $s"
       local command=("$cxx" "${flags[@]}" "${include_flags[@]}" -MMD -MF "$object.d" -c "$root/$s" -o "$object")
       record_command "$root/$s" "${command[@]}"
-      "${launcher[@]}" "${command[@]}" || return 1
+      (cd "$root" && "${launcher[@]}" "${command[@]}") || return 1
       relink=1
     fi
   done

@@ -44,11 +44,14 @@ constexpr protocol::MessageIndex kInputs[] = {
 };
 constexpr unsigned kInputCount = sizeof(kInputs) / sizeof(kInputs[0]);
 
-// Bounded work per input. Under the sanitizers an enable in the plane-pose moment law takes about
-// 2 s (its global start, some hundred Levenberg-Marquardt solves; 35 ms without them) and a servo
-// step up to 40 ms: an input that enabled a hundred times would take minutes and be reported as a
-// timeout. The rest of such an input adds nothing the first enables did not reach.
-constexpr unsigned kMaxEnables = 3;
+// Bounded work per input. Under the sanitizers the plane-pose moment law's global start (some
+// hundred Levenberg-Marquardt solves: 35 ms without them) takes about 2 s, at every enable in that
+// law and at each servo step whose tracking refinement fails; the other laws' steps take a
+// millisecond or two. An input of a hundred such steps would take minutes and be reported as a
+// timeout, and adds nothing the first few did not reach: an input is processed until it has made
+// kMaxPlanePoseWork enables or servo steps in that law, kMaxEnables enables or kMaxSteps steps.
+constexpr unsigned kMaxPlanePoseWork = 4;
+constexpr unsigned kMaxEnables = 4;
 constexpr unsigned kMaxSteps = 256;
 
 // How a twist held from an earlier step is bounded when the host lowered the limits since: the
@@ -92,7 +95,7 @@ class Harness {
         limits_(controller_->config().law.limits) {}
 
   void run() {
-    while (!in_.empty() && enables_ < kMaxEnables && steps_ < kMaxSteps) {
+    while (!in_.empty() && plane_pose_work_ < kMaxPlanePoseWork && enables_ < kMaxEnables && steps_ < kMaxSteps) {
       switch (in_.choice(9)) {
         case 0:
         case 1: step(); break;
@@ -128,7 +131,14 @@ class Harness {
     const SupervisorState state_before = controller_->state();
     controller_->step();
     ++steps_;
-    if (state_before != SupervisorState::servoing && controller_->state() == SupervisorState::servoing) ++enables_;
+    const bool enabled = state_before != SupervisorState::servoing && controller_->state() == SupervisorState::servoing;
+    const bool served = (state_before == SupervisorState::servoing || state_before == SupervisorState::converged) &&
+                        controller_->counters().measurements != before[12];
+    if (enabled) ++enables_;
+    if ((enabled || served) && controller_->mode() == protocol::ServoMode::moments &&
+        controller_->moment_servo().law() == MomentLaw::plane_pose) {
+      ++plane_pose_work_;
+    }
     link_.poll();  // drains the telemetry, as a host does
 
     const auto after = counter_fields(controller_->counters());
@@ -273,6 +283,7 @@ class Harness {
   fuzz::ScriptedArm arm_;
   std::unique_ptr<app::Controller<double>> controller_;
   VelocityLimits<double> limits_;  // in force when the last measurement was taken
+  unsigned plane_pose_work_ = 0;
   unsigned enables_ = 0;
   unsigned steps_ = 0;
   std::array<std::uint8_t, protocol::kMessageCount> counters_{};
