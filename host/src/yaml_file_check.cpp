@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 #include <system_error>
 
 namespace vservo {
@@ -52,9 +53,31 @@ std::string line_text(const std::string& text, std::size_t at) {
   return line.size() > 60 ? line.substr(0, 60) + "…" : line;
 }
 
+// A document whose first line of content (past the %YAML directive, "---" and comments) is
+// indented: every settings file starts its keys at column 0, and OpenCV 4.6's parser loops forever
+// on some indented starts (" -x\na\n-\n": a plain scalar at column 1, one at column 0, a sequence
+// item), a hang where an error was due.
+Problem indented_start(const std::string& text) {
+  int line = 1;
+  for (std::size_t begin = 0; begin < text.size(); ++line) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view content(text.data() + begin, end - begin);
+    begin = end + 1;
+    const std::size_t first = content.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || content[first] == '#' || content[0] == '%' || content.substr(0, 3) == "---") {
+      continue;
+    }
+    if (first == 0) return {};
+    return {line, "the document starts indented; settings files start their keys at column 0"};
+  }
+  return {};
+}
+
 // The first line nested too deep or holding an integer that does not fit an int. Brackets and
 // digits in quoted scalars and in comments do not count.
 Problem first_problem(const std::string& text) {
+  if (Problem start = indented_start(text); start.line != 0) return start;
   int depth = 0;
   int line = 1;
   char quote = 0;  // ' or " while inside a quoted scalar

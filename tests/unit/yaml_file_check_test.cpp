@@ -59,6 +59,19 @@ TEST_CASE("yaml_check_refuses_integers_that_the_reader_would_wrap_and_keeps_the_
   CHECK_FALSE(check_yaml_file(written("wrap.yaml", "%YAML:1.0\n---\nsize: [640, 4294967776]\n")).ok);
 }
 
+TEST_CASE("yaml_check_refuses_a_document_that_starts_indented_naming_the_line", "[yaml_check]") {
+  // cv::FileStorage loops forever on these (OpenCV 4.6, found by the scenario fuzzer): vs-sim hung
+  // where it should have refused the file.
+  for (const char* hang : {"%YAML:1.\n -}\n!  -\n", "%YAML:1.0\n---\n -x\na\n-\n", "%YAML:1.0\n# comment\n\n -x\na\n- 1\n"}) {
+    INFO(hang);
+    const YamlFileCheck check = check_yaml_file(written("indented.yaml", hang));
+    CHECK_FALSE(check.ok);
+    CHECK(check.error.find("the document starts indented") != std::string::npos);
+  }
+  CHECK(check_yaml_file(written("indented.yaml", "%YAML:1.0\n---\n# comment\n  \nkey:\n  - 1\n  -x\n")).ok);
+  CHECK(check_yaml_file(written("indented.yaml", "%YAML:1.0\n---\n -x\n")).error.find("indented.yaml:3:") != std::string::npos);
+}
+
 TEST_CASE("yaml_check_refuses_what_is_not_a_regular_file_of_settings_size", "[yaml_check]") {
   CHECK(check_yaml_file("no/such/file.yaml").error.find("no such file") != std::string::npos);
   CHECK(check_yaml_file(VSERVO_TEST_TMP).error.find("not a regular file") != std::string::npos);

@@ -4,9 +4,10 @@
 // wrapped (4294967326 iterations as 30), silently. This scan is iterative and bounded: a regular
 // file (not a directory, device or FIFO), at most kMaxYamlFileBytes, flow collections nested at
 // most kMaxYamlFlowDepth deep (settings files here nest three or four), every integer literal
-// within a 32-bit int.
+// within a 32-bit int, and its first line of content not indented (OpenCV's parser loops forever
+// on some indented starts).
 // What the check cannot foresee, the readers catch: opening a malformed file throws cv::Exception,
-// and on some files std::length_error too ("%YAML:1.0\n f:2\n :", a string OpenCV computes of
+// and on some files std::length_error too ("%YAML:1.0\na:\n f:2\n :", a string OpenCV computes of
 // negative length), so the readers that open a cv::FileStorage catch std::exception to give their
 // own error type.
 #pragma once
