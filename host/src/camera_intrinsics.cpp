@@ -32,9 +32,22 @@ int read_positive_int(const cv::FileStorage& fs, const std::string& path, const 
   return value;
 }
 
-cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const char* key) {
+// At most `max_entries` entries. The header is checked first: OpenCV allocates rows x cols before it
+// reads the data, and takes a malformed size ("rows:   rows: 1") as an arbitrary one, gigabytes.
+cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const char* key, int max_entries) {
   const cv::FileNode node = fs[key];
   if (node.empty()) fail(path, std::string("missing field '") + key + "'");
+  const cv::FileNode rows = node.isMap() ? node["rows"] : cv::FileNode();
+  const cv::FileNode cols = node.isMap() ? node["cols"] : cv::FileNode();
+  if (!rows.isInt() || !cols.isInt()) {
+    fail(path, std::string("field '") + key + "' is not an opencv-matrix (integer rows and cols)");
+  }
+  const int r = static_cast<int>(rows);
+  const int c = static_cast<int>(cols);
+  if (r < 1 || c < 1 || r > max_entries || c > max_entries || r * c > max_entries) {
+    fail(path, std::string("field '") + key + "' has " + std::to_string(r) + "x" + std::to_string(c) +
+                   " entries, more than its " + std::to_string(max_entries) + " or none");
+  }
   cv::Mat m;
   try {
     node >> m;
@@ -105,11 +118,13 @@ CameraIntrinsics load_camera_intrinsics(const std::string& path) {
   } catch (const std::exception& e) {  // not only cv::Exception: yaml_file_check.hpp
     fail(path, "not a valid OpenCV YAML/XML file (" + std::string(e.what()) + ")");
   }
+  // A field of anything but a map is an OpenCV assertion (cv::Exception), not an absent field.
+  if (!fs.root().isMap()) fail(path, "not a camera file: its top level is not a map of fields");
   CameraIntrinsics camera;
   camera.width = read_positive_int(fs, path, "image_width");
   camera.height = read_positive_int(fs, path, "image_height");
 
-  const cv::Mat k = read_matrix(fs, path, "camera_matrix");
+  const cv::Mat k = read_matrix(fs, path, "camera_matrix", 9);
   if (k.rows != 3 || k.cols != 3) fail(path, "field 'camera_matrix' must be 3x3");
   camera.px = k.at<double>(0, 0);
   camera.py = k.at<double>(1, 1);
@@ -118,7 +133,7 @@ CameraIntrinsics load_camera_intrinsics(const std::string& path) {
   if (!(camera.px > 0.0) || !(camera.py > 0.0)) fail(path, "field 'camera_matrix' must have positive focal lengths");
   if (k.at<double>(0, 1) != 0.0) fail(path, "field 'camera_matrix' has a skew term, which vservo does not model");
 
-  const cv::Mat d = read_matrix(fs, path, "distortion_coefficients");
+  const cv::Mat d = read_matrix(fs, path, "distortion_coefficients", 8);
   const int count = static_cast<int>(d.total());
   if (count != 4 && count != 5 && count != 8) {
     fail(path, "field 'distortion_coefficients' must have 4, 5 or 8 entries");

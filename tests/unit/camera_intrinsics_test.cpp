@@ -127,11 +127,37 @@ TEST_CASE("implausible_finite_cameras_are_refused_naming_the_value", "[host][cam
 TEST_CASE("camera_file_that_makes_opencv_throw_a_standard_exception_is_a_camera_file_error", "[host][camera]") {
   // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file (found by the
   // camera fuzzer): the loader still gives its own error, naming the file.
-  const std::string path = write_file("length_error.yaml", "%YAML:1.0\n f:2\n :");
+  const std::string path = write_file("length_error.yaml", "%YAML:1.0\na:\n f:2\n :");
   try {
     load_camera_intrinsics(path);
     FAIL("accepted a malformed camera file");
   } catch (const CameraFileError& e) {
     CHECK_THAT(e.what(), Catch::Matchers::StartsWith(path) && Catch::Matchers::Contains("not a valid OpenCV"));
+  }
+}
+
+TEST_CASE("camera_file_with_a_malformed_matrix_size_is_refused_before_opencv_allocates_it", "[host][camera]") {
+  // OpenCV reads "rows:   rows: 1" as an arbitrary size and allocated 128 GiB for it (found by the
+  // camera fuzzer); sizes beyond what the field holds are refused too.
+  const std::string texts[] = {replace(kGood, "   rows: 3\n", "   rows:   rows: 1\n"),
+                               replace(kGood, "   cols: 3\n", "   cols: ows: 1\n"),
+                               replace(kGood, "   rows: 5\n", "   rows: 100000\n"),
+                               replace(kGood, "   rows: 3\n", "   rows: -3\n")};
+  for (const std::string& text : texts) {
+    INFO(text);
+    try {
+      load_camera_intrinsics(write_file("bad_size.yaml", text));
+      FAIL("accepted a matrix of a malformed size");
+    } catch (const CameraFileError& e) {
+      CHECK_THAT(e.what(), Catch::Matchers::Contains("opencv-matrix") || Catch::Matchers::Contains("entries"));
+    }
+  }
+}
+
+TEST_CASE("camera_file_whose_top_level_is_not_a_map_is_a_camera_file_error", "[host][camera]") {
+  // A sequence at the top level made OpenCV assert in operator[] (found by the camera fuzzer).
+  for (const char* text : {"%YAML:1.0\n- 1\n- 2\n", "%YAML:1.0\n-\xa5", "%YAML:1.0\n--- 42\n"}) {
+    INFO(text);
+    CHECK_THROWS_AS(load_camera_intrinsics(write_file("not_a_map.yaml", text)), CameraFileError);
   }
 }
