@@ -6,7 +6,8 @@
 #        scripts/fuzz.sh --list                              (the targets' names)
 # Targets: cao sample_assembler controller_input candump slcan scenario camera controller_settings.
 # Exit 77 (reported as skipped by CTest) when clang or its libFuzzer runtime is missing.
-# Environment: CXX_FUZZ (default clang++).
+# Environment: CXX_FUZZ (default clang++); FUZZ_ARGS, more libFuzzer options (a long run that keeps
+# going after a finding: FUZZ_ARGS="-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1").
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 all_targets=(cao sample_assembler controller_input candump slcan scenario camera controller_settings)
@@ -20,6 +21,7 @@ shift $(($# < 2 ? $# : 2))
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
 cxx=${CXX_FUZZ:-clang++}
+read -r -a extra_args <<<"${FUZZ_ARGS:-}"
 
 if ! command -v "$cxx" >/dev/null; then
   echo "fuzz: $cxx not found (Debian: apt-get install clang libclang-rt-14-dev); skipped"
@@ -181,7 +183,8 @@ run_target() {
   # follows a relative path in a file (the controller's arm_parameters) finds only that directory.
   local status=0
   (cd "$work" && exec "$binary" -max_total_time="$seconds" -max_len="$max_len" -timeout="$timeout" \
-    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts" "$corpus") >"$log" 2>&1 || status=$?
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts" "${extra_args[@]}" "$corpus") >"$log" 2>&1 ||
+    status=$?
   if [ "$status" -ne 0 ]; then
     tail -n 60 "$log"
     echo "fuzz: $t FAILED (exit $status); the input is in $artifacts, the log in $log"
