@@ -2,7 +2,7 @@
 # Every test: set up a fresh Debian 12 machine, build the release preset and run all its tests,
 # (the static analysis among them: label lint, docs/static-analysis.md), then build the Debug preset
 # with AddressSanitizer + UndefinedBehaviorSanitizer and run every test but the benchmark smoke run
-# (timings mean nothing there), the fuzzer (it has its own sanitizers), the static analysis
+# (timings mean nothing there), the fuzzers (they have their own sanitizers), the static analysis
 # (already run on the same sources) and the basin rates (label basin: 36 closed-loop runs, whose
 # code the shorter closed-loop tests run under the sanitizers) under it; then cross-compile the
 # firmware: the Cortex-M7 image and its target tests run in QEMU (all of them), the Cortex-M4F and

@@ -105,8 +105,8 @@ TEST_CASE("tracker_settings_keep_the_plane_pose_law_and_name_no_decoupled_featur
 }
 
 TEST_CASE("a_settings_file_that_makes_opencv_throw_a_standard_exception_is_a_settings_error") {
-  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file (found by the
-  // camera fuzzer; the tracker's settings are opened the same way).
+  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file; the settings
+  // reader gives its own error all the same.
   const std::string path = write_file("length_error.yaml", "%YAML:1.0\na:\n f:2\n :");
   CHECK_THROWS_AS(process::load_tracker_settings(path), SettingsError);
 }

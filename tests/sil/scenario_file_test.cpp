@@ -187,8 +187,8 @@ TEST_CASE("pose_scenario_sections_are_checked") {
 }
 
 TEST_CASE("a_scenario_file_that_makes_opencv_throw_a_standard_exception_is_a_scenario_error") {
-  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file (found by the
-  // camera fuzzer; the scenario reader opens files the same way).
+  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file; the scenario
+  // reader gives its own error all the same.
   const std::string path = write_file("length_error.yaml", "%YAML:1.0\na:\n f:2\n :");
   try {
     load_scenario(path);

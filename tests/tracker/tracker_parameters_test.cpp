@@ -73,8 +73,8 @@ TEST_CASE("invalid_values_are_errors") {
 }
 
 TEST_CASE("a_parameter_file_that_makes_opencv_throw_a_standard_exception_is_a_parameter_error") {
-  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file (found by the
-  // camera fuzzer; the tracker's parameters are opened the same way).
+  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file; the parameter
+  // reader gives its own error all the same.
   CHECK_THROWS_AS(load_tracker_parameters(write_file("length_error.yaml", "%YAML:1.0\na:\n f:2\n :")),
                   TrackerParameterError);
 }

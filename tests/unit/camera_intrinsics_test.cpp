@@ -125,8 +125,8 @@ TEST_CASE("implausible_finite_cameras_are_refused_naming_the_value", "[host][cam
 }
 
 TEST_CASE("camera_file_that_makes_opencv_throw_a_standard_exception_is_a_camera_file_error", "[host][camera]") {
-  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file (found by the
-  // camera fuzzer): the loader still gives its own error, naming the file.
+  // OpenCV 4.6's parser throws std::length_error, not cv::Exception, on this file: the loader still
+  // gives its own error, naming the file.
   const std::string path = write_file("length_error.yaml", "%YAML:1.0\na:\n f:2\n :");
   try {
     load_camera_intrinsics(path);
@@ -137,8 +137,8 @@ TEST_CASE("camera_file_that_makes_opencv_throw_a_standard_exception_is_a_camera_
 }
 
 TEST_CASE("camera_file_with_a_malformed_matrix_size_is_refused_before_opencv_allocates_it", "[host][camera]") {
-  // OpenCV reads "rows:   rows: 1" as an arbitrary size and allocated 128 GiB for it (found by the
-  // camera fuzzer); sizes beyond what the field holds are refused too.
+  // OpenCV reads "rows:   rows: 1" as an arbitrary size and would allocate 128 GiB for it; sizes
+  // beyond what the field holds are refused too.
   const std::string texts[] = {replace(kGood, "   rows: 3\n", "   rows:   rows: 1\n"),
                                replace(kGood, "   cols: 3\n", "   cols: ows: 1\n"),
                                replace(kGood, "   rows: 5\n", "   rows: 100000\n"),
@@ -155,7 +155,7 @@ TEST_CASE("camera_file_with_a_malformed_matrix_size_is_refused_before_opencv_all
 }
 
 TEST_CASE("camera_file_whose_top_level_is_not_a_map_is_a_camera_file_error", "[host][camera]") {
-  // A sequence at the top level made OpenCV assert in operator[] (found by the camera fuzzer).
+  // A sequence at the top level would make OpenCV assert in operator[] (a cv::Exception).
   for (const char* text : {"%YAML:1.0\n- 1\n- 2\n", "%YAML:1.0\n-\xa5", "%YAML:1.0\n--- 42\n"}) {
     INFO(text);
     CHECK_THROWS_AS(load_camera_intrinsics(write_file("not_a_map.yaml", text)), CameraFileError);

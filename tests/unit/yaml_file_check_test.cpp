@@ -60,8 +60,8 @@ TEST_CASE("yaml_check_refuses_integers_that_the_reader_would_wrap_and_keeps_the_
 }
 
 TEST_CASE("yaml_check_refuses_a_document_that_starts_indented_naming_the_line", "[yaml_check]") {
-  // cv::FileStorage loops forever on these (OpenCV 4.6, found by the scenario fuzzer): vs-sim hung
-  // where it should have refused the file.
+  // cv::FileStorage loops forever on these (OpenCV 4.6): vs-sim would hang where it should refuse
+  // the file.
   for (const char* hang : {"%YAML:1.\n -}\n!  -\n", "%YAML:1.0\n---\n -x\na\n-\n", "%YAML:1.0\n# comment\n\n -x\na\n- 1\n"}) {
     INFO(hang);
     const YamlFileCheck check = check_yaml_file(written("indented.yaml", hang));
