@@ -127,7 +127,7 @@ class Harness {
     const unsigned timing = in_.choice(8);
     clock_.advance(timing < 5 ? period : timing == 5 ? period / 2 : timing == 6 ? 3 * period / 2 : 10 * period);
     const auto before = counter_fields(controller_->counters());
-    const unsigned commands_before = arm_.commands;
+    const unsigned commands_before = arm_.commands();
     const SupervisorState state_before = controller_->state();
     controller_->step();
     ++steps_;
@@ -156,14 +156,14 @@ class Harness {
     const SupervisorState state = controller_->state();
     const bool moving = state == SupervisorState::servoing || state == SupervisorState::converged;
     // The controller commands the arm through its own reference, which cppcheck does not follow.
-    const bool commanded = arm_.commands != commands_before;
+    const bool commanded = arm_.commands() != commands_before;
     if (!moving) {
       check(v.isZero(0.0));
       // cppcheck-suppress knownConditionTrueFalse
-      if (commanded) check(arm_.last_twist.isZero(0.0F));
+      if (commanded) check(arm_.last_twist().isZero(0.0F));
       // cppcheck-suppress knownConditionTrueFalse
     } else if (commanded) {
-      check(arm_.last_twist == v.cast<float>());
+      check(arm_.last_twist() == v.cast<float>());
     }
   }
 
@@ -254,16 +254,16 @@ class Harness {
 
   void script_arm() {
     switch (in_.choice(4)) {
-      case 0: arm_.enable_answer = arm_status(in_.byte()); break;
-      case 1: arm_.command_answer = arm_status(in_.byte()); break;
-      case 2: arm_.read_answer = arm_status(in_.byte()); break;
+      case 0: arm_.set_enable_answer(arm_status(in_.byte())); break;
+      case 1: arm_.set_command_answer(arm_status(in_.byte())); break;
+      case 2: arm_.set_read_answer(arm_status(in_.byte())); break;
       default: {
         const unsigned joint = in_.choice(hal::kJointCount);
         const std::uint8_t value = in_.byte();
         // NaN, far outside the limits, or a position in ±6.35 rad and a speed in ±3.2 rad/s.
         const float position = value == 255 ? std::nanf("") : (static_cast<float>(value) - 127.5F) / 20.0F;
-        arm_.joints.position(joint) = position;
-        arm_.joints.velocity(joint) = (static_cast<float>(in_.byte()) - 127.5F) / 40.0F;
+        arm_.joints().position(joint) = position;
+        arm_.joints().velocity(joint) = (static_cast<float>(in_.byte()) - 127.5F) / 40.0F;
       }
     }
   }

@@ -20,7 +20,7 @@ class InputFile {
       : path_("fuzz-input-" + std::to_string(::getpid()) + extension) {}
   InputFile(const InputFile&) = delete;
   InputFile& operator=(const InputFile&) = delete;
-  ~InputFile() { std::remove(path_.c_str()); }
+  ~InputFile() { (void)std::remove(path_.c_str()); }  // gone already: nothing to do
 
   const std::string& path() const { return path_; }
 

@@ -10,36 +10,42 @@ namespace vservo::fuzz {
 
 class ScriptedArm final : public hal::Arm {
  public:
-  hal::ArmStatus enable_answer = hal::ArmStatus::ok;
-  hal::ArmStatus command_answer = hal::ArmStatus::ok;
-  hal::ArmStatus read_answer = hal::ArmStatus::ok;
-  hal::JointState joints;
+  void set_enable_answer(hal::ArmStatus status) { enable_answer_ = status; }
+  void set_command_answer(hal::ArmStatus status) { command_answer_ = status; }
+  void set_read_answer(hal::ArmStatus status) { read_answer_ = status; }
+  hal::JointState& joints() { return joints_; }
 
   // What reached the backend: the base class refuses non-finite twists before it.
-  hal::CameraTwist last_twist = hal::CameraTwist::Zero();
-  unsigned commands = 0;
+  const hal::CameraTwist& last_twist() const { return last_twist_; }
+  unsigned commands() const { return commands_; }
 
  private:
   hal::ArmStatus do_enable() override {
-    if (enable_answer == hal::ArmStatus::ok) enabled_ = true;
-    return enable_answer;
+    if (enable_answer_ == hal::ArmStatus::ok) enabled_ = true;
+    return enable_answer_;
   }
   void do_emergency_stop() override {
     enabled_ = false;
-    last_twist.setZero();
+    last_twist_.setZero();
   }
   bool do_enabled() const override { return enabled_; }
   hal::ArmStatus do_command_camera_velocity(const hal::CameraTwist& twist) override {
-    last_twist = twist;
-    ++commands;
-    return command_answer;
+    last_twist_ = twist;
+    ++commands_;
+    return command_answer_;
   }
-  hal::ArmStatus do_command_joint_velocity(const hal::JointVector& /*velocity*/) override { return command_answer; }
+  hal::ArmStatus do_command_joint_velocity(const hal::JointVector& /*velocity*/) override { return command_answer_; }
   hal::ArmStatus do_read_joint_state(hal::JointState& out) const override {
-    if (read_answer == hal::ArmStatus::ok) out = joints;
-    return read_answer;
+    if (read_answer_ == hal::ArmStatus::ok) out = joints_;
+    return read_answer_;
   }
 
+  hal::ArmStatus enable_answer_ = hal::ArmStatus::ok;
+  hal::ArmStatus command_answer_ = hal::ArmStatus::ok;
+  hal::ArmStatus read_answer_ = hal::ArmStatus::ok;
+  hal::JointState joints_;
+  hal::CameraTwist last_twist_ = hal::CameraTwist::Zero();
+  unsigned commands_ = 0;
   bool enabled_ = false;
 };
 
