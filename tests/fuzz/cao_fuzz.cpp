@@ -7,13 +7,12 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "check.hpp"
 #include "vservo/tracker/cao_model.hpp"
 
 namespace {
 
-void check(bool ok) {
-  if (!ok) std::abort();  // libFuzzer reports the abort with the input that caused it
-}
+using vservo::fuzz::check;
 
 bool in_range(int index, std::size_t size) { return index >= 0 && static_cast<std::size_t>(index) < size; }
 

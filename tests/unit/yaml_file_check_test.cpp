@@ -18,15 +18,18 @@ std::string written(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string nested(int depth) { return std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']'); }
+std::string nested(int depth) {
+  return std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']');
+}
 
 }  // namespace
 
 TEST_CASE("yaml_check_accepts_settings_files_and_brackets_that_are_not_nesting", "[yaml_check]") {
   const std::string ok = written("ok.yaml",
                                  "%YAML:1.0\n---\nname: a [not] {nested} name\ncamera: { px: 600, size: [640, 480] }\n"
-                                 "title: \"" + std::string(200, '[') + "\"\nother: '" + std::string(200, '{') +
-                                     "'\n# " + std::string(200, '[') + "\ndeep: " + nested(kMaxYamlFlowDepth) + "\n");
+                                 "title: \"" +
+                                     std::string(200, '[') + "\"\nother: '" + std::string(200, '{') + "'\n# " +
+                                     std::string(200, '[') + "\ndeep: " + nested(kMaxYamlFlowDepth) + "\n");
   const YamlFileCheck check = check_yaml_file(ok);
   INFO(check.error);
   CHECK(check.ok);
@@ -36,7 +39,8 @@ TEST_CASE("yaml_check_refuses_flow_nesting_beyond_the_limit_naming_the_line", "[
   // Two hundred thousand levels crash cv::FileStorage (a stack overflow in OpenCV 4.6); the limit
   // is far below that and far above any settings file.
   for (const int depth : {kMaxYamlFlowDepth + 1, 200000}) {
-    const YamlFileCheck check = check_yaml_file(written("deep.yaml", "%YAML:1.0\n---\nname: x\nbad: " + nested(depth) + "\n"));
+    const YamlFileCheck check =
+        check_yaml_file(written("deep.yaml", "%YAML:1.0\n---\nname: x\nbad: " + nested(depth) + "\n"));
     CHECK_FALSE(check.ok);
     CHECK(check.error.find("deep.yaml:4: collections nested deeper than 64 levels") != std::string::npos);
   }
@@ -44,19 +48,55 @@ TEST_CASE("yaml_check_refuses_flow_nesting_beyond_the_limit_naming_the_line", "[
 
 TEST_CASE("yaml_check_refuses_integers_that_the_reader_would_wrap_and_keeps_the_others", "[yaml_check]") {
   // cv::FileStorage reads 4294967326 as 30: every integer literal must fit an int.
-  const std::string fine = "%YAML:1.0\n---\na: 2147483647\nb: -2147483648\nc: [1, -2, +3]\nd: 4294967326.5\n"
-                           "e: 1e12\nf: 2026-12-23\ng: \"4294967326\"\nh: v4294967326\n# 4294967326\n";
+  const std::string fine =
+      "%YAML:1.0\n---\na: 2147483647\nb: -2147483648\nc: [1, -2, +3]\nd: 4294967326.5\n"
+      "e: 1e12\nf: 2026-12-23\ng: \"4294967326\"\nh: v4294967326\n# 4294967326\n";
   const YamlFileCheck ok = check_yaml_file(written("ints.yaml", fine));
   INFO(ok.error);
   CHECK(ok.ok);
   for (const char* value : {"2147483648", "4294967326", "-2147483649", "+2147483648", "99999999999999999999999"}) {
-    const YamlFileCheck check = check_yaml_file(written("wrap.yaml", "%YAML:1.0\n---\nrun:\n  max_iterations: " + std::string(value) + "\n"));
+    const YamlFileCheck check =
+        check_yaml_file(written("wrap.yaml", "%YAML:1.0\n---\nrun:\n  max_iterations: " + std::string(value) + "\n"));
     INFO(value);
     CHECK_FALSE(check.ok);
     CHECK(check.error.find("wrap.yaml:4: an integer beyond 32 bits") != std::string::npos);
     CHECK(check.error.find("max_iterations") != std::string::npos);
   }
   CHECK_FALSE(check_yaml_file(written("wrap.yaml", "%YAML:1.0\n---\nsize: [640, 4294967776]\n")).ok);
+}
+
+TEST_CASE("yaml_check_refuses_a_document_that_starts_indented_naming_the_line", "[yaml_check]") {
+  // cv::FileStorage loops forever on these (OpenCV 4.6): vs-sim would hang where it should refuse
+  // the file.
+  for (const char* hang :
+       {"%YAML:1.\n -}\n!  -\n", "%YAML:1.0\n---\n -x\na\n-\n", "%YAML:1.0\n# comment\n\n -x\na\n- 1\n"}) {
+    INFO(hang);
+    const YamlFileCheck check = check_yaml_file(written("indented.yaml", hang));
+    CHECK_FALSE(check.ok);
+    CHECK(check.error.find("the document starts indented") != std::string::npos);
+  }
+  CHECK(check_yaml_file(written("indented.yaml", "%YAML:1.0\n---\n# comment\n  \nkey:\n  - 1\n  -x\n")).ok);
+  CHECK(check_yaml_file(written("indented.yaml", "%YAML:1.0\n---\n -x\n")).error.find("indented.yaml:3:") !=
+        std::string::npos);
+}
+
+TEST_CASE("yaml_check_refuses_control_characters_naming_the_line_and_keeps_tabs_and_crlf", "[yaml_check]") {
+  // cv::FileStorage loops forever on a file with NUL bytes after "%" lines (OpenCV 4.6: the
+  // fuzzers' reproducer, read whole here); a settings file is text.
+  const std::string reproducer =
+      std::string(VSERVO_FUZZ_REGRESSION_DIR) + "/scenario/opencv_hang_after_directives.yaml";
+  const YamlFileCheck hang = check_yaml_file(reproducer);
+  CHECK_FALSE(hang.ok);
+  CHECK(hang.error.find("opencv_hang_after_directives.yaml:3: a control character (0x00)") != std::string::npos);
+  for (const char control : {'\x01', '\x1B', '\x7F', '\f', '\v'}) {
+    const YamlFileCheck check =
+        check_yaml_file(written("control.yaml", std::string("%YAML:1.0\n---\na: 1\nb: x") + control + "\n"));
+    INFO(static_cast<int>(control));
+    CHECK_FALSE(check.ok);
+    CHECK(check.error.find("control.yaml:4: a control character") != std::string::npos);
+  }
+  CHECK(check_yaml_file(written("control.yaml", "%YAML:1.0\r\n---\r\na:\t1\r\nname: \"\xC2\xA7" "2.3\"\r\n")).ok);
+  CHECK_FALSE(check_yaml_file(written("control.yaml", std::string("%YAML:1.0\n---\na: 1\0\n", 20))).ok);
 }
 
 TEST_CASE("yaml_check_refuses_what_is_not_a_regular_file_of_settings_size", "[yaml_check]") {
