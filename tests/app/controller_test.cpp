@@ -161,7 +161,9 @@ TEST_CASE("controller_watchdog_counts_the_age_of_a_measurement_from_its_arrival"
 
 // The enabling step prepares the reference (66 SVDs: long on a small target or under emulation),
 // and the port may do its own work after it: none of that is time the tracker had, so the grace
-// of the first image (W = 3 periods) counts from the next step, however long the enabling one took.
+// of the first image counts from the next step, however long the enabling one took. That grace is
+// first_measurement_grace_us (0.5 s, longer than W + ½ periods): the host images only once it has
+// seen the controller servoing. Nothing moves meanwhile.
 TEST_CASE("controller_first_image_keeps_its_whole_grace_after_a_long_enabling_step") {
   Rig<double> rig;
   rig.configure_moments();
@@ -171,11 +173,35 @@ TEST_CASE("controller_first_image_keeps_its_whole_grace_after_a_long_enabling_st
   rig.clock.advance(5 * period_us);  // it, and the port's work after it, took five periods
   rig.controller.step();
   CHECK(rig.controller.state() == protocol::SupervisorState::servoing);
-  // Still a watchdog: silent for W periods from that step, the fault comes in the next one.
+  // Still a watchdog: silent for the grace from that step, the fault comes at its end.
+  const auto grace_periods = static_cast<int>(rig.controller.config().first_measurement_grace_us / period_us);
   int silent = 0;
-  while (rig.controller.state() != protocol::SupervisorState::fault && silent < 10) {
+  while (rig.controller.state() != protocol::SupervisorState::fault && silent < 2 * grace_periods) {
+    CHECK(rig.arm.last_command().isZero());
     rig.clock.advance(period_us);
     rig.controller.step();
+    ++silent;
+  }
+  CHECK(silent == grace_periods);
+  CHECK(rig.controller.fault() == FaultCode::stale_measurement);
+}
+
+TEST_CASE("controller_watchdog_after_the_first_measurement_is_w_periods_again") {
+  // The first measurement's grace is its own: once one came, W periods of silence fault.
+  Rig<double> rig;
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  rig.period(false);
+  const auto period_us = static_cast<std::uint64_t>(kDt * 1e6);
+  rig.clock.advance(30 * period_us);  // within the grace: still servoing, not moving
+  rig.period(false);
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  CHECK(rig.arm.last_command().isZero());
+  rig.period();  // the first measurement
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  int silent = 0;
+  while (rig.controller.state() != protocol::SupervisorState::fault && silent < 10) {
+    rig.period(false);
     ++silent;
   }
   CHECK(silent == 4);
@@ -355,6 +381,31 @@ TEST_CASE("controller_faults_on_joint_limits_arm_failures_bus_off_and_lost_track
     CHECK(rig.controller.fault() == FaultCode::bus_off);
     CHECK(rig.controller.velocity().isZero());
     CHECK(rig.arm.last_command().isZero());
+  }
+  SECTION("transmit queue that stays full") {
+    // Frames that never leave: W steps tolerated (a measurement stream's silence), then bus-off.
+    Rig<double> rig;
+    rig.configure_moments();
+    rig.host.command(CommandCode::enable);
+    rig.period();
+    require_moving(rig);
+    rig.controller_node.set_send_status(hal::SendStatus::queue_full);
+    const int tolerated = rig.controller.config().watchdog_periods;
+    for (int k = 0; k < tolerated + 1; ++k) {
+      rig.period();
+      REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+    }
+    rig.period();
+    CHECK(rig.controller.fault() == FaultCode::bus_off);
+    CHECK(rig.controller.velocity().isZero());
+    CHECK(rig.arm.last_command().isZero());
+    CHECK(rig.controller.counters().send_failures > 0);
+    // The queue drains: the fault is on the bus, and stays latched.
+    rig.controller_node.set_send_status(hal::SendStatus::ok);
+    rig.period();
+    CHECK(rig.host.heartbeat_fault == FaultCode::bus_off);
+    CHECK(rig.host.velocity.isZero());
+    CHECK(rig.controller.state() == protocol::SupervisorState::fault);
   }
   SECTION("tracker reports lost") {
     Rig<double> rig;
@@ -762,6 +813,51 @@ TEST_CASE("controller_clears_an_emergency_stop_only_authenticated_at_standstill"
   rig.host.command(CommandCode::enable);
   rig.period();
   CHECK(rig.controller.state() == protocol::SupervisorState::servoing);
+}
+
+TEST_CASE("controller_emergency_stops_an_arm_that_goes_on_moving_after_a_stop") {
+  // Standstill monitoring: after a disable the arm is told zero velocity; one still moving after
+  // its stopping time (standstill_timeout_us, 0.5 s) disobeys: its emergency stop, once, and an arm
+  // fault. An arm that stops within that time is left alone.
+  Rig<double> rig;
+  const std::uint32_t timeout_us = rig.controller.config().standstill_timeout_us;
+  const int periods_to_timeout = static_cast<int>(timeout_us / (kDt * 1e6));
+  rig.configure_moments();
+  rig.host.command(CommandCode::enable);
+  for (int k = 0; k < 5; ++k) rig.period();
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  rig.host.command(CommandCode::disable);
+  rig.period(false);
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::idle);
+  // Coasting down within the stopping time: no violation.
+  rig.arm.joints.velocity(1) = 0.2F;
+  for (int k = 0; k < periods_to_timeout - 5; ++k) rig.period(false);
+  rig.arm.joints.velocity.setZero();
+  for (int k = 0; k < 2 * periods_to_timeout; ++k) rig.period(false);
+  CHECK(rig.controller.state() == protocol::SupervisorState::idle);
+  CHECK(rig.arm.emergency_stops() == 0);
+  CHECK(rig.controller.counters().standstill_violations == 0);
+  // Servoing again, then a disable the arm ignores: stopped at the timeout, not before.
+  rig.host.command(CommandCode::enable);
+  for (int k = 0; k < 3; ++k) rig.period();
+  REQUIRE(rig.controller.state() == protocol::SupervisorState::servoing);
+  rig.host.command(CommandCode::disable);
+  rig.period(false);
+  rig.arm.joints.velocity(4) = -0.05F;
+  int periods = 1;
+  while (rig.arm.emergency_stops() == 0 && periods < 2 * periods_to_timeout) {
+    rig.period(false);
+    ++periods;
+  }
+  CHECK(rig.arm.emergency_stops() == 1);
+  CHECK(periods >= periods_to_timeout);
+  CHECK(periods <= periods_to_timeout + 1);
+  CHECK(rig.controller.fault() == FaultCode::arm_fault);
+  CHECK(rig.controller.counters().standstill_violations == 1);
+  // Once per stop: still moving, no second emergency stop and no second count.
+  for (int k = 0; k < periods_to_timeout; ++k) rig.period(false);
+  CHECK(rig.arm.emergency_stops() == 1);
+  CHECK(rig.controller.counters().standstill_violations == 1);
 }
 
 TEST_CASE("controller_refuses_a_new_session_while_moving") {

@@ -250,6 +250,7 @@ bool ControllerLink::route(const protocol::CanFrame& frame) {
       t.bus_errors = v[protocol::kBusErrors];
       t.authentication_failures = v[protocol::kAuthenticationFailures];
       t.sessions_started = v[protocol::kSessionsStarted];
+      t.standstill_violations = v[protocol::kStandstillViolations];
       ++t.counter_reports;
       return true;
     }

@@ -272,7 +272,8 @@ enum FaultCounterSignal : int {
   kStaleMeasurements,
   kBusErrors,
   kAuthenticationFailures,
-  kSessionsStarted
+  kSessionsStarted,
+  kStandstillViolations
 };
 inline constexpr SignalSpec kFaultCounterSignals[] = {
     crc_signal("CountersCRC"),
@@ -289,6 +290,7 @@ inline constexpr SignalSpec kFaultCounterSignals[] = {
     unsigned_signal("BusErrors", 48, 16, 1.0, "", "error frames and failed sends", 2),
     unsigned_signal("AuthFailures", 16, 16, 1.0, "", "samples rejected for their authenticator", 3),
     unsigned_signal("SessionsStarted", 32, 16, 1.0, "", "sessions drawn since start, the boot's among them", 3),
+    unsigned_signal("StandstillViolations", 48, 16, 1.0, "", "stops after which the arm went on moving", 3),
 };
 
 // --- Configuration (host → controller, on event) ----------------------------------------------

@@ -36,7 +36,7 @@ enum class FaultCode : std::uint8_t {
   ill_conditioned = 3,      // the control law refused the interaction matrix
   joint_limit = 4,          // a joint is outside its limits or moves faster than allowed
   arm_fault = 5,            // the arm refused a command or reported a fault
-  bus_off = 6,              // the CAN controller went bus-off
+  bus_off = 6,              // the CAN controller went bus-off, or took no frame for W steps
   emergency_stop = 7,       // ControllerCommand stop
   not_configured = 8,       // enable without a reference (desired features or pose)
   tracking_lost = 9,        // the tracker reported that it lost the object

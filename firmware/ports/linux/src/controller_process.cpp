@@ -233,10 +233,10 @@ void ControllerProcess::shut_down(StopReason reason) {
                "vs-controller: %s: arm stopped after %" PRIu64
                " steps; measurements %u, CRC errors %u, counter repeats %u, counter jumps %u, "
                "wrong length %u, partial samples %u, out of range %u, unknown ids %u, stale %u, refused %u, "
-               "authentication failures %u, sessions %u\n",
+               "authentication failures %u, sessions %u, standstill violations %u\n",
                to_string(reason), steps_, c.measurements, c.rx.crc_errors, c.rx.counter_repeats, c.rx.counter_jumps,
                c.rx.wrong_length, c.rx.partial_samples, c.rx.out_of_range, c.rx.unknown_id, c.stale_measurements,
-               c.commands_refused, c.rx.authentication_failures, c.sessions_started);
+               c.commands_refused, c.rx.authentication_failures, c.sessions_started, c.standstill_violations);
 }
 
 }  // namespace vservo::linux_port

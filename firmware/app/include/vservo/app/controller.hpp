@@ -200,6 +200,7 @@ class Controller {
       return;
     }
     emergency_stopped_ = false;
+    stopping_ = false;  // standstill is monitored afresh from here
     reset_measurement_streams();
     error_rate_.reset();
   }
@@ -231,6 +232,7 @@ class Controller {
     // tracker had, so the first image gets W whole periods from a step the host can act on.
     watchdog_start_us_ = clock_->now_us();
     grace_pending_ = true;
+    measured_since_enable_ = false;
     velocity_.setZero();
     error_rate_.reset();
   }
@@ -356,6 +358,7 @@ class Controller {
 
   bool accept_measurement(std::uint64_t now) {
     last_measurement_us_ = now;
+    measured_since_enable_ = true;
     protocol::count(counters_.measurements);
     return true;
   }
@@ -452,6 +455,12 @@ class Controller {
   // --- 2. supervise -------------------------------------------------------------------------
   void supervise(std::uint64_t now) {
     if (bus_->state() == hal::BusState::bus_off) supervisor_.raise(protocol::FaultCode::bus_off);
+    // A bus that takes no frame (its transmit queue stays full, the interface is down) is as good
+    // as off: nobody sees the controller's state, and a bus-driven arm gets no command. Tolerated
+    // for as many steps as a silent measurement stream (W), then a bus-off fault.
+    if (unsent_velocity_steps_ > config_.watchdog_periods && supervisor_.motion_allowed()) {
+      supervisor_.raise(protocol::FaultCode::bus_off);
+    }
     if (invalid_measurement_ && supervisor_.motion_allowed())
       supervisor_.raise(protocol::FaultCode::invalid_measurement);
     invalid_measurement_ = false;
@@ -460,23 +469,30 @@ class Controller {
       // Stale once W½ periods have passed: half a period of margin keeps a step that wakes a little
       // late (or early) from deciding alone, so W silent periods are tolerated and the fault comes
       // at the next step, on a real clock as in lockstep.
+      // The first measurement after an enable may take longer: the host takes its first image
+      // once it has seen the controller servoing (under emulation, or on a loaded machine, more
+      // than W periods). Until it comes nothing moves (there is nothing to servo on).
+      const bool first = !measured_since_enable_;
       const std::uint64_t since = last_measurement_us_ > watchdog_start_us_ ? last_measurement_us_ : watchdog_start_us_;
-      const std::uint64_t limit_x2 =
-          (2U * static_cast<std::uint64_t>(config_.watchdog_periods) + 1U) * config_.period_us;
+      std::uint64_t limit_x2 = (2U * static_cast<std::uint64_t>(config_.watchdog_periods) + 1U) * config_.period_us;
+      if (first && limit_x2 < 2U * std::uint64_t{config_.first_measurement_grace_us}) {
+        limit_x2 = 2U * std::uint64_t{config_.first_measurement_grace_us};
+      }
       const std::uint64_t age = now > since ? now - since : 0U;  // an enable in this very step starts after `now`
       if (2U * age >= limit_x2) {
         protocol::count(counters_.stale_measurements);
         supervisor_.raise(protocol::FaultCode::stale_measurement);
       }
     }
-    check_joints();
+    check_joints(now);
   }
 
-  void check_joints() {
+  void check_joints(std::uint64_t now) {
     if (arm_->read_joint_state(joints_) != hal::ArmStatus::ok) {
       if (supervisor_.motion_allowed()) supervisor_.raise(protocol::FaultCode::arm_fault);
       return;
     }
+    monitor_standstill(now);
     const bool inside = (joints_.position.array() >= config_.joint_lower.array()).all() &&
                         (joints_.position.array() <= config_.joint_upper.array()).all();
     const bool slow_enough = (joints_.velocity.cwiseAbs().array() <= config_.max_joint_speed.array()).all();
@@ -484,6 +500,28 @@ class Controller {
     if (supervisor_.motion_allowed() && !(inside && slow_enough && finite)) {
       supervisor_.raise(protocol::FaultCode::joint_limit);
     }
+  }
+
+  // After a stop (a fault, a disable, or idle from the start) the arm was told zero velocity; it
+  // must be at standstill within its stopping time. One that goes on moving disobeys its commands:
+  // its emergency stop (category 0) and an arm fault, once per stop.
+  void monitor_standstill(std::uint64_t now) {
+    if (supervisor_.motion_allowed()) {
+      stopping_ = false;
+      return;
+    }
+    if (!stopping_) {
+      stopping_ = true;
+      standstill_violated_ = false;
+      stopped_since_us_ = now;
+    }
+    const bool still =
+        joints_.velocity.allFinite() && (joints_.velocity.cwiseAbs().array() <= config_.standstill_joint_speed).all();
+    if (still || standstill_violated_ || now - stopped_since_us_ < config_.standstill_timeout_us) return;
+    standstill_violated_ = true;
+    protocol::count(counters_.standstill_violations);
+    supervisor_.raise(protocol::FaultCode::arm_fault);
+    emergency_stop();
   }
 
   // --- 3. servo -----------------------------------------------------------------------------
@@ -563,7 +601,8 @@ class Controller {
     using namespace protocol;
     SignalValues<S> v{};
     for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kVx + k)] = velocity_(k);
-    send(message(kCameraVelocity), v, velocity_counter_);
+    const bool velocity_sent = send(message(kCameraVelocity), v, velocity_counter_);
+    unsent_velocity_steps_ = velocity_sent ? 0U : unsent_velocity_steps_ + 1U;
     // The newest joint state, read after the command: the step's own read (before the servo) is
     // the same on a real arm, but an arm simulated in lockstep has moved by one period here, and
     // the simulated camera must render the next image at that pose. A failed read keeps the last
@@ -606,7 +645,9 @@ class Controller {
     v[kHeartbeatSteps] = static_cast<S>(counters_.steps % 65536U);
     const S norm_limit = static_cast<S>(message(kControllerHeartbeat).signals[kHeartbeatErrorNorm].maximum);
     v[kHeartbeatErrorNorm] = error_norm_ < norm_limit ? error_norm_ : norm_limit;
-    send(message(kControllerHeartbeat), v, heartbeat_counter_);
+    // A state change counts as published once its heartbeat went out: one lost in a full queue
+    // is sent again at the next step.
+    if (!send(message(kControllerHeartbeat), v, heartbeat_counter_)) return;
     published_state_ = supervisor_.state();
     published_fault_ = supervisor_.fault();
   }
@@ -624,7 +665,8 @@ class Controller {
                                     counters_.stale_measurements,
                                     counters_.send_failures + bus_->counters().error_frames,
                                     rx.authentication_failures,
-                                    counters_.sessions_started};
+                                    counters_.sessions_started,
+                                    counters_.standstill_violations};
     SignalValues<S> v{};
     for (std::size_t k = 0; k < sizeof(values) / sizeof(values[0]); ++k) {
       v[kCrcErrors + k] = static_cast<S>(values[k] < 65535U ? values[k] : 65535U);  // saturate on the wire
@@ -639,17 +681,23 @@ class Controller {
     return true;
   }
 
-  void send(const protocol::MessageSpec& message, const protocol::SignalValues<S>& values, std::uint8_t& counter) {
+  // True when every frame of the sample went out.
+  bool send(const protocol::MessageSpec& message, const protocol::SignalValues<S>& values, std::uint8_t& counter) {
     protocol::EncodedSample sample = protocol::encode_sample(message, values, counter);
     counter = protocol::next_counter(counter);
     if (sample.status != protocol::FrameStatus::ok) {
       protocol::count(counters_.send_failures);
-      return;
+      return false;
     }
     if (message.authenticated()) protocol::authenticate(message, sample.frames.data(), channel_, announce_freshness_++);
+    bool sent = true;
     for (std::uint8_t k = 0; k < sample.frame_count; ++k) {
-      if (bus_->send(sample.frames[k]) != hal::SendStatus::ok) protocol::count(counters_.send_failures);
+      if (bus_->send(sample.frames[k]) != hal::SendStatus::ok) {
+        protocol::count(counters_.send_failures);
+        sent = false;
+      }
     }
+    return sent;
   }
 
   hal::CanBus* bus_;
@@ -680,6 +728,7 @@ class Controller {
   std::uint64_t last_measurement_us_ = 0;
   std::uint64_t watchdog_start_us_ = 0;
   bool grace_pending_ = false;  // enabled in this step: the grace restarts at the next one
+  bool measured_since_enable_ = false;  // the first measurement's grace is over
 
   hal::JointState joints_{};
   Twist<S> velocity_ = Twist<S>::Zero();
@@ -702,6 +751,10 @@ class Controller {
   std::uint32_t announce_freshness_ = 0;  // the announcements' own freshness in this session
   bool announce_pending_ = false;
   bool emergency_stopped_ = false;  // since the last clear fault: the arm's stop called once
+  std::uint32_t unsent_velocity_steps_ = 0;  // consecutive steps whose CameraVelocity did not go out
+  bool stopping_ = false;             // motion not allowed since stopped_since_us_
+  bool standstill_violated_ = false;  // in this stop, the arm was still moving after its stopping time
+  std::uint64_t stopped_since_us_ = 0;
 };
 
 }  // namespace vservo::app

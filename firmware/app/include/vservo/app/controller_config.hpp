@@ -41,6 +41,9 @@ struct ControllerConfig {
 
   std::uint32_t period_us = 1000U * protocol::kControlPeriodMs;
   std::uint8_t watchdog_periods = 3;       // a measurement older than this many periods is a fault
+  // The first measurement after an enable is due within this (or W + ½ periods, if longer): the
+  // host images once it sees the controller servoing; the arm does not move until it comes.
+  std::uint32_t first_measurement_grace_us = 500000;
   std::uint8_t max_counter_delta = 2;      // E2E: samples that may be lost between two accepted ones
   std::uint16_t max_frames_per_step = 64;  // bounded work: frames drained per step at most
   bool install_filters = true;             // CAN acceptance filters for the identifiers listened to
@@ -62,6 +65,10 @@ struct ControllerConfig {
   // A stopped arm is at standstill when no joint moves faster than this: a latched fault is cleared
   // only then (docs/safety.md).
   float standstill_joint_speed = 0.01F;  // rad/s
+  // Standstill monitoring (docs/safety.md): once motion is no longer allowed, the arm must be at
+  // standstill within its stopping time; an arm still moving then is stopped by its emergency stop
+  // (category 0) and the fault is an arm fault.
+  std::uint32_t standstill_timeout_us = 500000;
 
   std::uint32_t heartbeat_period_us = 50000;
   std::uint32_t joint_velocity_period_us = 100000;
@@ -74,7 +81,7 @@ struct ControllerConfig {
   bool valid() const {
     using std::isfinite;
     return has_key() && installation.valid() && installation.allow(law.gain) && installation.allow(law.limits) &&
-           standstill_joint_speed > 0.0F && period_us > 0 && watchdog_periods > 0 && max_frames_per_step > 0 &&
+           standstill_joint_speed > 0.0F && standstill_timeout_us > 0 && period_us > 0 && watchdog_periods > 0 && max_frames_per_step > 0 &&
            isfinite(desired_depth) && desired_depth > S(0) && isfinite(convergence_threshold) &&
            convergence_threshold >= S(0) && convergence_steps > 0 && law.gain.valid() && law.limits.valid() &&
            law.max_condition_number >= S(1) && error_rate.valid() &&

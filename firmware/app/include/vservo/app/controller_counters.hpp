@@ -16,6 +16,7 @@ struct ControllerCounters {
   std::uint32_t commands_refused = 0;    // commands or settings rejected (bad value, wrong state)
   std::uint32_t send_failures = 0;
   std::uint32_t sessions_started = 0;  // the boot's session and every request granted
+  std::uint32_t standstill_violations = 0;  // stops after which the arm went on moving
   // Pose servo with feed-forward: restarts of ê_t for a missing measurement, and estimates bounded.
   std::uint32_t error_rate_restarts = 0;
   std::uint32_t error_rate_clamps = 0;

@@ -59,8 +59,10 @@ class LoopbackNode final : public CanBus {
   LoopbackNode& operator=(const LoopbackNode&) = delete;
 
   bool attached() const { return attached_; }
-  // Test hook: fault confinement as a real controller would report it.
+  // Test hooks: fault confinement as a real controller would report it; every send answered with
+  // `status` (nothing transmitted) until it is ok again, as a full transmit queue does.
   void set_state(BusState state) { state_ = state; }
+  void set_send_status(SendStatus status) { send_status_ = status; }
   std::size_t pending() const { return count_; }
 
  private:
@@ -68,6 +70,7 @@ class LoopbackNode final : public CanBus {
 
   SendStatus do_send(const CanFrame& frame) override {
     if (!attached_) return SendStatus::io_error;
+    if (send_status_ != SendStatus::ok) return send_status_;
     bus_->transmit(this, frame);
     return SendStatus::ok;
   }
@@ -96,6 +99,7 @@ class LoopbackNode final : public CanBus {
   LoopbackBus* bus_;
   bool attached_ = false;
   BusState state_ = BusState::error_active;
+  SendStatus send_status_ = SendStatus::ok;
   std::array<ReceivedFrame, kQueueDepth> queue_{};
   std::size_t head_ = 0;
   std::size_t count_ = 0;

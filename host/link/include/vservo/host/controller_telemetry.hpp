@@ -32,6 +32,7 @@ struct ControllerTelemetry {
   double bus_errors = 0;
   double authentication_failures = 0;
   double sessions_started = 0;
+  double standstill_violations = 0;
 
   int heartbeats = 0;
   int velocities = 0;
