@@ -36,6 +36,7 @@ define_target() {
   includes=(common/include)
   libs=()
   ldlibs=()  # libraries given to the linker as they are
+  defines=()
   seeds=("tests/fuzz/corpus/$t")
   max_len=4096
   timeout=10  # seconds an input may take before libFuzzer reports it
@@ -71,10 +72,14 @@ define_target() {
         host/link/include host/source/include host/tracker/include sim/include sim/scene/include sim/sil/include
         tests/fuzz)
       libs=(opencv)
+      # The YAML check without its forked, time-bounded parse (yaml_file_check.hpp): a parser
+      # loop is then a timeout, a finding.
+      defines=(-DVSERVO_YAML_CHECK_RULES_ONLY)
       max_len=8192 ;;
     camera)
       sources+=(host/src/camera_intrinsics.cpp host/src/yaml_file_check.cpp host/src/opencv_log.cpp)
       includes+=(host/include tests/fuzz)
+      defines=(-DVSERVO_YAML_CHECK_RULES_ONLY)
       libs=(opencv) ;;
     controller_settings)
       sources+=(firmware/ports/linux/src/controller_settings_file.cpp hal/posix/src/yaml_document.cpp
@@ -101,11 +106,13 @@ fi
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
   -DEIGEN_NO_MALLOC "-DEIGEN_ALLOCA=__builtin_alloca" -isystem /usr/include/eigen3 "-ffile-prefix-map=$root/=")
 
-# An object is rebuilt when it is missing or older than a file of its dependency list (-MMD): the
-# project's headers are tracked, the system's are not (an OpenCV or Eigen upgrade: delete BUILD_DIR).
+# An object is rebuilt when it is missing, was compiled with another command, or is older than a
+# file of its dependency list (-MMD): the project's headers are tracked, the system's are not (an
+# OpenCV or Eigen upgrade: delete BUILD_DIR).
 stale() {
-  local object=$1 dep=$1.d
-  [ -f "$object" ] && [ -f "$dep" ] || return 0
+  local object=$1 command=$2 dep=$1.d
+  [ -f "$object" ] && [ -f "$dep" ] && [ -f "$object.cmd" ] || return 0
+  [ "$(cat "$object.cmd")" = "$command" ] || return 0
   local f
   while read -r f; do
     if [ -n "$f" ] && [ "$f" -nt "$object" ]; then return 0; fi
@@ -154,11 +161,12 @@ build_target() {
     local object
     object=$objdir/$(basename "${s%.cpp}").o
     objects+=("$object")
-    if stale "$object"; then
+    local command=("$cxx" "${flags[@]}" "${defines[@]}" "${include_flags[@]}" -MMD -MF "$object.d" -c "$root/$s" -o "$object")
+    if stale "$object" "${command[*]}"; then
       echo "fuzz: compiling $s"
-      local command=("$cxx" "${flags[@]}" "${include_flags[@]}" -MMD -MF "$object.d" -c "$root/$s" -o "$object")
       record_command "$root/$s" "${command[@]}"
       (cd "$root" && "${launcher[@]}" "${command[@]}") || return 1
+      printf '%s' "${command[*]}" >"$object.cmd"
       relink=1
     fi
   done

@@ -1,10 +1,17 @@
 #include "vservo/host/yaml_file_check.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string_view>
 #include <system_error>
+
+#include <opencv2/core/persistence.hpp>
 
 namespace vservo {
 
@@ -66,7 +73,8 @@ Problem indented_start(const std::string& text) {
     const std::string_view content(text.data() + begin, end - begin);
     begin = end + 1;
     const std::size_t first = content.find_first_not_of(" \t\r");
-    if (first == std::string_view::npos || content[first] == '#' || content[0] == '%' || content.substr(0, 3) == "---") {
+    if (first == std::string_view::npos || content[first] == '#' || content[0] == '%' ||
+        content.substr(0, 3) == "---") {
       continue;
     }
     if (first == 0) return {};
@@ -93,10 +101,41 @@ Problem control_character(const std::string& text) {
   return {};
 }
 
+// A settings file is one document: directives ("%YAML:1.0") only before it, one "---" at most,
+// alone on its line, and no "...". OpenCV 4.6's parser loops forever on some files that break
+// this ("%YAML:1.0\n--- %YAML:1.0\n--P-\n": a directive after the document start).
+Problem document_markers(const std::string& text) {
+  int line = 1;
+  bool started = false;  // past the document start or the first line of content
+  for (std::size_t begin = 0; begin < text.size(); ++line) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view content(text.data() + begin, end - begin);
+    begin = end + 1;
+    if (content.substr(0, 1) == "%") {
+      if (started) return {line, "a directive (%) after the document started"};
+    } else if (content.substr(0, 3) == "---") {
+      const std::size_t rest = content.find_first_not_of(" \t\r", 3);
+      if (started) return {line, "a second document (---); a settings file is one"};
+      if (rest != std::string_view::npos && content[rest] != '#') {
+        return {line, "content after the document start (---) on its line"};
+      }
+      started = true;
+    } else if (content.substr(0, 3) == "...") {
+      return {line, "an end of document (...); a settings file is one document"};
+    } else {
+      const std::size_t first = content.find_first_not_of(" \t\r");
+      if (first != std::string_view::npos && content[first] != '#') started = true;
+    }
+  }
+  return {};
+}
+
 // The first line nested too deep or holding an integer that does not fit an int. Brackets and
 // digits in quoted scalars and in comments do not count.
 Problem first_problem(const std::string& text) {
   if (Problem control = control_character(text); control.line != 0) return control;
+  if (Problem markers = document_markers(text); markers.line != 0) return markers;
   if (Problem start = indented_start(text); start.line != 0) return start;
   int depth = 0;
   int line = 1;
@@ -111,8 +150,10 @@ Problem first_problem(const std::string& text) {
     }
     if (comment) continue;
     if (quote != 0) {
-      if (quote == '"' && c == '\\') ++i;  // an escaped character
-      else if (c == quote) quote = 0;
+      if (quote == '"' && c == '\\')
+        ++i;  // an escaped character
+      else if (c == quote)
+        quote = 0;
       continue;
     }
     const bool boundary = i == 0 || starts_token(text[i - 1]);
@@ -136,7 +177,35 @@ Problem first_problem(const std::string& text) {
   return {};
 }
 
+// What the readers do with the file: cv::FileStorage parses it (a parse error is theirs to report).
+void opencv_parse(const std::string& path) {
+  try {
+    const cv::FileStorage storage(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
+  } catch (...) {  // NOLINT(bugprone-empty-catch): the reader reports it, with its own error type
+  }
+}
+
 }  // namespace
+
+std::string bounded_parse_problem(const std::string& path, void (*parse)(const std::string&), unsigned seconds) {
+  const pid_t child = fork();
+  if (child < 0) return "";
+  if (child == 0) {
+    // A handler of the parent's (libFuzzer's timeout) is inherited; without the default action
+    // the bound cannot hold: the child leaves the parse to the parent.
+    if (std::signal(SIGALRM, SIG_DFL) == SIG_ERR) _exit(0);
+    alarm(seconds);
+    parse(path);
+    _exit(0);  // no exit handlers: they are the parent's
+  }
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0) {
+    if (errno != EINTR) return "";
+  }
+  if (!WIFSIGNALED(status)) return "";
+  if (WTERMSIG(status) == SIGALRM) return "the YAML parser did not finish within " + std::to_string(seconds) + " s";
+  return "the YAML parser crashed on it (signal " + std::to_string(WTERMSIG(status)) + ")";
+}
 
 YamlFileCheck check_yaml_file(const std::string& path) {
   std::error_code error;
@@ -156,6 +225,11 @@ YamlFileCheck check_yaml_file(const std::string& path) {
   if (const Problem problem = first_problem(text); problem.line != 0) {
     return refused(path + ":" + std::to_string(problem.line) + ": " + problem.what);
   }
+#ifndef VSERVO_YAML_CHECK_RULES_ONLY
+  if (const std::string problem = bounded_parse_problem(path, opencv_parse, kYamlParseSeconds); !problem.empty()) {
+    return refused(path + ": " + problem);
+  }
+#endif
   return {true, ""};
 }
 

@@ -3,6 +3,8 @@
 // files as the project writes them, brackets in quotes and comments).
 #include <catch2/catch.hpp>
 
+#include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -95,8 +97,60 @@ TEST_CASE("yaml_check_refuses_control_characters_naming_the_line_and_keeps_tabs_
     CHECK_FALSE(check.ok);
     CHECK(check.error.find("control.yaml:4: a control character") != std::string::npos);
   }
-  CHECK(check_yaml_file(written("control.yaml", "%YAML:1.0\r\n---\r\na:\t1\r\nname: \"\xC2\xA7" "2.3\"\r\n")).ok);
+  CHECK(check_yaml_file(written("control.yaml",
+                                "%YAML:1.0\r\n---\r\na:\t1\r\nname: \"\xC2\xA7"
+                                "2.3\"\r\n"))
+            .ok);
   CHECK_FALSE(check_yaml_file(written("control.yaml", std::string("%YAML:1.0\n---\na: 1\0\n", 20))).ok);
+}
+
+TEST_CASE("yaml_check_refuses_more_than_one_document_naming_the_line", "[yaml_check]") {
+  // cv::FileStorage loops forever on the first (OpenCV 4.6; the long fuzz run's reproducer is read
+  // whole too); a settings file is one document, its directives before it.
+  const std::string reproducer =
+      std::string(VSERVO_FUZZ_REGRESSION_DIR) + "/scenario/opencv_hang_directive_after_document_start.yaml";
+  const YamlFileCheck hang = check_yaml_file(reproducer);
+  CHECK_FALSE(hang.ok);
+  CHECK(hang.error.find("opencv_hang_directive_after_document_start.yaml:2: content after the document start") !=
+        std::string::npos);
+  const struct {
+    const char* text;
+    const char* error;
+  } refused[] = {
+      {"%YAML:1.0\n--- %YAML:1.0\n--P-\n", "doc.yaml:2: content after the document start"},
+      {"%YAML:1.0\n---\na: 1\n---\nb: 2\n", "doc.yaml:4: a second document"},
+      {"%YAML:1.0\n---\n%YAML:1.0\na: 1\n", "doc.yaml:3: a directive (%) after the document started"},
+      {"%YAML:1.0\na: 1\n%TAG ! x\n", "doc.yaml:3: a directive (%) after the document started"},
+      {"%YAML:1.0\n---\na: 1\n...\n", "doc.yaml:4: an end of document"},
+  };
+  for (const auto& r : refused) {
+    INFO(r.text);
+    const YamlFileCheck check = check_yaml_file(written("doc.yaml", r.text));
+    CHECK_FALSE(check.ok);
+    CHECK(check.error.find(r.error) != std::string::npos);
+  }
+  for (const char* fine : {"%YAML:1.0\n---\na: 1\n", "%YAML:1.0\n# a comment\n--- # start\na: 1\n", "a: 1\nb: ---\n",
+                           "%YAML:1.0\na: \"--- %\"\n", "%YAML:1.0\n---   \r\na: 1\r\n"}) {
+    INFO(fine);
+    CHECK(check_yaml_file(written("doc.yaml", fine)).ok);
+  }
+}
+
+TEST_CASE("yaml_check_bounds_the_parse_in_a_child_that_must_finish_in_time", "[yaml_check]") {
+  // The bound behind the rules: a parser that loops or crashes on a text the rules let through
+  // refuses the file, and the caller goes on.
+  const auto loops = [](const std::string&) {
+    for (volatile int spin = 0;; spin = spin + 1) {
+    }
+  };
+  const auto crashes = [](const std::string&) {
+    std::signal(SIGABRT, SIG_DFL);  // the child dies of it (Catch2 would catch it)
+    std::abort();
+  };
+  const auto returns = [](const std::string&) {};
+  CHECK(bounded_parse_problem("a: 1\n", loops, 1) == "the YAML parser did not finish within 1 s");
+  CHECK(bounded_parse_problem("a: 1\n", crashes, 1).find("the YAML parser crashed on it (signal") == 0);
+  CHECK(bounded_parse_problem("a: 1\n", returns, 1).empty());
 }
 
 TEST_CASE("yaml_check_refuses_what_is_not_a_regular_file_of_settings_size", "[yaml_check]") {
