@@ -135,6 +135,8 @@ void SocketCanConnection::start(const runner::ServoSettings& settings, double de
         log("controller on %s servoing (%s)", options_.interface.c_str(), options_.lockstep ? "lockstep" : "free-running");
         logged_state_ = t.state;
         next_frame_s_ = monotonic_s();
+        last_heartbeats_ = t.heartbeats;
+        last_heartbeat_s_ = next_frame_s_;
         return;
       }
       if (t.heartbeats > 0 && t.state == SupervisorState::fault) {
@@ -163,9 +165,26 @@ void SocketCanConnection::note_image(runner::IterationRecord& r) {
 }
 
 bool SocketCanConnection::after_image() {
-  if (!options_.lockstep) return true;
+  if (link_->session_state() == SessionState::lost) {
+    stop_reason_ = "the controller announced another session (it restarted, or another host opened one)";
+    return false;
+  }
+  if (!options_.lockstep) return controller_alive();
   if (wait_for_telemetry(answered_, options_.timeout_s)) return true;
   stop_reason_ = hal::stop_requested() ? "stop signal" : "the controller stopped answering";
+  return false;
+}
+
+bool SocketCanConnection::controller_alive() {
+  const int heartbeats = link_->telemetry().heartbeats;
+  const double now = monotonic_s();
+  if (heartbeats != last_heartbeats_) {
+    last_heartbeats_ = heartbeats;
+    last_heartbeat_s_ = now;
+    return true;
+  }
+  if (now - last_heartbeat_s_ <= kHeartbeatSilenceS) return true;
+  stop_reason_ = "the controller stopped answering (no heartbeat for 0.5 s)";
   return false;
 }
 

@@ -54,6 +54,9 @@ class SocketCanConnection final : public runner::ControllerConnection {
   bool wait_for_telemetry(int joint_positions_after, double timeout_s);
   bool wait_for_heartbeat(int heartbeats_after, double timeout_s);
   bool open_session(double until_s);
+  // Free-running: false once no heartbeat came for kHeartbeatSilenceS (the controller died or its
+  // bus went away; it publishes one every 50 ms).
+  bool controller_alive();
   // One line "NAME: …" on stderr unless quiet; `format` is always a literal of this class.
   template <typename... Args>
   void log(const char* format, Args... args) const {
@@ -68,6 +71,9 @@ class SocketCanConnection final : public runner::ControllerConnection {
   std::unique_ptr<ControllerLink> link_;
   double next_frame_s_ = 0.0;
   int answered_ = 0;  // JointPosition samples before the current image's frames went out
+  static constexpr double kHeartbeatSilenceS = 0.5;  // ten heartbeat periods
+  int last_heartbeats_ = 0;
+  double last_heartbeat_s_ = 0.0;
   const char* stop_reason_ = "the controller stopped answering";
   protocol::SupervisorState logged_state_ = protocol::SupervisorState::idle;
 };
