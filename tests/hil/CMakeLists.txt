@@ -46,7 +46,7 @@ endif()
 # The runner itself: a cansend/candump exchange reaches the host, and exit status, streams, working
 # directory and variables come back.
 if(VSERVO_HIL_ENABLED)
-  foreach(runner_test can_exchange exit_status)
+  foreach(runner_test can_exchange exit_status infrastructure_retry)
     add_test(NAME hil_runner_${runner_test} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runner_test.py
       ${runner_test} ${VSERVO_WITH_VCAN} ${CMAKE_CURRENT_BINARY_DIR}/hil_runner_${runner_test} --timeout 240)
     set_tests_properties(hil_runner_${runner_test} PROPERTIES LABELS hil RUN_SERIAL ON TIMEOUT 300)
@@ -73,4 +73,16 @@ if(VSERVO_HIL_ENABLED)
       ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})
     set_tests_properties(${test} PROPERTIES LABELS "hil;hil_processes" RUN_SERIAL ON TIMEOUT 1000)
   endforeach()
+endif()
+
+# The fault campaign (docs/safety.md, "Fault campaign"): the point set free-running at 50 Hz once per
+# fault — loss, delay, jitter, duplicates and reordering through a relay, the controller's interface
+# down, floods, forgeries, stops from another node, the tracker frozen or killed, the controller
+# killed and restarted — all in one VM boot; each must converge or end in a latched safe stop within
+# its bound, acting on nothing unauthentic. Writes the table docs/safety.md quotes into
+# build/tests/hil/hil_fault_campaign/campaign.md.
+if(VSERVO_HIL_ENABLED)
+  add_test(NAME hil_fault_campaign COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fault_campaign_test.py
+    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hil_fault_campaign)
+  set_tests_properties(hil_fault_campaign PROPERTIES LABELS "hil;hil_processes;hil_campaign" RUN_SERIAL ON TIMEOUT 1900)
 endif()

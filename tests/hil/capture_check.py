@@ -75,6 +75,7 @@ class Decoded:
                 self.samples.setdefault(spec["name"], []).append(sample)
             if mux and frame_index in sample["frames"]:
                 self.counter_errors.append((t, can_id, f"frame {frame_index} twice"))
+                sample["twice"] = True  # a receiver discards the sample
             sample["frames"].add(frame_index)
             sample["values"].update(values)
             sample["t_end"] = t

@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """The HIL runner's own tests (tests/hil/with_vcan.sh, docs/hil.md), one behaviour per subcommand.
 
-usage: runner_test.py can_exchange|exit_status RUNNER OUT_DIR [RUNNER_OPTION...]
+usage: runner_test.py can_exchange|exit_status|infrastructure_retry RUNNER OUT_DIR [RUNNER_OPTION...]
 
 can_exchange  frames sent with cansend on the runner's vcan0 reach candump, exactly and in order,
               and the log candump writes into OUT_DIR is visible on the host.
 exit_status   a failing command's exit status (7) comes back; its stdout and stderr reach the
               caller's stdout and stderr separately; it runs in the caller's working directory,
               with the caller's variables, even when paths contain spaces and dots.
+infrastructure_retry  QEMU dying of a signal before the job starts (a wrapper that crashes on its
+              first call, VSERVO_VM_QEMU) is reported as an infrastructure failure and the boot
+              retried once: the job runs exactly once and its exit status comes back.
 """
 import os
 import pathlib
@@ -80,14 +83,36 @@ def exit_status(runner, out_dir, options):
     print("ok: exit status 7, stdout and stderr apart, working directory and variables passed")
 
 
+def infrastructure_retry(runner, out_dir, options):
+    wrapper = out_dir / "qemu-crashing-once.sh"
+    marker = out_dir / "qemu-crashed"
+    marker.unlink(missing_ok=True)
+    wrapper.write_text("#!/bin/sh\n"
+                       f"if [ ! -e '{marker}' ]; then : > '{marker}'; kill -SEGV $$; fi\n"
+                       'exec qemu-system-x86_64 "$@"\n')
+    wrapper.chmod(0o755)
+    runs = out_dir / "job-runs"
+    runs.unlink(missing_ok=True)
+    env = dict(os.environ, VSERVO_VM_QEMU=str(wrapper))
+    result = run(runner, ["--out", str(out_dir), *options], ["sh", "-c", f"echo run >> '{runs}'; exit 5"], env=env)
+    if result.returncode != 5:
+        fail(f"exit status {result.returncode}, expected the job's 5 after one retried boot")
+    if "INFRASTRUCTURE FAILURE: QEMU died (exit status 139) before the job started" not in result.stderr:
+        fail("the crashed boot was not reported as an infrastructure failure")
+    if not runs.is_file() or runs.read_text() != "run\n":
+        fail(f"the job ran {runs.read_text().count('run') if runs.is_file() else 0} times, expected once")
+    print("ok: QEMU's crash before the job reported as an infrastructure failure, the boot retried, the job run once")
+
+
 def main():
-    if len(sys.argv) < 4 or sys.argv[1] not in ("can_exchange", "exit_status"):
+    if len(sys.argv) < 4 or sys.argv[1] not in ("can_exchange", "exit_status", "infrastructure_retry"):
         print(__doc__, file=sys.stderr)
         sys.exit(2)
     test, options = sys.argv[1], sys.argv[4:]
     runner, out_dir = str(pathlib.Path(sys.argv[2]).resolve()), pathlib.Path(sys.argv[3]).resolve()
     out_dir.mkdir(parents=True, exist_ok=True)
-    {"can_exchange": can_exchange, "exit_status": exit_status}[test](runner, out_dir, options)
+    {"can_exchange": can_exchange, "exit_status": exit_status,
+     "infrastructure_retry": infrastructure_retry}[test](runner, out_dir, options)
 
 
 if __name__ == "__main__":

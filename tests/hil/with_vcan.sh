@@ -222,7 +222,7 @@ run_vm() {
   image=$(initramfs)
   local vm_dir="${out_dir}/vm"
   mkdir -p "${vm_dir}"
-  rm -f "${vm_dir}/status" "${vm_dir}/status.partial"
+  rm -f "${vm_dir}/status" "${vm_dir}/status.partial" "${vm_dir}/started"
   printf '%s\n' "${out_dir}" >"${vm_dir}/out_dir"
   write_job "${vm_dir}/job.sh"
   local smp=${VSERVO_VM_SMP:-2}
@@ -242,7 +242,8 @@ run_vm() {
   # ttyS0: the kernel console (warnings and errors only); ttyS1, ttyS2: COMMAND's stdout and
   # stderr (tests/hil/vm/init). -accel tcg only: nested KVM hangs in SeaBIOS on these machines;
   # thread=multi runs one host thread per vCPU (MTTCG).
-  local qemu=(qemu-system-x86_64 -accel tcg,thread=multi -smp "${smp}" -m "${VSERVO_VM_MEMORY:-1536M}"
+  # VSERVO_VM_QEMU: another QEMU binary or a wrapper (the runner's test of its retry uses one).
+  local qemu=("${VSERVO_VM_QEMU:-qemu-system-x86_64}" -accel tcg,thread=multi -smp "${smp}" -m "${VSERVO_VM_MEMORY:-1536M}"
     -nodefaults -no-user-config -display none -no-reboot -nic none
     -kernel "${vmlinuz}" -initrd "${image}" -append "console=ttyS0 panic=-1 quiet loglevel=4"
     -chardev "file,id=console,path=${vm_dir}/console.log" -serial chardev:console
@@ -269,6 +270,16 @@ run_vm() {
     say "timed out after ${timeout_s} s: killed the VM (console in ${vm_dir}/console.log)"
     exit "${timed_out}"
   fi
+  if [ ! -f "${vm_dir}/status" ] && [ ! -f "${vm_dir}/started" ] && [ "${status}" -gt 128 ] && [ "${boot_attempt}" -eq 1 ]; then
+    # QEMU itself died of a signal before the job started (seen once: exit 139 booting, under
+    # ASan builds and another VM on the machine): an infrastructure failure, not the job's.
+    # Retried once, and said so; a job that started is never run twice.
+    say "INFRASTRUCTURE FAILURE: QEMU died (exit status ${status}) before the job started; booting once more"
+    cp "${vm_dir}/console.log" "${vm_dir}/console.first-boot.log" 2>/dev/null || true
+    boot_attempt=2
+    rm -rf "${relay_dir}"
+    run_vm
+  fi
   if [ ! -f "${vm_dir}/status" ]; then
     say "the VM stopped (qemu exit status ${status}) without reporting COMMAND's exit status; its console:"
     sed 's/\x1b\[[0-9;?]*[a-zA-Z]//g' "${vm_dir}/console.log" | tail -n 20 >&2
@@ -283,6 +294,7 @@ mode=auto
 check=0
 timeout_s=600
 out_dir=
+boot_attempt=1
 extra_variables=()
 while [ $# -gt 0 ]; do
   case "$1" in
