@@ -28,6 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "tools"))
 import capture_check  # noqa: E402
+from hil_case import stop as stop_process, wait_for_line as wait_for_text  # noqa: E402
 from dbc_check import crc8_sae_j1850  # noqa: E402
 
 PERIOD_MS = 20
@@ -65,25 +66,6 @@ CASES = {
     "tracker_sigkill": (None, "sigkill", "the tracker killed (SIGKILL)"),
     "controller_restart": (None, "controller_restart", "the controller killed (SIGKILL) and started again"),
 }
-
-
-def wait_for_text(path, text, timeout_s):
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if os.path.exists(path) and text in open(path, errors="replace").read():
-            return True
-        time.sleep(0.02)
-    return False
-
-
-def stop_process(process, sig=signal.SIGTERM, timeout_s=30):
-    if process.poll() is None:
-        process.send_signal(sig)
-    try:
-        return process.wait(timeout_s)
-    except subprocess.TimeoutExpired:
-        process.kill()
-        return process.wait()
 
 
 def raw_socket(iface="vcan0", filters=None):
