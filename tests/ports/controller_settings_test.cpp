@@ -49,6 +49,8 @@ void check_same(const ControllerSettings& a, const ControllerSettings& b) {
   CHECK(a.config.watchdog_periods == b.config.watchdog_periods);
   CHECK(a.config.max_counter_delta == b.config.max_counter_delta);
   CHECK(a.config.max_frames_per_step == b.config.max_frames_per_step);
+  CHECK(a.config.first_measurement_grace_us == b.config.first_measurement_grace_us);
+  CHECK(a.config.standstill_timeout_us == b.config.standstill_timeout_us);
   CHECK(a.config.law.gain.at_zero == b.config.law.gain.at_zero);
   CHECK(a.config.law.gain.at_infinity == b.config.law.gain.at_infinity);
   CHECK(a.config.law.gain.slope_at_zero == b.config.law.gain.slope_at_zero);
@@ -92,7 +94,8 @@ TEST_CASE("fields_are_read_with_their_units") {
       "period_ms: 10\narm: bus_only\nhome_deg: [10, -80, 170, 0, 50, 0]\n"
       "joint_lower_deg: [-90, -180, -20, -180, -110, -350]\njoint_upper_deg: [90, 40, 250, 180, 110, 350]\n"
       "max_joint_speed_deg_s: [45, 45, 45, 90, 90, 90]\nwatchdog_periods: 5\nmax_counter_delta: 1\n"
-      "max_frames_per_step: 32\ncontrol_law: { gain: 0.8, max_linear_speed: 0.1, max_angular_speed: 0.3 }\n"));
+      "max_frames_per_step: 32\nfirst_measurement_grace_ms: 250\nstandstill_timeout_ms: 1200\n"
+      "control_law: { gain: 0.8, max_linear_speed: 0.1, max_angular_speed: 0.3 }\n"));
   constexpr double kDegree = 3.14159265358979323846 / 180.0;
   CHECK(s.arm == ArmChoice::bus_only);
   CHECK(s.config.period_us == 10000U);
@@ -103,6 +106,8 @@ TEST_CASE("fields_are_read_with_their_units") {
   CHECK(s.config.watchdog_periods == 5);
   CHECK(s.config.max_counter_delta == 1);
   CHECK(s.config.max_frames_per_step == 32);
+  CHECK(s.config.first_measurement_grace_us == 250000U);
+  CHECK(s.config.standstill_timeout_us == 1200000U);
   CHECK(s.config.law.gain.at_zero == 0.8);
   CHECK(s.config.law.gain.at_infinity == 0.8);
   CHECK(s.config.law.limits.max_translation == 0.1);
@@ -150,6 +155,8 @@ TEST_CASE("bad_values_and_unknown_fields_are_refused_with_field_and_line") {
   check_refused("arm.yaml", "arm: real\n", "1: arm", "simulated, bus_only");
   check_refused("watchdog.yaml", "watchdog_periods: 256\n", "1: watchdog_periods", "[1, 255]");
   check_refused("delta.yaml", "max_counter_delta: 16\n", "1: max_counter_delta", "[1, 15]");
+  check_refused("grace.yaml", "first_measurement_grace_ms: 0\n", "1: first_measurement_grace_ms", "[1, 10000]");
+  check_refused("standstill.yaml", "standstill_timeout_ms: 10001\n", "1: standstill_timeout_ms", "[1, 10000]");
   check_refused("gain.yaml", "control_law:\n  gain: .nan\n", "2: control_law.gain", "finite");
   check_refused("typo.yaml", "period_ms: 20\nperiod: 10\n", "2: period", "unknown field");
   check_refused("law_typo.yaml", "control_law:\n  gain_at_zeroo: 1\n", "2: control_law.gain_at_zeroo", "unknown field");

@@ -146,6 +146,10 @@ ControllerSettings read_controller_settings(const std::string& path) {
   c.max_counter_delta =
       static_cast<std::uint8_t>(r.integer("max_counter_delta", c.max_counter_delta, 1, kMaxCounterDelta));
   c.max_frames_per_step = static_cast<std::uint16_t>(r.integer("max_frames_per_step", c.max_frames_per_step, 1, 1024));
+  c.first_measurement_grace_us = 1000U * static_cast<std::uint32_t>(r.integer(
+                                             "first_measurement_grace_ms", c.first_measurement_grace_us / 1000U, 1, 10000));
+  c.standstill_timeout_us =
+      1000U * static_cast<std::uint32_t>(r.integer("standstill_timeout_ms", c.standstill_timeout_us / 1000U, 1, 10000));
   read_installation(r.child("installation"), c);
   read_control_law(r.child("control_law"), c);
   check_law_within_installation(r, c);
