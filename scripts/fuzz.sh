@@ -83,7 +83,8 @@ define_target() {
       libs=(opencv) ;;
     controller_settings)
       sources+=(firmware/ports/linux/src/controller_settings_file.cpp hal/posix/src/yaml_document.cpp
-        hal/posix/src/yaml_field_reader.cpp hal/posix/src/yaml_node.cpp hal/simulated_arm/src/arm_parameters.cpp)
+        hal/posix/src/yaml_field_reader.cpp hal/posix/src/yaml_node.cpp hal/posix/src/key_file.cpp
+        hal/simulated_arm/src/arm_parameters.cpp)
       includes+=(firmware/core/include firmware/app/include firmware/ports/linux/include hal/include
         hal/posix/include hal/simulated_arm/include tests/fuzz) ;;
     *) echo "fuzz: unknown target '$t' (scripts/fuzz.sh --list)" >&2; exit 2 ;;

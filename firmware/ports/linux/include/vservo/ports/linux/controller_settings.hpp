@@ -30,7 +30,9 @@ struct ControllerSettings {
 ControllerSettings default_controller_settings();
 
 // Reads a configuration file; absent fields keep default_controller_settings()'s values. Throws
-// hal::YamlError (file, line, field) or hal::ArmParameterError (the arm's parameter file).
+// hal::YamlError (file, line, field), hal::ArmParameterError (the arm's parameter file) or
+// hal::KeyFileError (the key file `key_file` names). Without `key_file` the configuration has no
+// key: the command line gives it (--key).
 ControllerSettings read_controller_settings(const std::string& path);
 
 }  // namespace vservo::linux_port
