@@ -61,26 +61,37 @@ std::string line_text(const std::string& text, std::size_t at) {
   return line.size() > 60 ? line.substr(0, 60) + "…" : line;
 }
 
-// A document whose first line of content (past the %YAML directive, "---" and comments) is
-// indented: every settings file starts its keys at column 0, and OpenCV 4.6's parser loops forever
-// on some indented starts (" -x\na\n-\n": a plain scalar at column 1, one at column 0, a sequence
-// item), a hang where an error was due.
-Problem indented_start(const std::string& text) {
+// The first problem `check(line_text, line_number)` finds, line by line (no line feed in the text
+// it is given).
+template <typename LineCheck>
+Problem first_line_problem(const std::string& text, LineCheck check) {
   int line = 1;
   for (std::size_t begin = 0; begin < text.size(); ++line) {
     std::size_t end = text.find('\n', begin);
     if (end == std::string::npos) end = text.size();
     const std::string_view content(text.data() + begin, end - begin);
     begin = end + 1;
-    const std::size_t first = content.find_first_not_of(" \t\r");
-    if (first == std::string_view::npos || content[first] == '#' || content[0] == '%' ||
-        content.substr(0, 3) == "---") {
-      continue;
-    }
-    if (first == 0) return {};
-    return {line, "the document starts indented; settings files start their keys at column 0"};
+    if (Problem problem = check(content, line); problem.line != 0) return problem;
   }
   return {};
+}
+
+// A document whose first line of content (past the %YAML directive, "---" and comments) is
+// indented: every settings file starts its keys at column 0, and OpenCV 4.6's parser loops forever
+// on some indented starts (" -x\na\n-\n": a plain scalar at column 1, one at column 0, a sequence
+// item), a hang where an error was due.
+Problem indented_start(const std::string& text) {
+  bool decided = false;  // the first line of content was seen
+  return first_line_problem(text, [&decided](std::string_view content, int line) -> Problem {
+    const std::size_t first = content.find_first_not_of(" \t\r");
+    if (decided || first == std::string_view::npos || content[first] == '#' || content[0] == '%' ||
+        content.substr(0, 3) == "---") {
+      return {};
+    }
+    decided = true;
+    if (first == 0) return {};
+    return {line, "the document starts indented; settings files start their keys at column 0"};
+  });
 }
 
 // A control character other than tab, line feed and carriage return: a settings file is text, and
@@ -105,13 +116,8 @@ Problem control_character(const std::string& text) {
 // alone on its line, and no "...". OpenCV 4.6's parser loops forever on some files that break
 // this ("%YAML:1.0\n--- %YAML:1.0\n--P-\n": a directive after the document start).
 Problem document_markers(const std::string& text) {
-  int line = 1;
   bool started = false;  // past the document start or the first line of content
-  for (std::size_t begin = 0; begin < text.size(); ++line) {
-    std::size_t end = text.find('\n', begin);
-    if (end == std::string::npos) end = text.size();
-    const std::string_view content(text.data() + begin, end - begin);
-    begin = end + 1;
+  return first_line_problem(text, [&started](std::string_view content, int line) -> Problem {
     if (content.substr(0, 1) == "%") {
       if (started) return {line, "a directive (%) after the document started"};
     } else if (content.substr(0, 3) == "---") {
@@ -127,8 +133,8 @@ Problem document_markers(const std::string& text) {
       const std::size_t first = content.find_first_not_of(" \t\r");
       if (first != std::string_view::npos && content[first] != '#') started = true;
     }
-  }
-  return {};
+    return {};
+  });
 }
 
 // The first line nested too deep or holding an integer that does not fit an int. Brackets and

@@ -28,6 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "tools"))
 import capture_check  # noqa: E402
+from fault_relay import FRAME, MOMENT_FRAMES, forged_copy  # noqa: E402
 from hil_case import stop as stop_process, wait_for_line as wait_for_text  # noqa: E402
 from dbc_check import crc8_sae_j1850  # noqa: E402
 
@@ -38,9 +39,7 @@ PERIOD_MS = 20
 # (W = 1, whose watchdog stop is due within 3 periods too, faulted on timing alone under TCG with
 # another job on the machine: hil_tracker_killed uses it on purpose.)
 WATCHDOG_PERIODS = 3
-FRAME = struct.Struct("=IB3x8s")
 STOP_CODE, COMMAND_ID, MOMENT_ID = 3, 0x010, 0x100
-MOMENT_FRAMES = 16  # MomentSample: 15 data frames and the authenticator
 
 # name: (relay fault or None, action after the servo started, what it shows)
 CASES = {
@@ -154,7 +153,7 @@ class Run:
     def send_stop(self):
         s = raw_socket(filters=[])
         s.send(stamped(COMMAND_ID, bytes([0, 0x05, STOP_CODE, 0, 0, 0, 0, 0])))
-        self.events["cause"] = time.time()
+        self.events["cause"] = self.events["stop"] = time.time()
 
     def stop(self, stop):
         time.sleep(0.5)
@@ -166,9 +165,10 @@ class Run:
         self.flood(stop, MOMENT_ID, bad_crc=True, then=self.send_stop, rate_hz=1000)
 
     def forged_interleaved(self, stop):
-        """After each complete real MomentSample as the injector sees it, the same frames with one
-        value byte changed and the next counter; under the VM's load the injector lags, so its frames
-        arrive among the next real sample's: a sender that jams the measurements."""
+        """After each complete real MomentSample as the injector sees it, its forged copy (the relay's
+        `forge`: one value byte changed, the next counter, CRCs re-stamped); under the VM's load the
+        injector lags, so its frames arrive among the next real sample's: a sender that jams the
+        measurements."""
         listen = raw_socket(filters=[MOMENT_ID])
         listen.settimeout(0.2)
         s = raw_socket(filters=[])
@@ -177,18 +177,13 @@ class Run:
         end = time.monotonic() + 3.0
         while time.monotonic() < end and not stop.is_set():
             try:
-                can_id, length, data = FRAME.unpack(listen.recv(FRAME.size))
+                frame = listen.recv(FRAME.size)
             except socket.timeout:
                 continue
-            sample = [data] if data[1] >> 4 == 0 else sample + [data]
+            sample = [frame] if FRAME.unpack(frame)[2][1] >> 4 == 0 else sample + [frame]
             if len(sample) == MOMENT_FRAMES:
-                counter = ((sample[0][1] & 0x0F) + 1) % 16
-                for k, frame in enumerate(sample):
-                    forged = bytearray(frame)
-                    forged[1] = counter | (k << 4)
-                    if k == 1:
-                        forged[4] ^= 0x01
-                    s.send(stamped(MOMENT_ID, forged))
+                for forged in forged_copy(sample):
+                    s.send(forged)
                 count += 1
                 sample = []
         self.injected["forged_samples"] = count
@@ -306,7 +301,6 @@ def analyse(out, dbc, events, started):
     result["iterations"] = summary.get("iterations")
     result["stop_reason"] = summary.get("stop_reason")
     result["final_translation_error_mm"] = summary.get("final_translation_error_mm")
-    cause = events.get("cause", events.get("servoing"))
     heartbeats = decoded.samples.get("ControllerHeartbeat", [])
     velocities = decoded.samples.get("CameraVelocity", [])
     fault = next((s for s in heartbeats if s["values"].get("SupervisorState") == 3), None)
@@ -321,7 +315,7 @@ def analyse(out, dbc, events, started):
         result["reference"] = "the last measurement" if before else "the enable (no measurement since)"
         stop_frames = [t for t, can_id, d in frames if can_id == COMMAND_ID and len(d) == 8 and d[1] >> 4 == 0
                        and d[2] == STOP_CODE and t <= fault["t_end"]]
-        if stop_frames and "stop" in out.rsplit("/", 1)[-1]:
+        if stop_frames and "stop" in events:
             reference = stop_frames[-1]
             result["reference"] = "the stop frame"
         if "up" in events:
@@ -345,10 +339,9 @@ def analyse(out, dbc, events, started):
         if os.path.exists(path):
             counters[name.split(".")[0]] = controller_counters(path)
     result["counters"] = counters
-    for name in ("relay.json",):
-        path = os.path.join(out, name)
-        if os.path.exists(path):
-            result["relay"] = json.load(open(path))
+    relay_path = os.path.join(out, "relay.json")
+    if os.path.exists(relay_path):
+        result["relay"] = json.load(open(relay_path))
     result["problems"] = decoded.problems()
     result["frames"] = len(frames)
     return result

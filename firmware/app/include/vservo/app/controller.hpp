@@ -207,8 +207,12 @@ class Controller {
 
   bool at_standstill() {
     hal::JointState now;
-    if (arm_->read_joint_state(now) != hal::ArmStatus::ok) return false;
-    return now.velocity.allFinite() && (now.velocity.cwiseAbs().array() <= config_.standstill_joint_speed).all();
+    return arm_->read_joint_state(now) == hal::ArmStatus::ok && still(now.velocity);
+  }
+
+  // Every joint slower than the standstill speed (docs/safety.md).
+  bool still(const hal::JointVector& velocity) const {
+    return velocity.allFinite() && (velocity.cwiseAbs().array() <= config_.standstill_joint_speed).all();
   }
 
   void enable() {
@@ -515,9 +519,9 @@ class Controller {
       standstill_violated_ = false;
       stopped_since_us_ = now;
     }
-    const bool still =
-        joints_.velocity.allFinite() && (joints_.velocity.cwiseAbs().array() <= config_.standstill_joint_speed).all();
-    if (still || standstill_violated_ || now - stopped_since_us_ < config_.standstill_timeout_us) return;
+    if (still(joints_.velocity) || standstill_violated_ || now - stopped_since_us_ < config_.standstill_timeout_us) {
+      return;
+    }
     standstill_violated_ = true;
     protocol::count(counters_.standstill_violations);
     supervisor_.raise(protocol::FaultCode::arm_fault);
@@ -727,7 +731,7 @@ class Controller {
   bool invalid_measurement_ = false;
   std::uint64_t last_measurement_us_ = 0;
   std::uint64_t watchdog_start_us_ = 0;
-  bool grace_pending_ = false;  // enabled in this step: the grace restarts at the next one
+  bool grace_pending_ = false;          // enabled in this step: the grace restarts at the next one
   bool measured_since_enable_ = false;  // the first measurement's grace is over
 
   hal::JointState joints_{};
@@ -750,10 +754,10 @@ class Controller {
   std::uint32_t announced_nonce_ = 0;
   std::uint32_t announce_freshness_ = 0;  // the announcements' own freshness in this session
   bool announce_pending_ = false;
-  bool emergency_stopped_ = false;  // since the last clear fault: the arm's stop called once
+  bool emergency_stopped_ = false;           // since the last clear fault: the arm's stop called once
   std::uint32_t unsent_velocity_steps_ = 0;  // consecutive steps whose CameraVelocity did not go out
-  bool stopping_ = false;             // motion not allowed since stopped_since_us_
-  bool standstill_violated_ = false;  // in this stop, the arm was still moving after its stopping time
+  bool stopping_ = false;                    // motion not allowed since stopped_since_us_
+  bool standstill_violated_ = false;         // in this stop, the arm was still moving after its stopping time
   std::uint64_t stopped_since_us_ = 0;
 };
 
