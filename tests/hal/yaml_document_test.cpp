@@ -127,6 +127,14 @@ TEST_CASE("yaml_refuses_tabs") {
   check_refused("a: [1,\t2]\n", 1, "tab");
 }
 
+TEST_CASE("yaml_refuses_control_characters_in_content") {
+  // A NUL in a value (an arm parameter file's path, say) would cut it short wherever it is used as
+  // a C string, and begin the error message naming it with an end of string (the fuzzer's finding).
+  check_refused(std::string("a: 1\narm_parameters: \0\0viper850\n", 32), 2, "control character");
+  check_refused("a: x\x1B[0m\n", 1, "control character");
+  check_refused("a: [1,\x7F 2]\n", 1, "control character");
+}
+
 TEST_CASE("yaml_refuses_bad_indentation") {
   check_refused("a:\n    b: 1\n  c: 2\n", 3, "bad indentation");
   check_refused("a: 1\n  b: 2\n", 2, "bad indentation");

@@ -87,6 +87,11 @@ class Parser {
       start = next;
       if (line.begin == end || t_[line.begin] == '#') continue;
       if (t_.find('\t', line.begin) < end) fail(number, "tab character (YAML indents and separates with spaces)");
+      // A value with a NUL would end early wherever it is used as a C string (a path, a message).
+      for (std::size_t k = line.begin; k < end; ++k) {
+        const auto byte = static_cast<unsigned char>(t_[k]);
+        if ((byte < 0x20 && byte != '\r') || byte == 0x7F) fail(number, "a control character (a settings file is text)");
+      }
       if (line.indent == 0 && t_.compare(line.begin, 1, "%") == 0) {
         if (document_started || content_seen) fail(number, "a directive after the document's start");
         if (t_.compare(line.begin, 5, "%YAML") != 0) fail(number, "unsupported directive (only %YAML)");
