@@ -20,3 +20,16 @@ vservo_warnings(vs-sim)
 add_executable(vs-basin tools/vs_basin.cpp)
 target_link_libraries(vs-basin PRIVATE vservo::sil vservo::hal_posix)
 vservo_warnings(vs-basin)
+
+# An arm on the bus (docs/hil.md, "An arm on the bus"): the simulated arm as a node of its own,
+# moved by the controller's authenticated CameraVelocity.
+add_library(vservo_arm_node STATIC arm_node/src/arm_node.cpp)
+add_library(vservo::arm_node ALIAS vservo_arm_node)
+target_include_directories(vservo_arm_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/arm_node/include)
+target_link_libraries(vservo_arm_node PUBLIC vservo::hal_simulated_arm vservo::hal vservo::common)
+vservo_warnings(vservo_arm_node)
+if(TARGET vservo::hal_linux)
+  add_executable(vs-arm tools/vs_arm.cpp)
+  target_link_libraries(vs-arm PRIVATE vservo::arm_node vservo::hal_linux)
+  vservo_warnings(vs-arm)
+endif()

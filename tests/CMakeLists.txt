@@ -34,6 +34,7 @@ add_subdirectory(sil)
 add_subdirectory(runner)
 add_subdirectory(lint)
 add_subdirectory(ports)
+add_subdirectory(arm_node)
 add_subdirectory(hil)
 
 # The tools as a user runs them.

@@ -627,11 +627,15 @@ TEST_CASE("controller_replayed_from_a_candump_log_commands_the_same_velocities")
 
 TEST_CASE("controller_publishes_telemetry_at_the_catalogue_periods") {
   Rig<double> rig;
-  // The session handshake's step published once already (heartbeat due at the start).
-  REQUIRE(rig.host.velocities == 1);
+  // The session handshake's step published once already (heartbeat due at the start); its
+  // CameraVelocity, authenticated in the new session before the announcement of it, was not taken.
+  REQUIRE(rig.host.velocities == 0);
+  REQUIRE(rig.host.joint_positions == 1);
   REQUIRE(rig.host.heartbeats == 1);
   for (int k = 0; k < 100; ++k) rig.period(false);  // 1 s at 100 Hz, idle, no state change
-  CHECK(rig.host.velocities == 101);                // every step
+  CHECK(rig.host.velocities == 100);                // every step
+  CHECK(rig.host.joint_positions == 51);            // every 20 ms
+  CHECK(rig.host.counters().authentication_failures == 0);
   CHECK(rig.host.heartbeats == 21);                 // every 50 ms
   CHECK(rig.host.crc_errors_reported == 0.0);       // FaultCounters came (once a second)
   CHECK(rig.host.counters().crc_errors == 0);

@@ -79,6 +79,7 @@ class ScriptedHost {
     heartbeat_fault = t.fault;
     heartbeats = t.heartbeats;
     velocities = t.velocities;
+    joint_positions = t.joint_positions;
     if (t.counter_reports > 0) crc_errors_reported = t.crc_errors;
     velocity = t.camera_velocity;
   }
@@ -87,6 +88,7 @@ class ScriptedHost {
   protocol::FaultCode heartbeat_fault = protocol::FaultCode::none;
   int heartbeats = 0;
   int velocities = 0;
+  int joint_positions = 0;
   double crc_errors_reported = -1;
   Twist<double> velocity = Twist<double>::Zero();
   const protocol::ReceiveCounters& counters() const { return link_.receive_counters(); }

@@ -6,7 +6,8 @@ stream (tests/data/replay/, made and checked by tests/app/slcan_replay_reference
 QEMU runs the image with UART0 on a Unix socket. This driver opens the SLCAN channel ("O"),
 then, period by period, writes that period's frames (the candump log's frames sharing a
 timestamp) as `t` lines, waits for the image's acknowledgement of each ("z"), and reads the
-CameraVelocity message (two multiplexed frames) the image publishes in the step that consumed the
+CameraVelocity message (its two data frames; the third, its authenticator, is not needed
+here) the image publishes in the step that consumed the
 last of them. Lockstep: the image's own clock keeps running, so the stream sets the protocol's
 longest watchdog (2.55 s) and any stall beyond it shows as a fault, never as a silent pass.
 
@@ -111,7 +112,7 @@ class Image:
 
 
 def velocity_after(image, acks_expected):
-    """Waits for `acks_expected` "z", then for the two CameraVelocity frames that follow."""
+    """Waits for `acks_expected` "z", then for the two CameraVelocity data frames that follow."""
     acks, parts = 0, {}
     while len(parts) < 2:
         line = image.reply()

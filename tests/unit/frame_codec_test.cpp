@@ -92,7 +92,7 @@ TEST_CASE("encode_frame_refuses_values_it_cannot_carry") {
   v[kVx] = m.signals[kVx].maximum + m.signals[kVx].factor;  // one step past the end: refused, never clipped
   CHECK(encode_frame(m, 0, v, 0, frame) == FrameStatus::out_of_range);
   v[kVx] = 0.0;
-  CHECK(encode_frame(m, 2, v, 0, frame) == FrameStatus::bad_frame_index);
+  CHECK(encode_frame(m, m.frame_count, v, 0, frame) == FrameStatus::bad_frame_index);
   CHECK(encode_frame(m, -1, v, 0, frame) == FrameStatus::bad_frame_index);
   CHECK(encode_frame(m, 0, v, 0, frame) == FrameStatus::ok);
 }

@@ -96,11 +96,18 @@ TEST_CASE("worst_case_bus_load_stays_under_30_percent_at_100_hz") {
   // docs/protocol.md: an 8-byte standard frame is 111 bits nominal, 135 with worst-case stuffing.
   CHECK(worst_case_frame_bits(8) == 135);
   CHECK(worst_case_frame_bits(0) == 55);
-  // Moment servo at 100 Hz: 16 (15 and the authenticator) + 2 + 3 frames a step, plus the periodic
-  // messages: heartbeat (20/s), TrackingStatus and JointVelocity (10/s, 2 frames), FaultCounters
-  // (1/s, 4 frames), SessionAnnounce (1/s, 3 frames).
+  // Moment servo at 100 Hz: 16 (15 and the authenticator) + 3 (CameraVelocity and its
+  // authenticator) frames a step, plus the periodic messages: JointPosition (every step up to
+  // 50/s, 3 frames; ArmJointPosition, from an arm node, instead of it), heartbeat (20/s),
+  // TrackingStatus and JointVelocity (10/s, 2 frames), FaultCounters (1/s, 4 frames),
+  // SessionAnnounce (1/s, 3 frames).
   const double moments = worst_case_bus_load(ServoMode::moments, 100.0);
-  CHECK(moments == Approx((21 * 135 * 100 + 20 * 135 + 10 * 2 * 135 + 10 * 2 * 135 + 4 * 135 + 3 * 135) / 1e6));
+  CHECK(moments == Approx((19 * 135 * 100 + 3 * 135 * 50 + 20 * 135 + 10 * 2 * 135 + 10 * 2 * 135 + 4 * 135 +
+                           3 * 135) / 1e6));
+  // At 20 Hz the 50 ms heartbeat and the 20 ms joint telemetry go once a step: 20 frames of the
+  // heartbeat, not more.
+  CHECK(worst_case_bits_per_second(ServoMode::moments, 20.0) ==
+        Approx(22 * 135 * 20 + 20 * 135 + 10 * 2 * 135 + 10 * 2 * 135 + 4 * 135 + 3 * 135));
   CHECK(moments < 0.30);
   CHECK(worst_case_bus_load(ServoMode::pose, 100.0) < 0.30);
 }
@@ -163,13 +170,15 @@ TEST_CASE("select_mode_moment_law_is_bit_22_and_a_frame_without_it_reads_decoupl
   CHECK(decoded[kSelectFeedForward] == 0.0);
 }
 
-TEST_CASE("everything_the_controller_acts_on_is_authenticated_and_its_telemetry_is_not") {
+TEST_CASE("everything_the_controller_or_an_arm_acts_on_is_authenticated_and_its_telemetry_is_not") {
   for (const MessageSpec& m : kMessages) {
     INFO(m.name);
-    const bool handshake = std::string(m.name) == "SessionRequest" || std::string(m.name) == "SessionAnnounce";
+    const std::string name = m.name;
+    const bool handshake = name == "SessionRequest" || name == "SessionAnnounce" || name == "ArmJoinRequest" ||
+                           name == "ArmJoinAnnounce";
     if (handshake) {
       CHECK(m.authentication == Authentication::handshake);
-    } else if (m.receiver == Node::controller) {
+    } else if (m.receiver == Node::controller || m.receiver == Node::arm) {
       CHECK(m.authentication == Authentication::session);
     } else {
       CHECK(m.authentication == Authentication::none);

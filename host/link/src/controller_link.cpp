@@ -46,8 +46,9 @@ ControllerLink::ControllerLink(hal::CanBus& bus, const protocol::AesKey& key)
     : bus_(&bus),
       channel_(key),
       heartbeat_rx_(protocol::message(protocol::kControllerHeartbeat), kTelemetryCounterDelta),
-      velocity_rx_(protocol::message(protocol::kCameraVelocity), kTelemetryCounterDelta),
+      velocity_rx_(protocol::message(protocol::kCameraVelocity), kTelemetryCounterDelta, &channel_),
       joint_position_rx_(protocol::message(protocol::kJointPosition), kTelemetryCounterDelta),
+      arm_joint_position_rx_(protocol::message(protocol::kArmJointPosition), kTelemetryCounterDelta),
       joint_velocity_rx_(protocol::message(protocol::kJointVelocity), kTelemetryCounterDelta),
       counters_rx_(protocol::message(protocol::kFaultCounters), kTelemetryCounterDelta),
       announce_rx_(protocol::message(protocol::kSessionAnnounce), kTelemetryCounterDelta, &channel_) {}
@@ -68,6 +69,7 @@ void ControllerLink::on_announce(const SignalValues<double>& v) {
   if (session_state_ == SessionState::requested && nonce == requested_nonce_) {
     channel_.set_session(session);
     tx_freshness_.fill(0);
+    velocity_rx_.start_session();
     session_state_ = SessionState::established;
   } else if (session_state_ == SessionState::established && session != channel_.session()) {
     session_state_ = SessionState::lost;
@@ -224,6 +226,9 @@ bool ControllerLink::route(const protocol::CanFrame& frame) {
       return true;
     }
     case id_of(protocol::kCameraVelocity):
+      // Checked with the key once in the session: before, the controller's samples are of a
+      // session the host does not know yet, and are dropped uncounted.
+      if (session_state_ != SessionState::established) return false;
       if (!complete(velocity_rx_)) return false;
       t.camera_velocity = six_values(velocity_rx_.values(), protocol::kVx);
       ++t.velocities;
@@ -231,6 +236,12 @@ bool ControllerLink::route(const protocol::CanFrame& frame) {
     case id_of(protocol::kJointPosition):
       if (!complete(joint_position_rx_)) return false;
       t.joint_position = six_values(joint_position_rx_.values(), protocol::kQ1);
+      ++t.joint_positions;
+      return true;
+    case id_of(protocol::kArmJointPosition):
+      // The joints of an arm node on the bus: the controller publishes none for a bus-only arm.
+      if (!complete(arm_joint_position_rx_)) return false;
+      t.joint_position = six_values(arm_joint_position_rx_.values(), protocol::kArmQ1);
       ++t.joint_positions;
       return true;
     case id_of(protocol::kJointVelocity):

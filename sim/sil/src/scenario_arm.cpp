@@ -21,6 +21,7 @@ ScenarioArm scenario_arm(const Scenario& scenario) {
 app::ControllerConfig<double> scenario_controller_config(const Scenario& scenario, const hal::ArmParameters& arm) {
   app::ControllerConfig<double> c;
   c.period_us = static_cast<std::uint32_t>(scenario.controller.period_ms) * 1000U;
+  c.joint_position_period_us = 0;  // lockstep: the simulated camera renders at every step's joints
   c.joint_lower = arm.joint_lower.cast<float>();
   c.joint_upper = arm.joint_upper.cast<float>();
   c.max_joint_speed = arm.max_joint_speed.cast<float>();

@@ -6,7 +6,8 @@
 //  - byte 1, bits 0-3: …Counter, the alive counter of the sample;
 //  - byte 1, bits 4-7: …Frame, the multiplexor of multi-frame messages (free in single frames);
 //  - bytes 2-7: the signals, little-endian (Intel), fixed point;
-//  - what the controller acts on (commands, settings, references, measurements) is authenticated:
+//  - what the controller acts on (commands, settings, references, measurements) and what an arm on
+//    the bus acts on (the commanded camera velocity) is authenticated:
 //    its last frame is the authenticator, freshness (bytes 2-3) and truncated AES-128-CMAC
 //    (bytes 4-7) of the whole sample (sample_authentication.hpp).
 // Identifiers order priorities: commands and state first, then measurements, then telemetry and
@@ -23,6 +24,10 @@
 namespace vservo::protocol {
 
 inline constexpr std::uint16_t kControlPeriodMs = 10;
+// Joint telemetry follows the control steps but, free-running, at most every 20 ms: a display or a
+// simulated camera needs no more, and at 100 Hz the bus then keeps the moment servo under 30 %
+// (docs/protocol.md, "Bus load"). In lockstep it answers every step.
+inline constexpr std::uint16_t kJointTelemetryPeriodMs = 20;
 
 // --- ControllerCommand (host → controller, on event) ------------------------------------------
 enum CommandSignal : int { kCommandCrc, kCommandCounter, kCommandFrame, kCommandCode, kCommandFreshness, kCommandMac };
@@ -79,6 +84,58 @@ inline constexpr SignalSpec kSessionAnnounceSignals[] = {
     unsigned_signal("EchoedNonceHigh", 32, 16, 1.0, "", "nonce of the request, bits 16-31 (0: started at boot)", 1),
     freshness_signal("AnnounceFreshness", 2),
     mac_signal("AnnounceMAC", 2),
+};
+
+// --- ArmJoinRequest (arm → controller) and ArmJoinAnnounce (controller → arm) -------------------
+// How an arm node on the bus learns where the controller's CameraVelocity stream is, without
+// changing the session: it asks with a random nonce; the controller answers with its session, the
+// freshness value of its next CameraVelocity sample and the nonce echoed, MAC'd with the key. An
+// arm that joins mid-session therefore takes no sample made before it asked (a replay), and an
+// old answer echoes another nonce.
+enum ArmJoinRequestSignal : int {
+  kJoinRequestCrc,
+  kJoinRequestCounter,
+  kJoinRequestFrame,
+  kJoinRequestNonceLow,
+  kJoinRequestNonceHigh,
+  kJoinRequestFreshness,
+  kJoinRequestMac
+};
+inline constexpr SignalSpec kArmJoinRequestSignals[] = {
+    crc_signal("JoinRequestCRC"),
+    counter_signal("JoinRequestCounter"),
+    multiplexor_signal("JoinRequestFrame"),
+    unsigned_signal("JoinNonceLow", 16, 16, 1.0, "", "arm's random nonce, bits 0-15", 0),
+    unsigned_signal("JoinNonceHigh", 32, 16, 1.0, "", "arm's random nonce, bits 16-31", 0),
+    freshness_signal("JoinRequestFreshness", 1),
+    mac_signal("JoinRequestMAC", 1),
+};
+enum ArmJoinAnnounceSignal : int {
+  kJoinAnnounceCrc,
+  kJoinAnnounceCounter,
+  kJoinAnnounceFrame,
+  kJoinSessionLow,
+  kJoinSessionHigh,
+  kJoinVelocityFreshnessLow,
+  kJoinVelocityFreshnessHigh,
+  kJoinEchoedNonceLow,
+  kJoinEchoedNonceHigh,
+  kJoinAnnounceFreshness,
+  kJoinAnnounceMac
+};
+inline constexpr SignalSpec kArmJoinAnnounceSignals[] = {
+    crc_signal("JoinAnnounceCRC"),
+    counter_signal("JoinAnnounceCounter"),
+    multiplexor_signal("JoinAnnounceFrame"),
+    unsigned_signal("JoinSessionLow", 16, 16, 1.0, "", "controller's session value, bits 0-15", 0),
+    unsigned_signal("JoinSessionHigh", 32, 16, 1.0, "", "controller's session value, bits 16-31", 0),
+    unsigned_signal("NextVelocityFreshnessLow", 48, 16, 1.0, "",
+                    "freshness value of the next CameraVelocity sample, bits 0-15", 0),
+    unsigned_signal("NextVelocityFreshnessHigh", 16, 16, 1.0, "", "the same value, bits 16-31", 1),
+    unsigned_signal("JoinEchoedNonceLow", 32, 16, 1.0, "", "nonce of the arm's request, bits 0-15", 1),
+    unsigned_signal("JoinEchoedNonceHigh", 48, 16, 1.0, "", "nonce of the arm's request, bits 16-31", 1),
+    freshness_signal("JoinAnnounceFreshness", 2),
+    mac_signal("JoinAnnounceMAC", 2),
 };
 
 // --- ControllerHeartbeat (controller → host, 50 ms and on every state change) -------------------
@@ -215,8 +272,23 @@ inline constexpr SignalSpec kTrackingSignals[] = {
     mac_signal("TrackingMAC", 1),
 };
 
-// --- CameraVelocity (controller → host, every step) ---------------------------------------------
-enum VelocitySignal : int { kVelocityCrc, kVelocityCounter, kVelocityFrame, kVx, kVy, kVz, kWx, kWy, kWz };
+// --- CameraVelocity (controller → arm and host, every step) ---------------------------------------
+// The twist an arm on the bus moves by (hal/bus_only's arm), so authenticated like a command: an
+// arm node takes it only with the key, in the session and from the freshness value it was given
+// when it joined (ArmJoinAnnounce).
+enum VelocitySignal : int {
+  kVelocityCrc,
+  kVelocityCounter,
+  kVelocityFrame,
+  kVx,
+  kVy,
+  kVz,
+  kWx,
+  kWy,
+  kWz,
+  kVelocityFreshness,
+  kVelocityMac
+};
 inline constexpr SignalSpec kVelocitySignals[] = {
     crc_signal("VelocityCRC"),
     counter_signal("VelocityCounter"),
@@ -227,9 +299,11 @@ inline constexpr SignalSpec kVelocitySignals[] = {
     signed_signal("Wx", 16, 16, 1e-4, "rad/s", "commanded camera velocity, camera frame", 1),
     signed_signal("Wy", 32, 16, 1e-4, "rad/s", "commanded camera velocity, camera frame", 1),
     signed_signal("Wz", 48, 16, 1e-4, "rad/s", "commanded camera velocity, camera frame", 1),
+    freshness_signal("VelocityFreshness", 2),
+    mac_signal("VelocityMAC", 2),
 };
 
-// --- JointPosition (controller → host, every step) ------------------------------------------------
+// --- JointPosition (controller → host, every step; free-running at most every 20 ms) ---------------
 enum JointPositionSignal : int { kJointPositionCrc, kJointPositionCounter, kJointPositionFrame, kQ1 };
 inline constexpr SignalSpec kJointPositionSignals[] = {
     crc_signal("JointPositionCRC"),
@@ -241,6 +315,22 @@ inline constexpr SignalSpec kJointPositionSignals[] = {
     signed_signal("Q4", 40, 24, 0x1p-20, "rad", "joint position", 1),
     signed_signal("Q5", 16, 24, 0x1p-20, "rad", "joint position", 2),
     signed_signal("Q6", 40, 24, 0x1p-20, "rad", "joint position", 2),
+};
+
+// --- ArmJointPosition (arm → host, every arm step, at most every 20 ms) ----------------------------
+// The joint state of an arm node on the bus (a controller whose arm is bus-only has none to
+// publish): what a simulated camera renders at, what a display shows. Telemetry: not authenticated.
+enum ArmJointPositionSignal : int { kArmJointPositionCrc, kArmJointPositionCounter, kArmJointPositionFrame, kArmQ1 };
+inline constexpr SignalSpec kArmJointPositionSignals[] = {
+    crc_signal("ArmJointPositionCRC"),
+    counter_signal("ArmJointPositionCounter"),
+    multiplexor_signal("ArmJointPositionFrame"),
+    signed_signal("ArmQ1", 16, 24, 0x1p-20, "rad", "joint position measured by the arm", 0),
+    signed_signal("ArmQ2", 40, 24, 0x1p-20, "rad", "joint position measured by the arm", 0),
+    signed_signal("ArmQ3", 16, 24, 0x1p-20, "rad", "joint position measured by the arm", 1),
+    signed_signal("ArmQ4", 40, 24, 0x1p-20, "rad", "joint position measured by the arm", 1),
+    signed_signal("ArmQ5", 16, 24, 0x1p-20, "rad", "joint position measured by the arm", 2),
+    signed_signal("ArmQ6", 40, 24, 0x1p-20, "rad", "joint position measured by the arm", 2),
 };
 
 // --- JointVelocity (controller → host, 100 ms) ----------------------------------------------------
@@ -413,6 +503,9 @@ enum MessageIndex : int {
   kFaultCounters,
   kSessionRequest,
   kSessionAnnounce,
+  kArmJoinRequest,
+  kArmJoinAnnounce,
+  kArmJointPosition,
   kMessageCount
 };
 
@@ -429,10 +522,11 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
      Authentication::session},
     {"TrackingStatus", 0x120, 8, 100, Node::tracker, Node::controller, 2, kTrackingSignals, count_of(kTrackingSignals),
      "state of the tracker", Authentication::session},
-    {"CameraVelocity", 0x180, 8, kControlPeriodMs, Node::controller, Node::host, 2, kVelocitySignals,
-     count_of(kVelocitySignals), "camera velocity commanded to the arm in the last step", Authentication::none},
-    {"JointPosition", 0x190, 8, kControlPeriodMs, Node::controller, Node::host, 3, kJointPositionSignals,
-     count_of(kJointPositionSignals), "joint positions read in the last step", Authentication::none},
+    {"CameraVelocity", 0x180, 8, kControlPeriodMs, Node::controller, Node::arm, 3, kVelocitySignals,
+     count_of(kVelocitySignals), "camera velocity commanded to the arm in the last step", Authentication::session},
+    {"JointPosition", 0x190, 8, kJointTelemetryPeriodMs, Node::controller, Node::host, 3, kJointPositionSignals,
+     count_of(kJointPositionSignals), "joint positions read in the last step (none from a bus-only arm)",
+     Authentication::none},
     {"SelectMode", 0x200, 8, 0, Node::host, Node::controller, 2, kSelectModeSignals, count_of(kSelectModeSignals),
      "servo mode, moment-feature choices, motion compensation", Authentication::session},
     {"SetGain", 0x201, 8, 0, Node::host, Node::controller, 2, kSetGainSignals, count_of(kSetGainSignals),
@@ -455,6 +549,14 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
     {"SessionAnnounce", 0x021, 8, 1000, Node::controller, Node::host, 3, kSessionAnnounceSignals,
      count_of(kSessionAnnounceSignals), "the controller's session value; also sent at once when a request starts one",
      Authentication::handshake},
+    {"ArmJoinRequest", 0x012, 8, 0, Node::arm, Node::controller, 2, kArmJoinRequestSignals,
+     count_of(kArmJoinRequestSignals), "an arm node asks where the CameraVelocity stream is (the session stays)",
+     Authentication::handshake},
+    {"ArmJoinAnnounce", 0x022, 8, 0, Node::controller, Node::arm, 3, kArmJoinAnnounceSignals,
+     count_of(kArmJoinAnnounceSignals), "session and next CameraVelocity freshness, for the arm that asked",
+     Authentication::handshake},
+    {"ArmJointPosition", 0x191, 8, kJointTelemetryPeriodMs, Node::arm, Node::host, 3, kArmJointPositionSignals,
+     count_of(kArmJointPositionSignals), "joint positions of an arm node on the bus", Authentication::none},
 };
 
 constexpr const MessageSpec& message(MessageIndex index) { return kMessages[index]; }

@@ -9,13 +9,14 @@
 
 namespace vservo::protocol {
 
-enum class Node : std::uint8_t { tracker, controller, host };
+enum class Node : std::uint8_t { tracker, controller, host, arm };
 
 constexpr const char* to_string(Node node) {
   switch (node) {
     case Node::tracker: return "Tracker";
     case Node::controller: return "Controller";
     case Node::host: return "Host";
+    case Node::arm: return "Arm";
   }
   return "Unknown";
 }

@@ -98,6 +98,12 @@ class SampleAssembler {
     reset();
     freshness_.reset();
   }
+  // A session joined while it runs (an arm node, docs/protocol.md "Arm nodes"): only samples from
+  // freshness value `first` on are new.
+  void join_session(std::uint32_t first) {
+    start_session();
+    if (first > 0) freshness_.accept(first - 1U);
+  }
 
  private:
   enum class Phase : std::uint8_t { idle, collecting, discarding };

@@ -79,8 +79,9 @@ ControllerProcess::ControllerProcess(const ControllerProcessOptions& options)
     throw std::runtime_error("cannot open CAN interface " + options_.interface + ": " + socket_.error());
   }
   if (!random_) random_ = std::make_unique<hal::SystemRandomSource>();
-  const app::ControllerConfig<double>& config = settings_.config;
+  app::ControllerConfig<double> config = settings_.config;
   if (options_.mode == TimeMode::lockstep) {
+    config.joint_position_period_us = 0;  // the tracker waits for it after every image
     controller_ = std::make_unique<app::Controller<double>>(*lockstep_bus_, arm(), simulated_clock_, *random_, config);
   } else {
     controller_ = std::make_unique<app::Controller<double>>(socket_, arm(), posix_clock_, *random_, config);

@@ -60,6 +60,9 @@ class Arm {
     return do_command_joint_velocity(velocity);
   }
   ArmStatus read_joint_state(JointState& out) const { return do_read_joint_state(out); }
+  // False for an arm the controller only commands over the bus (its joint state is then not a
+  // measurement, and the controller publishes none).
+  bool measures_joints() const { return do_measures_joints(); }
 
  private:
   virtual ArmStatus do_enable() = 0;
@@ -68,6 +71,7 @@ class Arm {
   virtual ArmStatus do_command_camera_velocity(const CameraTwist& twist) = 0;
   virtual ArmStatus do_command_joint_velocity(const JointVector& velocity) = 0;
   virtual ArmStatus do_read_joint_state(JointState& out) const = 0;
+  virtual bool do_measures_joints() const { return true; }
 };
 
 }  // namespace vservo::hal

@@ -378,6 +378,15 @@ class Controller {
     return false;
   }
 
+  // An arm node asks where the CameraVelocity stream is (docs/protocol.md, "Arm nodes"): answered
+  // in this step's publish, at any time — it changes nothing here, and the answer only tells the
+  // key's holder what it could compute itself. Several requests in one step: the last is answered.
+  bool on_arm_join_request(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
+    join_nonce_ = halves_to_u32(v[protocol::kJoinRequestNonceLow], v[protocol::kJoinRequestNonceHigh]);
+    join_pending_ = true;
+    return false;
+  }
+
   static std::uint32_t halves_to_u32(S low, S high) {
     return static_cast<std::uint32_t>(low) | (static_cast<std::uint32_t>(high) << 16U);
   }
@@ -391,6 +400,7 @@ class Controller {
     for (auto& receiver : receivers_) receiver.start_session();
     announced_nonce_ = nonce;
     announce_freshness_ = 0;
+    velocity_freshness_ = 0;
     announce_pending_ = true;
     protocol::count(counters_.sessions_started);
   }
@@ -409,7 +419,7 @@ class Controller {
     setting,      // commands and set-points, on event: no lost sample tolerated
     measurement,  // every image: up to max_counter_delta, restarted when a fault is cleared
     status,       // the tracker's state: up to max_counter_delta
-    handshake,    // session requests: any counter (a new host counts from anywhere)
+    handshake,    // session and join requests: any counter (a new node counts from anywhere)
   };
   using Handler = bool (Controller::*)(const protocol::SignalValues<S>&, std::uint64_t);
   struct Received {
@@ -420,6 +430,7 @@ class Controller {
   static constexpr Received kReceived[] = {
       {protocol::kControllerCommand, Stream::setting, &Controller::on_command},
       {protocol::kSessionRequest, Stream::handshake, &Controller::on_session_request},
+      {protocol::kArmJoinRequest, Stream::handshake, &Controller::on_arm_join_request},
       {protocol::kSelectMode, Stream::setting, &Controller::on_select_mode},
       {protocol::kSetGain, Stream::setting, &Controller::on_set_gain},
       {protocol::kSetLimits, Stream::setting, &Controller::on_set_limits},
@@ -605,17 +616,11 @@ class Controller {
     using namespace protocol;
     SignalValues<S> v{};
     for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kVx + k)] = velocity_(k);
-    const bool velocity_sent = send(message(kCameraVelocity), v, velocity_counter_);
+    const bool velocity_sent = send(message(kCameraVelocity), v, velocity_counter_, velocity_freshness_);
     unsent_velocity_steps_ = velocity_sent ? 0U : unsent_velocity_steps_ + 1U;
-    // The newest joint state, read after the command: the step's own read (before the servo) is
-    // the same on a real arm, but an arm simulated in lockstep has moved by one period here, and
-    // the simulated camera must render the next image at that pose. A failed read keeps the last
-    // state (supervise() has already raised the fault).
-    hal::JointState newest;
-    if (arm_->read_joint_state(newest) == hal::ArmStatus::ok) joints_ = newest;
-    v = {};
-    for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kQ1 + k)] = static_cast<S>(joints_.position(k));
-    send(message(kJointPosition), v, joint_position_counter_);
+    if (arm_->measures_joints() && due(now, next_joint_position_us_, config_.joint_position_period_us)) {
+      publish_joint_position();
+    }
 
     const bool changed = supervisor_.state() != published_state_ || supervisor_.fault() != published_fault_;
     if (changed || due(now, next_heartbeat_us_, config_.heartbeat_period_us)) publish_heartbeat();
@@ -626,6 +631,34 @@ class Controller {
     }
     if (due(now, next_counters_us_, config_.counters_period_us)) publish_counters();
     if (announce_pending_ || due(now, next_announce_us_, config_.counters_period_us)) publish_announce();
+    if (join_pending_) publish_arm_join_announce();
+  }
+
+  // The newest joint state, read after the command: the step's own read (before the servo) is the
+  // same on a real arm, but an arm simulated in lockstep has moved by one period here, and the
+  // simulated camera must render the next image at that pose. A failed read keeps the last state
+  // (supervise() has already raised the fault).
+  void publish_joint_position() {
+    using namespace protocol;
+    hal::JointState newest;
+    if (arm_->read_joint_state(newest) == hal::ArmStatus::ok) joints_ = newest;
+    SignalValues<S> v{};
+    for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kQ1 + k)] = static_cast<S>(joints_.position(k));
+    send(message(kJointPosition), v, joint_position_counter_);
+  }
+
+  void publish_arm_join_announce() {
+    using namespace protocol;
+    const std::uint32_t current = channel_.session();
+    SignalValues<S> v{};
+    v[kJoinSessionLow] = static_cast<S>(current & 0xFFFFU);
+    v[kJoinSessionHigh] = static_cast<S>(current >> 16U);
+    v[kJoinVelocityFreshnessLow] = static_cast<S>(velocity_freshness_ & 0xFFFFU);
+    v[kJoinVelocityFreshnessHigh] = static_cast<S>(velocity_freshness_ >> 16U);
+    v[kJoinEchoedNonceLow] = static_cast<S>(join_nonce_ & 0xFFFFU);
+    v[kJoinEchoedNonceHigh] = static_cast<S>(join_nonce_ >> 16U);
+    send(message(kArmJoinAnnounce), v, join_announce_counter_);
+    join_pending_ = false;
   }
 
   void publish_announce() {
@@ -685,15 +718,20 @@ class Controller {
     return true;
   }
 
-  // True when every frame of the sample went out.
+  // True when every frame of the sample went out. The handshake messages share one freshness
+  // count (their receivers check none); a session-bound stream passes its own.
   bool send(const protocol::MessageSpec& message, const protocol::SignalValues<S>& values, std::uint8_t& counter) {
+    return send(message, values, counter, announce_freshness_);
+  }
+  bool send(const protocol::MessageSpec& message, const protocol::SignalValues<S>& values, std::uint8_t& counter,
+            std::uint32_t& freshness) {
     protocol::EncodedSample sample = protocol::encode_sample(message, values, counter);
     counter = protocol::next_counter(counter);
     if (sample.status != protocol::FrameStatus::ok) {
       protocol::count(counters_.send_failures);
       return false;
     }
-    if (message.authenticated()) protocol::authenticate(message, sample.frames.data(), channel_, announce_freshness_++);
+    if (message.authenticated()) protocol::authenticate(message, sample.frames.data(), channel_, freshness++);
     bool sent = true;
     for (std::uint8_t k = 0; k < sample.frame_count; ++k) {
       if (bus_->send(sample.frames[k]) != hal::SendStatus::ok) {
@@ -743,6 +781,7 @@ class Controller {
   protocol::FaultCode published_fault_ = protocol::FaultCode::none;
   std::uint64_t next_heartbeat_us_ = 0;
   std::uint64_t next_joint_velocity_us_ = 0;
+  std::uint64_t next_joint_position_us_ = 0;
   std::uint64_t next_counters_us_ = 0;
   std::uint8_t velocity_counter_ = 0;
   std::uint8_t joint_position_counter_ = 0;
@@ -752,7 +791,11 @@ class Controller {
   std::uint8_t announce_counter_ = 0;
   std::uint64_t next_announce_us_ = 0;
   std::uint32_t announced_nonce_ = 0;
-  std::uint32_t announce_freshness_ = 0;  // the announcements' own freshness in this session
+  std::uint32_t announce_freshness_ = 0;  // the handshake answers' own freshness in this session
+  std::uint32_t velocity_freshness_ = 0;  // of the next CameraVelocity sample in this session
+  std::uint32_t join_nonce_ = 0;          // of the last ArmJoinRequest, answered at the next publish
+  bool join_pending_ = false;
+  std::uint8_t join_announce_counter_ = 0;
   bool announce_pending_ = false;
   bool emergency_stopped_ = false;           // since the last clear fault: the arm's stop called once
   std::uint32_t unsent_velocity_steps_ = 0;  // consecutive steps whose CameraVelocity did not go out

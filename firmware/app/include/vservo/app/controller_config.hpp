@@ -71,6 +71,9 @@ struct ControllerConfig {
   std::uint32_t standstill_timeout_us = 500000;
 
   std::uint32_t heartbeat_period_us = 50000;
+  // JointPosition at most this often (docs/protocol.md, "Bus load"); 0: every step, as lockstep
+  // needs (it answers the tracker's image).
+  std::uint32_t joint_position_period_us = 1000U * protocol::kJointTelemetryPeriodMs;
   std::uint32_t joint_velocity_period_us = 100000;
   std::uint32_t counters_period_us = 1000000;
 

@@ -1,9 +1,10 @@
 // The arm of a controller that drives no motors itself: the commanded camera twist reaches a real
-// arm only as the controller's CameraVelocity frames on the bus (what an arm controller on the same
-// bus acts on). Enable and emergency stop keep their meaning for the supervisor; the joint state is
-// a fixed position at rest (zero by default, which no joint limit of the Viper 850 refuses), since
-// nothing here measures the arm. Firmware-safe: no heap, no exceptions. The Cortex-M image's arm
-// and vs-controller's "arm: bus_only" (docs/controller.md).
+// arm only as the controller's CameraVelocity frames on the bus, authenticated (what an arm node
+// on the same bus acts on: sim/arm_node). Enable and emergency stop keep their meaning for the
+// supervisor; the joint state is a fixed position at rest (zero by default, which no joint limit
+// of the Viper 850 refuses), since nothing here measures the arm, and the controller publishes no
+// JointPosition for it (the arm node publishes its own). Firmware-safe: no heap, no exceptions.
+// The Cortex-M image's arm and vs-controller's "arm: bus_only" (docs/controller.md).
 #pragma once
 
 #include "vservo/hal/arm.hpp"
@@ -40,6 +41,8 @@ class BusOnlyArm final : public Arm {
     out.position = position_;
     return ArmStatus::ok;
   }
+
+  bool do_measures_joints() const override { return false; }
 
   JointVector position_ = JointVector::Zero();
   CameraTwist command_ = CameraTwist::Zero();

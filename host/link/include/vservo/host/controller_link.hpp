@@ -117,6 +117,7 @@ class ControllerLink {
   protocol::SampleAssembler<double> heartbeat_rx_;
   protocol::SampleAssembler<double> velocity_rx_;
   protocol::SampleAssembler<double> joint_position_rx_;
+  protocol::SampleAssembler<double> arm_joint_position_rx_;  // an arm node's, when the controller's arm is bus-only
   protocol::SampleAssembler<double> joint_velocity_rx_;
   protocol::SampleAssembler<double> counters_rx_;
   protocol::SampleAssembler<double> announce_rx_;

@@ -19,7 +19,7 @@ struct ControllerTelemetry {
   double error_norm = 0.0;  // ‖s − s*‖ of the last step, 1e-4 resolution
   // CameraVelocity: (v, ω) of the camera, camera frame, m/s and rad/s
   Eigen::Matrix<double, 6, 1> camera_velocity = Eigen::Matrix<double, 6, 1>::Zero();
-  // JointPosition, JointVelocity: rad, rad/s
+  // JointPosition (or an arm node's ArmJointPosition), JointVelocity: rad, rad/s
   Eigen::Matrix<double, 6, 1> joint_position = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 1> joint_velocity = Eigen::Matrix<double, 6, 1>::Zero();
   // FaultCounters, as the controller counts them
