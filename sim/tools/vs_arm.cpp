@@ -63,6 +63,14 @@ struct Options {
   bool quiet = false;
 };
 
+UsageError not_six_numbers(const std::string& option, const std::string& text) {
+  std::string message = option;
+  message += ": expected six comma-separated numbers, got '";
+  message += text;
+  message += "'";
+  return UsageError{message};
+}
+
 vservo::hal::Vector6d parse_six(const std::string& option, const std::string& text) {
   vservo::hal::Vector6d v;
   std::size_t at = 0;
@@ -71,12 +79,8 @@ vservo::hal::Vector6d parse_six(const std::string& option, const std::string& te
     const std::string item = text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
     char* end = nullptr;
     v(k) = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v(k))) {
-      throw UsageError{option + ": expected six comma-separated numbers, got '" + text + "'"};
-    }
-    if ((comma == std::string::npos) != (k == 5)) {
-      throw UsageError{option + ": expected six comma-separated numbers, got '" + text + "'"};
-    }
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v(k))) throw not_six_numbers(option, text);
+    if ((comma == std::string::npos) != (k == 5)) throw not_six_numbers(option, text);
     at = comma + 1;
   }
   return v;

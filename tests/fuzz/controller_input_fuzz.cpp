@@ -46,7 +46,7 @@ using vservo::fuzz::check;
 constexpr protocol::MessageIndex kInputs[] = {
     protocol::kControllerCommand, protocol::kSelectMode,     protocol::kSetGain,        protocol::kSetLimits,
     protocol::kSetTarget,         protocol::kDesiredMoments, protocol::kDesiredPose,    protocol::kMomentSample,
-    protocol::kObjectPose,        protocol::kTrackingStatus, protocol::kSessionRequest,
+    protocol::kObjectPose,        protocol::kTrackingStatus, protocol::kSessionRequest,  protocol::kArmJoinRequest,
 };
 constexpr unsigned kInputCount = sizeof(kInputs) / sizeof(kInputs[0]);
 

@@ -64,7 +64,13 @@ CASES = {
     "tracker_sigstop": (None, "sigstop", "the tracker frozen (SIGSTOP) for 1 s, then continued"),
     "tracker_sigkill": (None, "sigkill", "the tracker killed (SIGKILL)"),
     "controller_restart": (None, "controller_restart", "the controller killed (SIGKILL) and started again"),
+    "arm_node": (None, None, "no fault, the arm a node of its own on the bus (vs-arm; the controller's arm bus-only)"),
+    "arm_node_controller_killed": (None, "controller_restart",
+                                   "the arm on the bus, the controller killed (SIGKILL) and started again"),
 }
+# The cases whose arm is vs-arm, a process of its own that moves by the controller's authenticated
+# CameraVelocity; vs-controller runs sitl.yaml with "arm: bus_only".
+ARM_NODE_CASES = ("arm_node", "arm_node_controller_killed")
 
 
 def raw_socket(iface="vcan0", filters=None):
@@ -99,6 +105,22 @@ class Run:
         self.config = os.path.join(src, "firmware", "ports", "linux", "sitl.yaml")
         self.events = {}
         self.injected = {}
+
+    def bus_only_config(self):
+        """sitl.yaml with the arm reached over the bus only."""
+        path = os.path.join(self.out, "bus_only.yaml")
+        text = open(self.config).read()
+        with open(path, "w") as f:
+            f.write(re.sub(r"(?m)^arm: simulated$", "arm: bus_only", text))
+        return path
+
+    def start_arm_node(self):
+        err = open(os.path.join(self.out, "arm.err"), "w")
+        process = subprocess.Popen([f"{self.bin_dir}/vs-arm", "--can", "vcan0", "--key", self.key, "--mode", "free"],
+                                   stdout=err, stderr=subprocess.STDOUT)
+        if not wait_for_text(err.name, "on vcan0", 30):
+            raise RuntimeError("the arm node did not start")
+        return process, err
 
     def start_controller(self, log_name="controller"):
         err = open(os.path.join(self.out, log_name + ".err"), "w")
@@ -218,6 +240,10 @@ class Run:
         # ends when its interface goes down, so that one records the tracker's side of the relay.
         capture_iface = "vcan1" if action == "interface_down" else "vcan0"
         candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), capture_iface], stdout=capture)
+        arm = None
+        if self.name in ARM_NODE_CASES:
+            self.config = self.bus_only_config()
+            arm, arm_err = self.start_arm_node()
         self.controller, cerr = self.start_controller()
         self.restarted = None
         relay = None
@@ -256,6 +282,9 @@ class Run:
         controller_status = stop_process(self.restarted or self.controller)
         if self.restarted is not None:
             self.restarted_err.close()
+        if arm is not None:
+            stop_process(arm)
+            arm_err.close()
         if relay is not None:
             stop_process(relay)
             relay_log.close()
@@ -289,6 +318,33 @@ def accepted_measurements(samples, max_counter_delta=2):
         if delta is None or 1 <= delta <= max_counter_delta:
             out.append(s)
     return out
+
+
+def arm_node_counters(path):
+    """The counters vs-arm prints when it stops: {"commands": n, "watchdog stops": n, …}."""
+    lines = [l for l in open(path, errors="replace").read().splitlines() if " commands, " in l]
+    return {k.strip(): int(v) for v, k in re.findall(r"(\d+) ([a-z ]+)", lines[-1])} if lines else {}
+
+
+def arm_node_outcome(out, arm_joints, velocities, events):
+    """What the arm node did: whether it moved, and after the controller was killed when it stopped
+    (its joints at their final values) from the last CameraVelocity the killed controller sent."""
+    joints = [tuple(s["values"][f"ArmQ{k}"] for k in range(1, 7)) for s in arm_joints]
+    result = {"arm_moved": len(set(joints)) > 1, "arm": arm_node_counters(os.path.join(out, "arm.err"))}
+    if "cause" in events and "restart" in events:
+        # Complete samples only: the kill may cut one short, which the arm never took.
+        last_command = max((s["t_end"] for s in velocities if s["t"] < events["restart"] and len(s["frames"]) == 3),
+                           default=None)
+        still = len(joints)
+        while still > 0 and joints[still - 1] == joints[-1]:
+            still -= 1
+        # The first sample at the final joints, the arm stopped by then.
+        stopped_at = arm_joints[still]["t_end"] if still < len(arm_joints) else None
+        result["arm_stopped_after_ms"] = (round(1e3 * (stopped_at - last_command), 1)
+                                          if stopped_at is not None and last_command is not None else None)
+        result["arm_moved_after_restart"] = any(j != joints[-1] for j, s in zip(joints, arm_joints)
+                                                if s["t"] > events["restart"])
+    return result
 
 
 def analyse(out, dbc, events, started):
@@ -333,6 +389,9 @@ def analyse(out, dbc, events, started):
                                             if s["t"] > events["restart"])
         last = [s["t_end"] for s in measurements if s["t_end"] > events["cause"]]
         result["tracker_stopped_after_ms"] = round(1e3 * (max(last) - events["cause"]), 1) if last else 0.0
+    arm_joints = decoded.samples.get("ArmJointPosition", [])
+    if arm_joints:
+        result.update(arm_node_outcome(out, arm_joints, velocities, events))
     counters = {}
     for name in ("controller.err", "controller_restarted.err"):
         path = os.path.join(out, name)

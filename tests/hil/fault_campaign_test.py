@@ -5,7 +5,8 @@ table docs/safety.md quotes into OUT/campaign.md.
 
 Each case passes when the run converged, or ended in a latched safe stop: the fault on the bus, zero
 velocity within the bound after its cause, and no motion after it (a restarted controller: no motion
-at all, and the tracker stopped); and when nothing was acted on that was not authentic (the
+at all, and the tracker stopped; with the arm a node of its own, the arm stopped by its own watchdog and
+never moved again); and when nothing was acted on that was not authentic (the
 controller took no more measurements than the tracker sent; a forgery is counted, never taken).
 Bounds: a watchdog stop within W + 2½ periods of the last measurement (stale W + ½ periods after its
 arrival, raised at the next step, published in it, which may start late on a loaded machine), or
@@ -32,10 +33,14 @@ PERIOD_MS = fault_campaign.PERIOD_MS
 WATCHDOG_BOUND_MS = (fault_campaign.WATCHDOG_PERIODS + 2.5) * PERIOD_MS
 FIRST_MEASUREMENT_GRACE_MS = 500  # ControllerConfig::first_measurement_grace_us
 DIRECT_BOUND_MS = 3 * PERIOD_MS
+# The arm node's command watchdog (the Viper 850's command_timeout, 0.25 s, in the arm's own
+# integration time: exact to a sub-step), then its next ArmJointPosition (every 20 ms) shows the
+# final joints; 4 periods of margin for that frame's scheduling on a loaded machine (measured: 276 ms).
+ARM_STOP_BOUND_MS = 250 + 20 + 4 * PERIOD_MS
 STALE, EMERGENCY_STOP = 1, 7
 FAULT_NAMES = {1: "stale measurement", 2: "invalid measurement", 3: "ill-conditioned", 4: "joint limit",
                5: "arm fault", 6: "bus off", 7: "emergency stop", 8: "not configured", 9: "tracking lost"}
-MUST_CONVERGE = ("baseline", "forged", "flood_high_priority")
+MUST_CONVERGE = ("baseline", "forged", "flood_high_priority", "arm_node")
 MUST_STOP = ("stop_second_sender", "stop_under_load")
 failures = []
 
@@ -50,6 +55,17 @@ def outcome(name, r):
     """(passed, outcome text, reaction text) of one case."""
     if "error" in r or not r.get("servoing"):
         return False, "did not run: " + r.get("error", "never servoing"), ""
+    if name == "arm_node_controller_killed":
+        # The arm, a process of its own, must stop by its own command watchdog: its joints still
+        # from command_timeout after the killed controller's last command on (plus one of its
+        # telemetry periods to show it and the bound's scheduling margin), never moving again.
+        stopped_ms = r.get("arm_stopped_after_ms")
+        watchdog = r.get("arm", {}).get("watchdog stops", 0)
+        ok = (stopped_ms is not None and stopped_ms <= ARM_STOP_BOUND_MS and watchdog >= 1 and r.get("arm_moved")
+              and not r.get("arm_moved_after_restart", True) and not r.get("moved_after_restart", True))
+        return ok, (f"the arm stopped by its own watchdog ({watchdog}); restarted controller idle, no motion"
+                    if ok else f"arm watchdog stops {watchdog}, moved after restart: {r.get('arm_moved_after_restart')}"), \
+            f"arm still {stopped_ms} ms after the last command (bound {ARM_STOP_BOUND_MS:.0f} ms)"
     if name == "controller_restart":
         stopped = r["tracker_status"] == 3 and not r.get("moved_after_restart", True)
         return stopped, (f"tracker stopped: {r['stop_reason']}; restarted controller idle, no motion"

@@ -25,8 +25,7 @@ static_assert(nominal_frame_bits(8) == 111 && worst_case_frame_bits(8) == 135, "
 constexpr bool sent_in_mode(MessageIndex index, ServoMode mode) {
   if (index == kMomentSample) return mode == ServoMode::moments;
   if (index == kObjectPose) return mode == ServoMode::pose;
-  if (index == kArmJointPosition) return false;  // in place of JointPosition, the same size and period
-  return true;
+  return index != kArmJointPosition;  // in place of JointPosition, the same size and period
 }
 
 constexpr double samples_per_second(const MessageSpec& m, double rate_hz) {
