@@ -27,6 +27,7 @@ vservo_warnings(vservo_dbc)
 
 add_subdirectory(plot)
 add_subdirectory(tracker)
+add_subdirectory(points)
 add_subdirectory(source)
 add_subdirectory(measurement)
 add_subdirectory(runner)

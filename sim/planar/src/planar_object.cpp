@@ -9,6 +9,11 @@ namespace vservo::sim {
 
 void PlanarObject::validate() const {
   if (!std::isfinite(grey)) throw std::invalid_argument("PlanarObject.grey must be finite");
+  try {
+    texture.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("PlanarObject.texture: ") + e.what());
+  }
   if (is_bitmap()) {
     if (!polygons.empty()) throw std::invalid_argument("PlanarObject: give polygons or a bitmap, not both");
     if (!(std::isfinite(bitmap_pixel_size) && bitmap_pixel_size > 0.0)) {
@@ -65,6 +70,16 @@ PlanarObject ellipse_object(double a, double b, int segments, double grey) {
 PlanarObject rectangle_object(double w, double h, double grey) {
   if (!(w > 0.0 && h > 0.0)) throw std::invalid_argument("rectangle_object: the width w and height h must be positive");
   return polygon_object({{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}}, grey);
+}
+
+PlanarObject textured_rectangle_object(const PlanarTexture& texture) {
+  if (texture.empty()) throw std::invalid_argument("textured_rectangle_object: the texture is empty");
+  texture.validate();
+  const Eigen::Vector2d lo = texture.origin;
+  const Eigen::Vector2d hi = lo + Eigen::Vector2d(texture.width(), texture.height());
+  PlanarObject object = polygon_object({{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}});
+  object.texture = texture;
+  return object;
 }
 
 }  // namespace vservo::sim

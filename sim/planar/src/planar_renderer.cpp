@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 #include "coverage_accumulator.hpp"
 #include "object_outline.hpp"
 #include "ring_clipping.hpp"
@@ -19,6 +21,7 @@ using planar_detail::Ring;
 struct PlanarRenderer::Layer {
   cv::Rect box;                                       // the pixels the object may cover (empty: none)
   cv::Mat1d coverage;                                 // box-sized
+  cv::Mat1d radiance;                                 // box-sized, textured objects only: the sampled texture
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // the plane n · X = distance, camera frame
   double distance = 0.0;
   double grey = 0.0;
@@ -32,6 +35,8 @@ struct PlanarRenderer::Layer {
     const int c = u - box.x;
     return r >= 0 && c >= 0 && r < box.height && c < box.width ? coverage(r, c) : 0.0;
   }
+  // The object's grey level seen at pixel (u, v) of the box (where it covers the pixel).
+  double grey_at(int v, int u) const { return radiance.empty() ? grey : radiance(v - box.y, u - box.x); }
 };
 
 namespace {
@@ -164,6 +169,86 @@ std::uint64_t mix(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+
+// Bilinear interpolation between texel centres; continuous texel coordinates (column, row) with
+// texel centres at integers. Outside the texture's squares the object keeps `fallback`.
+double sample_bilinear(const cv::Mat1b& image, double column, double row, double fallback) {
+  if (!(column >= -0.5 && row >= -0.5 && column <= image.cols - 0.5 && row <= image.rows - 0.5)) return fallback;
+  const double c = std::clamp(column, 0.0, image.cols - 1.0);
+  const double r = std::clamp(row, 0.0, image.rows - 1.0);
+  const int c0 = std::min(static_cast<int>(c), image.cols - 1);
+  const int r0 = std::min(static_cast<int>(r), image.rows - 1);
+  const int c1 = std::min(c0 + 1, image.cols - 1);
+  const int r1 = std::min(r0 + 1, image.rows - 1);
+  const double fc = c - c0;
+  const double fr = r - r0;
+  const double top = (1.0 - fc) * image(r0, c0) + fc * image(r0, c1);
+  const double bottom = (1.0 - fc) * image(r1, c0) + fc * image(r1, c1);
+  return (1.0 - fr) * top + fr * bottom;
+}
+
+// The point of the object plane (object frame, z = 0) that pixel (u, v)'s centre ray meets, or
+// nothing when the ray meets it behind the camera or not at all.
+bool plane_point(const SimCamera& camera, const Pose<double>& cMo, const Eigen::Vector3d& normal, double distance,
+                 double u, double v, Eigen::Vector2d& out) {
+  const Eigen::Vector3d ray = camera.ray(u, v);
+  const double along = normal.dot(ray);
+  if (!(std::abs(along) > 0.0)) return false;
+  const double depth = distance / along;
+  if (!(depth > 0.0)) return false;
+  const Eigen::Vector3d in_object = cMo.linear().transpose() * (depth * ray - cMo.translation());
+  out = in_object.head<2>();
+  return true;
+}
+
+// The texture as the pixels see it: sampled at the pixel centre's point of the plane, from the
+// level of a Gaussian pyramid (cv::pyrDown) whose texels are about one pixel where the box's
+// centre is seen, so that a minified texture is averaged rather than aliased (mip-mapping,
+// Williams 1983). pyrDown's texel i of a level is centred on texel 2i of the level below, so
+// continuous texel coordinates scale by 2^-level.
+cv::Mat1d sample_texture(const SimCamera& camera, const Pose<double>& cMo, const Eigen::Vector3d& normal,
+                         double distance, const PlanarTexture& texture, double fallback, const cv::Rect& box,
+                         const cv::Mat1d& coverage) {
+  cv::Mat1d radiance(box.size(), fallback);
+  const double cu = box.x + 0.5 * (box.width - 1);
+  const double cv_ = box.y + 0.5 * (box.height - 1);
+  Eigen::Vector2d centre;
+  Eigen::Vector2d right;
+  Eigen::Vector2d below;
+  int level = 0;
+  if (plane_point(camera, cMo, normal, distance, cu, cv_, centre) &&
+      plane_point(camera, cMo, normal, distance, cu + 1.0, cv_, right) &&
+      plane_point(camera, cMo, normal, distance, cu, cv_ + 1.0, below)) {
+    const double footprint = std::max((right - centre).norm(), (below - centre).norm()) / texture.texel_size;
+    constexpr int kMaxLevel = 8;
+    if (footprint > 1.0) level = std::min(kMaxLevel, static_cast<int>(std::floor(std::log2(footprint))));
+  }
+  cv::Mat1b image = texture.image;
+  int levels_down = 0;
+  for (; levels_down < level && image.cols > 1 && image.rows > 1; ++levels_down) {
+    cv::Mat1b smaller;
+    cv::pyrDown(image, smaller);
+    image = smaller;
+  }
+  const double scale = std::ldexp(1.0, -levels_down);
+  for (int r = 0; r < box.height; ++r) {
+    for (int c = 0; c < box.width; ++c) {
+      if (!(coverage(r, c) > 0.0)) continue;
+      Eigen::Vector2d p;
+      if (!plane_point(camera, cMo, normal, distance, box.x + c, box.y + r, p)) continue;
+      const Eigen::Vector2d texel = (p - texture.origin) / texture.texel_size - Eigen::Vector2d::Constant(0.5);
+      // The texture's extent is tested at level 0; the sample is clamped inside the level.
+      if (!(texel.x() >= -0.5 && texel.y() >= -0.5 && texel.x() <= texture.image.cols - 0.5 &&
+            texel.y() <= texture.image.rows - 0.5)) {
+        continue;
+      }
+      radiance(r, c) = sample_bilinear(image, std::clamp(texel.x() * scale, 0.0, image.cols - 1.0),
+                                       std::clamp(texel.y() * scale, 0.0, image.rows - 1.0), fallback);
+    }
+  }
+  return radiance;
+}
+
 }  // namespace
 
 PlanarRenderer::PlanarRenderer(const SimCamera& camera) : camera_(camera) {
@@ -231,6 +316,10 @@ PlanarRenderer::Layer PlanarRenderer::rasterize(const PlanarObject& object, cons
     accumulator.add_ring(ring, orientation);
   }
   layer.coverage = accumulator.finish();
+  if (!object.texture.empty()) {
+    layer.radiance = sample_texture(camera_, cMo, layer.normal, layer.distance, object.texture, object.grey, layer.box,
+                                    layer.coverage);
+  }
   return layer;
 }
 
@@ -259,8 +348,13 @@ cv::Mat1d PlanarRenderer::composite(const PlanarScene& scene, const Pose<double>
   double visible = 0.0;
   if (layers.size() == 1) {
     if (!box.empty()) {
-      const double span = layers[0].grey - bg;
-      image += span * layers[0].coverage;
+      if (layers[0].radiance.empty()) {
+        const double span = layers[0].grey - bg;
+        image += span * layers[0].coverage;
+      } else {
+        // Coverage as opacity over the background, the texture's grey where the object is.
+        image += (layers[0].radiance - bg).mul(layers[0].coverage);
+      }
       visible = cv::sum(layers[0].coverage)[0];
     }
   } else {
@@ -277,7 +371,7 @@ cv::Mat1d PlanarRenderer::composite(const PlanarScene& scene, const Pose<double>
         hits.clear();
         for (std::size_t k = 0; k < layers.size(); ++k) {
           const double cover = layers[k].at(v, u);
-          if (cover > 0.0) hits.push_back({0.0, cover, layers[k].grey, k == 0});
+          if (cover > 0.0) hits.push_back({0.0, cover, layers[k].grey_at(v, u), k == 0});
         }
         if (hits.empty()) continue;
         if (hits.size() > 1) {
