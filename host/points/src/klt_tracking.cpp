@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
 namespace vservo::points {
@@ -29,6 +30,9 @@ std::optional<ParameterError> validate(const KltParameters& p) {
   if (!(std::isfinite(p.max_forward_backward_px) && p.max_forward_backward_px > 0.0)) {
     return error("max_forward_backward_px", "must be positive and finite", p.max_forward_backward_px);
   }
+  if (!(std::isfinite(p.presmooth_sigma_px) && p.presmooth_sigma_px >= 0.0 && p.presmooth_sigma_px <= 5.0)) {
+    return error("presmooth_sigma_px", "must be within [0, 5]", p.presmooth_sigma_px);
+  }
   if (!(std::isfinite(p.max_mean_residual) && p.max_mean_residual > 0.0)) {
     return error("max_mean_residual", "must be positive and finite", p.max_mean_residual);
   }
@@ -50,8 +54,15 @@ std::vector<PointTrack> track_klt(const cv::Mat1b& previous, const cv::Mat1b& ne
   const cv::Size window(parameters.window_size, parameters.window_size);
   std::vector<cv::Mat> previous_pyramid;
   std::vector<cv::Mat> next_pyramid;
-  const int levels = std::min(cv::buildOpticalFlowPyramid(previous, previous_pyramid, window, parameters.pyramid_levels),
-                              cv::buildOpticalFlowPyramid(next, next_pyramid, window, parameters.pyramid_levels));
+  cv::Mat1b previous_smooth = previous;
+  cv::Mat1b next_smooth = next;
+  if (parameters.presmooth_sigma_px > 0.0) {
+    cv::GaussianBlur(previous, previous_smooth, cv::Size(), parameters.presmooth_sigma_px);
+    cv::GaussianBlur(next, next_smooth, cv::Size(), parameters.presmooth_sigma_px);
+  }
+  const int levels =
+      std::min(cv::buildOpticalFlowPyramid(previous_smooth, previous_pyramid, window, parameters.pyramid_levels),
+               cv::buildOpticalFlowPyramid(next_smooth, next_pyramid, window, parameters.pyramid_levels));
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, parameters.max_iterations,
                                   parameters.epsilon_px);
   std::vector<cv::Point2f> forward;

@@ -170,10 +170,9 @@ std::uint64_t mix(std::uint64_t z) {
 }
 
 
-// Bilinear interpolation between texel centres; continuous texel coordinates (column, row) with
-// texel centres at integers. Outside the texture's squares the object keeps `fallback`.
-double sample_bilinear(const cv::Mat1b& image, double column, double row, double fallback) {
-  if (!(column >= -0.5 && row >= -0.5 && column <= image.cols - 0.5 && row <= image.rows - 0.5)) return fallback;
+// Bilinear interpolation between texel centres, continuous texel coordinates (column, row) with
+// texel centres at integers, clamped to the image (its border texels extend outwards).
+double sample_bilinear(const cv::Mat1b& image, double column, double row) {
   const double c = std::clamp(column, 0.0, image.cols - 1.0);
   const double r = std::clamp(row, 0.0, image.rows - 1.0);
   const int c0 = std::min(static_cast<int>(c), image.cols - 1);
@@ -216,12 +215,18 @@ cv::Mat1d sample_texture(const SimCamera& camera, const Pose<double>& cMo, const
   Eigen::Vector2d right;
   Eigen::Vector2d below;
   int level = 0;
+  // A pixel the outline covers only in part may have its centre just outside the texture: within
+  // a pixel's footprint (in texels) of it, the texture's border is extended so that the object's
+  // edge shows the texture, not `fallback`; farther out (an outline larger than the texture) it
+  // is `fallback`.
+  double band = 1.0;
   if (plane_point(camera, cMo, normal, distance, cu, cv_, centre) &&
       plane_point(camera, cMo, normal, distance, cu + 1.0, cv_, right) &&
       plane_point(camera, cMo, normal, distance, cu, cv_ + 1.0, below)) {
     const double footprint = std::max((right - centre).norm(), (below - centre).norm()) / texture.texel_size;
     constexpr int kMaxLevel = 8;
     if (footprint > 1.0) level = std::min(kMaxLevel, static_cast<int>(std::floor(std::log2(footprint))));
+    band = std::max(1.0, footprint);
   }
   cv::Mat1b image = texture.image;
   int levels_down = 0;
@@ -237,13 +242,13 @@ cv::Mat1d sample_texture(const SimCamera& camera, const Pose<double>& cMo, const
       Eigen::Vector2d p;
       if (!plane_point(camera, cMo, normal, distance, box.x + c, box.y + r, p)) continue;
       const Eigen::Vector2d texel = (p - texture.origin) / texture.texel_size - Eigen::Vector2d::Constant(0.5);
-      // The texture's extent is tested at level 0; the sample is clamped inside the level.
-      if (!(texel.x() >= -0.5 && texel.y() >= -0.5 && texel.x() <= texture.image.cols - 0.5 &&
-            texel.y() <= texture.image.rows - 0.5)) {
+      // The texture's extent (grown by the band) is tested at level 0.
+      const double lo = -0.5 - band;
+      if (!(texel.x() >= lo && texel.y() >= lo && texel.x() <= texture.image.cols - 0.5 + band &&
+            texel.y() <= texture.image.rows - 0.5 + band)) {
         continue;
       }
-      radiance(r, c) = sample_bilinear(image, std::clamp(texel.x() * scale, 0.0, image.cols - 1.0),
-                                       std::clamp(texel.y() * scale, 0.0, image.rows - 1.0), fallback);
+      radiance(r, c) = sample_bilinear(image, texel.x() * scale, texel.y() * scale);
     }
   }
   return radiance;

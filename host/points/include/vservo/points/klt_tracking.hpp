@@ -2,7 +2,11 @@
 // to sub-pixel precision by Gauss–Newton steps on the window's grey-level difference, from the
 // coarsest pyramid level down, with a forward-backward check (Kalal, Mikolajczyk & Matas 2010):
 // the tracked point is tracked back into the first image and must return within
-// max_forward_backward_px of where it started.
+// max_forward_backward_px of where it started. Both images are first smoothed by a Gaussian of
+// presmooth_sigma_px: Lucas–Kanade interpolates the image bilinearly between pixels, which is
+// exact only for content well below the pixel grid's Nyquist frequency; sharp texture otherwise
+// biases the sub-pixel result by a few hundredths of a pixel, differently for each fraction of a
+// pixel (on the plate of tests/points: worst 0.060 px without, 0.036 px with σ = 1 px).
 #pragma once
 
 #include <optional>
@@ -22,6 +26,7 @@ struct KltParameters {
   double epsilon_px = 0.01;  // a step smaller than this ends a level's iterations
   double min_eigen_threshold = 1e-4;  // OpenCV's: smaller normalised λ_min of the gradients is lost
   double max_forward_backward_px = 0.5;
+  double presmooth_sigma_px = 1.0;  // 0: the images as they are
   // Mean absolute grey-level difference of the windows beyond which the point is lost.
   double max_mean_residual = 20.0;
 };
