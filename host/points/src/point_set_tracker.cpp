@@ -24,6 +24,19 @@ std::size_t needed_inliers(const PointSetTrackerParameters& parameters, std::siz
   return std::max(static_cast<std::size_t>(parameters.min_inliers), by_fraction);
 }
 
+// ratio × the median residual of the tracked points (infinite when none is tracked).
+float residual_bound(const std::vector<PointTrack>& tracks, double ratio) {
+  std::vector<float> residuals;
+  for (const PointTrack& t : tracks) {
+    if (t.status == TrackStatus::tracked) residuals.push_back(t.residual_grey);
+  }
+  if (residuals.empty()) return std::numeric_limits<float>::infinity();
+  const auto middle = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
+  std::nth_element(residuals.begin(), middle, residuals.end());
+  // A floor of one grey level: noise-free images match to a fraction of a level everywhere.
+  return static_cast<float>(ratio * std::max(1.0, static_cast<double>(*middle)));
+}
+
 template <typename T>
 std::vector<T> pick(const std::vector<T>& values, const std::vector<std::size_t>& which) {
   std::vector<T> out;
@@ -157,6 +170,15 @@ PointSetFrame PointSetTracker::track(const cv::Mat1b& image) {
     track_from_prediction(image, *homography_, unmeasured, tracks);
   }
 
+  // Appearance outliers: a residual far above the set's median is a window partly hidden.
+  const float residual_limit = residual_bound(tracks, parameters_.residual_outlier_ratio);
+  for (PointTrack& t : tracks) {
+    if (t.status == TrackStatus::tracked && t.residual_grey > residual_limit) {
+      t.status = TrackStatus::lost;
+      t.loss = TrackLoss::residual;
+    }
+  }
+
   // The homography of the tracked points, by RANSAC: outliers are points that moved unlike the plane.
   const std::size_t needed = needed_inliers(parameters_, n);
   std::vector<std::size_t> tracked;
@@ -211,8 +233,8 @@ PointSetFrame PointSetTracker::track(const cv::Mat1b& image) {
     track_from_prediction(image, homography, rest, again);
     const std::vector<cv::Point2f> predicted = predict(homography);
     for (const std::size_t k : rest) {
-      const bool near = cv::norm(again[k].position - predicted[k]) <= parameters_.reacquire_radius_px;
-      if (again[k].status == TrackStatus::tracked && near) {
+      const bool near = cv::norm(again[k].position - predicted[k]) <= parameters_.ransac_threshold_px;
+      if (again[k].status == TrackStatus::tracked && near && again[k].residual_grey <= residual_limit) {
         frame.pixels[k] = again[k].position;
         frame.origins[k] = PointOrigin::reacquired;
         frame.quality[k] = again[k].quality;

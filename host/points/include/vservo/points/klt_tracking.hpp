@@ -27,8 +27,10 @@ struct KltParameters {
   double min_eigen_threshold = 1e-4;  // OpenCV's: smaller normalised λ_min of the gradients is lost
   double max_forward_backward_px = 0.5;
   double presmooth_sigma_px = 1.0;  // 0: the images as they are
-  // Mean absolute grey-level difference of the windows beyond which the point is lost.
-  double max_mean_residual = 20.0;
+  // Mean absolute grey-level difference of the windows beyond which the point is lost: matched
+  // windows differ by the sensor noise (about 0.8 σ √2) and resampling, a few levels; part of the
+  // window hidden by an occluder adds its contrast times the hidden fraction.
+  double max_mean_residual = 10.0;
 };
 
 std::optional<ParameterError> validate(const KltParameters& parameters);

@@ -9,7 +9,7 @@
 //    — and RANSAC fits H to the tracked points.
 // 4. A point the tracker lost, or an outlier of H, is predicted at H p* and re-acquired: tracked
 //    from the desired image warped by H, starting at the prediction, and accepted within
-//    reacquire_radius_px of it. One not found keeps the prediction, flagged `predicted`.
+//    ransac_threshold_px of it. One not found keeps the prediction, flagged `predicted`.
 // 5. With fewer than max(min_inliers, ceil(min_inlier_fraction · N)) inliers the set is lost (the
 //    next image matches again); a lost set gives no positions.
 //
