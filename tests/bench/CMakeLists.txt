@@ -1,6 +1,6 @@
 # vs-bench: the benchmarks quoted in docs/benchmarks.md (never timed tests: the machines are shared).
 add_executable(vs-bench vs_bench.cpp)
-target_link_libraries(vs-bench PRIVATE vservo::host vservo::sim vservo::sim_planar vservo::app vservo::link opencv_imgproc)
+target_link_libraries(vs-bench PRIVATE vservo::host vservo::sim vservo::sim_planar vservo::points vservo::app vservo::link opencv_imgproc)
 vservo_warnings(vs-bench)
 # The benchmark tool itself must keep working: a quick run whose every line is a JSON object.
 add_test(NAME vs_bench_runs_and_prints_json_lines

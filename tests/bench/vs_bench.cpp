@@ -32,7 +32,11 @@
 #include "vservo/host/dense_moments.hpp"
 #include "vservo/host/fast_point_moments.hpp"
 #include "vservo/host/graded_moments.hpp"
+#include "vservo/points/corner_detection.hpp"
+#include "vservo/points/frame_tracking.hpp"
+#include "vservo/points/point_set_tracker.hpp"
 #include "vservo/sim/planar/planar_renderer.hpp"
+#include "vservo/sim/planar/planar_texture.hpp"
 #include "vservo/sim/planar_shapes.hpp"
 #include "vservo/sim/polygon_rasterizer.hpp"
 
@@ -267,6 +271,48 @@ void bench_point_moments() {
          portable_float, "portable build (baseline x86-64)");
 }
 
+// Point tracking (docs/tracker.md, "Point tracking"): 30 corners of the textured plate at 640×480,
+// from one image to the next (the camera 1.5 mm and 0.3° apart, about 2 px of motion): SSD at
+// integer pixels (15×15 windows, ±12 px) and pyramidal Lucas–Kanade (21×21, 3 levels, forward and
+// backward); then one image of the point-set tracker with each (predicted view, RANSAC), the two
+// images alternated.
+void bench_point_tracking() {
+  const sim::SimCamera camera;
+  const sim::PlanarRenderer renderer(camera);
+  sim::PlanarScene scene;
+  scene.object = sim::textured_rectangle_object(sim::random_blob_texture(160, 120, 0.3 / 160, 7));
+  scene.noise_sigma = 1.0;
+  Pose<double> first = Pose<double>::Identity();
+  first.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
+  Pose<double> second = first;
+  second.linear() = rotation_exp(Eigen::Vector3d(0.0, 0.0, 0.005));
+  second.translation() += Eigen::Vector3d(0.0015, -0.0005, 0.0);
+  const cv::Mat1b a = renderer.render(scene, first, 1);
+  const cv::Mat1b b = renderer.render(scene, second, 2);
+  points::CornerDetectionParameters corners;
+  corners.max_corners = 30;
+  corners.min_distance_px = 25.0;
+  const std::vector<cv::Point2f> start = points::detect_corners(a, corners).corners;
+  report("harris_corners_30_subpixel_640x480", median_us([&] { keep(points::detect_corners(a, corners)); }));
+  report("ssd_track_30_points_640x480",
+         median_us([&] { keep(points::track_ssd(a, b, start, points::SsdParameters{})); }));
+  report("klt_track_30_points_640x480_forward_backward",
+         median_us([&] { keep(points::track_klt(a, b, start, points::KltParameters{})); }));
+  for (const points::TrackingMethod method : {points::TrackingMethod::ssd, points::TrackingMethod::klt}) {
+    points::PointSetTrackerCreation created =
+        points::PointSetTracker::create(a, start, points::point_set_defaults(method));
+    points::PointSetTracker& tracker = *created.tracker;
+    bool odd = false;
+    keep(tracker.track(b));  // the first image is matched (ORB); the timed ones are tracked
+    report(method == points::TrackingMethod::ssd ? "point_set_tracker_ssd_30_points_640x480"
+                                                 : "point_set_tracker_klt_30_points_640x480",
+           median_us([&] {
+             odd = !odd;
+             keep(tracker.track(odd ? a : b));
+           }));
+  }
+}
+
 // Features, current-pose L and the control law from a moment set: the controller's per-image math.
 template <typename S>
 void bench_control_step(const char* scalar) {
@@ -444,14 +490,15 @@ int main(int argc, char** argv) {
       g_samples = 5;
     } else if (std::strcmp(argv[k], "--only") == 0 && k + 1 < argc) {
       only = argv[++k];
-      if (only != "dense" && only != "points" && only != "control" && only != "controller" && only != "render") {
-        std::fprintf(stderr, "vs-bench: --only takes dense, points, control, controller or render, not '%s'\n",
+      if (only != "dense" && only != "points" && only != "control" && only != "controller" && only != "render" &&
+          only != "tracking") {
+        std::fprintf(stderr, "vs-bench: --only takes dense, points, control, controller, render or tracking, not '%s'\n",
                      only.c_str());
         return 2;
       }
     } else if (std::strcmp(argv[k], "--help") == 0 || std::strcmp(argv[k], "-h") == 0) {
       std::puts(
-          "usage: vs-bench [--quick] [--only dense|points|control|controller|render]\n"
+          "usage: vs-bench [--quick] [--only dense|points|control|controller|render|tracking]\n"
           "Runs the benchmarks (all, or one group) and prints one JSON object a line.");
       return 0;
     } else {
@@ -476,5 +523,6 @@ int main(int argc, char** argv) {
     bench_controller_step<float>("float");
   }
   if (wanted("render")) bench_render();
+  if (wanted("tracking")) bench_point_tracking();
   return 0;
 }
