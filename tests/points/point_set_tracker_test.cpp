@@ -1,6 +1,7 @@
 // The point-set tracker on a rendered sequence of the textured plate under camera motion: the same
 // points, in the desired order, against their projected ground truth; through a partial occlusion
 // (re-acquisition) and a large one (lost, then matched again).
+#include <algorithm>
 #include <limits>
 #include <optional>
 
@@ -45,7 +46,9 @@ struct Sequence {
     const points::CornerDetection detection = points::detect_corners(desired, corners, mask);
     REQUIRE(detection.corners.size() == 30);
     desired_points = detection.corners;
-    for (const cv::Point2f& p : desired_points) plate_points.push_back(test::plate_point(kCamera, desired_pose, p));
+    plate_points.resize(desired_points.size());
+    std::transform(desired_points.begin(), desired_points.end(), plate_points.begin(),
+                   [this](const cv::Point2f& p) { return test::plate_point(kCamera, desired_pose, p); });
   }
 
   points::PointSetTracker tracker(points::TrackingMethod method,
@@ -58,8 +61,9 @@ struct Sequence {
   }
 
   std::vector<cv::Point2f> truth(int frame) const {
-    std::vector<cv::Point2f> out;
-    for (const Eigen::Vector2d& p : plate_points) out.push_back(test::project(kCamera, camera_pose(frame), p));
+    std::vector<cv::Point2f> out(plate_points.size());
+    std::transform(plate_points.begin(), plate_points.end(), out.begin(),
+                   [frame](const Eigen::Vector2d& p) { return test::project(kCamera, camera_pose(frame), p); });
     return out;
   }
 };

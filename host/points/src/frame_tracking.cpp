@@ -22,7 +22,9 @@ std::vector<PointTrack> track_points(const cv::Mat1b& previous, const cv::Mat1b&
 int tracking_margin(const FrameTrackingParameters& parameters) {
   if (parameters.method == TrackingMethod::ssd) return parameters.ssd.half_window + parameters.ssd.search_radius;
   // The window's half side at the coarsest level, in pixels of the image.
-  return (parameters.klt.window_size / 2 + 1) << parameters.klt.pyramid_levels;
+  int reach = parameters.klt.window_size / 2 + 1;
+  for (int level = 0; level < parameters.klt.pyramid_levels; ++level) reach *= 2;
+  return reach;
 }
 
 }  // namespace vservo::points

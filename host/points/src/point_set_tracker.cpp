@@ -39,9 +39,8 @@ float residual_bound(const std::vector<PointTrack>& tracks, double ratio) {
 
 template <typename T>
 std::vector<T> pick(const std::vector<T>& values, const std::vector<std::size_t>& which) {
-  std::vector<T> out;
-  out.reserve(which.size());
-  for (const std::size_t k : which) out.push_back(values[k]);
+  std::vector<T> out(which.size());
+  std::transform(which.begin(), which.end(), out.begin(), [&values](std::size_t k) { return values[k]; });
   return out;
 }
 
@@ -166,7 +165,7 @@ PointSetFrame PointSetTracker::track(const cv::Mat1b& image) {
     for (std::size_t k = 0; k < n; ++k) (previous_measured_[k] ? measured : unmeasured).push_back(k);
     const std::vector<PointTrack> found =
         track_points(previous_image_, image, pick(previous_pixels_, measured), parameters_.tracking);
-    for (std::size_t i = 0; i < measured.size(); ++i) tracks[measured[i]] = found[i];
+    for (std::size_t i = 0; i != found.size(); ++i) tracks[measured[i]] = found[i];
     track_from_prediction(image, *homography_, unmeasured, tracks);
   }
 
@@ -190,8 +189,8 @@ PointSetFrame PointSetTracker::track(const cv::Mat1b& image) {
                 std::to_string(needed) + " needed");
   }
   std::vector<cv::Point2f> from = pick(desired_points_, tracked);
-  std::vector<cv::Point2f> to;
-  for (const std::size_t k : tracked) to.push_back(tracks[k].position);
+  std::vector<cv::Point2f> to(tracked.size());
+  std::transform(tracked.begin(), tracked.end(), to.begin(), [&tracks](std::size_t k) { return tracks[k].position; });
   std::vector<unsigned char> inlier_mask;
   const cv::Mat fitted = cv::findHomography(from, to, cv::RANSAC, parameters_.ransac_threshold_px, inlier_mask,
                                             kRansacIterations, kRansacConfidence);

@@ -40,11 +40,13 @@ PointTrack lost(const cv::Point2f& start, TrackLoss why) {
 std::vector<PointTrack> track_ssd(const cv::Mat1b& previous, const cv::Mat1b& next,
                                   const std::vector<cv::Point2f>& points, const SsdParameters& parameters) {
   std::vector<PointTrack> tracks;
-  tracks.reserve(points.size());
   if (validate(parameters)) {
-    for (const cv::Point2f& p : points) tracks.push_back(lost(p, TrackLoss::not_converged));
+    tracks.resize(points.size());
+    std::transform(points.begin(), points.end(), tracks.begin(),
+                   [](const cv::Point2f& p) { return lost(p, TrackLoss::not_converged); });
     return tracks;
   }
+  tracks.reserve(points.size());
   const int h = parameters.half_window;
   const int side = 2 * h + 1;
   const double pixels = static_cast<double>(side) * side;
