@@ -162,10 +162,17 @@ PointSetFrame PointSetTracker::track(const cv::Mat1b& image) {
     // the prediction, since the previous image shows whatever hid them.
     std::vector<std::size_t> measured;
     std::vector<std::size_t> unmeasured;
-    for (std::size_t k = 0; k < n; ++k) (previous_measured_[k] ? measured : unmeasured).push_back(k);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (previous_measured_[k]) {
+        measured.push_back(k);
+      } else {
+        unmeasured.push_back(k);
+      }
+    }
     const std::vector<PointTrack> found =
         track_points(previous_image_, image, pick(previous_pixels_, measured), parameters_.tracking);
-    for (std::size_t i = 0; i != found.size(); ++i) tracks[measured[i]] = found[i];
+    auto next_found = found.begin();
+    for (const std::size_t k : measured) tracks[k] = *next_found++;
     track_from_prediction(image, *homography_, unmeasured, tracks);
   }
 
