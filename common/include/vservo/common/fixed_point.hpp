@@ -1,0 +1,513 @@
+// A saturating binary fixed-point scalar for cores without an FPU (Cortex-M0+, M3): 32-bit storage,
+// 64-bit intermediates, FractionBits of fraction (Fixed<16> is Q15.16 plus the sign: ±32767.99998
+// in steps of 2⁻¹⁶ ≈ 1.5e-5). It is written to stand in for `S` in the core's templates: the
+// arithmetic operators, comparisons, the functions the core calls unqualified (sqrt, abs, atan2,
+// sin, cos, exp, isfinite: found by argument-dependent lookup), Eigen::NumTraits and
+// std::numeric_limits. docs/math.md, "Fixed point", gives the choice of format and the error bounds
+// the tests measure.
+//
+// Rounding: every operation rounds to nearest, ties away from zero (so that −(a·b) = (−a)·b and
+// −(a/b) = (−a)/b exactly); +, −, ×, ÷, conversion from double and sqrt are correctly rounded (error
+// ≤ ½ ulp of the exact result of the stored operands); atan2, sin, cos and exp come from 30-bit
+// integer kernels whose own error is far below one ulp of any FractionBits ≤ 24 (bounds next to each).
+//
+// Overflow: a result beyond the range is clamped to ±max (the range is symmetric: INT32_MIN is
+// never produced, so negation and abs cannot overflow) and counted by a sticky saturation counter
+// (saturation_count()); so are division by zero, the square root of a negative number and a NaN
+// converted from floating point. The counter is what tells a caller that a result is not to be
+// trusted: there is no infinity and no NaN, and isfinite() is always true. It is one counter for the
+// program (the arithmetic has no context to carry one), read and cleared by the single thread that
+// runs the control step; nothing here runs in an interrupt.
+//
+// Everything is integer arithmetic on int32/int64/uint64 with well-defined operations only: no
+// signed overflow, no shifts of negative values (magnitudes are shifted as unsigned), no left shift
+// into the sign bit. Conversions from double are for configuration, tests and the host.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+namespace vservo::fixed {
+
+namespace detail {
+
+inline std::uint32_t& saturation_counter() noexcept {
+  static std::uint32_t count = 0;
+  return count;
+}
+
+inline void note_saturation() noexcept {
+  std::uint32_t& count = saturation_counter();
+  if (count != std::numeric_limits<std::uint32_t>::max()) ++count;
+}
+
+constexpr std::uint64_t magnitude(std::int64_t v) noexcept {
+  // −v overflows for INT64_MIN only; the unsigned negation is defined for every value.
+  return v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+}
+
+// A magnitude below 2⁶³ with a sign, back to int64.
+constexpr std::int64_t with_sign(std::uint64_t m, bool negative) noexcept {
+  const auto v = static_cast<std::int64_t>(m);
+  return negative ? -v : v;
+}
+
+// v / 2^s rounded to nearest, ties away from zero (s in 1…62, |v| < 2⁶³).
+constexpr std::int64_t round_shift(std::int64_t v, int s) noexcept {
+  const std::uint64_t half = std::uint64_t{1} << static_cast<unsigned>(s - 1);
+  return with_sign((magnitude(v) + half) >> static_cast<unsigned>(s), v < 0);
+}
+
+// ⌊v / 2^s⌋ for any sign of v (s in 0…62): the arithmetic shift, written without shifting a
+// negative value.
+constexpr std::int64_t floor_shift(std::int64_t v, int s) noexcept {
+  if (v >= 0) return static_cast<std::int64_t>(static_cast<std::uint64_t>(v) >> static_cast<unsigned>(s));
+  const std::uint64_t m = static_cast<std::uint64_t>(-(v + 1)) >> static_cast<unsigned>(s);
+  return -static_cast<std::int64_t>(m) - 1;
+}
+
+// v · 2^s for |v| · 2^s < 2⁶³, by multiplication (a left shift of a negative value is undefined in C++17).
+constexpr std::int64_t scale_up(std::int64_t v, int s) noexcept {
+  return v * static_cast<std::int64_t>(std::uint64_t{1} << static_cast<unsigned>(s));
+}
+
+// ⌊√u⌋ by the digit-by-digit method (one result bit per step, 32 steps for 64 bits).
+constexpr std::uint64_t isqrt(std::uint64_t u) noexcept {
+  std::uint64_t root = 0;
+  std::uint64_t bit = std::uint64_t{1} << 62U;
+  while (bit > u) bit >>= 2U;
+  while (bit != 0) {
+    if (u >= root + bit) {
+      u -= root + bit;
+      root = (root >> 1U) + bit;
+    } else {
+      root >>= 1U;
+    }
+    bit >>= 2U;
+  }
+  return root;
+}
+
+// The CORDIC kernels work with angles in Q30 radians (π = 3 373 259 426 · 2⁻³⁰) and coordinates
+// scaled to 30 bits. atan(2⁻ⁱ) · 2³⁰ rounded, i = 0…31.
+inline constexpr std::int64_t kAtanTable[32] = {
+    843314857, 497837829, 263043837, 133525159, 67021687, 33543516, 16775851, 8388437,
+    4194283,   2097149,   1048576,   524288,    262144,   131072,   65536,    32768,
+    16384,     8192,      4096,      2048,      1024,     512,      256,      128,
+    64,        32,        16,        8,         4,        2,        1,        0};
+inline constexpr int kCordicSteps = 31;
+inline constexpr int kAngleBits = 30;
+inline constexpr std::int64_t kPiQ30 = 3373259426;
+inline constexpr std::int64_t kHalfPiQ30 = 1686629713;
+// Π cos(atan 2⁻ⁱ) over the 31 steps, · 2³⁰: the inverse of the CORDIC gain.
+inline constexpr std::int64_t kInverseGainQ30 = 652032874;
+inline constexpr std::int64_t kLn2Q30 = 744261118;
+inline constexpr std::int64_t kInverseLn2Q30 = 1549082005;
+
+// atan2(y, x) in Q30 radians, in (−π, π], for |x|, |y| < 2⁶². CORDIC vectoring (Volder 1959): the
+// vector is first brought into the right half-plane (a turn by π), scaled so that its larger
+// coordinate has 30 bits, then turned towards the x axis by ±atan 2⁻ⁱ, summing the turns. After n
+// steps the angle left over is below atan 2^−(n−1); the table's rounding adds ≤ ½ unit per step and
+// the truncated shifts perturb y by ≤ 1 unit per step, i.e. ≤ 2⁻³⁰/x ≤ 2⁻³⁰ rad each once x ≥ 2³⁰:
+// in all ≤ 2⁻³⁰ (residue) + 31 · ½ · 2⁻³⁰ + 31 · 2⁻³⁰ ≈ 48 · 2⁻³⁰ ≈ 4.5e-8 rad.
+constexpr std::int64_t atan2_q30(std::int64_t y, std::int64_t x) noexcept {
+  if (x == 0 && y == 0) return 0;
+  std::int64_t angle = 0;
+  if (x < 0) {
+    angle = y < 0 ? -kPiQ30 : kPiQ30;
+    x = -x;
+    y = -y;
+  }
+  // Scale to 2²⁹ ≤ max(|x|, |y|) < 2³⁰ (or shift down when larger): room for the gain 1.65 and √2.
+  std::uint64_t largest = magnitude(x) > magnitude(y) ? magnitude(x) : magnitude(y);
+  int up = 0;
+  while (largest < (std::uint64_t{1} << 29U)) {
+    largest <<= 1U;
+    ++up;
+  }
+  int down = 0;
+  while (largest >= (std::uint64_t{1} << 30U)) {
+    largest >>= 1U;
+    ++down;
+  }
+  x = down > 0 ? floor_shift(x, down) : scale_up(x, up);
+  y = down > 0 ? floor_shift(y, down) : scale_up(y, up);
+  for (int i = 0; i < kCordicSteps; ++i) {
+    const std::int64_t dx = floor_shift(y, i);
+    const std::int64_t dy = floor_shift(x, i);
+    if (y > 0) {
+      x += dx;
+      y -= dy;
+      angle += kAtanTable[i];
+    } else {
+      x -= dx;
+      y += dy;
+      angle -= kAtanTable[i];
+    }
+  }
+  return angle;
+}
+
+struct SinCosQ30 {
+  std::int64_t sin;
+  std::int64_t cos;
+};
+
+// sin and cos of an angle in Q30 radians (|θ| < 2⁶¹), each in Q30. The angle is reduced into
+// [−π, π] by multiples of 2π (exact in Q30 up to the rounding of π, 2⁻³¹ rad per turn), then into
+// [−π/2, π/2] by a turn of π (which negates both); CORDIC rotation from (1/gain, 0) turns the vector
+// by ±atan 2⁻ⁱ until the angle left is below atan 2⁻³⁰. Error: the residual angle ≤ 2⁻³⁰, ≤ 1 unit
+// per step from the truncated shifts (31 · 2⁻³⁰), the table's and the gain's rounding: ≤ 36 · 2⁻³⁰
+// ≈ 3.4e-8 in either output, plus 0.15 · 2⁻³⁰ per turn removed (2π in Q30 is 0.14 units short).
+constexpr SinCosQ30 sincos_q30(std::int64_t theta) noexcept {
+  // θ − 2π ⌊(θ + π) / 2π⌋ lies in [−π, π).
+  constexpr std::int64_t turn = 2 * kPiQ30;
+  const std::int64_t shifted = theta + kPiQ30;
+  const std::int64_t turns = shifted >= 0 ? shifted / turn : -((turn - 1 - shifted) / turn);
+  theta -= turns * turn;
+  bool negate = false;
+  if (theta > kHalfPiQ30) {
+    theta -= kPiQ30;
+    negate = true;
+  } else if (theta < -kHalfPiQ30) {
+    theta += kPiQ30;
+    negate = true;
+  }
+  std::int64_t x = kInverseGainQ30;
+  std::int64_t y = 0;
+  for (int i = 0; i < kCordicSteps; ++i) {
+    const std::int64_t dx = floor_shift(y, i);
+    const std::int64_t dy = floor_shift(x, i);
+    if (theta >= 0) {
+      x -= dx;
+      y += dy;
+      theta -= kAtanTable[i];
+    } else {
+      x += dx;
+      y -= dy;
+      theta += kAtanTable[i];
+    }
+  }
+  return negate ? SinCosQ30{-y, -x} : SinCosQ30{y, x};
+}
+
+// (a · b) / 2³⁰ rounded, for Q30 operands below 2³² in magnitude.
+constexpr std::int64_t mul_q30(std::int64_t a, std::int64_t b) noexcept { return round_shift(a * b, kAngleBits); }
+
+// exp(r) in Q30 for |r| ≤ ½ ln 2 (given in Q30), by its Taylor series to r¹¹/11! (truncation below
+// 0.35¹²/12! = 6e-15) evaluated by Horner's rule: ≤ ½ unit per product, 12 of them: ≤ 6 · 2⁻³⁰.
+constexpr std::int64_t exp_reduced_q30(std::int64_t r) noexcept {
+  std::int64_t sum = std::int64_t{1} << 30U;
+  for (std::int64_t k = 11; k >= 1; --k) sum = (std::int64_t{1} << 30U) + mul_q30(sum, r) / k;
+  return sum;
+}
+
+}  // namespace detail
+
+// The saturations (overflows clamped, divisions by zero, square roots of negatives, NaN converted)
+// since the last clear_saturation(), itself saturating at 2³² − 1.
+inline std::uint32_t saturation_count() noexcept { return detail::saturation_counter(); }
+inline void clear_saturation() noexcept { detail::saturation_counter() = 0; }
+
+template <int FractionBits>
+class Fixed {
+  static_assert(FractionBits >= 1 && FractionBits <= 30, "a 32-bit word with a sign bit and at least one integer bit");
+
+ public:
+  using Raw = std::int32_t;
+  static constexpr int kFractionBits = FractionBits;
+  static constexpr Raw kRawMax = std::numeric_limits<Raw>::max();
+  static constexpr Raw kRawMin = -kRawMax;
+  static constexpr std::int64_t kOne = std::int64_t{1} << static_cast<unsigned>(FractionBits);
+
+  constexpr Fixed() noexcept = default;
+
+  template <typename A, std::enable_if_t<std::is_integral_v<A>, int> = 0>
+  constexpr explicit Fixed(A value) noexcept : raw_(raw_from_integer(value)) {}
+
+  // Rounded to nearest (≤ ½ ulp), clamped and counted beyond the range; NaN gives 0, counted.
+  template <typename A, std::enable_if_t<std::is_floating_point_v<A>, int> = 0>
+  constexpr explicit Fixed(A value) noexcept : raw_(raw_from_double(static_cast<double>(value))) {}
+
+  // The stored integer: the value times 2^FractionBits. INT32_MIN is clamped to −INT32_MAX (counted).
+  static constexpr Fixed from_raw(std::int64_t raw) noexcept { return Fixed(Tag{}, saturate(raw)); }
+  constexpr Raw raw() const noexcept { return raw_; }
+
+  static constexpr Fixed max() noexcept { return Fixed(Tag{}, kRawMax); }
+  static constexpr Fixed lowest() noexcept { return Fixed(Tag{}, kRawMin); }
+  static constexpr Fixed ulp() noexcept { return Fixed(Tag{}, 1); }
+
+  constexpr double to_double() const noexcept { return static_cast<double>(raw_) / static_cast<double>(kOne); }
+  constexpr explicit operator double() const noexcept { return to_double(); }
+  // Rounded from the exact double (float's 24 bits cannot hold every 32-bit value).
+  constexpr explicit operator float() const noexcept { return static_cast<float>(to_double()); }
+  // Truncated toward zero, as a float-to-integer conversion is.
+  template <typename I, std::enable_if_t<std::is_integral_v<I>, int> = 0>
+  constexpr explicit operator I() const noexcept {
+    const std::int64_t whole = with_sign_trunc(raw_);
+    return static_cast<I>(whole);
+  }
+
+  constexpr Fixed operator-() const noexcept { return Fixed(Tag{}, -raw_); }
+  constexpr Fixed operator+() const noexcept { return *this; }
+
+  friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
+    return from_raw(std::int64_t{a.raw_} + std::int64_t{b.raw_});
+  }
+  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
+    return from_raw(std::int64_t{a.raw_} - std::int64_t{b.raw_});
+  }
+  // The exact product has 2·FractionBits of fraction; rounded back to FractionBits (≤ ½ ulp).
+  friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
+    return from_raw(detail::round_shift(std::int64_t{a.raw_} * std::int64_t{b.raw_}, FractionBits));
+  }
+  // (a · 2^F) / b rounded to nearest (≤ ½ ulp); b = 0 gives ±max (0 for 0/0), counted.
+  friend constexpr Fixed operator/(Fixed a, Fixed b) noexcept {
+    if (b.raw_ == 0) {
+      detail::note_saturation();
+      return a.raw_ == 0 ? Fixed() : (a.raw_ > 0 ? max() : lowest());
+    }
+    const std::uint64_t n = detail::magnitude(detail::scale_up(a.raw_, FractionBits));
+    const std::uint64_t d = detail::magnitude(b.raw_);
+    const std::uint64_t q = (n + d / 2) / d;
+    const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
+    if (q > static_cast<std::uint64_t>(kRawMax)) {
+      detail::note_saturation();
+      return negative ? lowest() : max();
+    }
+    return Fixed(Tag{}, static_cast<Raw>(detail::with_sign(q, negative)));
+  }
+
+  constexpr Fixed& operator+=(Fixed b) noexcept { return *this = *this + b; }
+  constexpr Fixed& operator-=(Fixed b) noexcept { return *this = *this - b; }
+  constexpr Fixed& operator*=(Fixed b) noexcept { return *this = *this * b; }
+  constexpr Fixed& operator/=(Fixed b) noexcept { return *this = *this / b; }
+
+  friend constexpr bool operator==(Fixed a, Fixed b) noexcept { return a.raw_ == b.raw_; }
+  friend constexpr bool operator!=(Fixed a, Fixed b) noexcept { return a.raw_ != b.raw_; }
+  friend constexpr bool operator<(Fixed a, Fixed b) noexcept { return a.raw_ < b.raw_; }
+  friend constexpr bool operator<=(Fixed a, Fixed b) noexcept { return a.raw_ <= b.raw_; }
+  friend constexpr bool operator>(Fixed a, Fixed b) noexcept { return a.raw_ > b.raw_; }
+  friend constexpr bool operator>=(Fixed a, Fixed b) noexcept { return a.raw_ >= b.raw_; }
+
+ private:
+  struct Tag {};
+  constexpr Fixed(Tag /*raw*/, Raw raw) noexcept : raw_(raw) {}
+
+  static constexpr Raw saturate(std::int64_t raw) noexcept {
+    if (raw > kRawMax) {
+      detail::note_saturation();
+      return kRawMax;
+    }
+    if (raw < kRawMin) {
+      detail::note_saturation();
+      return kRawMin;
+    }
+    return static_cast<Raw>(raw);
+  }
+
+  static constexpr std::int64_t with_sign_trunc(Raw raw) noexcept {
+    return detail::with_sign(detail::magnitude(raw) >> static_cast<unsigned>(FractionBits), raw < 0);
+  }
+
+  template <typename A>
+  static constexpr Raw raw_from_integer(A value) noexcept {
+    constexpr std::int64_t limit = std::int64_t{kRawMax} >> static_cast<unsigned>(FractionBits);
+    if constexpr (std::is_signed_v<A>) {
+      const auto v = static_cast<std::int64_t>(value);
+      if (v > limit || v < -limit) return saturate(v > 0 ? std::int64_t{kRawMax} + 1 : std::int64_t{kRawMin} - 1);
+      return static_cast<Raw>(detail::scale_up(v, FractionBits));
+    } else {
+      const auto v = static_cast<std::uint64_t>(value);
+      if (v > static_cast<std::uint64_t>(limit)) return saturate(std::int64_t{kRawMax} + 1);
+      return static_cast<Raw>(detail::scale_up(static_cast<std::int64_t>(v), FractionBits));
+    }
+  }
+
+  static constexpr Raw raw_from_double(double value) noexcept {
+    if (!(value == value)) {  // NaN
+      detail::note_saturation();
+      return 0;
+    }
+    const double scaled = value * static_cast<double>(kOne);
+    const double bound = static_cast<double>(kRawMax) + 0.5;
+    if (scaled >= bound) return saturate(std::int64_t{kRawMax} + 1);
+    if (scaled <= -bound) return saturate(std::int64_t{kRawMin} - 1);
+    // |scaled| + ½ < 2³¹: the truncation is the rounding to nearest, ties away from zero.
+    return scaled >= 0.0 ? static_cast<Raw>(scaled + 0.5) : static_cast<Raw>(-static_cast<Raw>(-scaled + 0.5));
+  }
+
+  Raw raw_ = 0;
+};
+
+template <int F>
+constexpr Fixed<F> abs(Fixed<F> x) noexcept {
+  return x.raw() < 0 ? -x : x;
+}
+
+// Correctly rounded: √(r · 2^F) for the raw r, to the nearest integer (≤ ½ ulp). The root of a raw
+// below 2³¹ is below 2^((31 + F)/2) ≤ 2³¹: it never overflows. A negative argument gives 0, counted.
+template <int F>
+constexpr Fixed<F> sqrt(Fixed<F> x) noexcept {
+  if (x.raw() < 0) {
+    detail::note_saturation();
+    return Fixed<F>();
+  }
+  const std::uint64_t u = static_cast<std::uint64_t>(x.raw()) << static_cast<unsigned>(F);
+  const std::uint64_t root = detail::isqrt(u);
+  // (root + ½)² = root² + root + ¼: round up when u exceeds root² + root.
+  const std::uint64_t rounded = u - root * root > root ? root + 1 : root;
+  return Fixed<F>::from_raw(static_cast<std::int64_t>(rounded));
+}
+
+// Q30 radians to Fixed<F>, rounded (F ≤ 30).
+template <int F>
+constexpr Fixed<F> from_q30(std::int64_t q30) noexcept {
+  if constexpr (F == detail::kAngleBits) {
+    return Fixed<F>::from_raw(q30);
+  } else {
+    return Fixed<F>::from_raw(detail::round_shift(q30, detail::kAngleBits - F));
+  }
+}
+
+template <int F>
+constexpr std::int64_t to_q30(Fixed<F> x) noexcept {
+  return detail::scale_up(x.raw(), detail::kAngleBits - F);
+}
+
+// Within ½ ulp + 4.5e-8 rad of the exact atan2 of the stored operands (detail::atan2_q30); ±π needs
+// two integer bits (F ≤ 29), beyond which the result saturates.
+template <int F>
+constexpr Fixed<F> atan2(Fixed<F> y, Fixed<F> x) noexcept {
+  return from_q30<F>(detail::atan2_q30(y.raw(), x.raw()));
+}
+
+// Within ½ ulp + 3.4e-8 of the exact value for |x| ≤ π, plus 1.4e-10 per turn beyond
+// (detail::sincos_q30).
+template <int F>
+constexpr Fixed<F> sin(Fixed<F> x) noexcept {
+  return from_q30<F>(detail::sincos_q30(to_q30(x)).sin);
+}
+template <int F>
+constexpr Fixed<F> cos(Fixed<F> x) noexcept {
+  return from_q30<F>(detail::sincos_q30(to_q30(x)).cos);
+}
+
+// exp(x) = 2^k exp(r), k = round(x / ln 2), r = x − k ln 2 (|r| ≤ ½ ln 2 + 2⁻³⁰), exp(r) by its series
+// in Q30 (detail::exp_reduced_q30, ≤ 6 · 2⁻³⁰ relative), then shifted by k with rounding: within
+// ½ ulp + 1e-8 · exp(x) of the exact value. Results beyond the range saturate (counted); below ½ ulp
+// they round to 0 (underflow is not an error).
+template <int F>
+constexpr Fixed<F> exp(Fixed<F> x) noexcept {
+  // k from x / ln 2 in Q(F + 30), rounded.
+  const std::int64_t k = detail::round_shift(std::int64_t{x.raw()} * detail::kInverseLn2Q30, F + detail::kAngleBits);
+  constexpr std::int64_t largest_exponent = 31 - F;  // 2^(31 − F) is beyond the range
+  if (k > largest_exponent) {
+    detail::note_saturation();
+    return Fixed<F>::max();
+  }
+  if (k < -(F + 2)) return Fixed<F>();  // exp(x) < 2^−(F + 1.5): rounds to 0
+  const std::int64_t r = to_q30(x) - k * detail::kLn2Q30;
+  const std::int64_t e = detail::exp_reduced_q30(r);  // in [0.70, 1.42] · 2³⁰
+  // e · 2^k from Q30 to Q(F): a right shift by 30 − F − k, or at k = 31 − F a doubling (which
+  // saturates unless e < 2³⁰).
+  const std::int64_t shift = detail::kAngleBits - F - k;
+  if (shift <= 0) return Fixed<F>::from_raw(detail::scale_up(e, static_cast<int>(-shift)));
+  return Fixed<F>::from_raw(detail::round_shift(e, static_cast<int>(shift)));
+}
+
+// No infinity and no NaN: an overflow saturates and is counted instead (saturation_count()).
+template <int F>
+constexpr bool isfinite(Fixed<F> /*x*/) noexcept {
+  return true;
+}
+template <int F>
+constexpr bool isnan(Fixed<F> /*x*/) noexcept {
+  return false;
+}
+template <int F>
+constexpr bool isinf(Fixed<F> /*x*/) noexcept {
+  return false;
+}
+
+// The value part, as for the arithmetic types and the Jets (jet.hpp): the core's value branches.
+template <int F>
+constexpr Fixed<F> value_of(Fixed<F> x) noexcept {
+  return x;
+}
+
+}  // namespace vservo::fixed
+
+// The limits the core reads through std::numeric_limits<S> (epsilon in has_spread, infinity as the
+// pseudo-inverse's "no condition number"): epsilon is one ulp, and infinity, which the type lacks,
+// is its largest value, so that a check `x <= bound` against it still refuses.
+namespace std {
+
+template <int F>
+class numeric_limits<vservo::fixed::Fixed<F>> {
+  using T = vservo::fixed::Fixed<F>;
+
+ public:
+  static constexpr bool is_specialized = true;
+  static constexpr bool is_signed = true;
+  static constexpr bool is_integer = false;
+  static constexpr bool is_exact = true;
+  static constexpr bool has_infinity = false;
+  static constexpr bool has_quiet_NaN = false;
+  static constexpr bool has_signaling_NaN = false;
+  static constexpr bool is_bounded = true;
+  static constexpr bool is_modulo = false;
+  static constexpr int radix = 2;
+  static constexpr int digits = 31;
+  static constexpr int digits10 = 9;
+  static constexpr int max_digits10 = 10;
+  static constexpr int min_exponent = 0;
+  static constexpr int max_exponent = 0;
+  static constexpr int min_exponent10 = 0;
+  static constexpr int max_exponent10 = 0;
+  static constexpr std::float_round_style round_style = std::round_to_nearest;
+  static constexpr T min() noexcept { return T::ulp(); }
+  static constexpr T max() noexcept { return T::max(); }
+  static constexpr T lowest() noexcept { return T::lowest(); }
+  static constexpr T epsilon() noexcept { return T::ulp(); }
+  static constexpr T round_error() noexcept { return T(0.5); }
+  static constexpr T infinity() noexcept { return T::max(); }
+  static constexpr T quiet_NaN() noexcept { return T(); }
+  static constexpr T signaling_NaN() noexcept { return T(); }
+  static constexpr T denorm_min() noexcept { return T::ulp(); }
+};
+
+}  // namespace std
+
+namespace Eigen {
+
+// Eigen sees a real, non-integer scalar that needs its constructor run. epsilon is one ulp;
+// dummy_precision (Eigen's isApprox and isZero default) 2⁶ ulp: a few roundings of a 6-term dot
+// product, ≈ 1e-3 in Q15.16. The costs are relative to an add of a register pair on ARMv7-M: a
+// product is a 64-bit multiply, a rounding and a saturation check.
+template <int F>
+struct NumTraits<vservo::fixed::Fixed<F>> : GenericNumTraits<vservo::fixed::Fixed<F>> {
+  using Real = vservo::fixed::Fixed<F>;
+  using NonInteger = Real;
+  using Literal = Real;
+  using Nested = Real;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 1,
+    AddCost = 3,
+    MulCost = 6
+  };
+  static constexpr Real epsilon() noexcept { return Real::ulp(); }
+  static constexpr Real dummy_precision() noexcept { return Real::from_raw(64); }
+  static constexpr Real highest() noexcept { return Real::max(); }
+  static constexpr Real lowest() noexcept { return Real::lowest(); }
+  static constexpr int digits10() noexcept { return 9; }
+};
+
+}  // namespace Eigen
