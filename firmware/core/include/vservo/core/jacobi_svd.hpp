@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <Eigen/Core>
@@ -25,6 +26,44 @@ struct SvdResult {
 };
 
 inline constexpr int kMaxJacobiSweeps = 30;
+
+// The residue below which two columns p, q (squared norms α, β) count as orthogonal: Rows·ε·‖p‖‖q‖
+// in floating point, where rounding is relative. In an exact (fixed-point) type each product of the
+// dot product rounds by an absolute ½ ε whatever the magnitudes, so the residue left by a rotation
+// is about ½ ε (‖p‖₁ + ‖q‖₁) ≤ ½ ε √Rows (‖p‖ + ‖q‖) ≤ ε √(Rows (α + β)) even between columns whose
+// relative tolerance has fallen below one ulp; without that floor the sweeps never end.
+template <int Rows, typename S>
+S orthogonality_tolerance(const S& alpha, const S& beta) {
+  using std::sqrt;
+  const S eps = Eigen::NumTraits<S>::epsilon();
+  const S relative = S(Rows) * eps * sqrt(alpha * beta);
+  if constexpr (std::numeric_limits<S>::is_exact) {
+    const S absolute = S(Rows) * eps * sqrt(alpha + beta);
+    return relative > absolute ? relative : absolute;
+  } else {
+    return relative;
+  }
+}
+
+// tan θ of the rotation that makes columns p, q orthogonal: with ζ = cot 2θ = (β − α)/(2γ),
+// t = sign(ζ)/(|ζ| + √(1 + ζ²)), the smaller root (|θ| ≤ π/4). In an exact type ζ and ζ² overflow
+// when γ is small, so for |ζ| > 1 it uses τ = tan 2θ = 2γ/(β − α) instead, t = τ/(1 + √(1 + τ²)):
+// the same root, every intermediate bounded by 2.
+template <typename S>
+S jacobi_tangent(const S& alpha, const S& beta, const S& gamma) {
+  using std::abs;
+  using std::sqrt;
+  if constexpr (std::numeric_limits<S>::is_exact) {
+    const S difference = beta - alpha;
+    const S twice_gamma = S(2) * gamma;
+    if (abs(difference) > abs(twice_gamma)) {
+      const S tau = twice_gamma / difference;
+      return tau / (S(1) + sqrt(S(1) + tau * tau));
+    }
+  }
+  const S zeta = (beta - alpha) / (S(2) * gamma);
+  return (zeta >= S(0) ? S(1) : S(-1)) / (abs(zeta) + sqrt(S(1) + zeta * zeta));
+}
 
 template <typename S, int Rows, int Cols>
 SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
@@ -52,10 +91,9 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
         // sqrt(Rows)·ε): a rotation leaves a residue of a few ε in the cosine, and a bound of one ε
         // keeps re-rotating it for ever when singular values are close (seen on a real L near
         // convergence, where four of them are within 2e-1 of 1; jacobi_svd_test).
-        if (!(abs(gamma) > S(Rows) * eps * sqrt(alpha * beta))) continue;
+        if (!(abs(gamma) > orthogonality_tolerance<Rows>(alpha, beta))) continue;
         rotated = true;
-        const S zeta = (beta - alpha) / (S(2) * gamma);
-        const S t = (zeta >= S(0) ? S(1) : S(-1)) / (abs(zeta) + sqrt(S(1) + zeta * zeta));
+        const S t = jacobi_tangent(alpha, beta, gamma);
         const S c = S(1) / sqrt(S(1) + t * t);
         const S s = c * t;
         for (int r = 0; r < Rows; ++r) {

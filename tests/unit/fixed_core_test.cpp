@@ -1,0 +1,179 @@
+// The core instantiated on the fixed-point scalar (common/fixed_point.hpp) against the core in
+// double, over the poses of float_pipeline_test: the Jacobi SVD, the pseudo-inverse and the control
+// law in Q15.16 from the double pipeline's error and L̂; and the features and L̂ themselves computed
+// in fixed point from the moment set, which shows what of the core assumes floating point.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "planar_scene.hpp"
+#include "vservo/common/fixed_point.hpp"
+#include "vservo/core/control_law.hpp"
+#include "vservo/core/feature_error.hpp"
+#include "vservo/core/feature_interaction.hpp"
+#include "vservo/core/interaction_model.hpp"
+#include "vservo/core/invariant_selection.hpp"
+
+using namespace vservo;
+
+namespace vservo::fixed {
+template <int F>
+std::ostream& operator<<(std::ostream& out, Fixed<F> x) {
+  return out << x.to_double();
+}
+}  // namespace vservo::fixed
+
+namespace {
+
+using Q16 = fixed::Fixed<16>;
+
+template <typename T, int Rows, int Cols>
+Eigen::Matrix<T, Rows, Cols> quantise(const Eigen::Matrix<double, Rows, Cols>& m) {
+  return m.unaryExpr([](double x) { return T(x); });
+}
+
+struct Scene {
+  const char* name;
+  MomentSet<double> desired, current;
+  Plane<double> plane;
+  ObjectSymmetry symmetry;
+};
+
+std::vector<Scene> scenes() {
+  std::vector<Scene> out;
+  const auto shape = test::complex_shape();
+  for (const auto& cMo : {test::camera_pose(0.6, Eigen::Vector3d(0.3, -0.2, 0.7), 0.05, -0.03),
+                          test::camera_pose(0.8, Eigen::Vector3d(-0.5, 0.3, 2.0), -0.08, 0.06)}) {
+    out.push_back({"complex shape", test::image_polygon_moments(test::camera_pose(0.5), shape),
+                   test::image_polygon_moments(cMo, shape), test::object_plane(cMo), ObjectSymmetry::non_symmetric});
+    out.push_back({"rectangle", test::image_polygon_moments(test::camera_pose(0.5), test::rectangle(0.08, 0.04)),
+                   test::image_polygon_moments(cMo, test::rectangle(0.08, 0.04)), test::object_plane(cMo),
+                   ObjectSymmetry::centro_symmetric});
+  }
+  std::mt19937 rng(67);
+  const auto points = test::random_points(rng, 30, 0.1);
+  const auto cMo = test::camera_pose(0.6, Eigen::Vector3d(0.3, -0.2, 0.7), 0.05, -0.03);
+  out.push_back({"30 points", test::image_point_moments(test::camera_pose(0.5), points),
+                 test::image_point_moments(cMo, points), test::object_plane(cMo), ObjectSymmetry::non_symmetric});
+  return out;
+}
+
+struct DoublePipeline {
+  FeatureConfig config;
+  FeatureSample<double> star, current;
+  FeatureVector<double> error;
+  InteractionMatrix<double> interaction;  // L̂ = ½(L* + L)
+  ControlCommand<double> command;
+};
+
+DoublePipeline run_double(const Scene& scene, const ControlLawConfig<double>& law) {
+  DoublePipeline out;
+  const auto plane_star = Plane<double>::fronto_parallel(0.5);
+  const auto choice = select_invariants(scene.desired, plane_star, 0.5, scene.symmetry);
+  REQUIRE(choice.status == FeatureStatus::ok);
+  out.config = choice.config;
+  const auto reference = make_feature_reference(scene.desired, 0.5, choice.config).reference;
+  out.star = compute_features_and_interaction(scene.desired, plane_star, choice.config, reference);
+  out.current = compute_features_and_interaction(scene.current, scene.plane, choice.config, reference);
+  REQUIRE(out.current.status == FeatureStatus::ok);
+  out.error = feature_error(out.current.s, out.star.s, choice.config.alpha);
+  out.interaction = select_interaction(InteractionModel::mean, out.star.interaction, out.current.interaction);
+  out.command = compute_velocity(out.error, out.interaction, law);
+  REQUIRE(out.command.status == ControlStatus::ok);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("fixed_control_law_matches_double_on_the_test_poses", "[fixed]") {
+  ControlLawConfig<double> law_d;
+  law_d.limits = {1e3, 1e3};
+  ControlLawConfig<Q16> law_q;
+  law_q.limits = {Q16(1e3), Q16(1e3)};
+  for (const Scene& scene : scenes()) {
+    const DoublePipeline d = run_double(scene, law_d);
+    fixed::clear_saturation();
+    const auto command = compute_velocity(quantise<Q16>(d.error), quantise<Q16>(d.interaction), law_q);
+    const double ulp = std::ldexp(1.0, -16);
+    const Twist<double> v = command.velocity.cast<double>();
+    const double difference = (v - d.command.velocity).norm();
+    std::cout << scene.name << ": status " << to_string(command.status) << ", cond " << d.command.condition_number
+              << " (fixed " << command.condition_number << "), |v| " << d.command.velocity.norm() << ", |Δv| "
+              << difference << " = " << difference / ulp << " ulp, saturations " << fixed::saturation_count() << "\n";
+    CHECK(command.status == ControlStatus::ok);
+    CHECK(fixed::saturation_count() == 0);
+    // The inputs are rounded by ½ ulp (relative ≈ ulp to L̂ and e, entries O(1)), which the
+    // pseudo-inverse amplifies by cond(L̂); the SVD's own rounding is of the same order. Measured
+    // ‖Δv‖ / (ulp · cond · ‖v‖) ≤ 6.8 over these poses (float_pipeline_test allows float
+    // 1e3 ε_float · cond · ‖v‖, 8 times this bound).
+    CHECK(difference <= 16 * ulp * d.command.condition_number * d.command.velocity.norm());
+    CHECK(std::abs(command.condition_number.to_double() - d.command.condition_number) <=
+          1e-2 * d.command.condition_number);
+    CHECK(command.rank == 6);
+  }
+}
+
+// The SVD on random 6×6 matrices with entries in ±1 (jacobi_svd_test's, in Q15.16): it converges in
+// as many sweeps as in floating point, and U Σ Vᵀ rebuilds A within a few ulp · σ_max: each of the
+// ≈ 15 rotations a sweep rounds every entry by ~1 ulp, and the sweeps' errors add (measured: 28 ulp · σ_max
+// for the rebuild, 12 ulp for VᵀV − I, 66 ulp · σ_max for the singular values against double).
+TEST_CASE("fixed_jacobi_svd_reconstructs_and_orthogonalises", "[fixed]") {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double ulp = std::ldexp(1.0, -16);
+  double worst_rebuild = 0;
+  double worst_orthogonality = 0;
+  double worst_sigma = 0;
+  fixed::clear_saturation();
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::Matrix<double, 6, 6> a;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) a(r, c) = u(rng);
+    const Eigen::Matrix<Q16, 6, 6> q = quantise<Q16>(a);
+    const Eigen::Matrix<double, 6, 6> aq = q.cast<double>();
+    const auto svd = jacobi_svd(q);
+    REQUIRE(svd.converged);
+    CHECK(svd.sweeps <= 10);
+    const Eigen::Matrix<double, 6, 6> us = svd.u.cast<double>();
+    const Eigen::Matrix<double, 6, 6> vs = svd.v.cast<double>();
+    const Eigen::Matrix<double, 6, 1> sigma = svd.sigma.cast<double>();
+    const auto reference = jacobi_svd(aq);
+    worst_rebuild = std::max(worst_rebuild, (us * sigma.asDiagonal() * vs.transpose() - aq).cwiseAbs().maxCoeff() /
+                                                (ulp * sigma(0)));
+    worst_orthogonality =
+        std::max(worst_orthogonality, (vs.transpose() * vs - Eigen::Matrix<double, 6, 6>::Identity()).cwiseAbs().maxCoeff() / ulp);
+    worst_sigma = std::max(worst_sigma, (sigma - reference.sigma).cwiseAbs().maxCoeff() / (ulp * sigma(0)));
+  }
+  CHECK(fixed::saturation_count() == 0);
+  INFO("worst |UΣVᵀ − A| " << worst_rebuild << " ulp·σmax, |VᵀV − I| " << worst_orthogonality
+                           << " ulp, |Δσ| " << worst_sigma << " ulp·σmax");
+  std::cout << "fixed SVD: worst |UΣVᵀ − A| " << worst_rebuild << " ulp·σmax, |VᵀV − I| " << worst_orthogonality
+            << " ulp, |Δσ| " << worst_sigma << " ulp·σmax\n";
+  CHECK(worst_rebuild <= 64);
+  CHECK(worst_orthogonality <= 64);
+  CHECK(worst_sigma <= 128);  // measured 66
+}
+
+TEST_CASE("fixed_features_and_interaction_from_raw_moments", "[fixed]") {
+  ControlLawConfig<double> law_d;
+  law_d.limits = {1e3, 1e3};
+  for (const Scene& scene : scenes()) {
+    const DoublePipeline d = run_double(scene, law_d);
+    MomentSet<Q16> moments;
+    moments.kind = scene.current.kind;
+    for (std::size_t k = 0; k < moments.m.size(); ++k) moments.m[k] = Q16(scene.current.m[k]);
+    MomentSet<Q16> desired;
+    desired.kind = scene.desired.kind;
+    for (std::size_t k = 0; k < desired.m.size(); ++k) desired.m[k] = Q16(scene.desired.m[k]);
+    fixed::clear_saturation();
+    const auto reference = make_feature_reference(desired, Q16(0.5), d.config);
+    const Plane<Q16> plane{Q16(scene.plane.a), Q16(scene.plane.b), Q16(scene.plane.c)};
+    const auto sample = compute_features_and_interaction(moments, plane, d.config, reference.reference);
+    std::cout << scene.name << ": reference " << to_string(reference.status) << ", features "
+              << to_string(sample.status) << ", saturations " << fixed::saturation_count() << "\n  s fixed  "
+              << sample.s.transpose() << "\n  s double " << d.current.s.transpose() << "\n  |ΔL| per row "
+              << (sample.interaction.cast<double>() - d.current.interaction).rowwise().norm().transpose() << "\n";
+  }
+}
