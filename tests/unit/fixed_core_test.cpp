@@ -156,7 +156,14 @@ TEST_CASE("fixed_jacobi_svd_reconstructs_and_orthogonalises", "[fixed]") {
   CHECK(worst_sigma <= 128);  // measured 66
 }
 
-TEST_CASE("fixed_features_and_interaction_from_raw_moments", "[fixed]") {
+// The feature code on raw moments does not fit one 32-bit Q format: in normalised image units a
+// region's raw moments fall by about its size (0.1–0.2) per order — measured here from m00 ≈ 0.05
+// (3 200 ulp of Q15.16) through 8 ulp at order 3 to 0.07 ulp at order 6 — and the centred moments
+// are differences of raw ones far larger than themselves. So the higher-order moments round to a few ulp or to zero, the
+// invariants' denominators vanish, and the core refuses the sample (vanishing_invariant) rather
+// than returning wrong features — which is the behaviour this test pins down. A fixed-point
+// feature path needs the scale-free moments of the wire (η_ij, docs/protocol.md) instead of raw ones.
+TEST_CASE("fixed_features_from_raw_moments_underflow_and_are_refused", "[fixed]") {
   ControlLawConfig<double> law_d;
   law_d.limits = {1e3, 1e3};
   for (const Scene& scene : scenes()) {
@@ -167,13 +174,26 @@ TEST_CASE("fixed_features_and_interaction_from_raw_moments", "[fixed]") {
     MomentSet<Q16> desired;
     desired.kind = scene.desired.kind;
     for (std::size_t k = 0; k < desired.m.size(); ++k) desired.m[k] = Q16(scene.desired.m[k]);
+    // The largest raw moment of each order, in ulp of Q15.16.
+    std::cout << scene.name << ": largest |m_ij| per order in ulp:";
+    for (int order = 0; order <= kMaxMomentOrder; ++order) {
+      double largest = 0;
+      for (int j = 0; j <= order; ++j)
+        largest = std::max(largest, std::abs(scene.current.m[static_cast<std::size_t>(moment_index(order - j, j))]));
+      std::cout << " " << largest / std::ldexp(1.0, -16);
+    }
     fixed::clear_saturation();
     const auto reference = make_feature_reference(desired, Q16(0.5), d.config);
     const Plane<Q16> plane{Q16(scene.plane.a), Q16(scene.plane.b), Q16(scene.plane.c)};
     const auto sample = compute_features_and_interaction(moments, plane, d.config, reference.reference);
-    std::cout << scene.name << ": reference " << to_string(reference.status) << ", features "
-              << to_string(sample.status) << ", saturations " << fixed::saturation_count() << "\n  s fixed  "
-              << sample.s.transpose() << "\n  s double " << d.current.s.transpose() << "\n  |ΔL| per row "
-              << (sample.interaction.cast<double>() - d.current.interaction).rowwise().norm().transpose() << "\n";
+    std::cout << "; features: " << to_string(sample.status) << "\n";
+    if (scene.current.kind == MomentKind::dense) {
+      CHECK(sample.status == FeatureStatus::vanishing_invariant);
+    } else {
+      // A point set's m00 is the number of points: its moments are N times larger and fit better,
+      // but the invariants still vanish at this pose.
+      CHECK(sample.status != FeatureStatus::ok);
+    }
+    CHECK(fixed::saturation_count() == 0);
   }
 }
