@@ -308,7 +308,7 @@ TEMPLATE_TEST_CASE("exp_is_within_its_stated_bound_and_saturates_beyond_the_rang
     const T x(u(rng));
     const long double reference = std::exp(exact(x));
     const long double error = std::fabs(exact(exp(x)) - reference);
-    worst = std::max(worst, error / ulp<T>());
+    worst = std::max(worst, (error - ulp<T>() / 2) / reference);
     REQUIRE(error <= ulp<T>() / 2 + 1e-8L * reference);
   }
   CHECK(probe.added() == 0);
@@ -317,7 +317,8 @@ TEMPLATE_TEST_CASE("exp_is_within_its_stated_bound_and_saturates_beyond_the_rang
   CHECK(probe.added() == 0);
   CHECK(exp(T(top + 0.01)) == T::max());
   CHECK(probe.added() == 1);
-  INFO("worst exp error " << static_cast<double>(worst) << " ulp (absolute)");
+  INFO("worst exp error beyond ½ ulp, relative to exp(x): " << static_cast<double>(worst));
+  CHECK(worst <= 1e-8L);
 }
 
 TEMPLATE_TEST_CASE("identities_hold_exactly_or_within_one_ulp", "[fixed]", Q16, Q24) {
