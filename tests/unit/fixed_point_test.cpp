@@ -79,6 +79,9 @@ TEMPLATE_TEST_CASE("conversion_from_double_rounds_to_nearest_within_half_ulp", "
   // Ties go away from zero, symmetric about 0.
   CHECK(T(0.5 / static_cast<double>(T::kOne)).raw() == 1);
   CHECK(T(-0.5 / static_cast<double>(T::kOne)).raw() == -1);
+  // Just below a tie rounds down (a truncated x + ½ would round it up: the sum rounds to 1).
+  CHECK(T(std::nextafter(0.5, 0.0) / static_cast<double>(T::kOne)).raw() == 0);
+  CHECK(T(-std::nextafter(0.5, 0.0) / static_cast<double>(T::kOne)).raw() == 0);
   // Every stored value goes to double and back unchanged (F + 31 bits ≤ 53).
   for (int k = 0; k < 10000; ++k) {
     const T x = random_fixed<T>(rng);

@@ -11,6 +11,7 @@
 #include "vservo/core/moment_servo.hpp"
 #include "vservo/core/pose_servo.hpp"
 #include "vservo/core/supervisor.hpp"
+#include "vservo/common/fixed_point.hpp"
 #include "vservo/common/point_moments.hpp"
 #include "vservo/common/polygon_moments.hpp"
 
@@ -42,5 +43,14 @@ VSERVO_INSTANTIATE_CORE(double)
 VSERVO_INSTANTIATE_CORE(float)
 
 #undef VSERVO_INSTANTIATE_CORE
+
+// The part of the core that runs on the fixed-point scalar today (docs/math.md, "Fixed point"): the
+// control law with its SVD and pseudo-inverse, in Q15.16. The features still need floating point.
+template ControlCommand<fixed::Fixed<16>> compute_velocity<fixed::Fixed<16>>(
+    const FeatureVector<fixed::Fixed<16>>&, const InteractionMatrix<fixed::Fixed<16>>&,
+    const ControlLawConfig<fixed::Fixed<16>>&);
+template ControlCommand<fixed::Fixed<16>> compute_velocity<fixed::Fixed<16>>(
+    const FeatureVector<fixed::Fixed<16>>&, const InteractionMatrix<fixed::Fixed<16>>&,
+    const ControlLawConfig<fixed::Fixed<16>>&, const FeatureVector<fixed::Fixed<16>>&);
 
 }  // namespace vservo

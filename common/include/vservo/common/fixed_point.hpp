@@ -106,6 +106,7 @@ inline constexpr std::int64_t kHalfPiQ30 = 1686629713;
 inline constexpr std::int64_t kInverseGainQ30 = 652032874;
 inline constexpr std::int64_t kLn2Q30 = 744261118;
 inline constexpr std::int64_t kInverseLn2Q30 = 1549082005;
+inline constexpr auto kOneQ30 = static_cast<std::int64_t>(std::uint64_t{1} << 30U);
 
 // atan2(y, x) in Q30 radians, in (−π, π], for |x|, |y| < 2⁶². CORDIC vectoring (Volder 1959): the
 // vector is first brought into the right half-plane (a turn by π), scaled so that its larger
@@ -200,8 +201,8 @@ constexpr std::int64_t mul_q30(std::int64_t a, std::int64_t b) noexcept { return
 // exp(r) in Q30 for |r| ≤ ½ ln 2 (given in Q30), by its Taylor series to r¹¹/11! (truncation below
 // 0.35¹²/12! = 6e-15) evaluated by Horner's rule: ≤ ½ unit per product, 12 of them: ≤ 6 · 2⁻³⁰.
 constexpr std::int64_t exp_reduced_q30(std::int64_t r) noexcept {
-  std::int64_t sum = std::int64_t{1} << 30U;
-  for (std::int64_t k = 11; k >= 1; --k) sum = (std::int64_t{1} << 30U) + mul_q30(sum, r) / k;
+  std::int64_t sum = kOneQ30;
+  for (std::int64_t k = 11; k >= 1; --k) sum = kOneQ30 + mul_q30(sum, r) / k;
   return sum;
 }
 
@@ -221,7 +222,7 @@ class Fixed {
   static constexpr int kFractionBits = FractionBits;
   static constexpr Raw kRawMax = std::numeric_limits<Raw>::max();
   static constexpr Raw kRawMin = -kRawMax;
-  static constexpr std::int64_t kOne = std::int64_t{1} << static_cast<unsigned>(FractionBits);
+  static constexpr auto kOne = static_cast<std::int64_t>(std::uint64_t{1} << static_cast<unsigned>(FractionBits));
 
   constexpr Fixed() noexcept = default;
 
@@ -315,7 +316,8 @@ class Fixed {
 
   template <typename A>
   static constexpr Raw raw_from_integer(A value) noexcept {
-    constexpr std::int64_t limit = std::int64_t{kRawMax} >> static_cast<unsigned>(FractionBits);
+    constexpr auto limit =
+        static_cast<std::int64_t>(static_cast<std::uint64_t>(kRawMax) >> static_cast<unsigned>(FractionBits));
     if constexpr (std::is_signed_v<A>) {
       const auto v = static_cast<std::int64_t>(value);
       if (v > limit || v < -limit) return saturate(v > 0 ? std::int64_t{kRawMax} + 1 : std::int64_t{kRawMin} - 1);
@@ -336,8 +338,14 @@ class Fixed {
     const double bound = static_cast<double>(kRawMax) + 0.5;
     if (scaled >= bound) return saturate(std::int64_t{kRawMax} + 1);
     if (scaled <= -bound) return saturate(std::int64_t{kRawMin} - 1);
-    // |scaled| + ½ < 2³¹: the truncation is the rounding to nearest, ties away from zero.
-    return scaled >= 0.0 ? static_cast<Raw>(scaled + 0.5) : static_cast<Raw>(-static_cast<Raw>(-scaled + 0.5));
+    // Rounded on the magnitude, ties away from zero. Not by truncating |scaled| + ½, which the
+    // addition itself rounds (0.49999999999999994 + 0.5 is 1 in double): the fraction of a double
+    // below 2³¹ is exact.
+    const double m = scaled >= 0.0 ? scaled : -scaled;
+    const auto whole = static_cast<std::int64_t>(m);
+    const double fraction = m - static_cast<double>(whole);
+    const std::int64_t rounded = fraction >= 0.5 ? whole + 1 : whole;
+    return static_cast<Raw>(scaled >= 0.0 ? rounded : -rounded);
   }
 
   Raw raw_ = 0;
