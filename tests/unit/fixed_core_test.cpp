@@ -9,7 +9,7 @@
 #include <random>
 
 #include "planar_scene.hpp"
-#include "vservo/common/fixed_point.hpp"
+#include "vservo/fixed/fixed_point.hpp"
 #include "vservo/core/control_law.hpp"
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/feature_interaction.hpp"

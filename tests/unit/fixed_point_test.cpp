@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "vservo/common/fixed_point.hpp"
+#include "vservo/fixed/fixed_point.hpp"
 
 using vservo::fixed::Fixed;
 

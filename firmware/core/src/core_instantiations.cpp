@@ -11,7 +11,7 @@
 #include "vservo/core/moment_servo.hpp"
 #include "vservo/core/pose_servo.hpp"
 #include "vservo/core/supervisor.hpp"
-#include "vservo/common/fixed_point.hpp"
+#include "vservo/fixed/fixed_point.hpp"
 #include "vservo/common/point_moments.hpp"
 #include "vservo/common/polygon_moments.hpp"
 
