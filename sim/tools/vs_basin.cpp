@@ -394,7 +394,9 @@ void write_settings(JsonWriter& json, const Options& o, const sil::Scenario& bas
   json.key("scenario").value(base.name);
   json.key("scenario_file").value(o.scenario);
   json.key("shape").value(o.shape.empty() ? "scenario" : o.shape);
-  json.key("measurement").value(base.measurement == sil::MeasurementKind::dense ? "dense" : "points");
+  json.key("measurement").value(base.measurement == sil::MeasurementKind::dense    ? "dense"
+                                : base.measurement == sil::MeasurementKind::points ? "points"
+                                                                                   : "tracked_points");
   json.key("controller").value(o.defaults ? "defaults" : "scenario");
   json.key("mode").value(o.sweep ? "calibration_sweep" : "random_starts");
   json.key("arm_home").value(base.arm.home_at == sil::ArmHome::at_desired ? "desired" : "start");

@@ -220,10 +220,10 @@ int run_over_can(const Options& o, const sil::Scenario& scenario) {
   process::SocketCanConnection controller(bus);
   sil::TelemetryCameraPose pose(scenario, controller.link());
   const std::unique_ptr<sil::ScenarioCamera> camera = sil::scenario_camera(scenario, [&pose] { return pose(); });
-  const std::unique_ptr<measurement::Measurement> measurement = sil::scenario_measurement(scenario, camera->point_count());
+  const std::unique_ptr<measurement::Measurement> measurement = sil::scenario_measurement(scenario, *camera);
   sil::DesiredImages desired_images(*camera, scenario.desired_pose);
   const runner::TaughtReference desired = runner::teach_desired(
-      *sil::reference_measurement(scenario, camera->point_count()), desired_images, scenario.desired_frames);
+      *sil::reference_measurement(scenario, *camera, *measurement), desired_images, scenario.desired_frames);
   if (desired.min_visible_fraction.value_or(1.0) < 0.999) {
     throw DataError{"the object is not entirely in the scenario's desired image"};
   }

@@ -53,11 +53,11 @@ ClosedLoop::ClosedLoop(const Scenario& scenario)
                                     motion_.base_M_object(base_M_object_, scenario_.time_at(images_taken_++));
                                 return arm_.base_M_camera().inverse() * base_M_object;
                               })),
-      measurement_(scenario_measurement(scenario_, camera_->point_count())),
+      measurement_(scenario_measurement(scenario_, *camera_)),
       controller_(arm_, scenario_controller_config(scenario_, arm_.parameters())) {
   DesiredImages desired_images(*camera_, scenario_.desired_pose);
   try {
-    const std::unique_ptr<measurement::Measurement> teacher = reference_measurement(scenario_, camera_->point_count());
+    const std::unique_ptr<measurement::Measurement> teacher = reference_measurement(scenario_, *camera_, *measurement_);
     desired_ = runner::teach_desired(*teacher, desired_images, scenario_.desired_frames);
   } catch (const std::runtime_error& e) {
     throw SetupError(std::string("the desired image: ") + e.what());

@@ -32,6 +32,27 @@ std::vector<Eigen::Vector2d> read_points(FieldReader& r, const std::string& key,
   return out;
 }
 
+TextureSpec read_texture(FieldReader r) {
+  TextureSpec t;
+  t.pattern = static_cast<TexturePattern>(r.choice("pattern", 0, {"none", "blobs", "checkerboard", "image"}));
+  // A texel below 0.1 mm is finer than any camera here resolves; above 5 cm it is no texture.
+  t.texel_size = r.number("texel_size", t.texel_size, 1e-4, 0.05);
+  t.square_size = r.number("square_size", t.square_size, 1e-3, 1.0);
+  t.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
+  t.file = r.text("file", "");
+  if (t.pattern == TexturePattern::image && t.file.empty()) r.fail("file", "is required for pattern image");
+  if (t.pattern != TexturePattern::image && !t.file.empty()) r.fail("file", "is for pattern image only");
+  if (t.pattern != TexturePattern::checkerboard && r.has("square_size")) {
+    r.fail("square_size", "is for pattern checkerboard only");
+  }
+  if (t.pattern != TexturePattern::blobs && r.has("seed")) r.fail("seed", "is for pattern blobs only");
+  if (t.pattern == TexturePattern::checkerboard && r.has("texel_size")) {
+    r.fail("texel_size", "is not for pattern checkerboard (its squares are square_size)");
+  }
+  r.finish();
+  return t;
+}
+
 ObjectSpec read_object(FieldReader r) {
   ObjectSpec o;
   o.shape = static_cast<ShapeKind>(
@@ -46,6 +67,10 @@ ObjectSpec read_object(FieldReader r) {
   if (o.shape == ShapeKind::bitmap && o.bitmap_file.empty()) r.fail("bitmap_file", "is required for shape bitmap");
   o.bitmap_pixel_size = r.number("bitmap_pixel_size", o.bitmap_pixel_size, 1e-6, 1.0);
   o.grey = r.number("grey", o.grey, 0.0, 255.0);
+  if (r.has("texture")) {
+    o.texture = read_texture(r.child("texture"));
+    if (o.shape == ShapeKind::bitmap) r.fail("texture", "is for polygon shapes (complex, rectangle, ellipse, polygon)");
+  }
   r.finish();
   return o;
 }
@@ -216,12 +241,26 @@ Scenario load_scenario(const std::string& path) {
   FieldReader top(fs.root(), "", path);
   s.name = top.text("name", path);
   s.description = top.text("description", "");
-  s.measurement = static_cast<MeasurementKind>(top.choice("measurement", 0, {"dense", "points", "pose"}));
+  s.measurement =
+      static_cast<MeasurementKind>(top.choice("measurement", 0, {"dense", "points", "pose", "tracked_points"}));
   const bool pose = s.measurement == MeasurementKind::pose;
   if (pose && top.has("object")) top.fail("object", "a pose scenario's object is model.object (a 3D model)");
   if (!pose && top.has("model")) top.fail("model", "is for measurement: pose only");
   s.object = read_object(top.child("object"));
   s.points = read_points_spec(top.child("points"));
+  const bool tracked = s.measurement == MeasurementKind::tracked_points;
+  if (!tracked && top.has("tracked_points")) top.fail("tracked_points", "is for measurement: tracked_points only");
+  if (tracked && top.has("points")) {
+    top.fail("points", "is for measurement: points (the projected points); tracked_points has its own section");
+  }
+  s.tracked_points = measurement::read_tracked_point_settings(top.child("tracked_points"));
+  if (tracked && s.object.texture.pattern == TexturePattern::none) {
+    top.fail("object.texture", "is required for measurement: tracked_points (a uniform object has no corners inside "
+                               "it to detect and match): pattern blobs, checkerboard or image");
+  }
+  if (!tracked && s.object.texture.pattern != TexturePattern::none) {
+    top.fail("object.texture", "is for measurement: tracked_points (a textured object has no uniform grey to binarise)");
+  }
   s.model = read_model(top.child("model"));
   s.motion = read_motion(top.child("motion"));
   s.camera = read_camera_section(top.child("camera"), CameraIntrinsics{});

@@ -1,5 +1,7 @@
 #include "vservo/sil/simulated_camera.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -26,6 +28,41 @@ sim::PlacedObject make_occluder(const OccluderSpec& spec) {
   oMx.linear() = rotation_exp<double>(Eigen::Vector3d(0.0, 0.0, spec.angle_deg * kDegree));
   placed.object_M_this = oMx;
   return placed;
+}
+
+// The texture of `spec` over the object's bounding box (blobs, checkerboard: every point of the
+// object shows texture) or centred on its origin (an image file, at its own size).
+sim::PlanarTexture make_texture(const TextureSpec& spec, const sim::PlanarObject& object, const std::string& scenario_file) {
+  if (spec.pattern == TexturePattern::none) return {};
+  if (spec.pattern == TexturePattern::image) {
+    const std::string path = file_next_to(spec.file, scenario_file);
+    try {
+      return sim::load_texture(path, spec.texel_size);
+    } catch (const std::invalid_argument&) {
+      throw std::runtime_error(scenario_file + ": object.texture.file: cannot read " + path);
+    }
+  }
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY);
+  Eigen::Vector2d hi = -lo;
+  for (const auto& ring : object.polygons) {
+    for (const Eigen::Vector2d& v : ring) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+  }
+  const Eigen::Vector2d size = hi - lo;
+  sim::PlanarTexture texture;
+  if (spec.pattern == TexturePattern::checkerboard) {
+    const int nx = static_cast<int>(std::ceil(size.x() / spec.square_size));
+    const int ny = static_cast<int>(std::ceil(size.y() / spec.square_size));
+    texture = sim::checkerboard_texture(std::max(nx, 1), std::max(ny, 1), spec.square_size);
+  } else {
+    const int nx = static_cast<int>(std::ceil(size.x() / spec.texel_size));
+    const int ny = static_cast<int>(std::ceil(size.y() / spec.texel_size));
+    texture = sim::random_blob_texture(std::max(nx, 1), std::max(ny, 1), spec.texel_size, spec.seed);
+  }
+  texture.origin = lo;
+  return texture;
 }
 
 bool occluder_active(const OccluderSpec& spec, int iteration) {
@@ -74,6 +111,7 @@ SimulatedCamera::SimulatedCamera(const Scenario& scenario, CameraPoseProvider po
       renderer_(sim_camera(scenario.camera)),
       rng_(scenario.seed) {
   scene_.object = make_object(scenario.object, scenario.source);
+  scene_.object.texture = make_texture(scenario.object.texture, scene_.object, scenario.source);
   scene_.background = scenario.background;
   scene_.noise_sigma = scenario.noise_sigma;
   scene_.noise_seed = scenario.seed;
@@ -81,7 +119,7 @@ SimulatedCamera::SimulatedCamera(const Scenario& scenario, CameraPoseProvider po
 }
 
 std::string SimulatedCamera::description() const {
-  return scenario_->measurement == MeasurementKind::dense ? "the simulated camera" : "the simulated point tracker";
+  return scenario_->measurement == MeasurementKind::points ? "the simulated point tracker" : "the simulated camera";
 }
 
 sim::PlanarScene SimulatedCamera::scene_at(int iteration) const {
@@ -116,7 +154,7 @@ source::Frame SimulatedCamera::frame_at(const Pose<double>& cMo, int iteration) 
   source::Frame f;
   f.index = iteration;
   f.true_cMo = cMo;
-  if (scenario_->measurement == MeasurementKind::dense) {
+  if (scenario_->measurement != MeasurementKind::points) {
     sim::RenderStats stats;
     f.image = render(cMo, iteration, &stats);
     f.visible_fraction = stats.projected_area > 0.0 ? stats.visible_area / stats.projected_area : 0.0;

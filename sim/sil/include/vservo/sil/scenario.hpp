@@ -14,13 +14,17 @@
 #include "vservo/common/se3.hpp"
 #include "vservo/host/camera_intrinsics.hpp"
 #include "vservo/measurement/binarization_settings.hpp"
+#include "vservo/measurement/tracked_point_settings.hpp"
 #include "vservo/runner/servo_settings.hpp"
 #include "vservo/sim/scene/object_catalogue.hpp"
 
 namespace vservo::sil {
 
 enum class ShapeKind : std::uint8_t { complex, rectangle, ellipse, polygon, bitmap };
-enum class MeasurementKind : std::uint8_t { dense, points, pose };
+// dense: moments of the binarised image (§2.2); points: discrete moments of the object's points
+// projected with noise (a simulated tracker); tracked_points: discrete moments of points tracked
+// in the rendered images by host/points (§2.3); pose: the edge tracker's pose of a 3D model (§3).
+enum class MeasurementKind : std::uint8_t { dense, points, pose, tracked_points };
 
 // The known 3D object of a pose scenario (paper §3): one of the textured models of the 3D scene
 // renderer, tracked by the model-based edge tracker from an operator's initial pose.
@@ -60,6 +64,19 @@ struct ObjectMotionSpec {
   double period_s = 4.0;  // hand: of the slowest axis (the others at 2/3 and 1/2 of it)
 };
 
+// The grey-level texture drawn on a planar object (sim/planar/planar_texture.hpp), which gives a
+// tracked_points measurement its corners: random blobs, a checkerboard, or an image file, over the
+// object's bounding box (blobs, checkerboard) or centred on its origin (image).
+enum class TexturePattern : std::uint8_t { none, blobs, checkerboard, image };
+
+struct TextureSpec {
+  TexturePattern pattern = TexturePattern::none;
+  double texel_size = 0.002;    // metres per texel (blobs, image)
+  double square_size = 0.02;    // checkerboard: metres per square
+  std::uint64_t seed = 1;       // blobs
+  std::string file;             // image: relative to the scenario file
+};
+
 struct ObjectSpec {
   ShapeKind shape = ShapeKind::complex;
   double width = 0.2;   // rectangle: metres
@@ -70,6 +87,7 @@ struct ObjectSpec {
   std::string bitmap_file;                // bitmap: a binary image, non-zero = object
   double bitmap_pixel_size = 0.001;       // bitmap: metres per bitmap pixel
   double grey = 220.0;                    // object grey level before lighting
+  TextureSpec texture;                    // none: uniform `grey`
 };
 
 // Discrete moments (paper §2.3): the tracked image points of the object.
@@ -125,6 +143,7 @@ struct Scenario {
   ObjectSpec object;
   MeasurementKind measurement = MeasurementKind::dense;
   PointsSpec points;
+  measurement::TrackedPointSettings tracked_points = measurement::tracked_point_defaults();
   ModelSpec model;  // measurement pose: the 3D object and its tracker
 
   CameraIntrinsics camera;          // the true camera that renders the images

@@ -1,8 +1,8 @@
 // The simulated image source of a scenario: what the camera sees of the planar scene from a camera
-// pose, as frames for the host's pipeline. For dense moments it renders the image (lighting phase,
-// occluders and sensor noise of the iteration); for discrete moments it acts as a point tracker, the
-// object's points projected with Gaussian tracking noise (paper §2.3), points outside the image
-// lost. Each frame carries the ground truth a simulator knows (the pose, the visible fraction).
+// pose, as frames for the host's pipeline. For dense moments and tracked points it renders the image
+// (lighting phase, occluders, the object's texture and sensor noise of the iteration); for the
+// projected points (measurement points) it acts as a point tracker, the object's points projected
+// with Gaussian tracking noise (paper §2.3), points outside the image lost. Each frame carries the ground truth a simulator knows (the pose, the visible fraction).
 #pragma once
 
 #include <random>
@@ -27,7 +27,9 @@ class SimulatedCamera final : public ScenarioCamera {
   source::Frame frame_at(const Pose<double>& cMo, int iteration) override;
   cv::Mat1b picture(const Pose<double>& cMo, int iteration) const override { return render(cMo, iteration); }
   std::vector<std::vector<Eigen::Vector3d>> object_outlines() const override;
-  std::size_t point_count() const override { return points_.size(); }
+  std::size_t point_count() const override {
+    return scenario_->measurement == MeasurementKind::points ? points_.size() : 0;
+  }
 
   // The image at cMo for iteration k, and what of the object it shows.
   cv::Mat1b render(const Pose<double>& cMo, int iteration, sim::RenderStats* stats = nullptr) const;
