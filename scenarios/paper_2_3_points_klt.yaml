@@ -35,5 +35,5 @@ controller:
   period_ms: 20
 run:
   max_iterations: 800
-  extra_iterations: 100
+  extra_iterations: 150
   seed: 5

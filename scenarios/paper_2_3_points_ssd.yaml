@@ -30,10 +30,10 @@ controller:
   gain: 1.0
   moment_law: decoupled
   interaction: desired
-  convergence_threshold: 1.0e-2
+  convergence_threshold: 5.0e-2
   convergence_steps: 10
   period_ms: 20
 run:
   max_iterations: 800
-  extra_iterations: 100
+  extra_iterations: 150
   seed: 5

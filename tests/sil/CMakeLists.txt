@@ -31,3 +31,7 @@ set_tests_properties(vs_basin_cli PROPERTIES LABELS tools)
 add_test(NAME basin_rates COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/basin_rates_test.py
   ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties(basin_rates PROPERTIES LABELS "sil;basin" TIMEOUT 1200)
+
+vservo_add_test(tracked_points_closed_loop_test tracked_points_closed_loop_test.cpp LABEL sil LIBS vservo::sil)
+target_compile_definitions(tracked_points_closed_loop_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
