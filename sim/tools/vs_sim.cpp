@@ -160,6 +160,10 @@ void write_tracker_settings(const sil::Scenario& scenario, const std::string& di
   process::TrackerSettings t;
   t.camera = scenario.tracker_camera;
   t.binarization = scenario.binarization;
+  if (scenario.measurement == sil::MeasurementKind::tracked_points) {
+    t.measurement = process::TrackerMeasurement::tracked_points;
+    t.tracked_points = scenario.tracked_points;
+  }
   if (scenario.measurement == sil::MeasurementKind::pose) {
     t.measurement = process::TrackerMeasurement::pose;
     t.pose = write_pose_files(scenario, dir);

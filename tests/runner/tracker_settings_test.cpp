@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "vservo/points/point_set_tracker_parameters.hpp"
 #include "vservo/process/tracker_settings.hpp"
 
 using namespace vservo;
@@ -83,7 +84,7 @@ TEST_CASE("tracker_settings_errors_name_the_file_and_the_field") {
   CHECK_THAT(error_of("controller: { gain: 1 }\n"), Catch::Contains("bad.yaml: controller.desired_depth: is required"));
   CHECK_THAT(error_of("controller: { desired_depth: 0.5, gain: 0 }\n"), Catch::Contains("controller.gain: must be in"));
   CHECK_THAT(error_of("measurement: pose\n"), Catch::Contains("pose.model: is required"));
-  CHECK_THAT(error_of("measurement: points\ncontroller: { desired_depth: 0.5 }\n"), Catch::Contains("measurement: points"));
+  CHECK_THAT(error_of("measurement: points\ncontroller: { desired_depth: 0.5 }\n"), Catch::Contains("measurement: points") && Catch::Contains("tracked_points"));
   CHECK_THAT(error_of("controller: { desired_depth: 0.5 }\nrun: { max_iteration: 3 }\n"),
              Catch::Contains("run.max_iteration: unknown field"));
   CHECK_THAT(error_of("controller: { desired_depth: 0.5, first_invariant: c6 }\n"),
@@ -109,4 +110,56 @@ TEST_CASE("a_settings_file_that_makes_opencv_throw_a_standard_exception_is_a_set
   // reader gives its own error all the same.
   const std::string path = write_file("length_error.yaml", "%YAML:1.0\na:\n f:2\n :");
   CHECK_THROWS_AS(process::load_tracker_settings(path), SettingsError);
+}
+
+TEST_CASE("tracker_settings_of_tracked_points_read_back_what_was_written") {
+  process::TrackerSettings s;
+  s.measurement = process::TrackerMeasurement::tracked_points;
+  s.controller.desired_depth = 0.5;
+  s.tracked_points.tracker = points::point_set_defaults(points::TrackingMethod::ssd);
+  s.tracked_points.tracker.tracking.ssd.half_window = 5;
+  s.tracked_points.tracker.tracking.ssd.search_radius = 9;
+  s.tracked_points.tracker.templates = points::TemplateSource::previous_image;
+  s.tracked_points.detection.response = points::CornerResponse::shi_tomasi;
+  s.tracked_points.detection.max_corners = 40;
+  s.tracked_points.detection.quality_level = 0.02;
+  s.tracked_points.detection.min_distance_px = 12.5;
+  s.tracked_points.min_points = 12;
+  std::ostringstream text;
+  process::write_tracker_settings(s, "tracked points", text);
+  const process::TrackerSettings r = process::load_tracker_settings(write_file("tracked.yaml", text.str()));
+  INFO(text.str());
+  CHECK(r.measurement == process::TrackerMeasurement::tracked_points);
+  const measurement::TrackedPointSettings& t = r.tracked_points;
+  CHECK(t.tracker.tracking.method == points::TrackingMethod::ssd);
+  CHECK(t.tracker.tracking.ssd.half_window == 5);
+  CHECK(t.tracker.tracking.ssd.search_radius == 9);
+  CHECK(t.tracker.ransac_threshold_px == 1.5);
+  CHECK(t.tracker.templates == points::TemplateSource::previous_image);
+  CHECK(t.detection.response == points::CornerResponse::shi_tomasi);
+  CHECK(t.detection.max_corners == 40);
+  CHECK(t.detection.quality_level == 0.02);
+  CHECK(t.detection.min_distance_px == 12.5);
+  CHECK(t.min_points == 12);
+}
+
+TEST_CASE("tracker_settings_of_tracked_points_name_the_wrong_field") {
+  const auto error_of = [](const std::string& text) {
+    try {
+      process::load_tracker_settings(
+          write_file("bad.yaml", "%YAML:1.0\n---\nmeasurement: tracked_points\ncontroller: { desired_depth: 0.5 }\n" + text));
+    } catch (const SettingsError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(error_of("") == "no error");
+  CHECK_THAT(error_of("tracked_points: { tracker: orb }\n"),
+             Catch::Contains("tracked_points.tracker") && Catch::Contains("ssd, klt"));
+  CHECK_THAT(error_of("tracked_points: { tracker: klt, half_window: 5 }\n"),
+             Catch::Contains("tracked_points.half_window: is an SSD parameter"));
+  CHECK_THAT(error_of("tracked_points: { window_size: 20 }\n"),
+             Catch::Contains("tracked_points.window_size") && Catch::Contains("odd"));
+  CHECK_THAT(error_of("tracked_points: { count: 10, min_points: 20 }\n"),
+             Catch::Contains("tracked_points.min_points: must not exceed count"));
 }

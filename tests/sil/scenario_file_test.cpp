@@ -197,3 +197,41 @@ TEST_CASE("a_scenario_file_that_makes_opencv_throw_a_standard_exception_is_a_sce
     CHECK_THAT(e.what(), Catch::Matchers::StartsWith(path) && Catch::Matchers::Contains("not a readable YAML file"));
   }
 }
+
+TEST_CASE("tracked_points_scenario_fields_are_checked") {
+  using Catch::Matchers::Contains;
+  const std::string tracked = "measurement: tracked_points\n";
+  const std::string blobs = "object: { texture: { pattern: blobs } }\n";
+  CHECK_THAT(error_of(tracked), Contains("object.texture: is required for measurement: tracked_points"));
+  CHECK_THAT(error_of(blobs), Contains("object.texture: is for measurement: tracked_points"));
+  CHECK_THAT(error_of(tracked + "object: { texture: { pattern: marble } }\n"),
+             Contains("object.texture.pattern") && Contains("none, blobs, checkerboard, image"));
+  CHECK_THAT(error_of(tracked + "object: { texture: { pattern: image } }\n"),
+             Contains("object.texture.file: is required for pattern image"));
+  CHECK_THAT(error_of(tracked + "object: { texture: { pattern: blobs, texel_size: 0 } }\n"),
+             Contains("object.texture.texel_size"));
+  CHECK_THAT(error_of(tracked + "object: { texture: { pattern: blobs, square_size: 0.01 } }\n"),
+             Contains("object.texture.square_size: is for pattern checkerboard only"));
+  CHECK_THAT(error_of(tracked + "object: { shape: bitmap, bitmap_file: a.png, texture: { pattern: blobs } }\n"),
+             Contains("object.texture: is for polygon shapes"));
+  CHECK_THAT(error_of(tracked + blobs + "tracked_points: { detector: fast }\n"),
+             Contains("tracked_points.detector") && Contains("harris, shi_tomasi"));
+  CHECK_THAT(error_of(tracked + blobs + "tracked_points: { tracker: ssd, window_size: 21 }\n"),
+             Contains("tracked_points.window_size: is a KLT parameter"));
+  CHECK_THAT(error_of(tracked + blobs + "tracked_points: { count: 2 }\n"), Contains("tracked_points.count"));
+  CHECK_THAT(error_of(tracked + blobs + "tracked_points: { block_size: 4 }\n"),
+             Contains("tracked_points.block_size") && Contains("odd"));
+  CHECK_THAT(error_of(tracked + blobs + "tracked_points: { tracker: ssd, search_radius: 0 }\n"),
+             Contains("tracked_points.search_radius"));
+  CHECK_THAT(error_of(tracked + blobs + "tracked_points: { countt: 20 }\n"), Contains("tracked_points.countt: unknown field"));
+  CHECK_THAT(error_of(tracked + blobs + "points: { pixel_noise: 0.1 }\n"), Contains("points: is for measurement: points"));
+  CHECK_THAT(error_of("tracked_points: { count: 20 }\n"), Contains("tracked_points: is for measurement: tracked_points only"));
+  const sil::Scenario s = load_scenario(kScenarios + "/paper_2_3_points_ssd.yaml");
+  CHECK(s.measurement == sil::MeasurementKind::tracked_points);
+  CHECK(s.tracked_points.tracker.tracking.method == points::TrackingMethod::ssd);
+  CHECK(s.tracked_points.detection.response == points::CornerResponse::harris);
+  CHECK(s.object.texture.pattern == sil::TexturePattern::blobs);
+  const sil::Scenario k = load_scenario(kScenarios + "/paper_2_3_points_klt.yaml");
+  CHECK(k.tracked_points.tracker.tracking.method == points::TrackingMethod::klt);
+  CHECK((k.initial_pose.matrix() - s.initial_pose.matrix()).norm() == 0.0);  // the same start
+}

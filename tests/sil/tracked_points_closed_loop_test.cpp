@@ -39,8 +39,8 @@ namespace {
 const std::string kScenarios = VSERVO_SCENARIO_DIR;
 const std::string kTmp = VSERVO_TEST_TMP;
 
-constexpr int kMotionFrom = 10;
-constexpr int kMotionTo = 120;
+constexpr std::size_t kMotionFrom = 10;
+constexpr std::size_t kMotionTo = 120;
 constexpr std::size_t kSteadyLength = 100;
 
 std::unique_ptr<sil::ClosedLoop> run(const sil::Scenario& scenario) {
@@ -140,12 +140,12 @@ void check_rotations_noisier(const Noise& n, double factor) {
 
 }  // namespace
 
-// Measured (seeds 1, 2, 3, 5 of each scenario, both windows): ω_x, ω_y / ω_z 2.5–6.5, and /
-// (v_z/Z*) 7.2–21.6; the shipped seed: SSD motion 3.7–4.2 and 8.4–10.2, steady 3.0–4.2 and
-// 8.7–12.2; KLT motion 3.1–3.8 and 11.9–14.6, steady 3.4–4.5 and 16.4–21.6. Bound: 2, below
-// the least of the 16 measured windows (2.5), well above the 1 of equal noise.
-// SSD over KLT, ω_x and ω_y: 6.6–29 over those runs (shipped seed: motion 16, 16; steady 10, 9.4).
-// Bound: 4.
+// Measured over seeds 1–5 of both scenarios (run.seed: the sensor noise), both windows, 20 in all:
+// min(ω_x, ω_y) / max(v_z/Z*, ω_z) 2.37–5.43 (ω_x, ω_y over ω_z 2.4–6.8, over v_z/Z* 6.3–20);
+// the shipped seed (5): SSD motion 3.03, steady 4.13, KLT motion 3.18, steady 3.18. Bound: 2,
+// below the least of the 20 (2.37) and twice the 1 of equally noisy components.
+// SSD over KLT, ω_x and ω_y: motion 12.1–28.3, steady 4.9–17.5 over the seeds (shipped: motion
+// 15.8 and 16.0, steady 12.4 and 17.5). Bound: 4, below the least (4.9).
 TEST_CASE("tracked_points_omega_x_omega_y_are_noisier_than_v_z_omega_z_and_klt_is_quieter_than_ssd", "[sil]") {
   const TrackerRun ssd = run_tracker("paper_2_3_points_ssd.yaml", "ssd");
   const TrackerRun klt = run_tracker("paper_2_3_points_klt.yaml", "klt");
@@ -168,8 +168,8 @@ TEST_CASE("tracked_points_omega_x_omega_y_are_noisier_than_v_z_omega_z_and_klt_i
   CHECK(ssd.motion.wy >= kTrackerFactor * klt.motion.wy);
   CHECK(ssd.steady.wx >= kTrackerFactor * klt.steady.wx);
   CHECK(ssd.steady.wy >= kTrackerFactor * klt.steady.wy);
-  // What the noise leaves of the pose: SSD 1.2–5.6 mm and 0.33–0.66° over the seeds, KLT
-  // 0.14–0.56 mm and 0.021–0.090°.
+  // What the noise leaves of the pose over the seeds: SSD 1.2–5.6 mm and 0.33–0.66°, KLT
+  // 0.14–0.38 mm and 0.021–0.044°.
   CHECK(klt.summary.final_translation_error_mm < 1.0);
   CHECK(klt.summary.final_rotation_error_deg < 0.15);
   CHECK(ssd.summary.final_translation_error_mm < 10.0);

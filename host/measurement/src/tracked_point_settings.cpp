@@ -1,5 +1,7 @@
 #include "vservo/measurement/tracked_point_settings.hpp"
 
+#include <algorithm>
+#include <iomanip>
 #include <string>
 
 #include "vservo/points/corner_detection_parameters.hpp"
@@ -32,7 +34,7 @@ TrackedPointSettings read_tracked_point_settings(FieldReader r) {
   s.tracker = points::point_set_defaults(method);
   s.detection.response = static_cast<points::CornerResponse>(r.choice("detector", 0, {"harris", "shi_tomasi"}));
   s.detection.max_corners = r.integer("count", s.detection.max_corners, 4, 500);
-  s.min_points = r.integer("min_points", s.min_points, 4, 500);
+  s.min_points = r.integer("min_points", std::min(s.min_points, s.detection.max_corners), 4, 500);
   if (s.min_points > s.detection.max_corners) {
     r.fail("min_points", "must not exceed count (" + std::to_string(s.detection.max_corners) + "), got " +
                              std::to_string(s.min_points));
@@ -59,6 +61,24 @@ TrackedPointSettings read_tracked_point_settings(FieldReader r) {
   if (const auto invalid = points::validate(s.detection)) r.fail(field_of(invalid->field), invalid->message);
   if (const auto invalid = points::validate(s.tracker)) r.fail(field_of(invalid->field), invalid->message);
   return s;
+}
+
+void write_tracked_point_settings(const TrackedPointSettings& s, std::ostream& out) {
+  const bool ssd = s.tracker.tracking.method == points::TrackingMethod::ssd;
+  const points::CornerDetectionParameters& d = s.detection;
+  out << std::setprecision(17) << std::boolalpha << "{ tracker: " << (ssd ? "ssd" : "klt")
+      << ", detector: " << (d.response == points::CornerResponse::harris ? "harris" : "shi_tomasi")
+      << ", count: " << d.max_corners << ", min_points: " << s.min_points << ", quality_level: " << d.quality_level
+      << ", min_distance_px: " << d.min_distance_px << ", block_size: " << d.block_size << ", subpixel: " << d.subpixel;
+  if (ssd) {
+    out << ", half_window: " << s.tracker.tracking.ssd.half_window
+        << ", search_radius: " << s.tracker.tracking.ssd.search_radius;
+  } else {
+    out << ", window_size: " << s.tracker.tracking.klt.window_size
+        << ", pyramid_levels: " << s.tracker.tracking.klt.pyramid_levels;
+  }
+  out << ", ransac_threshold_px: " << s.tracker.ransac_threshold_px << ", templates: "
+      << (s.tracker.templates == points::TemplateSource::predicted_view ? "predicted_view" : "previous_image") << " }";
 }
 
 }  // namespace vservo::measurement

@@ -27,8 +27,8 @@ PoseTrackingFiles read_pose_files(FieldReader r, const std::string& settings_fil
 }
 
 void check_measurement(FieldReader& top, const TrackerSettings& s) {
-  if (s.measurement == TrackerMeasurement::dense && !(s.controller.desired_depth > 0.0)) {
-    top.fail("controller.desired_depth", "is required for dense moments: the depth Z* of the desired image, metres");
+  if (s.measurement != TrackerMeasurement::pose && !(s.controller.desired_depth > 0.0)) {
+    top.fail("controller.desired_depth", "is required for moments: the depth Z* of the desired image, metres");
   }
   if (s.measurement == TrackerMeasurement::pose) {
     const char* missing = s.pose.model.empty()          ? "model"
@@ -59,11 +59,15 @@ TrackerSettings load_tracker_settings(const std::string& path) {
   const std::string camera_file = file_next_to(top.text("camera_file", ""), path);
   if (!camera_file.empty()) s.camera = load_camera_intrinsics(camera_file);
   s.camera = read_camera_section(top.child("camera"), s.camera);
-  const int kind = top.choice("measurement", 0, {"dense", "pose", "points"});
+  const int kind = top.choice("measurement", 0, {"dense", "pose", "points", "tracked_points"});
   if (kind == 2) {
-    top.fail("measurement", "points: discrete moments need tracked points, which only the simulation gives so far");
+    top.fail("measurement", "points: projected points are the simulation's; real images need tracked_points");
   }
-  s.measurement = static_cast<TrackerMeasurement>(kind);
+  s.measurement = kind == 3 ? TrackerMeasurement::tracked_points : static_cast<TrackerMeasurement>(kind);
+  if (s.measurement != TrackerMeasurement::tracked_points && top.has("tracked_points")) {
+    top.fail("tracked_points", "is for measurement: tracked_points only");
+  }
+  s.tracked_points = measurement::read_tracked_point_settings(top.child("tracked_points"));
   s.binarization = measurement::read_binarization_settings(top.child("binarization"));
   s.controller = runner::read_servo_settings(top.child("controller"));
   FieldReader run = top.child("run");
@@ -88,7 +92,13 @@ void write_tracker_settings(const TrackerSettings& s, const std::string& comment
     out << "]";
   }
   out << " }\n";
-  out << "measurement: " << (s.measurement == TrackerMeasurement::dense ? "dense" : "pose") << "\n";
+  constexpr std::array<const char*, 3> kMeasurementNames = {"dense", "pose", "tracked_points"};
+  out << "measurement: " << kMeasurementNames.at(static_cast<std::size_t>(s.measurement)) << "\n";
+  if (s.measurement == TrackerMeasurement::tracked_points) {
+    out << "tracked_points: ";
+    measurement::write_tracked_point_settings(s.tracked_points, out);
+    out << "\n";
+  }
   const measurement::BinarizationSettings& b = s.binarization;
   out << "binarization: { mode: " << (b.graded ? "graded" : "binary") << ", threshold: ";
   if (b.otsu) {

@@ -15,6 +15,7 @@
 #include "vservo/host/opencv_log.hpp"
 #include "vservo/measurement/dense_moment_measurement.hpp"
 #include "vservo/measurement/model_pose_measurement.hpp"
+#include "vservo/measurement/tracked_point_moment_measurement.hpp"
 #include "vservo/process/frame_display.hpp"
 #include "vservo/process/socketcan_connection.hpp"
 #include "vservo/process/tracker_settings.hpp"
@@ -52,7 +53,8 @@ images:
   --camera N           camera device N (OpenCV VideoCapture)
   --camera-model FILE  intrinsics YAML of the camera (OpenCV calibration format; default: the
                        settings' camera section)
-  --desired-image FILE the image taught at the desired pose (dense moments)
+  --desired-image FILE the image taught at the desired pose (dense moments, tracked points: the
+                       points are its corners)
 
 options:
   --settings FILE      the tracker's settings (measurement, camera, controller, run; vs-sim writes
@@ -177,6 +179,25 @@ Measuring dense_measuring(const Options& o, const process::TrackerSettings& s) {
   return m;
 }
 
+// The points are chosen in the desired image; its moments are those of a tracker of its own that
+// sees the desired image first (matched exactly onto itself), the servo's tracker matches the first
+// camera image.
+Measuring tracked_point_measuring(const Options& o, const process::TrackerSettings& s) {
+  if (o.desired_image.empty()) throw UsageError{"tracked points need the desired image (--desired-image FILE)"};
+  Measuring m;
+  m.desired_image = cv::imread(o.desired_image, cv::IMREAD_GRAYSCALE);
+  if (m.desired_image.empty()) throw DataError{o.desired_image + ": cannot read the desired image"};
+  measurement::TrackedPointMomentCreation created =
+      measurement::TrackedPointMomentMeasurement::create(m.desired_image, s.camera, s.tracked_points);
+  if (!created.measurement) throw DataError{o.desired_image + ": tracked_points: " + created.error};
+  source::Frame desired;
+  desired.image = m.desired_image;
+  m.desired = measurement::TrackedPointMomentMeasurement::like(*created.measurement)->measure(desired);
+  if (!m.desired.valid) throw DataError{o.desired_image + ": the desired points are not found in the desired image"};
+  m.measurement = std::move(created.measurement);
+  return m;
+}
+
 Measuring pose_measuring(const process::TrackerSettings& s) {
   const tracker::CaoLoadResult loaded = tracker::load_cao_file(s.pose.model);
   if (!loaded.model) throw DataError{s.pose.model + ": " + tracker::describe(loaded.error)};
@@ -205,7 +226,9 @@ int run(const Options& o) {
   process::TrackerSettings s = process::load_tracker_settings(o.settings);
   if (!o.camera_model.empty()) s.camera = load_camera_intrinsics(o.camera_model);
   if (o.max_iterations > 0) s.run.max_iterations = o.max_iterations;
-  Measuring m = s.measurement == process::TrackerMeasurement::dense ? dense_measuring(o, s) : pose_measuring(s);
+  Measuring m = s.measurement == process::TrackerMeasurement::dense            ? dense_measuring(o, s)
+                : s.measurement == process::TrackerMeasurement::tracked_points ? tracked_point_measuring(o, s)
+                                                                               : pose_measuring(s);
   const double period_s = s.controller.period_ms * 1e-3;
   const double frame_period_s = o.bus.rate_hz > 0.0 ? 1.0 / o.bus.rate_hz : period_s;
   process::FrameDisplay display(o.display, o.video, 1.0 / frame_period_s, s.camera, m.desired);

@@ -4,6 +4,8 @@
 // (host/points) that follows them, SSD at integer pixels or KLT at sub-pixel precision.
 #pragma once
 
+#include <ostream>
+
 #include "vservo/host/field_reader.hpp"
 #include "vservo/points/corner_detection_parameters.hpp"
 #include "vservo/points/point_set_tracker_parameters.hpp"
@@ -14,7 +16,7 @@ struct TrackedPointSettings {
   points::CornerDetectionParameters detection;
   points::PointSetTrackerParameters tracker;
   // At least this many corners must be found in the desired image (a set of fewer points would
-  // be a different object than the one the scenario asks for).
+  // be a different object than the one the scenario asks for); read as at most `count`.
   int min_points = 8;
 };
 
@@ -27,5 +29,9 @@ TrackedPointSettings tracked_point_defaults();
 // (predicted_view | previous_image); range-checks each and then the host/points validation of the
 // whole, reporting its error against the field it names. Throws SettingsError.
 TrackedPointSettings read_tracked_point_settings(FieldReader reader);
+
+// The fields read_tracked_point_settings reads back into the same settings, as one flow mapping
+// (`{ tracker: ssd, … }`, numbers in round-trip form), for a settings file's tracked_points entry.
+void write_tracked_point_settings(const TrackedPointSettings& settings, std::ostream& out);
 
 }  // namespace vservo::measurement

@@ -1,5 +1,6 @@
 // vs-tracker's settings file (docs/tracker-process.md): how the tracker's camera sees (its
-// intrinsics), what it measures (dense moments, or the pose of a .cao model), and the servo it asks
+// intrinsics), what it measures (dense moments, discrete moments of points it tracks in the images,
+// or the pose of a .cao model), and the servo it asks
 // of the controller — the same "camera", "binarization", "controller" and "run" sections as a
 // simulation scenario's, so a setup tried in simulation carries over unchanged (vs-sim writes the
 // tracker settings of every dense-moment scenario it runs: tracker.yaml in its output folder).
@@ -11,11 +12,12 @@
 
 #include "vservo/host/camera_intrinsics.hpp"
 #include "vservo/measurement/binarization_settings.hpp"
+#include "vservo/measurement/tracked_point_settings.hpp"
 #include "vservo/runner/servo_settings.hpp"
 
 namespace vservo::process {
 
-enum class TrackerMeasurement : std::uint8_t { dense, pose };
+enum class TrackerMeasurement : std::uint8_t { dense, pose, tracked_points };
 
 // The pose measurement's files, relative to the settings file's folder when not found as given.
 struct PoseTrackingFiles {
@@ -30,6 +32,8 @@ struct TrackerSettings {
   CameraIntrinsics camera;
   TrackerMeasurement measurement = TrackerMeasurement::dense;
   measurement::BinarizationSettings binarization;
+  // tracked_points: chosen in the desired image (vs-tracker's --desired-image), tracked in each image.
+  measurement::TrackedPointSettings tracked_points = measurement::tracked_point_defaults();
   runner::ServoSettings controller;
   runner::RunSettings run;
   PoseTrackingFiles pose;
