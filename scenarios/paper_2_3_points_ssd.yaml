@@ -6,7 +6,7 @@
 # and tracked by integer SSD block matching (host/points). The same start is servoed by the
 # sub-pixel KLT tracker in paper_2_3_points_klt.yaml.
 name: "paper 2.3: points tracked by SSD"
-description: "30 Harris corners tracked by integer SSD, 10 cm and 30 deg from the desired pose."
+description: "30 Harris corners tracked by integer SSD, 15 cm and 28 deg from the desired pose."
 object:
   shape: complex
   texture: { pattern: blobs, texel_size: 0.002, seed: 3 }
