@@ -7,8 +7,8 @@
 
 namespace vservo::measurement {
 
-TrackedPointMomentMeasurement::TrackedPointMomentMeasurement(points::PointSetTracker tracker, cv::Mat1b desired_image,
-                                                             const CameraIntrinsics& camera)
+TrackedPointMomentMeasurement::TrackedPointMomentMeasurement(Key /*key*/, points::PointSetTracker tracker,
+                                                             cv::Mat1b desired_image, const CameraIntrinsics& camera)
     : tracker_(std::move(tracker)), desired_image_(std::move(desired_image)), camera_(camera) {}
 
 TrackedPointMomentCreation TrackedPointMomentMeasurement::create(const cv::Mat1b& desired_image,
@@ -35,7 +35,8 @@ TrackedPointMomentCreation TrackedPointMomentMeasurement::create(const cv::Mat1b
     c.error = tracker.error ? tracker.error->message : "the point-set tracker refused the desired image";
     return c;
   }
-  c.measurement.reset(new TrackedPointMomentMeasurement(std::move(*tracker.tracker), desired_image.clone(), camera));
+  c.measurement =
+      std::make_unique<TrackedPointMomentMeasurement>(Key{}, std::move(*tracker.tracker), desired_image.clone(), camera);
   return c;
 }
 
@@ -45,8 +46,8 @@ std::unique_ptr<TrackedPointMomentMeasurement> TrackedPointMomentMeasurement::li
       points::PointSetTracker::create(other.desired_image_, other.desired_points(), other.tracker_.parameters());
   // The same image, points and parameters `other` was created with: they were accepted then.
   if (!tracker.tracker) return nullptr;
-  return std::unique_ptr<TrackedPointMomentMeasurement>(
-      new TrackedPointMomentMeasurement(std::move(*tracker.tracker), other.desired_image_, other.camera_));
+  return std::make_unique<TrackedPointMomentMeasurement>(Key{}, std::move(*tracker.tracker), other.desired_image_,
+                                                         other.camera_);
 }
 
 std::string TrackedPointMomentMeasurement::description() const {

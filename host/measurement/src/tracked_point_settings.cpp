@@ -14,7 +14,7 @@ namespace {
 // the file's half_window), so that the message names what the user wrote.
 std::string field_of(const std::string& parameter) {
   const std::size_t dot = parameter.rfind('.');
-  const std::string name = dot == std::string::npos ? parameter : parameter.substr(dot + 1);
+  std::string name = dot == std::string::npos ? parameter : parameter.substr(dot + 1);
   if (name == "max_corners") return "count";
   return name;
 }

@@ -24,8 +24,11 @@ Pose<double> read_pose(FieldReader& r, const std::string& key) {
   return pose;
 }
 
+// At most 100 000 points: a file of more is no scenario anyone wrote.
+constexpr std::size_t kMaxPointNumbers = 200000;
+
 std::vector<Eigen::Vector2d> read_points(FieldReader& r, const std::string& key, std::size_t min_points) {
-  const std::vector<double> flat = r.number_list(key, 2 * min_points, std::size_t{2} * 100000U);
+  const std::vector<double> flat = r.number_list(key, 2 * min_points, kMaxPointNumbers);
   if (flat.size() % 2 != 0) r.fail(key, "must hold x, y pairs (an even count of numbers)");
   std::vector<Eigen::Vector2d> out;
   for (std::size_t k = 0; k + 1 < flat.size(); k += 2) out.emplace_back(flat[k], flat[k + 1]);

@@ -29,6 +29,8 @@ namespace vservo::measurement {
 struct TrackedPointMomentCreation;
 
 class TrackedPointMomentMeasurement final : public Measurement {
+  struct Key {};  // only create() and like() construct one (through std::make_unique)
+
  public:
   // Detects the points in `desired_image` and keeps them with the image for matching. Refuses (an
   // error sentence) an empty image, invalid settings, or fewer corners than settings.min_points.
@@ -48,8 +50,10 @@ class TrackedPointMomentMeasurement final : public Measurement {
   const std::vector<cv::Point2f>& desired_points() const { return tracker_.desired_points(); }
   const points::PointSetFrame& last_frame() const { return last_; }
 
+  TrackedPointMomentMeasurement(Key key, points::PointSetTracker tracker, cv::Mat1b desired_image,
+                                const CameraIntrinsics& camera);
+
  private:
-  TrackedPointMomentMeasurement(points::PointSetTracker tracker, cv::Mat1b desired_image, const CameraIntrinsics& camera);
 
   points::PointSetTracker tracker_;
   cv::Mat1b desired_image_;
