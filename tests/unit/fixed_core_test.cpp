@@ -161,8 +161,9 @@ TEST_CASE("fixed_jacobi_svd_reconstructs_and_orthogonalises", "[fixed]") {
 // (3 200 ulp of Q15.16) through 8 ulp at order 3 to 0.07 ulp at order 6 — and the centred moments
 // are differences of raw ones far larger than themselves. So the higher-order moments round to a few ulp or to zero, the
 // invariants' denominators vanish, and the core refuses the sample (vanishing_invariant) rather
-// than returning wrong features — which is the behaviour this test pins down. A fixed-point
-// feature path needs the scale-free moments of the wire (η_ij, docs/protocol.md) instead of raw ones.
+// than returning wrong features — which is the behaviour this test pins down. The fixed-point
+// feature path takes the scale-free moments of the wire instead (η_ij, docs/protocol.md;
+// core/normalised_features.hpp, normalised_features_test).
 TEST_CASE("fixed_features_from_raw_moments_underflow_and_are_refused", "[fixed]") {
   ControlLawConfig<double> law_d;
   law_d.limits = {1e3, 1e3};
@@ -190,9 +191,11 @@ TEST_CASE("fixed_features_from_raw_moments_underflow_and_are_refused", "[fixed]"
     if (scene.current.kind == MomentKind::dense) {
       CHECK(sample.status == FeatureStatus::vanishing_invariant);
     } else {
-      // A point set's m00 is the number of points: its moments are N times larger and fit better,
-      // but the invariants still vanish at this pose.
-      CHECK(sample.status != FeatureStatus::ok);
+      // A point set's m00 is the number of points: its moments are N times larger and fit better
+      // (order 6 still 10 ulp); with the invariants' orders scaled towards unit size
+      // (moment_features.hpp) this pose passes, at the resolution its raw moments leave. The path
+      // for fixed point is the normalised one (normalised_features_test), whatever the object.
+      CHECK(moments.m[0] > Q16(1));
     }
     CHECK(fixed::saturation_count() == 0);
   }

@@ -83,6 +83,9 @@ class SampleAssembler {
   // The values of the last complete sample (valid after accept returned complete, until the next
   // frame is fed).
   const SignalValues<S>& values() const { return working_; }
+  // The payloads of the last complete sample's frames, by frame index: its integer codes, for a
+  // decoder that takes them without the physical values (normalised_moment_codec.hpp).
+  const Payload* payloads() const { return payloads_.data(); }
   std::uint8_t counter() const { return sample_counter_; }
   const MessageSpec& message() const { return *message_; }
 

@@ -60,7 +60,11 @@ struct FeatureConfig {
 // What the features need to know about the desired pose.
 template <typename S>
 struct FeatureReference {
-  S desired_area = S(1);   // a*: the area-like feature a measured in the desired image
+  // a* = desired_area · 2^desired_area_exponent: the area-like feature a of the desired image. The
+  // exponent is 0 on the raw-moment path; the normalised path keeps a mantissa in [1, 2) and the
+  // exponent apart, since a spans decades no fixed-point word holds (docs/math.md, "Fixed point").
+  S desired_area = S(1);
+  int desired_area_exponent = 0;
   S desired_depth = S(1);  // Z*: the depth of the object at the desired pose (or its estimate)
   OrientationSignature<S> signature{};  // of the desired object, for oriented α
 };

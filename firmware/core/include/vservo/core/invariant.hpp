@@ -45,6 +45,13 @@ constexpr int invariant_order(Invariant k) {
   }
 }
 
+// Whether numerator and denominator are homogeneous of the same degree in the moments of each
+// order separately (c1 … c10, P_x): scaling the centred moments of one order then leaves the ratio
+// unchanged. s_x, s_y and P_y mix orders 2 and 3 in one product.
+constexpr bool is_homogeneous_per_order(Invariant k) {
+  return k != Invariant::sx && k != Invariant::sy && k != Invariant::py;
+}
+
 // Numerator and denominator, kept apart so that callers can reject a vanishing denominator.
 template <typename T>
 struct Ratio {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "vservo/core/feature_interaction.hpp"
+#include "vservo/core/normalised_features.hpp"
 #include "vservo/core/pseudo_inverse.hpp"
 
 namespace vservo {
@@ -23,9 +24,10 @@ inline constexpr Invariant kRotationInvariants[] = {Invariant::c1, Invariant::c2
                                                    Invariant::c5, Invariant::c6, Invariant::c7, Invariant::c8,
                                                    Invariant::c9, Invariant::c10, Invariant::px, Invariant::py};
 
-// cond(L*) of one feature choice, or the reason it has none.
-template <typename S>
-InvariantSelection<S> desired_conditioning(const MomentSet<S>& desired, const Plane<S>& desired_plane,
+// cond(L*) of one feature choice, or the reason it has none. `Moments` is MomentSet (raw moments)
+// or NormalisedMoments (the wire's, normalised_features.hpp): the same features either way.
+template <typename S, template <typename> class Moments>
+InvariantSelection<S> desired_conditioning(const Moments<S>& desired, const Plane<S>& desired_plane,
                                            const FeatureConfig& config, const FeatureReference<S>& reference) {
   const auto sample = compute_features_and_interaction(desired, desired_plane, config, reference);
   if (sample.status != FeatureStatus::ok) return {sample.status, config, S(0)};
@@ -34,8 +36,8 @@ InvariantSelection<S> desired_conditioning(const MomentSet<S>& desired, const Pl
 
 // L* is evaluated at the desired moments for the desired plane (the true one if known, else the
 // fronto-parallel plane at Z*). Bounded: 66 pairs, each one feature evaluation and one 6×6 SVD.
-template <typename S>
-InvariantSelection<S> select_invariants(const MomentSet<S>& desired, const Plane<S>& desired_plane, S desired_depth,
+template <typename S, template <typename> class Moments>
+InvariantSelection<S> select_invariants(const Moments<S>& desired, const Plane<S>& desired_plane, S desired_depth,
                                         ObjectSymmetry symmetry) {
   // The reference (a*, α's signature) does not depend on the invariants: one serves every pair.
   const FeatureConfig first_choice = FeatureConfig::for_object(symmetry, desired.kind);

@@ -52,11 +52,55 @@ auto values_of(const MomentArray<T>& a) {
   return v;
 }
 
+// The image frame a moment array is taken in: image coordinates x = cx + u / inverse_scale,
+// y = cy + v / inverse_scale for the moments' coordinates (u, v), and the ratio a*/a_unit of the
+// desired area to the area the array's a is counted in. Raw moments are in the identity frame
+// (cx = cy = 0, inverse_scale 1, area_ratio a*); the wire's normalised moments
+// (normalised_features.hpp) in the frame centred on the centroid and scaled by r, where every
+// quantity is O(1) (docs/math.md, "The feature path in fixed point").
+template <typename S>
+struct FeatureFrame {
+  S cx = S(0);
+  S cy = S(0);
+  S inverse_scale = S(1);
+  S area_ratio = S(1);
+};
+
+// The centred moments with each order n = 3 … 5 multiplied by 2^k_n, k_n ≤ 12 the largest that
+// keeps the order's largest |μ| below 1: exact (a shift), and it brings the invariants' factors from
+// a few ulp to full resolution in fixed point.
+template <typename T>
+MomentArray<T> scaled_to_unit_per_order(const MomentArray<T>& mu_all) {
+  using S = decltype(value_of(mu_all[0]));
+  using std::abs;
+  MomentArray<T> out = mu_all;
+  for (int n = 3; n <= kMaxInteractionOrder; ++n) {
+    S largest = S(0);
+    for (int j = 0; j <= n; ++j) {
+      const S v = abs(value_of(mu(mu_all, n - j, j)));
+      if (v > largest) largest = v;
+    }
+    S factor = S(1);
+    for (int k = 0; k < 12 && largest * S(2) < S(1); ++k) {
+      largest = largest * S(2);
+      factor = factor * S(2);
+    }
+    for (int j = 0; j <= n; ++j) {
+      auto& v = out[static_cast<std::size_t>(moment_index(n - j, j))];
+      v = v * factor;
+    }
+  }
+  return out;
+}
+
 // Core of the feature computation, generic in T (scalar or Jet) so that the interaction matrix
 // comes from the very code that computes the features. Precondition: validate_moments passed.
+// The invariants, α and its signature are functions of the centred moments that do not change when
+// the coordinates are scaled (invariant.hpp, orientation.hpp), so only xn, yn, an read the frame.
 template <typename T, typename S>
 FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const FeatureConfig& config,
-                                const FeatureReference<S>& reference, std::array<T, kFeatureCount>& s) {
+                                const FeatureReference<S>& reference, const FeatureFrame<S>& frame,
+                                std::array<T, kFeatureCount>& s) {
   using std::isfinite;
   using std::sqrt;
   const T& m00 = m[0];
@@ -66,14 +110,18 @@ FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const 
 
   // Normalised area and centre of gravity (Tahri & Chaumette 2005).
   const T a = kind == MomentKind::dense ? m00 : spread;
-  const T an = reference.desired_depth * sqrt(reference.desired_area / a);
-  s[kXn] = an * (m[moment_index(1, 0)] / m00);
-  s[kYn] = an * (m[moment_index(0, 1)] / m00);
+  const T an = reference.desired_depth * sqrt(frame.area_ratio / a);
+  s[kXn] = an * (frame.cx + (m[moment_index(1, 0)] / m00) / frame.inverse_scale);
+  s[kYn] = an * (frame.cy + (m[moment_index(0, 1)] / m00) / frame.inverse_scale);
   s[kAn] = an;
 
   const Invariant chosen[2] = {config.first, config.second};
+  // In fixed point the invariants of orders 3 … 5 are products of up to four small moments, a few
+  // ulp: each of those orders is first scaled by a power of two towards unit size, which leaves
+  // every per-order homogeneous ratio unchanged (and is exact in floating point, where it is skipped).
+  const MomentArray<T> mu_scaled = std::numeric_limits<S>::is_exact ? scaled_to_unit_per_order(mu_all) : mu_all;
   for (int k = 0; k < 2; ++k) {
-    const Ratio<T> r = invariant_ratio(chosen[k], mu_all, m00);
+    const Ratio<T> r = invariant_ratio(chosen[k], is_homogeneous_per_order(chosen[k]) ? mu_scaled : mu_all, m00);
     if (value_of(r.denominator) == S(0)) return FeatureStatus::vanishing_invariant;
     s[static_cast<std::size_t>(kR1 + k)] = r.numerator / r.denominator;
   }
@@ -93,6 +141,15 @@ FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const 
 
   const bool finite = std::all_of(s.begin(), s.end(), [](const T& f) { return isfinite(value_of(f)); });
   return finite ? FeatureStatus::ok : FeatureStatus::non_finite_features;
+}
+
+// Raw moments: the identity frame (cx + q / 1 and a*/a are what they were, bit for bit).
+template <typename T, typename S>
+FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const FeatureConfig& config,
+                                const FeatureReference<S>& reference, std::array<T, kFeatureCount>& s) {
+  FeatureFrame<S> frame;
+  frame.area_ratio = reference.desired_area;
+  return evaluate_features(m, kind, config, reference, frame, s);
 }
 
 template <typename S>

@@ -1,0 +1,170 @@
+// The feature path from the wire's normalised moments (core/normalised_features.hpp) against the
+// raw-moment path, over the poses of float_pipeline_test and fixed_core_test: in double the two are
+// the same function (≤ 1e-9 of each feature's and row's size, every invariant, dense and points,
+// the true and the desired plane); in Q15.16 (fixed::Fixed<16>), decoded from the sample's integer
+// codes, against the same path in double on the same codes, within the bounds stated (and measured)
+// below and in docs/math.md, "The feature path in fixed point".
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "planar_scene.hpp"
+#include "vservo/common/fixed_point.hpp"
+#include "vservo/core/invariant_selection.hpp"
+#include "vservo/core/normalised_features.hpp"
+#include "vservo/protocol/normalised_moment_codec.hpp"
+
+using namespace vservo;
+
+namespace {
+
+using Q16 = fixed::Fixed<16>;
+
+struct Scene {
+  const char* name;
+  MomentSet<double> desired, current;
+  Plane<double> plane;
+  ObjectSymmetry symmetry;
+};
+
+std::vector<Scene> scenes() {
+  std::vector<Scene> out;
+  const auto shape = test::complex_shape();
+  for (const auto& cMo : {test::camera_pose(0.6, Eigen::Vector3d(0.3, -0.2, 0.7), 0.05, -0.03),
+                          test::camera_pose(0.8, Eigen::Vector3d(-0.5, 0.3, 2.0), -0.08, 0.06)}) {
+    out.push_back({"complex shape", test::image_polygon_moments(test::camera_pose(0.5), shape),
+                   test::image_polygon_moments(cMo, shape), test::object_plane(cMo), ObjectSymmetry::non_symmetric});
+    out.push_back({"rectangle", test::image_polygon_moments(test::camera_pose(0.5), test::rectangle(0.08, 0.04)),
+                   test::image_polygon_moments(cMo, test::rectangle(0.08, 0.04)), test::object_plane(cMo),
+                   ObjectSymmetry::centro_symmetric});
+  }
+  std::mt19937 rng(67);
+  const auto points = test::random_points(rng, 30, 0.1);
+  const auto cMo = test::camera_pose(0.6, Eigen::Vector3d(0.3, -0.2, 0.7), 0.05, -0.03);
+  out.push_back({"30 points", test::image_point_moments(test::camera_pose(0.5), points),
+                 test::image_point_moments(cMo, points), test::object_plane(cMo), ObjectSymmetry::non_symmetric});
+  return out;
+}
+
+NormalisedMoments<double> normalised(const MomentSet<double>& m) {
+  NormalisedMoments<double> n;
+  REQUIRE(normalise_moments(m, n));
+  return n;
+}
+
+// The sample's frames as the controller's assembler keeps them.
+std::array<protocol::Payload, protocol::kMaxFramesPerMessage> wire_payloads(const MomentSet<double>& m) {
+  const protocol::EncodedSample sample = protocol::encode_moments(protocol::message(protocol::kMomentSample), m, 0);
+  REQUIRE(sample.status == protocol::FrameStatus::ok);
+  std::array<protocol::Payload, protocol::kMaxFramesPerMessage> payloads{};
+  for (std::uint8_t k = 0; k < sample.frame_count; ++k) payloads[k] = sample.frames[k].data;
+  return payloads;
+}
+
+template <typename S>
+NormalisedMoments<S> from_wire(const MomentSet<double>& m) {
+  const auto payloads = wire_payloads(m);
+  NormalisedMoments<S> n;
+  REQUIRE(protocol::normalised_moments_from_frames(protocol::message(protocol::kMomentSample), payloads.data(), n));
+  return n;
+}
+
+template <typename S>
+Plane<S> plane_of(const Plane<double>& p) {
+  return {S(p.a), S(p.b), S(p.c)};
+}
+
+// Every invariant, in pairs (c1, c2), (c2, c3), …, (py, c1).
+std::vector<FeatureConfig> every_invariant(const Scene& scene) {
+  std::vector<FeatureConfig> configs;
+  const AlphaMode alpha = FeatureConfig::for_object(scene.symmetry).alpha;
+  for (int k = 0; k < kInvariantCount; ++k) {
+    configs.push_back({static_cast<Invariant>(k), static_cast<Invariant>((k + 1) % kInvariantCount), alpha});
+  }
+  return configs;
+}
+
+double row_scale(const FeatureSample<double>& d, int k) {
+  return std::max({std::abs(d.s(k)), d.interaction.row(k).cwiseAbs().maxCoeff(), 1e-3});
+}
+
+}  // namespace
+
+TEST_CASE("normalised_features_equal_raw_moment_features_in_double", "[normalised]") {
+  double worst = 0;
+  for (const Scene& scene : scenes()) {
+    for (const FeatureConfig& config : every_invariant(scene)) {
+      const auto raw_ref = make_feature_reference(scene.desired, 0.5, config);
+      const auto norm_ref = make_feature_reference(normalised(scene.desired), 0.5, config);
+      REQUIRE(raw_ref.status == norm_ref.status);
+      if (raw_ref.status != FeatureStatus::ok) continue;
+      for (const Plane<double>& plane : {scene.plane, Plane<double>::fronto_parallel(0.5)}) {
+        for (const MomentSet<double>* m : {&scene.current, &scene.desired}) {
+          const auto raw = compute_features_and_interaction(*m, plane, config, raw_ref.reference);
+          const auto norm = compute_features_and_interaction(normalised(*m), plane, config, norm_ref.reference);
+          REQUIRE(raw.status == norm.status);
+          if (raw.status != FeatureStatus::ok) continue;
+          for (int k = 0; k < kFeatureCount; ++k) {
+            const double scale = row_scale(raw, k);
+            const double ds = std::abs(norm.s(k) - raw.s(k)) / scale;
+            const double dl = (norm.interaction.row(k) - raw.interaction.row(k)).cwiseAbs().maxCoeff() / scale;
+            worst = std::max({worst, ds, dl});
+            INFO(scene.name << " " << invariant_name(config.first) << "," << invariant_name(config.second)
+                            << " feature " << k);
+            CHECK(ds <= 1e-9);
+            CHECK(dl <= 1e-9);
+          }
+          const auto values = compute_features(normalised(*m), config, norm_ref.reference);
+          REQUIRE(values.status == FeatureStatus::ok);
+          CHECK((values.s - norm.s).cwiseAbs().maxCoeff() == 0.0);
+        }
+      }
+    }
+  }
+  std::printf("normalised vs raw path in double: worst %.3g of the size\n", worst);
+}
+
+// Q15.16 from the wire's codes against double from the same codes: the error of the fixed-point
+// arithmetic alone (the wire's own quantisation is moment_codec_test's).
+TEST_CASE("normalised_features_in_q15_16_match_double", "[normalised][fixed]") {
+  const auto plane_star = Plane<double>::fronto_parallel(0.5);
+  double worst_feature = 0;
+  double worst_row = 0;
+  for (const Scene& scene : scenes()) {
+    const auto choice = select_invariants(normalised(scene.desired), plane_star, 0.5, scene.symmetry);
+    REQUIRE(choice.status == FeatureStatus::ok);
+    const auto ref_d = make_feature_reference(from_wire<double>(scene.desired), 0.5, choice.config);
+    fixed::clear_saturation();
+    const auto ref_q = make_feature_reference(from_wire<Q16>(scene.desired), Q16(0.5), choice.config);
+    REQUIRE(ref_q.status == FeatureStatus::ok);
+    for (const auto& [m, plane] : {std::pair{&scene.current, scene.plane}, std::pair{&scene.desired, plane_star}}) {
+      const auto d = compute_features_and_interaction(from_wire<double>(*m), plane, choice.config, ref_d.reference);
+      const auto q = compute_features_and_interaction(from_wire<Q16>(*m), plane_of<Q16>(plane), choice.config,
+                                                      ref_q.reference);
+      REQUIRE(d.status == FeatureStatus::ok);
+      REQUIRE(q.status == FeatureStatus::ok);
+      for (int k = 0; k < kFeatureCount; ++k) {
+        const double scale = row_scale(d, k);
+        const double ds = std::abs(q.s(k).to_double() - d.s(k)) / scale;
+        const double dl = (q.interaction.row(k).cast<double>() - d.interaction.row(k)).cwiseAbs().maxCoeff() / scale;
+        std::printf("%s %s,%s feature %d: |s| %.3g |L| %.3g  ds %.3g  dL %.3g (of the size)\n", scene.name,
+                    invariant_name(choice.config.first), invariant_name(choice.config.second), k, std::abs(d.s(k)),
+                    d.interaction.row(k).cwiseAbs().maxCoeff(), ds, dl);
+        worst_feature = std::max(worst_feature, ds);
+        worst_row = std::max(worst_row, dl);
+        // xn, yn, an, α: a few ulp of Q15.16 (measured ≤ 1.6e-5 and 7.1e-5 of the size). The
+        // invariants: ratios of products of up to four η, each order first scaled towards unit size
+        // (moment_features.hpp); measured ≤ 3.1e-4 (values) and 3.8e-3 (rows) of the size.
+        const bool invariant = k == kR1 || k == kR2;
+        CHECK(ds <= (invariant ? 1e-3 : 1e-4));
+        CHECK(dl <= (invariant ? 1e-2 : 2e-4));
+      }
+    }
+    CHECK(fixed::saturation_count() == 0);
+  }
+  std::printf("Q15.16 vs double: worst feature %.3g, worst row %.3g of the size\n", worst_feature, worst_row);
+}
