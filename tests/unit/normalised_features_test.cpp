@@ -15,6 +15,7 @@
 #include "planar_scene.hpp"
 #include "vservo/common/fixed_point.hpp"
 #include "vservo/core/invariant_selection.hpp"
+#include "vservo/core/moment_servo.hpp"
 #include "vservo/core/normalised_features.hpp"
 #include "vservo/protocol/normalised_moment_codec.hpp"
 
@@ -167,4 +168,74 @@ TEST_CASE("normalised_features_in_q15_16_match_double", "[normalised][fixed]") {
     CHECK(fixed::saturation_count() == 0);
   }
   std::printf("Q15.16 vs double: worst feature %.3g, worst row %.3g of the size\n", worst_feature, worst_row);
+}
+
+namespace {
+
+struct LoopResult {
+  int steps = 0;            // servo steps run (all ok)
+  double error_norm = 0;    // ‖s − s*‖ at the end
+  double translation = 0;   // m, from the desired pose
+  double rotation = 0;      // rad
+};
+
+// The moment servo of the decoupled law in closed loop on exact image moments: each period the
+// object's moments go through the wire's frames, are decoded into S from their codes, and the
+// twist moves the camera for dt (test::move_camera). Saturations are cleared before each step, as
+// the controller does.
+template <typename S>
+LoopResult run_loop(InteractionModel model, int periods) {
+  const auto shape = test::complex_shape();
+  const Pose<double> desired = test::camera_pose(0.5);
+  Pose<double> cMo = test::camera_pose(0.56, {0.12, -0.1, 0.35}, 0.03, -0.02);
+  MomentServoSettings settings;
+  settings.automatic_invariants = false;
+  settings.first = Invariant::c6;
+  settings.second = Invariant::c7;
+  settings.model = model;
+  MomentServo<S> servo;
+  fixed::clear_saturation();
+  REQUIRE(servo.set_desired(from_wire<S>(test::image_polygon_moments(desired, shape)), S(0.5), settings) ==
+          FeatureStatus::ok);
+  ControlLawConfig<S> law;
+  law.gain = {S(1.0), S(1.0), S(1.0)};
+  const double dt = 0.02;
+  LoopResult out;
+  for (int k = 0; k < periods; ++k) {
+    fixed::clear_saturation();
+    const MomentServoStep<S> step = servo.step(from_wire<S>(test::image_polygon_moments(cMo, shape)), law);
+    INFO("step " << k << ": " << to_string(step.feature_status) << ", " << to_string(step.command.status));
+    REQUIRE(step.ok());
+    ++out.steps;
+    out.error_norm = static_cast<double>(step.error_norm);
+    cMo = test::move_camera(cMo, step.command.velocity.template cast<double>() * dt);
+  }
+  const Pose<double> error = desired * cMo.inverse();
+  out.translation = error.translation().norm();
+  out.rotation = Eigen::AngleAxisd(error.rotation()).angle();
+  return out;
+}
+
+}  // namespace
+
+// The fixed-point servo converges where the double one does, from the controller bench's start
+// (12 cm, 22° with tilt), with L̂ = L* and L̂ = L. Where it settles is set by the resolution of the
+// invariants: in Q15.16 the η of order 3 keep 16 of the wire's 22 fraction bits, the invariants
+// are good to ~3e-4 (above) and the loop dithers 1.6 mm and 0.18° from the pose; in Q11.20 (four
+// bits more, range ±2048: this object's L̂, its SVD and L̂⁺ fit) it settles within 2.6× the double
+// servo's residual after the same 400 periods. Measured figures in docs/math.md; all printed.
+TEST_CASE("fixed_moment_servo_converges_in_closed_loop_from_the_wire", "[normalised][fixed]") {
+  for (InteractionModel model : {InteractionModel::desired, InteractionModel::current}) {
+    const LoopResult d = run_loop<double>(model, 400);
+    const LoopResult q16 = run_loop<Q16>(model, 400);
+    const LoopResult q20 = run_loop<fixed::Fixed<20>>(model, 400);
+    std::printf("closed loop, L̂ %s: double %.3g mm, %.3g deg; Q15.16 %.3g mm, %.3g deg; Q11.20 %.3g mm, %.3g deg\n",
+                to_string(model), 1e3 * d.translation, d.rotation * 180 / M_PI, 1e3 * q16.translation,
+                q16.rotation * 180 / M_PI, 1e3 * q20.translation, q20.rotation * 180 / M_PI);
+    CHECK(d.translation < 1e-4);
+    CHECK(q16.translation < 2.5e-3);
+    CHECK(q16.rotation < 0.25 * M_PI / 180);
+    CHECK(q20.translation < 3 * d.translation);
+    CHECK(q20.rotation < 1.5 * d.rotation);
+  }
 }

@@ -1,7 +1,7 @@
 // A saturating binary fixed-point scalar for cores without an FPU (Cortex-M0+, M3): 32-bit storage,
 // 64-bit intermediates, FractionBits of fraction (Fixed<16> is Q15.16 plus the sign: ±32767.99998
 // in steps of 2⁻¹⁶ ≈ 1.5e-5). It is written to stand in for `S` in the core's templates: the
-// arithmetic operators, comparisons, the functions the core calls unqualified (sqrt, abs, atan2,
+// arithmetic operators, comparisons, the functions the core calls unqualified (sqrt, abs, floor, atan2,
 // sin, cos, exp, isfinite: found by argument-dependent lookup), Eigen::NumTraits and
 // std::numeric_limits. docs/math.md, "Fixed point", gives the choice of format and the error bounds
 // the tests measure.
@@ -354,6 +354,12 @@ class Fixed {
 template <int F>
 constexpr Fixed<F> abs(Fixed<F> x) noexcept {
   return x.raw() < 0 ? -x : x;
+}
+
+// ⌊x⌋, exact (wrap_angle's turn count). ⌊x⌋ of the most negative values is below the range: clamped.
+template <int F>
+constexpr Fixed<F> floor(Fixed<F> x) noexcept {
+  return Fixed<F>::from_raw(detail::scale_up(detail::floor_shift(x.raw(), F), F));
 }
 
 // Correctly rounded: √(r · 2^F) for the raw r, to the nearest integer (≤ ½ ulp). The root of a raw

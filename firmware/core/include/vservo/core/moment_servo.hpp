@@ -10,13 +10,16 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
+#include "vservo/common/fixed_point.hpp"
 #include "vservo/core/control_law.hpp"
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/feature_interaction.hpp"
 #include "vservo/core/interaction_model.hpp"
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/core/moment_features.hpp"
+#include "vservo/core/normalised_features.hpp"
 #include "vservo/core/plane_pose_from_moments.hpp"
 #include "vservo/core/pose_servo.hpp"
 
@@ -60,6 +63,59 @@ class MomentServo {
     plane_ = Plane<S>::fronto_parallel(desired_depth);
     settings_ = settings;
     if (settings.law == MomentLaw::plane_pose) return set_desired_plane_pose(desired, desired_depth);
+    return set_desired_decoupled(desired, desired_depth);
+  }
+
+  // The decoupled law on the wire's normalised moments (normalised_features.hpp): the path of the
+  // fixed-point scalar, whose raw moments of orders 3 … 6 underflow (docs/math.md, "Fixed point").
+  // The plane-pose law fits raw moments through its warped-moment series and is not offered here:
+  // asked for, the reference is refused (non_finite_input, as for an unusable Z*).
+  FeatureStatus set_desired(const NormalisedMoments<S>& desired, S desired_depth, const MomentServoSettings& settings) {
+    ready_ = false;
+    using std::isfinite;
+    if (!isfinite(desired_depth) || !(desired_depth > S(0))) return FeatureStatus::non_finite_input;
+    if (settings.law == MomentLaw::plane_pose) return FeatureStatus::non_finite_input;
+    plane_ = Plane<S>::fronto_parallel(desired_depth);
+    settings_ = settings;
+    return set_desired_decoupled(desired, desired_depth);
+  }
+
+  bool ready() const { return ready_; }
+  MomentLaw law() const { return settings_.law; }
+  const FeatureConfig& config() const { return config_; }
+  const FeatureVector<S>& desired_features() const { return desired_features_; }
+  const InteractionMatrix<S>& desired_interaction() const { return desired_interaction_; }
+
+  // One control step. The current L uses the plane estimate of the desired pose (1/Z = 1/Z*), as
+  // the paper does when the object plane is unknown.
+  // The plane-pose law keeps its last pose as the next start, hence not const.
+  MomentServoStep<S> step(const MomentSet<S>& current, const ControlLawConfig<S>& law) {
+    MomentServoStep<S> out;
+    if (!ready_ || current.kind != kind_) {  // dense against points: the features would not compare
+      out.feature_status = FeatureStatus::non_finite_input;
+      return out;
+    }
+    if (settings_.law == MomentLaw::plane_pose) return step_plane_pose(current, law);
+    return step_decoupled(current, law);
+  }
+
+  // The decoupled law's step on normalised moments. For an exact (fixed-point) scalar a saturation
+  // counted since the caller cleared the counter (fixed_point.hpp) stands for the non-finite results
+  // floating point would give: during the features they are refused (non_finite_features), during
+  // the control law the command is (non_finite_input).
+  MomentServoStep<S> step(const NormalisedMoments<S>& current, const ControlLawConfig<S>& law) {
+    MomentServoStep<S> out;
+    if (!ready_ || current.kind != kind_ || settings_.law == MomentLaw::plane_pose) {
+      out.feature_status = FeatureStatus::non_finite_input;
+      return out;
+    }
+    return step_decoupled(current, law);
+  }
+
+ private:
+  template <typename Moments>
+  FeatureStatus set_desired_decoupled(const Moments& desired, S desired_depth) {
+    const MomentServoSettings& settings = settings_;
     if (settings.automatic_invariants) {
       const InvariantSelection<S> selection = select_invariants(desired, plane_, desired_depth, settings.symmetry);
       if (selection.status != FeatureStatus::ok) return selection.status;
@@ -81,26 +137,29 @@ class MomentServo {
     return FeatureStatus::ok;
   }
 
-  bool ready() const { return ready_; }
-  MomentLaw law() const { return settings_.law; }
-  const FeatureConfig& config() const { return config_; }
-  const FeatureVector<S>& desired_features() const { return desired_features_; }
-  const InteractionMatrix<S>& desired_interaction() const { return desired_interaction_; }
+  // ‖e‖. In fixed point the squares of errors below √ulp (0.004 in Q15.16) round to zero, and so
+  // would a converged norm: the vector is first scaled by its largest entry.
+  static S error_norm(const FeatureVector<S>& e) {
+    if constexpr (std::numeric_limits<S>::is_exact) {
+      const S largest = e.cwiseAbs().maxCoeff();
+      if (largest == S(0)) return S(0);
+      return largest * (e / largest).norm();
+    } else {
+      return e.norm();
+    }
+  }
 
-  // One control step. The current L uses the plane estimate of the desired pose (1/Z = 1/Z*), as
-  // the paper does when the object plane is unknown.
-  // The plane-pose law keeps its last pose as the next start, hence not const.
-  MomentServoStep<S> step(const MomentSet<S>& current, const ControlLawConfig<S>& law) {
+  static bool saturated() {
+    if constexpr (std::numeric_limits<S>::is_exact) {
+      return fixed::saturation_count() != 0;
+    } else {
+      return false;
+    }
+  }
+
+  template <typename Moments>
+  MomentServoStep<S> step_decoupled(const Moments& current, const ControlLawConfig<S>& law) {
     MomentServoStep<S> out;
-    if (!ready_) {
-      out.feature_status = FeatureStatus::non_finite_input;
-      return out;
-    }
-    if (current.kind != kind_) {  // dense against points: the features would not compare
-      out.feature_status = FeatureStatus::non_finite_input;
-      return out;
-    }
-    if (settings_.law == MomentLaw::plane_pose) return step_plane_pose(current, law);
     FeatureVector<S> s;
     InteractionMatrix<S> interaction = desired_interaction_;
     if (settings_.model == InteractionModel::desired) {
@@ -113,14 +172,18 @@ class MomentServo {
       s = sample.s;
       interaction = select_interaction(settings_.model, desired_interaction_, sample.interaction);
     }
+    if (out.feature_status == FeatureStatus::ok && saturated()) out.feature_status = FeatureStatus::non_finite_features;
     if (out.feature_status != FeatureStatus::ok) return out;
     out.error = feature_error(s, desired_features_, config_.alpha);
-    out.error_norm = out.error.norm();
+    out.error_norm = error_norm(out.error);
     out.command = compute_velocity(out.error, interaction, law);
+    if (out.command.status == ControlStatus::ok && saturated()) {
+      out.command = ControlCommand<S>{};
+      out.command.status = ControlStatus::non_finite_input;
+    }
     return out;
   }
 
- private:
   // The object's reference point is its desired centroid on the plane, P* = Z* (xg*, yg*, 1): the
   // 2½D law moves its image on a straight line, which keeps the object in view.
   FeatureStatus set_desired_plane_pose(const MomentSet<S>& desired, S desired_depth) {
