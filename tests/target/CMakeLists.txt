@@ -122,3 +122,8 @@ set_tests_properties(target:slcan_replay PROPERTIES LABELS target TIMEOUT 300)
 vservo_add_target_test(step_bench ${CMAKE_CURRENT_SOURCE_DIR}/step_bench.cpp LIBS vservo::app vservo::link
   QEMU_OPTIONS -icount shift=0)
 set_tests_properties(target:step_bench PROPERTIES LABELS "target;bench")
+# The fixed-point moment servo's step beside float's (fixed_step_bench.cpp), labelled bench too.
+vservo_add_target_test(fixed_step_bench ${CMAKE_CURRENT_SOURCE_DIR}/fixed_step_bench.cpp QEMU_OPTIONS -icount shift=0)
+set_tests_properties(target:fixed_step_bench PROPERTIES LABELS "target;bench")
+# The feature path from the wire's normalised moments, in double and fixed point, on the target.
+vservo_add_target_test(normalised_features_target ${unit}/normalised_features_test.cpp)

@@ -21,6 +21,16 @@
 
 using namespace vservo;
 
+// The measured figures, printed on the host (the target's newlib-nano formats no floating point:
+// there the assertions alone run).
+#if defined(__arm__)
+template <typename... A>
+void ignore_report(const A&... /*a*/) {}
+#define REPORT(...) ignore_report(__VA_ARGS__)
+#else
+#define REPORT(...) std::printf(__VA_ARGS__)
+#endif
+
 namespace {
 
 using Q16 = fixed::Fixed<16>;
@@ -126,7 +136,7 @@ TEST_CASE("normalised_features_equal_raw_moment_features_in_double", "[normalise
       }
     }
   }
-  std::printf("normalised vs raw path in double: worst %.3g of the size\n", worst);
+  REPORT("normalised vs raw path in double: worst %.3g of the size\n", worst);
 }
 
 // Q15.16 from the wire's codes against double from the same codes: the error of the fixed-point
@@ -152,7 +162,7 @@ TEST_CASE("normalised_features_in_q15_16_match_double", "[normalised][fixed]") {
         const double scale = row_scale(d, k);
         const double ds = std::abs(q.s(k).to_double() - d.s(k)) / scale;
         const double dl = (q.interaction.row(k).cast<double>() - d.interaction.row(k)).cwiseAbs().maxCoeff() / scale;
-        std::printf("%s %s,%s feature %d: |s| %.3g |L| %.3g  ds %.3g  dL %.3g (of the size)\n", scene.name,
+        REPORT("%s %s,%s feature %d: |s| %.3g |L| %.3g  ds %.3g  dL %.3g (of the size)\n", scene.name,
                     invariant_name(choice.config.first), invariant_name(choice.config.second), k, std::abs(d.s(k)),
                     d.interaction.row(k).cwiseAbs().maxCoeff(), ds, dl);
         worst_feature = std::max(worst_feature, ds);
@@ -167,7 +177,7 @@ TEST_CASE("normalised_features_in_q15_16_match_double", "[normalised][fixed]") {
     }
     CHECK(fixed::saturation_count() == 0);
   }
-  std::printf("Q15.16 vs double: worst feature %.3g, worst row %.3g of the size\n", worst_feature, worst_row);
+  REPORT("Q15.16 vs double: worst feature %.3g, worst row %.3g of the size\n", worst_feature, worst_row);
 }
 
 namespace {
@@ -229,7 +239,7 @@ TEST_CASE("fixed_moment_servo_converges_in_closed_loop_from_the_wire", "[normali
     const LoopResult d = run_loop<double>(model, 400);
     const LoopResult q16 = run_loop<Q16>(model, 400);
     const LoopResult q20 = run_loop<fixed::Fixed<20>>(model, 400);
-    std::printf("closed loop, L̂ %s: double %.3g mm, %.3g deg; Q15.16 %.3g mm, %.3g deg; Q11.20 %.3g mm, %.3g deg\n",
+    REPORT("closed loop, L̂ %s: double %.3g mm, %.3g deg; Q15.16 %.3g mm, %.3g deg; Q11.20 %.3g mm, %.3g deg\n",
                 to_string(model), 1e3 * d.translation, d.rotation * 180 / M_PI, 1e3 * q16.translation,
                 q16.rotation * 180 / M_PI, 1e3 * q20.translation, q20.rotation * 180 / M_PI);
     CHECK(d.translation < 1e-4);
