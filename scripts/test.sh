@@ -5,8 +5,9 @@
 # (timings mean nothing there), the fuzzers (they have their own sanitizers), the static analysis
 # (already run on the same sources) and the basin rates (label basin: 36 closed-loop runs, whose
 # code the shorter closed-loop tests run under the sanitizers) under it; then cross-compile the
-# firmware: the Cortex-M7 image and its target tests run in QEMU (all of them), the Cortex-M4F and
-# Cortex-M3 images with their heap, stack, size and replay checks, the aarch64 Linux port compiled
+# firmware: the Cortex-M7, Cortex-M4F and Cortex-M3 images and their target tests run in QEMU (all
+# of them: the core's unit tests on each core's FPU or soft float, the fixed-point servo on the M3
+# among them, heap, stack, size and replay checks), the aarch64 Linux port compiled
 # and its vs-controller run in qemu-aarch64-static (--help and a replay). A missing cross compiler
 # or qemu-system-arm fails the configure (find_program REQUIRED), a missing qemu-aarch64-static the
 # stage, never skips. Run as root (or it asks sudo for the setup). Exit status non-zero on any
@@ -28,10 +29,10 @@ cmake --preset cortex-m7
 cmake --build --preset cortex-m7
 ctest --preset cortex-m7
 for target in cortex-m4f cortex-m3; do
-  echo "== ${target} image: heap ban, stack, size, SLCAN replay (QEMU)"
+  echo "== ${target} image and target tests (QEMU): the core's unit tests, heap ban, stack, size, SLCAN replay"
   cmake --preset "${target}"
-  cmake --build --preset "${target}" --target vservo_controller
-  ctest --preset "${target}" -R "heap_ban|budget|slcan_replay"
+  cmake --build --preset "${target}"
+  ctest --preset "${target}"
 done
 echo "== aarch64 Linux port: cross-compiled, vs-controller run in qemu-aarch64-static"
 cmake --preset aarch64

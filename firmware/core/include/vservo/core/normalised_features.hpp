@@ -17,7 +17,7 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
+#include <functional>
 #include <limits>
 
 #include "vservo/common/normalised_moments.hpp"
@@ -113,7 +113,7 @@ ReferenceResult<S> make_feature_reference(const NormalisedMoments<S>& desired, S
       if (abs(signature[k]) > abs(signature[largest])) largest = k;
     }
     if (signature[largest] < S(0)) {
-      for (S& component : signature) component = -component;
+      std::transform(signature.begin(), signature.end(), signature.begin(), std::negate<S>());
     }
     out.reference.signature = signature;
   }
