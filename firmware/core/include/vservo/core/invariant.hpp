@@ -19,6 +19,7 @@
 // s_x, s_y and P_y would scale with the object; m00 keeps them invariant, see the tests.)
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "vservo/common/centred_moments.hpp"
