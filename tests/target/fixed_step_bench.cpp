@@ -12,7 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include "planar_scene.hpp"
-#include "vservo/common/fixed_point.hpp"
+#include "vservo/fixed/fixed_point.hpp"
 #include "vservo/core/moment_servo.hpp"
 #include "vservo/port/semihosting.hpp"
 #include "vservo/port/systick_clock.hpp"

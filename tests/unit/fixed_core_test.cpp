@@ -1,4 +1,4 @@
-// The core instantiated on the fixed-point scalar (common/fixed_point.hpp) against the core in
+// The core instantiated on the fixed-point scalar (common/include/vservo/fixed/fixed_point.hpp) against the core in
 // double, over the poses of float_pipeline_test: the Jacobi SVD, the pseudo-inverse and the control
 // law in Q15.16 from the double pipeline's error and L̂; and the features and L̂ themselves computed
 // in fixed point from the moment set, which shows what of the core assumes floating point.

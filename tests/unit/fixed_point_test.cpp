@@ -1,4 +1,4 @@
-// The fixed-point scalar (common/fixed_point.hpp) against long double on the same stored operands:
+// The fixed-point scalar (common/include/vservo/fixed/fixed_point.hpp) against long double on the same stored operands:
 // correctly rounded +, −, ×, ÷, conversion and sqrt (≤ ½ ulp), the stated bounds of the integer
 // atan2, sin, cos and exp, saturation with the counter instead of wraparound, identities, and
 // fixed-size Eigen products against double. Q15.16 (the controller's format) and Q7.24 (the

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "planar_scene.hpp"
-#include "vservo/common/fixed_point.hpp"
+#include "vservo/fixed/fixed_point.hpp"
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/core/moment_servo.hpp"
 #include "vservo/core/normalised_features.hpp"

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "vservo/common/fixed_point.hpp"
+#include "vservo/fixed/fixed_point.hpp"
 #include "vservo/common/normalised_moments.hpp"
 #include "vservo/protocol/bit_field.hpp"
 #include "vservo/protocol/message_catalogue.hpp"

@@ -64,9 +64,9 @@ struct FeatureReference {
   // exponent is 0 on the raw-moment path; the normalised path keeps a mantissa in [1, 2) and the
   // exponent apart, since a spans decades no fixed-point word holds (docs/math.md, "Fixed point").
   S desired_area = S(1);
-  int desired_area_exponent = 0;
   S desired_depth = S(1);  // Z*: the depth of the object at the desired pose (or its estimate)
   OrientationSignature<S> signature{};  // of the desired object, for oriented α
+  int desired_area_exponent = 0;        // last: a reference written {a*, Z*, signature} means exponent 0
 };
 
 // Why features could not be computed. Values, not exceptions: the firmware never throws.

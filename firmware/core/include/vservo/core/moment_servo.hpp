@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "vservo/common/fixed_point.hpp"
+#include "vservo/fixed/fixed_point.hpp"
 #include "vservo/core/control_law.hpp"
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/feature_interaction.hpp"
