@@ -67,8 +67,10 @@ define_target() {
       sources+=(sim/sil/src/scenario_file.cpp host/src/field_reader.cpp host/src/camera_section.cpp
         host/src/camera_intrinsics.cpp host/src/yaml_file_check.cpp host/runner/src/servo_settings.cpp
         host/measurement/src/binarization_settings.cpp sim/scene/src/object_catalogue.cpp host/src/opencv_log.cpp
-        sim/sil/src/scenario.cpp sim/scene/src/object_model.cpp)
-      includes+=(firmware/core/include hal/include host/include host/runner/include host/measurement/include
+        sim/sil/src/scenario.cpp sim/scene/src/object_model.cpp host/measurement/src/tracked_point_settings.cpp
+        host/points/src/corner_detection_parameters.cpp host/points/src/point_set_tracker_parameters.cpp
+        host/points/src/frame_tracking.cpp host/points/src/ssd_tracking.cpp host/points/src/klt_tracking.cpp)
+      includes+=(firmware/core/include hal/include host/include host/runner/include host/measurement/include host/points/include
         host/link/include host/source/include host/tracker/include sim/include sim/scene/include sim/sil/include
         tests/fuzz)
       libs=(opencv)

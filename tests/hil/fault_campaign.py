@@ -332,8 +332,10 @@ def arm_node_outcome(out, arm_joints, velocities, events):
     joints = [tuple(s["values"][f"ArmQ{k}"] for k in range(1, 7)) for s in arm_joints]
     result = {"arm_moved": len(set(joints)) > 1, "arm": arm_node_counters(os.path.join(out, "arm.err"))}
     if "cause" in events and "restart" in events:
-        # Complete samples only: the kill may cut one short, which the arm never took.
-        last_command = max((s["t_end"] for s in velocities if s["t"] < events["restart"] and len(s["frames"]) == 3),
+        # Complete samples wholly before the restart only: the kill may cut one short, which the arm
+        # never took, and the restarted controller's first frames (its counters start again) can
+        # complete it in the decoder.
+        last_command = max((s["t_end"] for s in velocities if s["t_end"] < events["restart"] and len(s["frames"]) == 3),
                            default=None)
         still = len(joints)
         while still > 0 and joints[still - 1] == joints[-1]:

@@ -37,6 +37,9 @@ DIRECT_BOUND_MS = 3 * PERIOD_MS
 # integration time: exact to a sub-step), then its next ArmJointPosition (every 20 ms) shows the
 # final joints; 4 periods of margin for that frame's scheduling on a loaded machine (measured: 276 ms).
 ARM_STOP_BOUND_MS = 250 + 20 + 4 * PERIOD_MS
+# And not before: the arm goes on for its command_timeout after the last command it took (it took
+# it after the frame was on the bus; its integration step, 2 ms, is the only earlier slack).
+ARM_STOP_MIN_MS = 250 - 5
 STALE, EMERGENCY_STOP = 1, 7
 FAULT_NAMES = {1: "stale measurement", 2: "invalid measurement", 3: "ill-conditioned", 4: "joint limit",
                5: "arm fault", 6: "bus off", 7: "emergency stop", 8: "not configured", 9: "tracking lost"}
@@ -61,11 +64,12 @@ def outcome(name, r):
         # telemetry periods to show it and the bound's scheduling margin), never moving again.
         stopped_ms = r.get("arm_stopped_after_ms")
         watchdog = r.get("arm", {}).get("watchdog stops", 0)
-        ok = (stopped_ms is not None and stopped_ms <= ARM_STOP_BOUND_MS and watchdog >= 1 and r.get("arm_moved")
+        ok = (stopped_ms is not None and ARM_STOP_MIN_MS <= stopped_ms <= ARM_STOP_BOUND_MS and watchdog >= 1
+              and r.get("arm_moved")
               and not r.get("arm_moved_after_restart", True) and not r.get("moved_after_restart", True))
         return ok, (f"the arm stopped by its own watchdog ({watchdog}); restarted controller idle, no motion"
                     if ok else f"arm watchdog stops {watchdog}, moved after restart: {r.get('arm_moved_after_restart')}"), \
-            f"arm still {stopped_ms} ms after the last command (bound {ARM_STOP_BOUND_MS:.0f} ms)"
+            f"arm still {stopped_ms} ms after the last command (bounds {ARM_STOP_MIN_MS}–{ARM_STOP_BOUND_MS:.0f} ms)"
     if name == "controller_restart":
         stopped = r["tracker_status"] == 3 and not r.get("moved_after_restart", True)
         return stopped, (f"tracker stopped: {r['stop_reason']}; restarted controller idle, no motion"

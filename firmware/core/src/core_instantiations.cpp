@@ -9,11 +9,13 @@
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/core/moment_features.hpp"
 #include "vservo/core/moment_servo.hpp"
+#include "vservo/core/normalised_features.hpp"
 #include "vservo/core/pose_servo.hpp"
 #include "vservo/core/supervisor.hpp"
 #include "vservo/fixed/fixed_point.hpp"
 #include "vservo/common/point_moments.hpp"
 #include "vservo/common/polygon_moments.hpp"
+#include "vservo/protocol/normalised_moment_codec.hpp"
 
 namespace vservo {
 
@@ -44,13 +46,22 @@ VSERVO_INSTANTIATE_CORE(float)
 
 #undef VSERVO_INSTANTIATE_CORE
 
-// The part of the core that runs on the fixed-point scalar today (docs/math.md, "Fixed point"): the
-// control law with its SVD and pseudo-inverse, in Q15.16. The features still need floating point.
+// The part of the core that runs on the fixed-point scalar (docs/math.md, "Fixed point"): the
+// moment sample decoded from the wire straight into Q15.16, the features and their interaction
+// rows from those normalised moments, and the control law with its SVD and pseudo-inverse.
 template ControlCommand<fixed::Fixed<16>> compute_velocity<fixed::Fixed<16>>(
     const FeatureVector<fixed::Fixed<16>>&, const InteractionMatrix<fixed::Fixed<16>>&,
     const ControlLawConfig<fixed::Fixed<16>>&);
 template ControlCommand<fixed::Fixed<16>> compute_velocity<fixed::Fixed<16>>(
     const FeatureVector<fixed::Fixed<16>>&, const InteractionMatrix<fixed::Fixed<16>>&,
     const ControlLawConfig<fixed::Fixed<16>>&, const FeatureVector<fixed::Fixed<16>>&);
+template bool protocol::normalised_moments_from_frames<fixed::Fixed<16>>(const protocol::MessageSpec&,
+                                                                        const protocol::Payload*,
+                                                                        NormalisedMoments<fixed::Fixed<16>>&);
+template FeatureSample<fixed::Fixed<16>> compute_features_and_interaction<fixed::Fixed<16>>(
+    const NormalisedMoments<fixed::Fixed<16>>&, const Plane<fixed::Fixed<16>>&, const FeatureConfig&,
+    const FeatureReference<fixed::Fixed<16>>&);
+template ReferenceResult<fixed::Fixed<16>> make_feature_reference<fixed::Fixed<16>>(
+    const NormalisedMoments<fixed::Fixed<16>>&, fixed::Fixed<16>, const FeatureConfig&);
 
 }  // namespace vservo

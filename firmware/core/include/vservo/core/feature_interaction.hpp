@@ -46,6 +46,18 @@ bool plane_is_finite(const Plane<S>& plane) {
   return isfinite(plane.a) && isfinite(plane.b) && isfinite(plane.c);
 }
 
+// The features' values and interaction rows from their Jets (the gradient of feature k is row k
+// of L); rows that are not finite refuse the sample.
+template <typename S>
+void take_feature_jets(const std::array<MomentJet<S>, kFeatureCount>& f, FeatureSample<S>& out) {
+  for (int k = 0; k < kFeatureCount; ++k) {
+    const auto& jet = f[static_cast<std::size_t>(k)];
+    out.s(k) = jet.a;
+    out.interaction.row(k) = jet.v.transpose();
+  }
+  if (!out.interaction.allFinite()) out.status = FeatureStatus::non_finite_features;
+}
+
 // Features and their interaction matrix at the given moments, for the object plane `plane`
 // (the true plane in simulation, the desired plane (0, 0, 1/Z*) when it is unknown).
 template <typename S>
@@ -61,12 +73,7 @@ FeatureSample<S> compute_features_and_interaction(const MomentSet<S>& moments, c
   std::array<MomentJet<S>, kFeatureCount> f{};
   out.status = evaluate_features(moment_jets(moments, plane), moments.kind, config, reference, f);
   if (out.status != FeatureStatus::ok) return out;
-  for (int k = 0; k < kFeatureCount; ++k) {
-    const auto& jet = f[static_cast<std::size_t>(k)];
-    out.s(k) = jet.a;
-    out.interaction.row(k) = jet.v.transpose();
-  }
-  if (!out.interaction.allFinite()) out.status = FeatureStatus::non_finite_features;
+  take_feature_jets(f, out);
   return out;
 }
 

@@ -180,6 +180,21 @@ struct ReferenceResult {
 // The desired-pose constants from the desired moments and the desired depth Z* (the true one, or
 // the estimate the controller is given). For oriented α the desired signature is flipped so that its
 // largest component is positive: that fixes α* among α*, α* + π once and for all.
+// The desired object's orientation signature made the reference of oriented α: refused (false)
+// when too small to orient by (a centro-symmetric object), else signed so that its largest
+// component is positive — the convention that lifts α's ambiguity of π (docs/math.md).
+template <typename S>
+bool orient_reference_signature(OrientationSignature<S>& signature) {
+  using std::abs;  // the scalar's own abs by ADL (fixed point), std::abs for float and double
+  if (!(signature_norm(signature) > kMinSignature<S>)) return false;
+  std::size_t largest = 0;
+  for (std::size_t k = 1; k < signature.size(); ++k) {
+    if (abs(signature[k]) > abs(signature[largest])) largest = k;
+  }
+  if (signature[largest] < S(0)) std::transform(signature.begin(), signature.end(), signature.begin(), std::negate<S>());
+  return true;
+}
+
 template <typename S>
 ReferenceResult<S> make_feature_reference(const MomentSet<S>& desired, S desired_depth, const FeatureConfig& config) {
   using std::abs;
@@ -201,16 +216,9 @@ ReferenceResult<S> make_feature_reference(const MomentSet<S>& desired, S desired
   out.reference.desired_area = desired.kind == MomentKind::dense ? desired.m[0] : spread;
   if (config.alpha == AlphaMode::oriented) {
     OrientationSignature<S> signature = orientation_signature(mu_all, desired.m[0], principal_axis_angle(mu_all));
-    if (!(signature_norm(signature) > kMinSignature<S>)) {
+    if (!orient_reference_signature(signature)) {
       out.status = FeatureStatus::ambiguous_orientation;
       return out;
-    }
-    std::size_t largest = 0;
-    for (std::size_t k = 1; k < signature.size(); ++k) {
-      if (abs(signature[k]) > abs(signature[largest])) largest = k;
-    }
-    if (signature[largest] < S(0)) {
-      std::transform(signature.begin(), signature.end(), signature.begin(), std::negate<S>());
     }
     out.reference.signature = signature;
   }

@@ -75,12 +75,7 @@ FeatureSample<S> compute_features_and_interaction(const NormalisedMoments<S>& n,
   out.status = evaluate_features(normalised_moment_jets(n, plane), n.kind, config, reference,
                                  normalised_frame(n, reference), f);
   if (out.status != FeatureStatus::ok) return out;
-  for (int k = 0; k < kFeatureCount; ++k) {
-    const auto& jet = f[static_cast<std::size_t>(k)];
-    out.s(k) = jet.a;
-    out.interaction.row(k) = jet.v.transpose();
-  }
-  if (!out.interaction.allFinite()) out.status = FeatureStatus::non_finite_features;
+  take_feature_jets(f, out);
   return out;
 }
 
@@ -104,16 +99,9 @@ ReferenceResult<S> make_feature_reference(const NormalisedMoments<S>& desired, S
   if (config.alpha == AlphaMode::oriented) {
     OrientationSignature<S> signature =
         orientation_signature(desired.eta, S(1), principal_axis_angle(desired.eta));
-    if (!(signature_norm(signature) > kMinSignature<S>)) {
+    if (!orient_reference_signature(signature)) {
       out.status = FeatureStatus::ambiguous_orientation;
       return out;
-    }
-    std::size_t largest = 0;
-    for (std::size_t k = 1; k < signature.size(); ++k) {
-      if (abs(signature[k]) > abs(signature[largest])) largest = k;
-    }
-    if (signature[largest] < S(0)) {
-      std::transform(signature.begin(), signature.end(), signature.begin(), std::negate<S>());
     }
     out.reference.signature = signature;
   }
