@@ -283,6 +283,12 @@ TEST_CASE("arm_node_in_lockstep_moves_one_period_per_command_and_answers_each") 
     if (r.frame.id == protocol::id_of(protocol::kArmJointPosition)) ++answers;
   }
   CHECK(answers == 11 * protocol::message(protocol::kArmJointPosition).frame_count);
+  // A tracker that renders slowly leaves seconds between commands: the node stays joined and
+  // answers the next one.
+  rig.run(3000000);
+  CHECK(rig.node.counters().join_requests == 1);
+  rig.command(hal::CameraTwist::Zero(), 20000);
+  CHECK(rig.node.counters().rx.authentication_failures == 0);
 }
 
 TEST_CASE("controller_answers_an_arm_join_and_publishes_no_joints_for_a_bus_only_arm") {

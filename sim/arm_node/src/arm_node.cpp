@@ -54,7 +54,10 @@ void ArmNode::step(std::uint64_t now_us) {
     }
   }
   last_step_us_ = now_us;
-  if (joined_ && now_us - last_command_us_ > config_.rejoin_after_us) rejoin_now_ = true;
+  // Free-running, the controller sends a velocity every step, idle or not: silence means it is
+  // gone. In lockstep it sends one per tracker image, however slowly they come.
+  const bool free_running = config_.lockstep_period_s <= 0.0;
+  if (free_running && joined_ && now_us - last_command_us_ > config_.rejoin_after_us) rejoin_now_ = true;
   if (rejoin_now_) {
     joined_ = false;
     join_asked_ = false;

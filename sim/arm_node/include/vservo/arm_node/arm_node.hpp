@@ -8,9 +8,9 @@
 // The rules:
 //  - joining: the node asks with a random nonce (ArmJoinRequest) and takes the session and the
 //    freshness value of the next CameraVelocity sample only from an ArmJoinAnnounce that echoes
-//    it, so no sample made before it asked is ever fresh to it; it asks again when no authentic
-//    CameraVelocity came for `rejoin_after_us` or another session is announced (the controller
-//    restarted, or a host started a new session);
+//    it, so no sample made before it asked is ever fresh to it; it asks again when another session
+//    is announced (the controller restarted, or a host started a new session) and, free-running,
+//    when no authentic CameraVelocity came for `rejoin_after_us`;
 //  - motion: an authentic CameraVelocity is the arm's command; a forged, replayed or stale one is
 //    refused and counted. A stopped arm (at start, after a stop, after its own watchdog) is
 //    enabled again only by an authentic zero twist — the controller at rest — never in motion;
@@ -39,7 +39,7 @@ struct ArmNodeConfig {
   double lockstep_period_s = 0.0;               // 0: free-running, on the caller's clock
   std::uint32_t telemetry_period_us = 20000;    // ArmJointPosition, free-running
   std::uint32_t join_retry_us = 200000;         // an unanswered join request is repeated
-  std::uint32_t rejoin_after_us = 500000;       // no authentic CameraVelocity this long: ask again
+  std::uint32_t rejoin_after_us = 500000;       // free-running: no authentic CameraVelocity this long, ask again
 };
 
 struct ArmNodeCounters {
