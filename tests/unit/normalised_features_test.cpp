@@ -131,7 +131,10 @@ TEST_CASE("normalised_features_equal_raw_moment_features_in_double", "[normalise
           }
           const auto values = compute_features(normalised(*m), config, norm_ref.reference);
           REQUIRE(values.status == FeatureStatus::ok);
-          CHECK((values.s - norm.s).cwiseAbs().maxCoeff() == 0.0);
+          // The values alone and the values of the Jets are the same operations; a build that
+          // contracts multiply-adds into FMAs (the Cortex-M7's) may fuse them differently in the
+          // two, which moves the last bits only: 1e-12 of the features' size.
+          CHECK((values.s - norm.s).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, norm.s.cwiseAbs().maxCoeff()));
         }
       }
     }
