@@ -390,6 +390,12 @@ class Controller {
   static std::uint32_t halves_to_u32(S low, S high) {
     return static_cast<std::uint32_t>(low) | (static_cast<std::uint32_t>(high) << 16U);
   }
+  // A 32-bit value as the two 16-bit signals the catalogue carries it in (every scalar the
+  // controller runs on holds a 16-bit integer exactly).
+  static void put_halves(protocol::SignalValues<S>& v, int low, int high, std::uint32_t value) {
+    v[static_cast<std::size_t>(low)] = static_cast<S>(value & 0xFFFFU);
+    v[static_cast<std::size_t>(high)] = static_cast<S>(value >> 16U);
+  }
 
   // Draws a session value (never 0, the handshake's) and forgets every freshness reference; the
   // announcement goes out in this step's publish. `nonce` is the request's (0 at boot).
@@ -649,26 +655,19 @@ class Controller {
 
   void publish_arm_join_announce() {
     using namespace protocol;
-    const std::uint32_t current = channel_.session();
     SignalValues<S> v{};
-    v[kJoinSessionLow] = static_cast<S>(current & 0xFFFFU);
-    v[kJoinSessionHigh] = static_cast<S>(current >> 16U);
-    v[kJoinVelocityFreshnessLow] = static_cast<S>(velocity_freshness_ & 0xFFFFU);
-    v[kJoinVelocityFreshnessHigh] = static_cast<S>(velocity_freshness_ >> 16U);
-    v[kJoinEchoedNonceLow] = static_cast<S>(join_nonce_ & 0xFFFFU);
-    v[kJoinEchoedNonceHigh] = static_cast<S>(join_nonce_ >> 16U);
+    put_halves(v, kJoinSessionLow, kJoinSessionHigh, channel_.session());
+    put_halves(v, kJoinVelocityFreshnessLow, kJoinVelocityFreshnessHigh, velocity_freshness_);
+    put_halves(v, kJoinEchoedNonceLow, kJoinEchoedNonceHigh, join_nonce_);
     send(message(kArmJoinAnnounce), v, join_announce_counter_);
     join_pending_ = false;
   }
 
   void publish_announce() {
     using namespace protocol;
-    const std::uint32_t current = channel_.session();
     SignalValues<S> v{};
-    v[kAnnounceSessionLow] = static_cast<S>(current & 0xFFFFU);
-    v[kAnnounceSessionHigh] = static_cast<S>(current >> 16U);
-    v[kAnnounceNonceLow] = static_cast<S>(announced_nonce_ & 0xFFFFU);
-    v[kAnnounceNonceHigh] = static_cast<S>(announced_nonce_ >> 16U);
+    put_halves(v, kAnnounceSessionLow, kAnnounceSessionHigh, channel_.session());
+    put_halves(v, kAnnounceNonceLow, kAnnounceNonceHigh, announced_nonce_);
     send(message(kSessionAnnounce), v, announce_counter_);
     announce_pending_ = false;
   }
