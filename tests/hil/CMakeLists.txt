@@ -43,6 +43,12 @@ else()
   message(STATUS "HIL tests (label hil) not registered: VSERVO_HIL=${VSERVO_HIL}; with_vcan.sh --check: ${hil_check}")
 endif()
 
+# The capture analysis the HIL tests assert with takes the samples the controller's assembler takes
+# (no VM needed: it runs on synthetic frames).
+add_test(NAME capture_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/capture_check_test.py
+  ${PROJECT_SOURCE_DIR}/docs/vservo.dbc)
+set_tests_properties(capture_check PROPERTIES LABELS tools)
+
 # The runner itself: a cansend/candump exchange reaches the host, and exit status, streams, working
 # directory and variables come back.
 if(VSERVO_HIL_ENABLED)

@@ -75,7 +75,14 @@ class Decoded:
                 self.samples.setdefault(spec["name"], []).append(sample)
             if mux and frame_index in sample["frames"]:
                 self.counter_errors.append((t, can_id, f"frame {frame_index} twice"))
-                sample["twice"] = True  # a receiver discards the sample
+                if len(sample["frames"]) == frames_per_sample and not sample.get("twice"):
+                    # The sample was complete, so a receiver has taken it; the frame starts another
+                    # with the same counter (which, if it completes, is refused as a repeat).
+                    sample = {"t": t, "counter": counter, "frames": set(), "values": {}}
+                    open_sample[can_id] = sample
+                    self.samples.setdefault(spec["name"], []).append(sample)
+                else:
+                    sample["twice"] = True  # a receiver discards the sample
             sample["frames"].add(frame_index)
             sample["values"].update(values)
             sample["t_end"] = t
