@@ -72,7 +72,8 @@ endif()
 if(VSERVO_HIL_ENABLED)
   foreach(case "lockstep;hil_lockstep_paper_2_2_1" "images;hil_image_sequence" "free;hil_free_running_50hz"
                "kill;hil_tracker_killed" "inject;hil_injected_frames" "pose_lockstep;hil_pose_lockstep_paper_3"
-               "pose_free;hil_pose_free_running" "pose_images;hil_pose_image_sequence")
+               "pose_free;hil_pose_free_running" "pose_images;hil_pose_image_sequence"
+               "points_images;hil_points_image_sequence")
     list(GET case 0 name)
     list(GET case 1 test)
     add_test(NAME ${test} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hil_test.py ${name}

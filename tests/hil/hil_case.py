@@ -5,7 +5,7 @@ camera at the pose of the controller's telemetry, or vs-tracker on image files â
 capture of the bus, and whatever the case does to them (kill, inject). Writes everything into OUT; hil_test.py checks it.
 
 Usage: hil_case.py CASE BIN_DIR SCENARIO OUT
-  CASE: lockstep | free | kill | inject | images
+  CASE: lockstep | free | kill | inject | images | pose_lockstep | pose_free | pose_images | points_images
 """
 import os
 import random
@@ -139,7 +139,7 @@ def main():
     local_capture = os.path.join(tempfile.mkdtemp(dir="/dev/shm" if os.path.isdir("/dev/shm") else None), "capture.log")
     capture = open(local_capture, "w")
     candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), "vcan0"], stdout=capture)
-    lockstep = case in ("lockstep", "images", "pose_lockstep", "pose_images")
+    lockstep = case in ("lockstep", "images", "pose_lockstep", "pose_images", "points_images")
     mode = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--period-ms", str(PERIOD_MS)]
     controller, cerr = start([f"{bin_dir}/vs-controller", "--config", CONTROLLER_CONFIG, "--key", TEST_KEY, "--log", f"{out}/controller.csv"] +
                              mode, out, "controller")
@@ -147,12 +147,12 @@ def main():
         print("hil_case: the controller did not start", file=sys.stderr)
         return 1
     timing = ["--mode", "lockstep"] if lockstep else ["--mode", "free", "--rate", str(1000 // PERIOD_MS)]
-    if case in ("images", "pose_images"):
+    if case in ("images", "pose_images", "points_images"):
         # A real image source: the sequence hil_test.py wrote into OUT, with the tracker settings
         # vs-sim wrote for the scenario (a pose scenario's name its model and poses), recorded.
         tracker_args = [f"{bin_dir}/vs-tracker", "--settings", f"{out}/sil/tracker.yaml", "--images",
                         f"{out}/seq/image%04d.png", "--record", f"{out}/tracker.mp4"]
-        if case == "images":
+        if case in ("images", "points_images"):
             tracker_args += ["--desired-image", f"{out}/desired.png"]
     else:
         # The simulated camera, rendered at the pose of the controller's joint telemetry.
@@ -200,7 +200,7 @@ def main():
         f.write(f"tracker {status}\ncontroller {controller_status}\n")
     print(open(f"{out}/controller.err").read(), open(f"{out}/tracker.err").read(), sep="\n")
     # images: ends with its files, unconverged.
-    expected = {"kill": (0, -9), "images": (3,), "pose_images": (3,)}.get(case, (0,))
+    expected = {"kill": (0, -9), "images": (3,), "pose_images": (3,), "points_images": (3,)}.get(case, (0,))
     return 0 if controller_status == 0 and status in expected else 1
 
 

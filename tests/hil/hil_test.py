@@ -20,6 +20,9 @@ usage: hil_test.py CASE BIN_DIR SOURCE_DIR OUT_DIR
   pose_free a positioning on the tracked pose free-running converges, at the image rate the VM
             renders (about 4 Hz under TCG: gain, speeds and start for that rate, a watchdog of 50
             periods)
+  points_images  vs-tracker's tracked points (paper §2.3: corners of the desired image found by
+            matching in the first image, tracked by KLT) on image files, the SIL run's: every image
+            measured and sent, and the first velocity the controller commands is the SIL's
   pose_images  vs-tracker's pose measurement on image files (the SIL run's initial image, its model,
             camera and poses from the tracker.yaml vs-sim wrote): every image tracked and sent, and
             the first velocity the controller commands is the SIL's
@@ -44,7 +47,7 @@ TEST_KEY = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data"
 SCENARIOS = {"lockstep": "paper_2_2_1_complex_object.yaml", "free": "point_set.yaml", "kill": "point_set.yaml",
              "inject": "point_set.yaml", "images": "paper_2_2_1_complex_object.yaml",
              "pose_lockstep": "paper_3_pose_positioning.yaml", "pose_free": "paper_3_pose_positioning.yaml",
-             "pose_images": "paper_3_pose_positioning.yaml"}
+             "pose_images": "paper_3_pose_positioning.yaml", "points_images": "paper_2_3_points_klt.yaml"}
 IMAGES = 10
 failures = []
 
@@ -197,7 +200,24 @@ def free_running_pose_scenario(scenario, out):
     return derived
 
 
+def noise_free_scenario(scenario, out):
+    """The scenario without image noise: the tracked points are corners chosen in the desired
+    image, and with noise the SIL's desired image (the operator's first) and the one written as
+    desired.png are two draws, whose strongest corners need not be the same ones; without it both
+    processes see the same pictures, so the same points."""
+    text, count = re.subn(r"^(\s*)noise_sigma: .*$", r"\g<1>noise_sigma: 0.0", open(scenario).read(), flags=re.M)
+    assert count == 1, f"{scenario}: no scene.noise_sigma"
+    derived = os.path.join(out, "noise_free.yaml")
+    with open(derived, "w") as f:
+        f.write(text)
+    return derived
+
+
 def pose_images(bin_dir, src, out, scenario, dbc):
+    images(bin_dir, src, out, scenario, dbc)
+
+
+def points_images(bin_dir, src, out, scenario, dbc):
     images(bin_dir, src, out, scenario, dbc)
 
 
@@ -238,7 +258,9 @@ def main():
     dbc = os.path.join(src, "docs", "vservo.dbc")
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
-    if case in ("images", "pose_images"):
+    if case == "points_images":
+        scenario = noise_free_scenario(scenario, out)
+    if case in ("images", "pose_images", "points_images"):
         prepare_images(bin_dir, out, scenario)
     if case == "pose_free":
         scenario = free_running_pose_scenario(scenario, out)
