@@ -181,3 +181,19 @@ TEST_CASE("track_points_runs_the_chosen_method_and_validates_only_its_parameters
   ssd.search_radius = 0;
   CHECK(points::validate(ssd)->message == "SsdParameters.search_radius must be within 1..128, got 0.000000");
 }
+
+TEST_CASE("klt_leaves_the_two_images_it_tracks_between_as_they_were") {
+  // The images are the caller's (const): its frames go on to be recorded, drawn or measured again
+  // by another tracker, so the pre-smoothing must work on copies. Both images are tracked between
+  // with the default σ = 1 px pre-smoothing, which smoothing either in place would change.
+  const cv::Mat1b first = render_plate(test::facing_pose(0.5), 1.0, 1);
+  const cv::Mat1b second = shifted(first, 2, 1);
+  const cv::Mat1b first_before = first.clone();
+  const cv::Mat1b second_before = second.clone();
+  const std::vector<cv::Point2f> start = corners_of(first);
+  REQUIRE(points::KltParameters{}.presmooth_sigma_px > 0.0);
+  const std::vector<PointTrack> tracks = points::track_klt(first, second, start, points::KltParameters{});
+  REQUIRE(tracks[0].status == TrackStatus::tracked);
+  CHECK(cv::countNonZero(first != first_before) == 0);
+  CHECK(cv::countNonZero(second != second_before) == 0);
+}

@@ -155,6 +155,25 @@ TEST_CASE("point_set_tracker_with_klt_follows_the_plate_within_a_fifth_of_a_pixe
   CHECK(previous.worst_measured < 1.0);
 }
 
+TEST_CASE("point_set_tracker_leaves_the_images_it_tracks_as_they_were") {
+  // A frame is the caller's: the reference taught from it is the image a run's desired picture
+  // shows, and another process choosing its points in that picture must see the same pixels.
+  // Both methods and template sources, over the matched first frame and a tracked second.
+  const Sequence sequence;
+  for (const points::TrackingMethod method : {points::TrackingMethod::ssd, points::TrackingMethod::klt}) {
+    for (const points::TemplateSource templates :
+         {points::TemplateSource::predicted_view, points::TemplateSource::previous_image}) {
+      points::PointSetTracker tracker = sequence.tracker(method, templates);
+      for (int frame = 0; frame < 2; ++frame) {
+        const cv::Mat1b image = sequence.renderer.render(sequence.scene, camera_pose(frame), static_cast<std::uint64_t>(frame));
+        const cv::Mat1b before = image.clone();
+        REQUIRE(tracker.track(image).state == PointSetState::tracking);
+        CHECK(cv::countNonZero(image != before) == 0);
+      }
+    }
+  }
+}
+
 TEST_CASE("point_set_tracker_reacquires_occluded_points_and_keeps_the_set_complete") {
   const Sequence sequence;
   for (const points::TrackingMethod method : {points::TrackingMethod::ssd, points::TrackingMethod::klt}) {

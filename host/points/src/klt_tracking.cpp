@@ -54,11 +54,16 @@ std::vector<PointTrack> track_klt(const cv::Mat1b& previous, const cv::Mat1b& ne
   const cv::Size window(parameters.window_size, parameters.window_size);
   std::vector<cv::Mat> previous_pyramid;
   std::vector<cv::Mat> next_pyramid;
-  cv::Mat1b previous_smooth = previous;
-  cv::Mat1b next_smooth = next;
+  // The smoothed images are buffers of their own: a cv::Mat assigned from the caller's image
+  // shares its pixels, and GaussianBlur into it would smooth the caller's (const) frame in place.
+  cv::Mat1b previous_smooth;
+  cv::Mat1b next_smooth;
   if (parameters.presmooth_sigma_px > 0.0) {
     cv::GaussianBlur(previous, previous_smooth, cv::Size(), parameters.presmooth_sigma_px);
     cv::GaussianBlur(next, next_smooth, cv::Size(), parameters.presmooth_sigma_px);
+  } else {
+    previous_smooth = previous;
+    next_smooth = next;
   }
   const int levels =
       std::min(cv::buildOpticalFlowPyramid(previous_smooth, previous_pyramid, window, parameters.pyramid_levels),
