@@ -28,9 +28,12 @@
 
 #include <catch2/catch.hpp>
 
+#include "vservo/measurement/tracked_point_moment_measurement.hpp"
 #include "vservo/runner/run_log.hpp"
 #include "vservo/sil/closed_loop.hpp"
 #include "vservo/sil/scenario_file.hpp"
+#include "vservo/sil/scenario_measurement.hpp"
+#include "vservo/sil/simulated_camera.hpp"
 
 using namespace vservo;
 
@@ -174,6 +177,28 @@ TEST_CASE("tracked_points_omega_x_omega_y_are_noisier_than_v_z_omega_z_and_klt_i
   CHECK(klt.summary.final_rotation_error_deg < 0.15);
   CHECK(ssd.summary.final_translation_error_mm < 10.0);
   CHECK(ssd.summary.final_rotation_error_deg < 1.2);
+}
+
+// The run's desired picture (desired.png) is what a process servoing on image files is taught
+// from (vs-tracker --desired-image): it must be the image the SIL's points were chosen in, pixel
+// for pixel — after the reference was taught on it — so that the same corners, in the same order,
+// are chosen from it. Rendering is deterministic (the noise seeded by the frame), so a second
+// camera of the scenario renders that image again.
+TEST_CASE("tracked_points_desired_picture_is_the_image_the_points_were_chosen_in", "[sil]") {
+  const sil::Scenario scenario = sil::load_scenario(kScenarios + "/paper_2_3_points_klt.yaml");
+  const sil::ClosedLoop loop(scenario);
+  const cv::Mat1b picture = loop.pictures().desired_image;
+  sil::SimulatedCamera camera(scenario, {});
+  const cv::Mat1b rendered = camera.frame_at(scenario.desired_pose, -1).image;
+  REQUIRE(picture.size() == rendered.size());
+  CHECK(cv::countNonZero(picture != rendered) == 0);
+  const auto servo = sil::scenario_measurement(scenario, camera);
+  const auto* sil_points = dynamic_cast<const measurement::TrackedPointMomentMeasurement*>(servo.get());
+  REQUIRE(sil_points != nullptr);
+  const measurement::TrackedPointMomentCreation from_picture =
+      measurement::TrackedPointMomentMeasurement::create(picture, scenario.tracker_camera, scenario.tracked_points);
+  REQUIRE(from_picture.measurement);
+  CHECK(from_picture.measurement->desired_points() == sil_points->desired_points());
 }
 
 // A card over a third of the points from iteration 30 to 80: the set is never lost, the hidden
