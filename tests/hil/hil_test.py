@@ -200,19 +200,6 @@ def free_running_pose_scenario(scenario, out):
     return derived
 
 
-def noise_free_scenario(scenario, out):
-    """The scenario without image noise: the tracked points are corners chosen in the desired
-    image, and with noise the SIL's desired image (the operator's first) and the one written as
-    desired.png are two draws, whose strongest corners need not be the same ones; without it both
-    processes see the same pictures, so the same points."""
-    text, count = re.subn(r"^(\s*)noise_sigma: .*$", r"\g<1>noise_sigma: 0.0", open(scenario).read(), flags=re.M)
-    assert count == 1, f"{scenario}: no scene.noise_sigma"
-    derived = os.path.join(out, "noise_free.yaml")
-    with open(derived, "w") as f:
-        f.write(text)
-    return derived
-
-
 def pose_images(bin_dir, src, out, scenario, dbc):
     images(bin_dir, src, out, scenario, dbc)
 
@@ -244,8 +231,11 @@ def images(bin_dir, src, out, scenario, dbc):
         # The initial image is the SIL's own, so the moments (or the tracked pose) are too; s* differs
         # by the noise of one desired image against the SIL's average of 10 (about 1e-4 on each
         # feature, against an initial error of 0.7), or for a pose by the scenario's desired pose
-        # against the SIL's tracked one (~0.1 mm against 16 cm): measured 0.13 % of the velocity
-        # (moments); the bound is 1 %.
+        # against the SIL's tracked one (~0.1 mm against 16 cm). Tracked points: desired.png is the
+        # image the SIL chose its points in, so vs-tracker chooses the same 22 corners and finds them
+        # in the same initial image; s* is its one desired image's moments against the SIL's average
+        # of the 10 it tracked them through. Measured 0.13 % of the velocity (moments), 0.16 %
+        # (tracked points; 0.06 % without the sensor noise); the bound is 1 %.
         diff = max(abs(a - b) for a, b in zip(v, v_sil))
         scale = max(abs(b) for b in v_sil)
         check(diff <= 0.01 * scale, f"the first velocity from the image file {['%.4f' % x for x in v]} is the SIL's "
@@ -258,8 +248,6 @@ def main():
     dbc = os.path.join(src, "docs", "vservo.dbc")
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
-    if case == "points_images":
-        scenario = noise_free_scenario(scenario, out)
     if case in ("images", "pose_images", "points_images"):
         prepare_images(bin_dir, out, scenario)
     if case == "pose_free":
