@@ -20,6 +20,9 @@ usage: hil_test.py CASE BIN_DIR SOURCE_DIR OUT_DIR
   pose_free a positioning on the tracked pose free-running converges, at the image rate the VM
             renders (about 4 Hz under TCG: gain, speeds and start for that rate, a watchdog of 50
             periods)
+  points_images  vs-tracker's tracked points (paper §2.3: corners of the desired image found by
+            matching in the first image, tracked by KLT) on image files, the SIL run's: every image
+            measured and sent, and the first velocity the controller commands is the SIL's
   pose_images  vs-tracker's pose measurement on image files (the SIL run's initial image, its model,
             camera and poses from the tracker.yaml vs-sim wrote): every image tracked and sent, and
             the first velocity the controller commands is the SIL's
@@ -44,7 +47,7 @@ TEST_KEY = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data"
 SCENARIOS = {"lockstep": "paper_2_2_1_complex_object.yaml", "free": "point_set.yaml", "kill": "point_set.yaml",
              "inject": "point_set.yaml", "images": "paper_2_2_1_complex_object.yaml",
              "pose_lockstep": "paper_3_pose_positioning.yaml", "pose_free": "paper_3_pose_positioning.yaml",
-             "pose_images": "paper_3_pose_positioning.yaml"}
+             "pose_images": "paper_3_pose_positioning.yaml", "points_images": "paper_2_3_points_klt.yaml"}
 IMAGES = 10
 failures = []
 
@@ -201,6 +204,10 @@ def pose_images(bin_dir, src, out, scenario, dbc):
     images(bin_dir, src, out, scenario, dbc)
 
 
+def points_images(bin_dir, src, out, scenario, dbc):
+    images(bin_dir, src, out, scenario, dbc)
+
+
 def images(bin_dir, src, out, scenario, dbc):
     hil = load_json(f"{out}/tracker/summary.json")
     check(hil["iterations"] == IMAGES and hil["stop_reason"].startswith("end of images"),
@@ -224,8 +231,11 @@ def images(bin_dir, src, out, scenario, dbc):
         # The initial image is the SIL's own, so the moments (or the tracked pose) are too; s* differs
         # by the noise of one desired image against the SIL's average of 10 (about 1e-4 on each
         # feature, against an initial error of 0.7), or for a pose by the scenario's desired pose
-        # against the SIL's tracked one (~0.1 mm against 16 cm): measured 0.13 % of the velocity
-        # (moments); the bound is 1 %.
+        # against the SIL's tracked one (~0.1 mm against 16 cm). Tracked points: desired.png is the
+        # image the SIL chose its points in, so vs-tracker chooses the same 22 corners and finds them
+        # in the same initial image; s* is its one desired image's moments against the SIL's average
+        # of the 10 it tracked them through. Measured 0.13 % of the velocity (moments), 0.16 %
+        # (tracked points; 0.06 % without the sensor noise); the bound is 1 %.
         diff = max(abs(a - b) for a, b in zip(v, v_sil))
         scale = max(abs(b) for b in v_sil)
         check(diff <= 0.01 * scale, f"the first velocity from the image file {['%.4f' % x for x in v]} is the SIL's "
@@ -238,7 +248,7 @@ def main():
     dbc = os.path.join(src, "docs", "vservo.dbc")
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
-    if case in ("images", "pose_images"):
+    if case in ("images", "pose_images", "points_images"):
         prepare_images(bin_dir, out, scenario)
     if case == "pose_free":
         scenario = free_running_pose_scenario(scenario, out)
