@@ -12,6 +12,7 @@ using namespace vservo;
 
 namespace {
 
+// Each test case writes files of its own names: CTest runs the cases in parallel.
 std::string write_file(const std::string& name, const std::string& text) {
   const std::string path = std::string(VSERVO_TEST_TMP) + "/" + name;
   std::ofstream(path) << text;
@@ -147,7 +148,7 @@ TEST_CASE("tracker_settings_of_tracked_points_name_the_wrong_field") {
   const auto error_of = [](const std::string& text) {
     try {
       process::load_tracker_settings(
-          write_file("bad.yaml", "%YAML:1.0\n---\nmeasurement: tracked_points\ncontroller: { desired_depth: 0.5 }\n" + text));
+          write_file("bad_tracked_points.yaml", "%YAML:1.0\n---\nmeasurement: tracked_points\ncontroller: { desired_depth: 0.5 }\n" + text));
     } catch (const SettingsError& e) {
       return std::string(e.what());
     }
