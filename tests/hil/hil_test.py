@@ -234,7 +234,7 @@ def images(bin_dir, src, out, scenario, dbc):
         # against the SIL's tracked one (~0.1 mm against 16 cm). Tracked points: desired.png is the
         # image the SIL chose its points in, so vs-tracker chooses the same 22 corners and finds them
         # in the same initial image; s* is its one desired image's moments against the SIL's average
-        # of the 10 it tracked them through. Measured 0.13 % of the velocity (moments), 0.16 %
+        # of the 10 it tracked them through. Measured 0.04–0.13 % of the velocity (moments), 0.16 %
         # (tracked points; 0.06 % without the sensor noise); the bound is 1 %.
         diff = max(abs(a - b) for a, b in zip(v, v_sil))
         scale = max(abs(b) for b in v_sil)
