@@ -7,12 +7,14 @@ add_library(vservo_tracker STATIC
   src/cylinder_limbs.cpp
   src/edge_consistency.cpp
   src/edge_tracker.cpp
+  src/face_points.cpp
   src/face_image_width.cpp
   src/model_drawing.cpp
   src/model_edges.cpp
   src/moving_edge_masks.cpp
   src/moving_edges.cpp
   src/point_line_feature.cpp
+  src/point_reprojection.cpp
   src/pose_estimator.cpp
   src/robust_weights.cpp
   src/tracker_parameters.cpp
@@ -24,7 +26,7 @@ add_library(vservo_tracker STATIC
 )
 add_library(vservo::tracker ALIAS vservo_tracker)
 target_include_directories(vservo_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vservo_tracker PUBLIC vservo::common vservo::host Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d)
+target_link_libraries(vservo_tracker PUBLIC vservo::common vservo::host vservo::points Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d)
 vservo_warnings(vservo_tracker)
 
 add_executable(vs-track tools/vs_track.cpp)

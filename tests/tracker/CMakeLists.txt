@@ -43,3 +43,7 @@ foreach(case "box;5;1.5;0" "box_cylinder;5;1.5;0" "nonconvex;5;1.5;0")
             ${CMAKE_BINARY_DIR}/sequences/${object} ${CMAKE_CURRENT_SOURCE_DIR}/sequence_params.yaml ${worst_mm} ${worst_deg} ${max_lost})
   set_tests_properties(tracker_sequence_${object} PROPERTIES LABELS tracker FIXTURES_REQUIRED tracker_sequences)
 endforeach()
+
+# The hybrid tracker: its point feature, the face points, and the hybrid against edge-only.
+vservo_add_test(point_reprojection_test point_reprojection_test.cpp LABEL unit LIBS vservo::tracker)
+vservo_add_test(face_points_test face_points_test.cpp LABEL unit LIBS vservo::tracker vservo::sim_scene)

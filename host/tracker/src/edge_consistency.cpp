@@ -68,9 +68,15 @@ FeatureInconsistency most_inconsistent_feature(const std::vector<EdgeObservation
   std::vector<double> e;
   std::vector<Row> rows;
   observation_rows(observations, estimate.cMo, e, rows);
+  // The weights as the estimate used them (edge_weight × Tukey). The hybrid tracker's points are
+  // left out: anchored on the previous frame's pose, they say how the object moved, not where it
+  // is, and counted in they would vouch for a pose an edge has already bent (measured on the box
+  // sequence: its occluder's border then turns the box by 13°, docs/tracker.md).
+  std::vector<double> weights(estimate.weights.size());
+  for (std::size_t i = 0; i < weights.size(); ++i) weights[i] = settings.edge_weight * estimate.weights[i];
   Matrix6 h = Matrix6::Zero();
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    h.noalias() += estimate.weights[i] * estimate.weights[i] * rows[i].transpose() * rows[i];
+    h.noalias() += weights[i] * weights[i] * rows[i].transpose() * rows[i];
   }
   h.diagonal() += motion_prior_information(settings, estimate.sigma);
   std::vector<std::size_t> order(observations.size());
@@ -83,7 +89,7 @@ FeatureInconsistency most_inconsistent_feature(const std::vector<EdgeObservation
     for (; k < order.size() && features[order[k]] == feature; ++k) group.push_back(order[k]);
     if (observations[group.front()].kind == EdgeKind::circle) continue;
     if (static_cast<int>(group.size()) < consistency.min_sites) continue;
-    const double chi2 = group_chi2(group, e, rows, estimate.weights, positions, h, estimate.sigma);
+    const double chi2 = group_chi2(group, e, rows, weights, positions, h, estimate.sigma);
       if (chi2 > consistency.chi2_threshold && chi2 > worst.chi2) worst = {feature, chi2};
   }
   return worst;

@@ -32,6 +32,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kContrastMemoryFrames = 10;
 // Features the edge-level test may drop in one frame (a box shows 7–9 edges).
 constexpr int kMaxDroppedFeatures = 3;
+// Tracked points needed to predict the pose from them alone: well above the 3 a pose needs, so
+// that Tukey's scale has a few to spare.
+constexpr std::size_t kMinPredictingPoints = 20;
 
 const TrackerParameters& validated(const TrackerParameters& parameters) {
   validate(parameters);  // before the masks are built from them
@@ -44,10 +47,13 @@ const char* to_string(TrackingStatus status) { return status == TrackingStatus::
 
 EdgeTracker::EdgeTracker(const CaoModel& model, const CameraIntrinsics& camera, const TrackerParameters& parameters)
     : geometry_(build_model_geometry(model)), cylinders_(model.cylinders), points_(model.points), camera_(camera),
-      parameters_(validated(parameters)), masks_(parameters.mask_size, parameters.mask_count) {
+      parameters_(validated(parameters)), masks_(parameters.mask_size, parameters.mask_count),
+      face_points_(geometry_, camera, parameters) {
   // 0.3 pixel: above the ME's sub-pixel error on clean edges (worst 0.12 px); on the sequences
   // 0.25–0.3 px is best, 0.2 px loses the box, 0.35 px lets the nonconvex block drift (docs/tracker.md).
   estimator_.sigma_floor = 0.3 / camera.px;
+  estimator_.edge_weight = parameters_.edge_weight;
+  estimator_.point_weight = parameters_.point_weight;
   for (const CaoCircle& c : model.circles) add_circle(c);
   memory_by_edge_.resize(geometry_.edges.size() + 2 * cylinders_.size() + circles_.size());
 }
@@ -76,6 +82,13 @@ void EdgeTracker::initialise(const Pose<double>& cMo) {
   face_visible_.assign(geometry_.faces.size(), false);
   for (auto& memory : memory_by_edge_) memory.clear();
   sites_.clear();
+  face_points_.clear();
+  previous_.release();
+}
+
+void EdgeTracker::set_features(FeatureSet features) {
+  parameters_.features = features;
+  if (!hybrid()) face_points_.clear();
 }
 
 EdgeTracker::ContrastMemory EdgeTracker::remembered_contrast(int edge, double t, double tolerance) const {
@@ -291,16 +304,21 @@ FrameQuality EdgeTracker::grade(const PoseEstimate& estimate, int sampled) const
   q.sites_sampled = sampled;
   q.sites = static_cast<int>(estimate.residuals.size());
   q.inliers = estimate.inliers;
+  q.points = static_cast<int>(estimate.point_residuals.size() / 2);
+  q.point_inliers = estimate.point_inliers;
   q.residual_px = estimate.residual_rms * camera_.px;
   q.iterations = estimate.iterations;
   const bool finite = estimate.cMo.matrix().allFinite() && estimate.cMo.translation().z() > parameters_.near_clip;
-  const bool enough = q.sites >= failure_.min_sites && q.inliers >= failure_.min_inlier_ratio * q.sites;
+  // A tracked point counts as one feature, as a site does.
+  const int features = q.sites + q.points;
+  const bool enough =
+      features >= failure_.min_sites && q.inliers + q.point_inliers >= failure_.min_inlier_ratio * features;
   q.status = estimate.valid && finite && enough && q.residual_px <= failure_.max_residual_px ? TrackingStatus::ok
                                                                                                : TrackingStatus::lost;
   return q;
 }
 
-EdgeTracker::Pass EdgeTracker::run_pass(const cv::Mat& gray) const {
+EdgeTracker::Pass EdgeTracker::run_pass(const cv::Mat& gray, const std::vector<PointObservation>& points) const {
   Pass pass;
   const auto start = Clock::now();
   sample_sites(pass.samples);
@@ -327,7 +345,7 @@ EdgeTracker::Pass EdgeTracker::run_pass(const cv::Mat& gray) const {
   }
   pass.moving_edges_ms = milliseconds_since(start);
   const auto pose_start = Clock::now();
-  pass.estimate = consistent_pose(observations, pass.sites);
+  pass.estimate = consistent_pose(observations, points, pass.sites);
   pass.pose_ms = milliseconds_since(pose_start);
   return pass;
 }
@@ -337,11 +355,12 @@ EdgeTracker::Pass EdgeTracker::run_pass(const cv::Mat& gray) const {
 // pose estimated again from the same start. Its sites keep weight 0 (outliers: their contrast is
 // not renewed). At most kMaxDroppedFeatures: the test needs most of the model to be right.
 PoseEstimate EdgeTracker::consistent_pose(const std::vector<EdgeObservation>& observations,
+                                          const std::vector<PointObservation>& points,
                                           const std::vector<TrackedSite>& sites) const {
   std::vector<std::size_t> kept(observations.size());
   for (std::size_t i = 0; i < kept.size(); ++i) kept[i] = i;
   std::vector<EdgeObservation> subset = observations;
-  PoseEstimate estimate = estimate_pose(subset, cMo_, estimator_);
+  PoseEstimate estimate = estimate_pose(subset, points, cMo_, estimator_);
   std::vector<int> features;
   std::vector<double> positions;
   for (int round = 0; round < kMaxDroppedFeatures && estimate.valid; ++round) {
@@ -361,7 +380,7 @@ PoseEstimate EdgeTracker::consistent_pose(const std::vector<EdgeObservation>& ob
       next.push_back(i);
       subset.push_back(observations[i]);
     }
-    PoseEstimate retry = estimate_pose(subset, cMo_, estimator_);
+    PoseEstimate retry = estimate_pose(subset, points, cMo_, estimator_);
     if (!retry.valid) break;
     kept = std::move(next);
     estimate = std::move(retry);
@@ -380,11 +399,48 @@ PoseEstimate EdgeTracker::consistent_pose(const std::vector<EdgeObservation>& ob
   return full;
 }
 
+// The face points moved from the previous image into this one, and the pose they give alone,
+// from which this frame's edges are then searched: a motion beyond the Moving Edges' range is
+// still within KLT's pyramid.
+std::vector<PointObservation> EdgeTracker::track_points(const cv::Mat& gray) {
+  if (previous_.empty() || previous_.size() != gray.size()) return {};
+  face_points_.track(previous_, gray);
+  face_points_.drop_hidden(face_visible_, cMo_);
+  std::vector<PointObservation> points = face_points_.observations();
+  if (points.size() < kMinPredictingPoints) return points;
+  const PoseEstimate predicted = estimate_pose({}, points, cMo_, estimator_);
+  if (predicted.valid && predicted.cMo.matrix().allFinite() && predicted.cMo.translation().z() > parameters_.near_clip) {
+    cMo_ = predicted.cMo;
+  }
+  return points;
+}
+
+// After a good frame: the points the fit rejected go, the others are anchored again at the new
+// pose (each gets the model point under its pixel), and faces short of points get new ones. The
+// points then measure how the object moved since the last frame, not where it is: KLT drifts a
+// little at every frame, and model points fixed once would carry that drift into the pose
+// (measured on the box sequence: 0.1 px a frame, 1–2 px after 15 frames; docs/tracker.md).
+// After a lost frame every point goes: they may have followed anything.
+void EdgeTracker::update_points(const cv::Mat& gray, const PoseEstimate& estimate, bool ok) {
+  if (!ok) {
+    face_points_.clear();
+    return;
+  }
+  face_points_.drop_rejected(estimate.point_weights);
+  face_points_.drop_hidden(face_visible_, cMo_);
+  face_points_.reanchor(cMo_);
+  face_points_.refresh(gray, face_visible_, cMo_);
+}
+
 FrameQuality EdgeTracker::track(const cv::Mat& gray) {
+  const auto points_start = Clock::now();
+  const std::vector<PointObservation> points = hybrid() ? track_points(gray) : std::vector<PointObservation>{};
+  const double points_ms = milliseconds_since(points_start);
   update_face_visibility(geometry_, cMo_, parameters_, face_visible_);
   hide_thin_faces(geometry_, cMo_, camera_, kMinFaceWidthPx, face_visible_);
-  Pass pass = run_pass(gray);
+  Pass pass = run_pass(gray, points);
   FrameQuality quality = grade(pass.estimate, static_cast<int>(pass.samples.size()));
+  quality.points_ms = points_ms;
   quality.moving_edges_ms = pass.moving_edges_ms;
   quality.pose_ms = pass.pose_ms;
   const bool ok = quality.status == TrackingStatus::ok;
@@ -403,6 +459,12 @@ FrameQuality EdgeTracker::track(const cv::Mat& gray) {
   }
   sites_ = std::move(pass.sites);
   remember_contrasts(pass.samples, pass.match_of_sample, pass.estimate, ok);
+  if (hybrid()) {
+    const auto refresh_start = Clock::now();
+    update_points(gray, pass.estimate, ok);
+    gray.copyTo(previous_);
+    quality.refresh_ms = milliseconds_since(refresh_start);
+  }
   return quality;
 }
 

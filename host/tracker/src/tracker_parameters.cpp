@@ -32,6 +32,12 @@ int integer_of(const cv::FileNode& node) {
   return static_cast<int>(value);
 }
 
+FeatureSet feature_set_of(const cv::FileNode& node) {
+  const std::optional<FeatureSet> features = node.isString() ? parse_feature_set(node.string()) : std::nullopt;
+  if (!features) throw TrackerParameterError("tracker parameter 'features' must be edge or hybrid");
+  return *features;
+}
+
 const std::map<std::string, Setter>& setters() {
   static const std::map<std::string, Setter> table = {
       {"mask_size", [](TrackerParameters& p, const cv::FileNode& n) { p.mask_size = integer_of(n); }},
@@ -46,11 +52,26 @@ const std::map<std::string, Setter>& setters() {
        [](TrackerParameters& p, const cv::FileNode& n) { p.angle_disappear_deg = number_of(n); }},
       {"near_clip", [](TrackerParameters& p, const cv::FileNode& n) { p.near_clip = number_of(n); }},
       {"far_clip", [](TrackerParameters& p, const cv::FileNode& n) { p.far_clip = number_of(n); }},
+      {"features", [](TrackerParameters& p, const cv::FileNode& n) { p.features = feature_set_of(n); }},
+      {"edge_weight", [](TrackerParameters& p, const cv::FileNode& n) { p.edge_weight = number_of(n); }},
+      {"point_weight", [](TrackerParameters& p, const cv::FileNode& n) { p.point_weight = number_of(n); }},
+      {"min_face_points", [](TrackerParameters& p, const cv::FileNode& n) { p.min_face_points = integer_of(n); }},
+      {"max_face_points", [](TrackerParameters& p, const cv::FileNode& n) { p.max_face_points = integer_of(n); }},
+      {"point_spacing_px", [](TrackerParameters& p, const cv::FileNode& n) { p.point_spacing_px = number_of(n); }},
+      {"point_min_gradient", [](TrackerParameters& p, const cv::FileNode& n) { p.point_min_gradient = number_of(n); }},
   };
   return table;
 }
 
 }  // namespace
+
+const char* to_string(FeatureSet features) { return features == FeatureSet::edge ? "edge" : "hybrid"; }
+
+std::optional<FeatureSet> parse_feature_set(const std::string& text) {
+  if (text == "edge") return FeatureSet::edge;
+  if (text == "hybrid") return FeatureSet::hybrid;
+  return std::nullopt;
+}
 
 void validate(const TrackerParameters& p) {
   require(p.mask_size >= 3 && p.mask_size % 2 == 1 && p.mask_size <= 15, "mask_size must be odd, 3..15");
@@ -65,6 +86,18 @@ void validate(const TrackerParameters& p) {
           "angle_disappear_deg must be in [angle_appear_deg, 90]");
   require(std::isfinite(p.near_clip) && p.near_clip > 0.0, "near_clip must be > 0");
   require(std::isfinite(p.far_clip) && p.far_clip > p.near_clip, "far_clip must be > near_clip");
+  require(p.features == FeatureSet::edge || p.features == FeatureSet::hybrid, "features must be edge or hybrid");
+  require(std::isfinite(p.edge_weight) && p.edge_weight > 0.0 && p.edge_weight <= 100.0,
+          "edge_weight must be in (0, 100]");
+  require(std::isfinite(p.point_weight) && p.point_weight > 0.0 && p.point_weight <= 100.0,
+          "point_weight must be in (0, 100]");
+  require(p.min_face_points >= 0 && p.min_face_points <= 1000, "min_face_points must be 0..1000");
+  require(p.max_face_points >= p.min_face_points && p.max_face_points <= 1000,
+          "max_face_points must be in [min_face_points, 1000]");
+  require(std::isfinite(p.point_spacing_px) && p.point_spacing_px >= 1.0 && p.point_spacing_px <= 100.0,
+          "point_spacing_px must be in [1, 100]");
+  require(std::isfinite(p.point_min_gradient) && p.point_min_gradient >= 0.0 && p.point_min_gradient <= 255.0,
+          "point_min_gradient must be in [0, 255]");
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,11 @@ using namespace vservo;
 using namespace vservo::tracker;
 
 constexpr const char* kHelp = R"(usage: vs-track --model M.cao --camera CAMERA.yaml --images PATTERN --init-pose P.pos
-                [--config PARAMS.yaml] [--out POSES.csv] [--display] [--video OUT.mp4]
+                [--config PARAMS.yaml] [--features edge|hybrid] [--out POSES.csv] [--display]
+                [--video OUT.mp4]
 
-Tracks a known object in an image sequence with Moving Edges and robust virtual visual servoing.
+Tracks a known object in an image sequence with Moving Edges and robust virtual visual servoing,
+optionally with KLT points tracked on the model's visible faces.
   --model M.cao        the object's model, ViSP .cao V1 format, metres
   --camera CAMERA.yaml OpenCV calibration file (camera_matrix, image_width, image_height); the
                        images must be undistorted
@@ -45,6 +48,10 @@ Tracks a known object in an image sequence with Moving Edges and robust virtual 
   --init-pose P.pos    the object's pose in the camera frame at the first frame:
                        tx ty tz θux θuy θuz (metres, radians)
   --config PARAMS.yaml tracker parameters (keys in docs/tracker.md; unknown keys are errors)
+  --features edge|hybrid
+                       the pose from the edges alone, or from the edges and KLT points on the
+                       visible faces (textured objects, fast motion); overrides the key
+                       'features' of --config (default: edge)
   --out POSES.csv      one row per frame: frame,tx,ty,tz,tux,tuy,tuz,time_ms,sites,inliers,status
   --display            show each frame with the tracked model (needs a DISPLAY)
   --video OUT.mp4      write the frames with the tracked model drawn in green
@@ -53,8 +60,14 @@ Prints a summary line: frames, lost frames, median and 90th-percentile tracking 
 
 struct Options {
   std::string model, camera, images, init_pose, config, out, video;
+  std::optional<FeatureSet> features;
   bool display = false;
 };
+
+FeatureSet feature_set(const std::string& text) {
+  if (const std::optional<FeatureSet> features = parse_feature_set(text)) return *features;
+  throw UsageError{"--features: expected edge or hybrid, got '" + text + "'"};
+}
 
 Options parse(int argc, char** argv) {
   Options o;
@@ -72,6 +85,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--images") o.images = value(i);
     else if (a == "--init-pose") o.init_pose = value(i);
     else if (a == "--config") o.config = value(i);
+    else if (a == "--features") o.features = feature_set(value(i));
     else if (a == "--out") o.out = value(i);
     else if (a == "--video") o.video = value(i);
     else if (a == "--display") o.display = true;
@@ -154,7 +168,8 @@ int run(const Options& o) {
   const CaoLoadResult loaded = load_cao_file(o.model);
   if (!loaded.model) throw DataError{o.model + ": " + describe(loaded.error)};
   const CameraIntrinsics camera = load_camera_intrinsics(o.camera);
-  const TrackerParameters parameters = o.config.empty() ? TrackerParameters{} : load_tracker_parameters(o.config);
+  TrackerParameters parameters = o.config.empty() ? TrackerParameters{} : load_tracker_parameters(o.config);
+  if (o.features) parameters.features = *o.features;
   EdgeTracker tracker(*loaded.model, camera, parameters);
   tracker.initialise(read_pose_file(o.init_pose));
   Outputs out;

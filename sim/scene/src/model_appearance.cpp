@@ -26,7 +26,34 @@ Texture random_texture(std::mt19937_64& rng, double period_s, double period_t) {
 // The cylinder side: arc length period exactly the circumference, so the texture closes.
 Texture side_texture(std::mt19937_64& rng, double circumference) { return random_texture(rng, circumference, 0.08); }
 
+Texture rich_texture(std::mt19937_64& rng, double base, double period_s, double period_t) {
+  std::uniform_real_distribution<double> offset(-4.0, 4.0);
+  std::uniform_real_distribution<double> amplitude(45.0, 60.0);
+  std::uniform_real_distribution<double> cell(0.005, 0.008);
+  TextureSpec spec;
+  spec.pattern = TexturePattern::smooth_noise;
+  spec.period_s = period_s;
+  spec.period_t = period_t;
+  spec.base = base + offset(rng);
+  spec.amplitude = amplitude(rng);
+  spec.cell = cell(rng);
+  return make_texture(spec, rng());
+}
+
 }  // namespace
+
+ModelAppearance rich_texture_appearance(const ObjectModel& model, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const double base = std::uniform_real_distribution<double>(110.0, 150.0)(rng);
+  ModelAppearance a;
+  for (std::size_t f = 0; f < model.faces.size(); ++f) a.faces.push_back(rich_texture(rng, base, 0.12, 0.12));
+  for (const auto& c : model.cylinders) {
+    const double circumference = 2.0 * M_PI * c.radius;
+    a.cylinders.push_back(CylinderAppearance{rich_texture(rng, base, circumference, 0.08),
+                                             rich_texture(rng, base, 0.06, 0.06), rich_texture(rng, base, 0.06, 0.06)});
+  }
+  return a;
+}
 
 ModelAppearance random_appearance(const ObjectModel& model, std::uint64_t seed) {
   std::mt19937_64 rng(seed);

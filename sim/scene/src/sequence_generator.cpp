@@ -22,6 +22,10 @@ SequenceOptions checked(const SequenceOptions& o) {
   if (o.frames < 1) throw std::invalid_argument("SequenceGenerator: frames must be >= 1");
   if (o.width < 64 || o.height < 48) throw std::invalid_argument("SequenceGenerator: image at least 64x48");
   if (!(o.noise_sigma >= 0.0)) throw std::invalid_argument("SequenceGenerator: noise sigma must be >= 0");
+  if (!(o.speed > 0.0 && o.speed <= 100.0)) throw std::invalid_argument("SequenceGenerator: speed must be in (0, 100]");
+  if (o.blur_samples < 1 || o.blur_samples > 64) {
+    throw std::invalid_argument("SequenceGenerator: blur samples must be in [1, 64]");
+  }
   return o;
 }
 
@@ -63,7 +67,8 @@ bool SequencePhases::in_occlusion_hold(int k) const {
 SequenceGenerator::SequenceGenerator(const SequenceOptions& options)
     : options_(checked(options)),
       model_(object_model(options.object)),
-      appearance_(random_appearance(model_, sub_seed(object_seed(options), 1))),
+      appearance_(options.rich_texture ? rich_texture_appearance(model_, sub_seed(object_seed(options), 1))
+                                       : random_appearance(model_, sub_seed(object_seed(options), 1))),
       renderer_(camera_for_size(options.width, options.height)),
       background_(cv::Size(options.width, options.height), sub_seed(object_seed(options), 2), kBackgroundMargin),
       occluder_texture_(occluder_texture(sub_seed(object_seed(options), 3))),
@@ -71,7 +76,9 @@ SequenceGenerator::SequenceGenerator(const SequenceOptions& options)
   plan_occluder();
 }
 
-Pose<double> SequenceGenerator::pose(int k) const { return object_trajectory(options_.object, k / kFrameRate); }
+Pose<double> SequenceGenerator::pose(int k) const {
+  return object_trajectory(options_.object, options_.speed * k / kFrameRate);
+}
 
 Lighting SequenceGenerator::lighting(int k) const {
   if (!options_.lighting || k < phases_.lighting_first || k >= phases_.lighting_last) return Lighting{};
@@ -129,21 +136,43 @@ const Occluder* SequenceGenerator::occluder(int k) const {
   return occluder_shown_[static_cast<std::size_t>(k)] ? &occluders_[static_cast<std::size_t>(k)] : nullptr;
 }
 
-SequenceFrame SequenceGenerator::render(int k) const {
-  if (k < 0 || k >= options_.frames) throw std::out_of_range("SequenceGenerator::render: frame out of range");
-  const double t = k / kFrameRate;
-  // The wall drifts by at most 30 · 2π · 0.05 / 30 ≈ 0.31 px per frame.
+// The scene at trajectory time t (seconds): the wall drifts by at most 30 · 2π · 0.05 / 30 ≈
+// 0.31 px per frame at speed 1.
+RenderResult SequenceGenerator::render_at(double t, const Occluder* occluder) const {
   const cv::Mat1f background =
       background_.view(30.0 * std::sin(2.0 * M_PI * 0.05 * t), 15.0 * std::sin(2.0 * M_PI * 0.07 * t + 1.0));
-  SequenceFrame frame;
-  frame.cMo = pose(k);
   SceneView view;
   view.model = &model_;
   view.appearance = &appearance_;
-  view.cMo = frame.cMo;
-  view.occluder = occluder(k);
+  view.cMo = object_trajectory(options_.object, t);
+  view.occluder = occluder;
   view.background = &background;
-  frame.render = renderer_.render(view);
+  return renderer_.render(view);
+}
+
+// Frame k's exposure: the mean of blur_samples renderings at times spread evenly over half a frame
+// interval around the frame's time; its statistics are those of the middle rendering.
+RenderResult SequenceGenerator::exposure(int k) const {
+  const int n = options_.blur_samples;
+  const double t = options_.speed * k / kFrameRate;
+  if (n == 1) return render_at(t, occluder(k));
+  const double open = 0.5 * options_.speed / kFrameRate;
+  RenderResult middle;
+  cv::Mat1f sum;
+  for (int j = 0; j < n; ++j) {
+    RenderResult r = render_at(t + open * ((j + 0.5) / n - 0.5), occluder(k));
+    sum = j == 0 ? r.image.clone() : cv::Mat1f(sum + r.image);
+    if (2 * j + 1 == n || (n % 2 == 0 && 2 * j == n)) middle = std::move(r);
+  }
+  middle.image = sum / static_cast<double>(n);
+  return middle;
+}
+
+SequenceFrame SequenceGenerator::render(int k) const {
+  if (k < 0 || k >= options_.frames) throw std::out_of_range("SequenceGenerator::render: frame out of range");
+  SequenceFrame frame;
+  frame.cMo = pose(k);
+  frame.render = exposure(k);
   frame.occluded_fraction = frame.render.occluded_fraction();
   cv::Mat1f lit = frame.render.image.clone();
   apply_lighting(lit, lighting(k));

@@ -25,6 +25,7 @@ void usage(std::FILE* out) {
   std::fprintf(out,
                "usage: vs-make-sequence OUTDIR --object box|nonconvex|box_cylinder [--frames N] [--seed S]\n"
                "                        [--width W --height H] [--noise SIGMA] [--no-occlusion] [--no-lighting]\n"
+               "                        [--speed S] [--blur N] [--rich-texture]\n"
                "Renders a synthetic sequence for the model-based edge tracker into OUTDIR (created if needed):\n"
                "  image0000.png ...   8-bit grey frames 0..N-1 (30 Hz motion)\n"
                "  ground_truth.csv    frame,tx,ty,tz,tux,tuy,tuz,occluded_fraction: pose cMo of the object in\n"
@@ -35,7 +36,10 @@ void usage(std::FILE* out) {
                "  init.pos            the frame-0 pose 'tx ty tz tux tuy tuz'\n"
                "Options: --frames N (default 150), --seed S (default 1: textures, clutter, noise), --width W\n"
                "--height H (default 640x480), --noise SIGMA (Gaussian, grey levels, default 2), --no-occlusion,\n"
-               "--no-lighting (leave out those phases). The same options give the same bytes.\n");
+               "--no-lighting (leave out those phases), --speed S (the motion S times faster, default 1),\n"
+               "--blur N (motion blur: each frame the mean of N renderings over half a frame interval,\n"
+               "default 1), --rich-texture (strong fine texture on every face, faces of nearly one grey:\n"
+               "low-contrast edges). The same options give the same bytes.\n");
 }
 
 int usage_error(const std::string& message) {
@@ -86,6 +90,15 @@ std::string apply_option(const std::string& arg, const std::string& value, Argum
       return arg + ": expected an integer in [" + (width ? "64" : "48") + ", 8192], got '" + value + "'";
     }
     (width ? args.options.width : args.options.height) = static_cast<int>(n);
+  } else if (arg == "--blur") {
+    if (!parse_int(value, 1, 64, n)) return "--blur: expected an integer in [1, 64], got '" + value + "'";
+    args.options.blur_samples = static_cast<int>(n);
+  } else if (arg == "--speed") {
+    double speed = 0.0;
+    if (!parse_double(value, speed) || !(speed > 0.0 && speed <= 100.0)) {
+      return "--speed: expected a number in (0, 100], got '" + value + "'";
+    }
+    args.options.speed = speed;
   } else {  // --noise
     double sigma = 0.0;
     if (!parse_double(value, sigma) || sigma < 0.0) return "--noise: expected a sigma >= 0, got '" + value + "'";
@@ -96,7 +109,7 @@ std::string apply_option(const std::string& arg, const std::string& value, Argum
 
 bool takes_value(const std::string& arg) {
   return arg == "--object" || arg == "--frames" || arg == "--seed" || arg == "--width" || arg == "--height" ||
-         arg == "--noise";
+         arg == "--noise" || arg == "--speed" || arg == "--blur";
 }
 
 // Parses argv into `args`; returns the empty string or what is wrong.
@@ -109,6 +122,8 @@ std::string parse(int argc, char** argv, Arguments& args) {
     }
     if (arg == "--no-occlusion" || arg == "--no-lighting") {
       (arg == "--no-occlusion" ? args.options.occlusion : args.options.lighting) = false;
+    } else if (arg == "--rich-texture") {
+      args.options.rich_texture = true;
     } else if (takes_value(arg)) {
       if (k + 1 >= argc) return arg + " needs a value";
       std::string error = apply_option(arg, argv[++k], args);

@@ -1,7 +1,9 @@
 // The per-frame loop of the model-based edge tracker (Comport et al. 2006): from the previous pose,
 // find the visible model edges, sample sites along them, search each site's Moving Edge, estimate
 // the pose by robust VVS, grade the frame and, when it fails, report it and start the next frame
-// again from the last good pose.
+// again from the last good pose. With FeatureSet::hybrid, KLT points on the visible faces
+// (face_points) are tracked first, predict the pose from which the edges are searched, and enter
+// the robust fit with the edges.
 #pragma once
 
 #include <string>
@@ -15,6 +17,7 @@
 #include "vservo/host/camera_intrinsics.hpp"
 #include "vservo/tracker/cao_model.hpp"
 #include "vservo/tracker/edge_consistency.hpp"
+#include "vservo/tracker/face_points.hpp"
 #include "vservo/tracker/model_edges.hpp"
 #include "vservo/tracker/moving_edge_masks.hpp"
 #include "vservo/tracker/pose_estimator.hpp"
@@ -40,10 +43,14 @@ struct FrameQuality {
   int sites_sampled = 0;  // sites searched
   int sites = 0;          // sites with a Moving Edge match, used by the pose estimate
   int inliers = 0;        // of those, weight > 0.5
-  double residual_px = 0.0;
+  int points = 0;         // hybrid: KLT points in the fit
+  int point_inliers = 0;  // of those, both coordinates of weight > 0.5
+  double residual_px = 0.0;  // weighted RMS over the sites and the points' coordinates
   int iterations = 0;
+  double points_ms = 0.0;  // hybrid: KLT and the pose they predict
   double moving_edges_ms = 0.0;
   double pose_ms = 0.0;
+  double refresh_ms = 0.0;  // hybrid: dropping rejected points, detecting new ones
 };
 
 // A site of the current frame, for drawing and for the next frame's contrast test.
@@ -78,6 +85,9 @@ class EdgeTracker {
                                            const std::vector<CameraFace>& faces) const;
   std::size_t circle_count() const { return circles_.size(); }
   const TrackerParameters& parameters() const { return parameters_; }
+  // Edge-only or hybrid from the next frame on (switching to edges drops the points).
+  void set_features(FeatureSet features);
+  const std::vector<FacePoint>& face_points() const { return face_points_.points(); }
   const CameraIntrinsics& camera() const { return camera_; }
   FailureCriteria& failure_criteria() { return failure_; }
   PoseEstimatorSettings& estimator_settings() { return estimator_; }
@@ -108,9 +118,12 @@ class EdgeTracker {
     double moving_edges_ms = 0.0;
     double pose_ms = 0.0;
   };
-  Pass run_pass(const cv::Mat& gray) const;
+  Pass run_pass(const cv::Mat& gray, const std::vector<PointObservation>& points) const;
   PoseEstimate consistent_pose(const std::vector<EdgeObservation>& observations,
+                               const std::vector<PointObservation>& points,
                                const std::vector<TrackedSite>& sites) const;
+  std::vector<PointObservation> track_points(const cv::Mat& gray);
+  void update_points(const cv::Mat& gray, const PoseEstimate& estimate, bool ok);
   void sample_sites(std::vector<Sample>& samples) const;
   void sample_segment(int feature, const Eigen::Vector3d& a_c, const Eigen::Vector3d& b_c, double t0, double t1,
                       const ModelEdge& owner, const std::vector<CameraFace>& faces,
@@ -122,6 +135,7 @@ class EdgeTracker {
   void remember_contrasts(const std::vector<Sample>& samples, const std::vector<int>& match_of_sample,
                           const PoseEstimate& estimate, bool ok);
   FrameQuality grade(const PoseEstimate& estimate, int sampled) const;
+  bool hybrid() const { return parameters_.features == FeatureSet::hybrid; }
 
   ModelGeometry geometry_;
   std::vector<CaoCylinder> cylinders_;  // their features follow the edges': edges + 2 c + side
@@ -151,6 +165,8 @@ class EdgeTracker {
   std::vector<bool> face_visible_;
   std::vector<TrackedSite> sites_;
   std::vector<std::vector<ContrastMemory>> memory_by_edge_;  // per edge, sorted by t
+  FacePoints face_points_;
+  cv::Mat1b previous_;  // the last image, which the face points are tracked from
 };
 
 }  // namespace vservo::tracker

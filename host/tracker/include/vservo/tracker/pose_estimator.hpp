@@ -6,6 +6,12 @@
 // (normal equations: 6×6, no heap), and moves the camera by the exponential map,
 // cMo ← exp(v)⁻¹ · cMo. It stops when the step is below `step_tolerance` or after
 // `max_iterations`.
+//
+// With tracked model points (the hybrid tracker) their reprojection errors (point_reprojection)
+// enter the same normal equations, two rows a point. Each kind of feature has its own Tukey scale
+// (residuals of one kind centred and scaled by their own MAD: a pixel of edge distance and a pixel
+// of point reprojection do not have the same spread) and its own weight, which multiplies its rows
+// and errors: H = Σ_E (k_E w)² LᵀL + Σ_P (k_P w)² LᵀL.
 #pragma once
 
 #include <vector>
@@ -13,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "vservo/common/se3.hpp"
+#include "vservo/tracker/point_reprojection.hpp"
 
 namespace vservo::tracker {
 
@@ -50,6 +57,10 @@ struct PoseEstimatorSettings {
   // not see (a face seen through a gap: three lines of a plane) and leaves the others to the data.
   double prior_translation = 0.05;               // 5 cm
   double prior_rotation = 15.0 * 3.14159265358979323846 / 180.0;  // 15°
+  // Weights of the two kinds of feature (k_E, k_P above): they multiply each row and error of
+  // their kind, against the other kind and the motion prior.
+  double edge_weight = 1.0;
+  double point_weight = 1.0;
 };
 
 struct PoseEstimate {
@@ -63,10 +74,20 @@ struct PoseEstimate {
   std::vector<double> weights;
   std::vector<double> residuals;
   std::vector<unsigned char> used_second;  // per observation: 1 when its second point was used
+  // Of the tracked points: Tukey weights and errors, two per point (x then y), their scale, the
+  // points with both weights > 0.5, and their information Σ (k_P w)² LᵀL at the final pose.
+  std::vector<double> point_weights;
+  std::vector<double> point_residuals;
+  double point_sigma = 0.0;
+  int point_inliers = 0;
+  Eigen::Matrix<double, 6, 6> point_information = Eigen::Matrix<double, 6, 6>::Zero();
 };
 
 PoseEstimate estimate_pose(const std::vector<EdgeObservation>& observations, const Pose<double>& initial,
                            const PoseEstimatorSettings& settings);
+// Edges and tracked points together (either may be empty).
+PoseEstimate estimate_pose(const std::vector<EdgeObservation>& observations, const std::vector<PointObservation>& points,
+                           const Pose<double>& initial, const PoseEstimatorSettings& settings);
 
 // Distances (the error vector e) of the observations at a pose, for tests and diagnostics.
 void observation_distances(const std::vector<EdgeObservation>& observations, const Pose<double>& cMo,

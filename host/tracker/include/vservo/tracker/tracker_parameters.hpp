@@ -3,10 +3,17 @@
 // one (mask 5, 180 masks, range 4, μ1 = μ2 = 0.5, sample step 10), see docs/tracker.md.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 namespace vservo::tracker {
+
+// What the pose is estimated from, decided again at every frame: the model's edges alone, or the
+// edges and KLT points tracked on the visible faces (hybrid; ViSP's vpMbGenericTracker EDGE|KLT).
+enum class FeatureSet { edge, hybrid };
+const char* to_string(FeatureSet features);
+std::optional<FeatureSet> parse_feature_set(const std::string& text);  // "edge" or "hybrid"
 
 struct TrackerParameters {
   int mask_size = 5;        // side of the oriented step masks, odd, pixels
@@ -20,6 +27,16 @@ struct TrackerParameters {
   double angle_disappear_deg = 90.0;  // a visible face disappears when its view angle exceeds this
   double near_clip = 0.001;  // metres, in front of the camera
   double far_clip = 100.0;   // metres
+  FeatureSet features = FeatureSet::edge;
+  double edge_weight = 1.0;    // multiplies the edge distances and their rows in the robust fit
+  double point_weight = 1.0;   // multiplies the point reprojection errors and their rows
+  int min_face_points = 12;    // a visible face with fewer tracked points gets new ones detected
+  int max_face_points = 30;    // points detected on a face, at most
+  double point_spacing_px = 10.0;  // minimum distance between two points of a face, pixels
+  // A point is kept only where the image's gradient along its window's weaker direction has at
+  // least this RMS (grey levels per pixel; √λ_min of the structure tensor): Gaussian noise of σ
+  // alone gives σ/√2 (1.4 for σ = 2), and KLT slides along weaker texture.
+  double point_min_gradient = 3.0;
 };
 
 // A parameter file that cannot be used; what() names the file and the key.

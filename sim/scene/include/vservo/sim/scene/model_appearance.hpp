@@ -22,6 +22,10 @@ struct ModelAppearance {
 };
 
 ModelAppearance random_appearance(const ObjectModel& model, std::uint64_t seed);
+// Richly textured, low-contrast edges: every surface smooth noise of 5–8 mm cells and 45–60 grey
+// levels of amplitude about one base grey level (±4 from surface to surface), so that the texture
+// has strong corners everywhere and the object's own edges are hardly steps at all.
+ModelAppearance rich_texture_appearance(const ObjectModel& model, std::uint64_t seed);
 // Every surface the same uniform grey level (for tests of geometry).
 ModelAppearance uniform_appearance(const ObjectModel& model, float grey);
 

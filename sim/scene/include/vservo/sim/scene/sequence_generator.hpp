@@ -28,6 +28,13 @@ struct SequenceOptions {
   double noise_sigma = 2.0;  // grey levels
   bool occlusion = true;
   bool lighting = true;
+  // Fast motion: frame k shows the trajectory at t = speed · k / 30 s.
+  double speed = 1.0;
+  // Motion blur: each frame averages this many renderings spread evenly over the exposure, half
+  // a frame interval centred on the frame's time (the ground truth is the pose at the centre).
+  int blur_samples = 1;
+  // rich_texture_appearance instead of random_appearance.
+  bool rich_texture = false;
 };
 
 // The phases, as frame ranges [first, last): occlusion over 25–55 % of the sequence (coverage
@@ -71,6 +78,8 @@ class SequenceGenerator {
  private:
   void plan_occluder();
   double leading_edge_for_coverage(const std::vector<cv::Point>& silhouette, double coverage) const;
+  RenderResult render_at(double t, const Occluder* occluder) const;
+  RenderResult exposure(int k) const;
 
   SequenceOptions options_;
   ObjectModel model_;
