@@ -5,7 +5,10 @@
 //     split into Moving Edges (visibility, sampling, search) and pose (robust VVS);
 //   - how the time grows with the number of sites (sample step 2 … 16);
 //   - accuracy against the ground truth, and cv::solvePnP's given the true corner positions
-//     (exact, and with 0.5 px Gaussian noise, a good corner detector).
+//     (exact, and with 0.5 px Gaussian noise, a good corner detector);
+//   - edge-only against hybrid (edges + KLT face points) in the same run: on the box sequence, and
+//     on the fast, blurred, richly textured box (speed 3, blur 5, no occluder, no lighting change),
+//     split further into points (KLT, prediction) and refresh (rejection, re-anchoring, detection).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -35,7 +38,8 @@ double percentile(std::vector<double> v, double q) {
 }
 
 struct Run {
-  std::vector<double> total_ms, me_ms, pose_ms, sites, t_err, r_err;
+  std::vector<double> total_ms, me_ms, pose_ms, points_ms, refresh_ms, sites, points, t_err, r_err;
+  int lost = 0;
 };
 
 double rotation_error(const Pose<double>& a, const Pose<double>& b) {
@@ -43,10 +47,11 @@ double rotation_error(const Pose<double>& a, const Pose<double>& b) {
 }
 
 Run track_sequence(const CaoModel& model, const CameraIntrinsics& camera, const std::vector<cv::Mat>& frames,
-                   const std::vector<Pose<double>>& truth, int sample_step) {
+                   const std::vector<Pose<double>>& truth, int sample_step, FeatureSet features = FeatureSet::edge) {
   TrackerParameters p;
   p.sample_step = sample_step;
   p.range = 7;
+  p.features = features;
   EdgeTracker tracker(model, camera, p);
   tracker.initialise(truth.front());
   Run run;
@@ -56,7 +61,11 @@ Run track_sequence(const CaoModel& model, const CameraIntrinsics& camera, const 
     run.total_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     run.me_ms.push_back(q.moving_edges_ms);
     run.pose_ms.push_back(q.pose_ms);
+    run.points_ms.push_back(q.points_ms);
+    run.refresh_ms.push_back(q.refresh_ms);
     run.sites.push_back(q.sites);
+    run.points.push_back(q.points);
+    if (q.status != TrackingStatus::ok) ++run.lost;
     run.t_err.push_back((tracker.pose().translation() - truth[k].translation()).norm());
     run.r_err.push_back(rotation_error(tracker.pose(), truth[k]));
   }
@@ -75,6 +84,28 @@ void print_timing(const char* name, int sample_step, const std::vector<Run>& run
               "\"moving_edges_median\": %.4f, \"pose_median\": %.4f, \"unit\": \"ms/frame\", \"runs\": %zu}\n",
               name, sample_step, percentile(runs.front().sites, 0.5), percentile(median, 0.5), percentile(p90, 0.5),
               percentile(me, 0.5), percentile(pose, 0.5), runs.size());
+}
+
+void print_features_timing(const char* name, const std::vector<Run>& runs) {
+  std::vector<double> median, p90, points, me, pose, refresh, points_p90, refresh_p90;
+  for (const Run& r : runs) {
+    points_p90.push_back(percentile(r.points_ms, 0.9));
+    refresh_p90.push_back(percentile(r.refresh_ms, 0.9));
+    median.push_back(percentile(r.total_ms, 0.5));
+    p90.push_back(percentile(r.total_ms, 0.9));
+    points.push_back(percentile(r.points_ms, 0.5));
+    me.push_back(percentile(r.me_ms, 0.5));
+    pose.push_back(percentile(r.pose_ms, 0.5));
+    refresh.push_back(percentile(r.refresh_ms, 0.5));
+  }
+  std::printf("{\"name\": \"%s\", \"sites_median\": %.0f, \"points_median\": %.0f, \"median\": %.4f, \"p90\": %.4f, "
+              "\"points_ms_median\": %.4f, \"moving_edges_median\": %.4f, \"pose_median\": %.4f, "
+              "\"refresh_median\": %.4f, \"points_ms_p90\": %.4f, \"refresh_p90\": %.4f, \"lost\": %d, "
+              "\"unit\": \"ms/frame\", \"runs\": %zu}\n",
+              name, percentile(runs.front().sites, 0.5), percentile(runs.front().points, 0.5), percentile(median, 0.5),
+              percentile(p90, 0.5), percentile(points, 0.5), percentile(me, 0.5), percentile(pose, 0.5),
+              percentile(refresh, 0.5), percentile(points_p90, 0.5), percentile(refresh_p90, 0.5), runs.front().lost,
+              runs.size());
 }
 
 void print_accuracy(const char* name, const std::vector<double>& t, const std::vector<double>& r) {
@@ -112,7 +143,46 @@ void solvepnp_accuracy(const sim::scene::ObjectModel& object, const CameraIntrin
 
 }  // namespace
 
+CameraIntrinsics intrinsics_of(const sim::scene::PinholeCamera& c) {
+  CameraIntrinsics camera;
+  camera.px = c.px;
+  camera.py = c.py;
+  camera.u0 = c.u0;
+  camera.v0 = c.v0;
+  camera.width = c.width;
+  camera.height = c.height;
+  return camera;
+}
+
+void render_all(const sim::scene::SequenceGenerator& generator, std::vector<cv::Mat>& frames,
+                std::vector<Pose<double>>& truth) {
+  for (int k = 0; k < generator.options().frames; ++k) {
+    const sim::scene::SequenceFrame frame = generator.render(k);
+    frames.push_back(frame.image.clone());
+    truth.push_back(frame.cMo);
+  }
+}
+
+// Edge-only and hybrid over the same frames, runs interleaved so that both see the same load.
+void compare_features(const char* sequence, const CaoModel& model, const CameraIntrinsics& camera,
+                      const std::vector<cv::Mat>& frames, const std::vector<Pose<double>>& truth, int runs) {
+  std::vector<Run> edge;
+  std::vector<Run> hybrid;
+  for (int r = 0; r < runs; ++r) {
+    edge.push_back(track_sequence(model, camera, frames, truth, 4, FeatureSet::edge));
+    hybrid.push_back(track_sequence(model, camera, frames, truth, 4, FeatureSet::hybrid));
+  }
+  const std::string name = sequence;
+  print_features_timing((name + "_edge").c_str(), edge);
+  print_features_timing((name + "_hybrid").c_str(), hybrid);
+  print_accuracy((name + "_edge_accuracy").c_str(), edge.front().t_err, edge.front().r_err);
+  print_accuracy((name + "_hybrid_accuracy").c_str(), hybrid.front().t_err, hybrid.front().r_err);
+}
+
 int main(int argc, char** argv) {
+  // One thread: OpenCV's parallel loops (KLT, blurs, corners) otherwise wait for a second core
+  // that the shared machine's other jobs hold, and the 90th percentile measures them.
+  cv::setNumThreads(1);
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   sim::scene::SequenceOptions options;
   options.object = sim::scene::SceneObject::box;
@@ -123,21 +193,27 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "vs-track-bench: the scene's model does not load: %s\n", describe(loaded.error).c_str());
     return 1;
   }
-  CameraIntrinsics camera;
-  camera.px = generator.camera().px;
-  camera.py = generator.camera().py;
-  camera.u0 = generator.camera().u0;
-  camera.v0 = generator.camera().v0;
-  camera.width = generator.camera().width;
-  camera.height = generator.camera().height;
+  const CameraIntrinsics camera = intrinsics_of(generator.camera());
   std::vector<cv::Mat> frames;
   std::vector<Pose<double>> truth;
-  for (int k = 0; k < options.frames; ++k) {
-    const sim::scene::SequenceFrame frame = generator.render(k);
-    frames.push_back(frame.image.clone());
-    truth.push_back(frame.cMo);
-  }
+  render_all(generator, frames, truth);
   const int runs = quick ? 1 : 7;
+  if (argc > 1 && std::strcmp(argv[1], "--hybrid") == 0) {
+    sim::scene::SequenceOptions fast = options;
+    fast.frames = 90;
+    fast.speed = 3.0;
+    fast.blur_samples = 5;
+    fast.rich_texture = true;
+    fast.occlusion = false;
+    fast.lighting = false;
+    const sim::scene::SequenceGenerator fast_generator(fast);
+    std::vector<cv::Mat> fast_frames;
+    std::vector<Pose<double>> fast_truth;
+    render_all(fast_generator, fast_frames, fast_truth);
+    compare_features("track_box", *loaded.model, camera, frames, truth, runs);
+    compare_features("track_fast_textured_box", *loaded.model, camera, fast_frames, fast_truth, runs);
+    return 0;
+  }
   std::vector<Run> main_runs;
   for (int r = 0; r < runs; ++r) main_runs.push_back(track_sequence(*loaded.model, camera, frames, truth, 4));
   print_timing("track_box_step4_range7", 4, main_runs);

@@ -15,8 +15,12 @@ namespace {
 constexpr int kFaceBorderPx = 6;
 // Points keep this far from the image border, where the window leaves the image.
 constexpr int kImageBorderPx = 10;
-// The KLT crop reaches this far around the points: the pyramid's reach (56 px) plus the window.
-constexpr int kTrackingReachPx = 72;
+// The KLT crop reaches this far around the points: the pyramid's reach (7 · 2² = 28 px) plus the
+// window. The crop's area is most of KLT's cost.
+constexpr int kTrackingReachPx = 40;
+// A face left short of points by a detection is searched again only this many frames later: its
+// texture is unlikely to change sooner, and a search costs as much as tracking.
+constexpr int kRetryFrames = 10;
 // Shi–Tomasi: corners within 1 % of the face's strongest, over 3×3 blocks.
 constexpr double kCornerQuality = 0.01;
 constexpr int kCornerBlock = 3;
@@ -42,13 +46,17 @@ double min_gradient_eigenvalue(const cv::Mat1b& image, cv::Point pixel, int h) {
   return half_trace - d;
 }
 
+// G₁ * I − B₉ * I + 128: the image smoothed as KLT wants it (σ = 1 px, see klt_tracking.hpp),
+// about its mean over 9 × 9 pixels. A face's shading changes as it turns to the light; in the
+// original image that change biases Lucas–Kanade's translation (measured on the fast textured
+// box: 11 frames lost without the mean removed, none with it).
 cv::Mat1b local_contrast(const cv::Mat1b& image) {
-  cv::Mat1f f;
-  image.convertTo(f, CV_32F);
-  cv::Mat1f mean;
-  cv::GaussianBlur(f, mean, cv::Size(), 3.0);
+  cv::Mat1b smooth;
+  cv::GaussianBlur(image, smooth, cv::Size(5, 5), 1.0);
+  cv::Mat1b mean;
+  cv::blur(image, mean, cv::Size(9, 9));
   cv::Mat1b out;
-  cv::Mat1f(f - mean + 128.0F).convertTo(out, CV_8U);
+  cv::addWeighted(smooth, 1.0, mean, -1.0, 128.0, out);
   return out;
 }
 
@@ -69,7 +77,8 @@ cv::Rect bounding_rect_of(const std::vector<cv::Point2f>& pixels) {
 points::KltParameters face_point_klt_parameters() {
   points::KltParameters klt;
   klt.window_size = 15;
-  klt.pyramid_levels = 3;
+  klt.pyramid_levels = 2;
+  klt.presmooth_sigma_px = 0.0;  // local_contrast smooths
   return klt;
 }
 
@@ -145,12 +154,20 @@ void FacePoints::reanchor(const Pose<double>& cMo) {
 }
 
 void FacePoints::refresh(const cv::Mat1b& image, const std::vector<bool>& face_visible, const Pose<double>& cMo) {
+  ++frame_;
+  retry_at_.resize(geometry_.faces.size(), 0);
   std::vector<int> count(geometry_.faces.size(), 0);
   for (const FacePoint& p : points_) ++count[static_cast<std::size_t>(p.face)];
   for (std::size_t f = 0; f < geometry_.faces.size(); ++f) {
-    if (!face_visible[f] || count[f] >= parameters_.min_face_points) continue;
+    if (!face_visible[f]) retry_at_[f] = 0;  // seen again: searched at once
+    if (!face_visible[f] || count[f] >= parameters_.min_face_points || frame_ < retry_at_[f]) continue;
     detect_on_face(image, static_cast<int>(f), cMo, count[f]);
+    if (points_of(static_cast<int>(f)) < parameters_.min_face_points) retry_at_[f] = frame_ + kRetryFrames;
   }
+}
+
+int FacePoints::points_of(int face) const {
+  return static_cast<int>(std::count_if(points_.begin(), points_.end(), [face](const FacePoint& p) { return p.face == face; }));
 }
 
 // The face's projected polygon; false when a vertex is not in front of the near plane.

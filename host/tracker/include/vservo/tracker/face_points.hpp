@@ -30,8 +30,9 @@ struct FacePoint {
   cv::Point2f pixel;  // where it is in the current image
 };
 
-// The KLT settings of the face points: a 15 px window on 3 levels reaches about 7 · 2³ = 56 px of
-// motion; the rest are points::KltParameters' defaults (forward–backward 0.5 px, residual 10).
+// The KLT settings of the face points: a 15 px window on 2 levels reaches about 7 · 2² = 28 px of
+// motion; the images are smoothed before (σ = 1 px) with their local mean removed; the rest are
+// points::KltParameters' defaults (forward–backward 0.5 px, residual 10).
 points::KltParameters face_point_klt_parameters();
 
 // The model point under `pixel` on face `face` at pose cMo; false when the ray misses the face's
@@ -43,7 +44,10 @@ class FacePoints {
  public:
   FacePoints(const ModelGeometry& geometry, const CameraIntrinsics& camera, const TrackerParameters& parameters);
 
-  void clear() { points_.clear(); }
+  void clear() {
+    points_.clear();
+    retry_at_.clear();
+  }
   // Moves every point from `previous` to `next` (same size); KLT's lost points are dropped.
   void track(const cv::Mat1b& previous, const cv::Mat1b& next);
   // Drops the points of faces that are not visible and those another face hides at cMo.
@@ -62,12 +66,15 @@ class FacePoints {
  private:
   void detect_on_face(const cv::Mat1b& image, int face, const Pose<double>& cMo, int have);
   bool image_of_face(int face, const Pose<double>& cMo, std::vector<cv::Point>& polygon) const;
+  int points_of(int face) const;
 
   ModelGeometry geometry_;  // a copy: the tracker that owns these points may be moved
   CameraIntrinsics camera_;
   TrackerParameters parameters_;
   points::KltParameters klt_;
   std::vector<FacePoint> points_;
+  long frame_ = 0;              // refreshes so far
+  std::vector<long> retry_at_;  // per face: the refresh from which a short face is searched again
 };
 
 }  // namespace vservo::tracker
