@@ -47,3 +47,12 @@ endforeach()
 # The hybrid tracker: its point feature, the face points, and the hybrid against edge-only.
 vservo_add_test(point_reprojection_test point_reprojection_test.cpp LABEL unit LIBS vservo::tracker)
 vservo_add_test(face_points_test face_points_test.cpp LABEL unit LIBS vservo::tracker vservo::sim_scene)
+vservo_add_test(hybrid_tracking_test hybrid_tracking_test.cpp LABEL tracker LIBS vservo::tracker vservo::sim_scene)
+# The hybrid at least as accurate as edge-only on the three accuracy sequences (measured: the same
+# result, docs/tracker.md); 0.02 mm and 0.02° of slack for rounding.
+foreach(object box box_cylinder nonconvex)
+  add_test(NAME tracker_sequence_${object}_hybrid
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hybrid_sequence_accuracy_test.py ${CMAKE_BINARY_DIR}/bin
+            ${CMAKE_BINARY_DIR}/sequences/${object} ${CMAKE_CURRENT_SOURCE_DIR}/sequence_params.yaml 0.02 0.02)
+  set_tests_properties(tracker_sequence_${object}_hybrid PROPERTIES LABELS tracker FIXTURES_REQUIRED tracker_sequences)
+endforeach()

@@ -120,3 +120,70 @@ TEST_CASE("motion_prior_does_not_bias_a_well_seen_pose") {
   REQUIRE(test::translation_error(e.cMo, kTruth) < 1e-5);
   REQUIRE(test::rotation_error(e.cMo, kTruth) < 1e-4);
 }
+
+namespace {
+
+// Points on the box's surface (a 1 cm grid on its faces, in front of the camera), projected
+// exactly, with Gaussian noise of `noise_px`.
+std::vector<PointObservation> box_points(const Pose<double>& cMo, double noise_px, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, noise_px / 600.0);
+  std::vector<PointObservation> points;
+  for (double x = -0.05; x <= 0.05; x += 0.01) {
+    for (double y = -0.04; y <= 0.04; y += 0.01) {
+      for (double z : {-0.04, 0.04}) {
+        const Eigen::Vector3d o(x, y, z);
+        const Eigen::Vector3d p = cMo * o;
+        points.push_back({o, p.x() / p.z() + noise(rng), p.y() / p.z() + noise(rng)});
+      }
+    }
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("vvs_from_edges_and_points_converges_to_the_true_pose") {
+  std::mt19937 rng(3);
+  const auto edges = box_observations(kTruth, 0.0, rng);
+  const auto points = box_points(kTruth, 0.0, rng);
+  const Pose<double> start = test::make_pose(0.01, 0.01, 0.02, 0.03, -0.02, 0.02) * kTruth;
+  PoseEstimatorSettings settings;
+  settings.prior_translation = settings.prior_rotation = 0.0;
+  for (const auto* edge_set : {&edges, static_cast<const std::vector<EdgeObservation>*>(nullptr)}) {
+    const PoseEstimate e = estimate_pose(edge_set != nullptr ? *edge_set : std::vector<EdgeObservation>{}, points,
+                                         start, settings);
+    REQUIRE(e.valid);
+    REQUIRE(test::translation_error(e.cMo, kTruth) < 1e-9);
+    REQUIRE(test::rotation_error(e.cMo, kTruth) < 1e-9);
+    REQUIRE(e.point_inliers == static_cast<int>(points.size()));
+  }
+}
+
+// Edges measured to 0.2 px and points to 1.5 px: under one shared scale (the edges' 0.3 px floor)
+// Tukey would reject most points; each kind's own MAD keeps them.
+TEST_CASE("vvs_weighs_each_feature_kind_with_its_own_robust_scale") {
+  std::mt19937 rng(4);
+  const auto edges = box_observations(kTruth, 0.2, rng);
+  const auto points = box_points(kTruth, 1.5, rng);
+  PoseEstimatorSettings settings;
+  settings.sigma_floor = 0.3 / 600.0;
+  const PoseEstimate e = estimate_pose(edges, points, kTruth, settings);
+  REQUIRE(e.valid);
+  REQUIRE(e.sigma * 600.0 < 0.35);
+  REQUIRE(e.point_sigma * 600.0 == Approx(1.5).epsilon(0.25));
+  REQUIRE(e.point_inliers >= static_cast<int>(0.9 * static_cast<double>(points.size())));
+  REQUIRE(e.inliers >= static_cast<int>(0.9 * static_cast<double>(edges.size())));
+}
+
+TEST_CASE("vvs_rejects_points_that_moved_off_their_model_point") {
+  std::mt19937 rng(5);
+  const auto edges = box_observations(kTruth, 0.2, rng);
+  auto points = box_points(kTruth, 0.2, rng);
+  for (std::size_t i = 0; i < points.size(); i += 5) points[i].x += 10.0 / 600.0;  // 20 %, 10 px
+  const Pose<double> start = test::make_pose(0.003, -0.002, 0.005, 0.01, 0.0, -0.01) * kTruth;
+  const PoseEstimate e = estimate_pose(edges, points, start, PoseEstimatorSettings{});
+  REQUIRE(e.valid);
+  for (std::size_t i = 0; i < points.size(); i += 5) REQUIRE(e.point_weights[2 * i] == 0.0);
+  REQUIRE(test::translation_error(e.cMo, kTruth) < 0.001);
+  REQUIRE(test::rotation_error(e.cMo, kTruth) < 0.2 * kPi / 180);
+}

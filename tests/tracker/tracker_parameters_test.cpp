@@ -52,6 +52,40 @@ TEST_CASE("every_key_is_read_and_absent_keys_keep_their_default") {
   REQUIRE(q.sample_step == TrackerParameters{}.sample_step);
 }
 
+TEST_CASE("hybrid_keys_are_read_and_edge_only_is_the_default") {
+  REQUIRE(TrackerParameters{}.features == FeatureSet::edge);
+  const std::string path = write_file("hybrid.yaml",
+                                      "%YAML:1.0\n---\nfeatures: hybrid\nedge_weight: 2\npoint_weight: 0.5\n"
+                                      "min_face_points: 8\nmax_face_points: 20\npoint_spacing_px: 6\n"
+                                      "point_min_gradient: 4.5\n");
+  const TrackerParameters p = load_tracker_parameters(path);
+  REQUIRE(p.features == FeatureSet::hybrid);
+  REQUIRE(p.edge_weight == 2.0);
+  REQUIRE(p.point_weight == 0.5);
+  REQUIRE(p.min_face_points == 8);
+  REQUIRE(p.max_face_points == 20);
+  REQUIRE(p.point_spacing_px == 6.0);
+  REQUIRE(p.point_min_gradient == 4.5);
+}
+
+TEST_CASE("invalid_hybrid_values_are_errors_naming_the_key") {
+  REQUIRE_THROWS_WITH(load_tracker_parameters(write_file("features.yaml", "%YAML:1.0\n---\nfeatures: klt\n")),
+                      Catch::Contains("'features' must be edge or hybrid"));
+  REQUIRE_THROWS_WITH(load_tracker_parameters(write_file("features_n.yaml", "%YAML:1.0\n---\nfeatures: 1\n")),
+                      Catch::Contains("'features' must be edge or hybrid"));
+  REQUIRE_THROWS_WITH(load_tracker_parameters(write_file("pw.yaml", "%YAML:1.0\n---\npoint_weight: 0\n")),
+                      Catch::Contains("point_weight must be in (0, 100]"));
+  REQUIRE_THROWS_WITH(load_tracker_parameters(write_file("ew.yaml", "%YAML:1.0\n---\nedge_weight: -1\n")),
+                      Catch::Contains("edge_weight must be in (0, 100]"));
+  REQUIRE_THROWS_WITH(
+      load_tracker_parameters(write_file("counts.yaml", "%YAML:1.0\n---\nmin_face_points: 20\nmax_face_points: 10\n")),
+      Catch::Contains("max_face_points must be in [min_face_points, 1000]"));
+  REQUIRE_THROWS_WITH(load_tracker_parameters(write_file("spacing.yaml", "%YAML:1.0\n---\npoint_spacing_px: 0.5\n")),
+                      Catch::Contains("point_spacing_px must be in [1, 100]"));
+  REQUIRE_THROWS_WITH(load_tracker_parameters(write_file("gradient.yaml", "%YAML:1.0\n---\npoint_min_gradient: -1\n")),
+                      Catch::Contains("point_min_gradient must be in [0, 255]"));
+}
+
 TEST_CASE("unknown_key_is_an_error_naming_it") {
   const std::string path = write_file("unknown.yaml", "%YAML:1.0\n---\nrange: 7\nsample_stepp: 4\n");
   REQUIRE_THROWS_WITH(load_tracker_parameters(path), Catch::Contains("unknown key 'sample_stepp'"));

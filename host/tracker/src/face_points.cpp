@@ -72,6 +72,22 @@ cv::Rect bounding_rect_of(const std::vector<cv::Point2f>& pixels) {
                   cv::Point(static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(std::ceil(y1)) + 1));
 }
 
+// True when the KLT window at `pixel` sees only its own face: the corners of the square of half
+// side kFaceBorderPx around it, back-projected onto the face, are all in front of every other face.
+// A window across another face's outline (the object hiding part of itself) follows that outline.
+bool window_is_clear(const ModelFace& face, int index, const Pose<double>& cMo, const CameraIntrinsics& camera,
+                     const std::vector<CameraFace>& faces, const cv::Point2f& pixel) {
+  ModelEdge own;
+  own.faces = {index};
+  const auto b = static_cast<float>(kFaceBorderPx);
+  for (const cv::Point2f offset : {cv::Point2f(-b, -b), cv::Point2f(b, -b), cv::Point2f(-b, b), cv::Point2f(b, b)}) {
+    Eigen::Vector3d corner_o;
+    if (!back_project_to_face(face, cMo, camera, pixel + offset, corner_o)) return false;
+    if (point_is_hidden(faces, own, cMo * corner_o)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 points::KltParameters face_point_klt_parameters() {
@@ -123,12 +139,10 @@ void FacePoints::track(const cv::Mat1b& previous, const cv::Mat1b& next) {
 
 void FacePoints::drop_hidden(const std::vector<bool>& face_visible, const Pose<double>& cMo) {
   const std::vector<CameraFace> faces = faces_in_camera(geometry_, cMo);
-  ModelEdge own;
   std::vector<FacePoint> kept;
   for (const FacePoint& p : points_) {
-    if (!face_visible[static_cast<std::size_t>(p.face)]) continue;
-    own.faces = {p.face};
-    if (point_is_hidden(faces, own, cMo * p.point_o)) continue;
+    const auto f = static_cast<std::size_t>(p.face);
+    if (!face_visible[f] || !window_is_clear(geometry_.faces[f], p.face, cMo, camera_, faces, p.pixel)) continue;
     kept.push_back(p);
   }
   points_ = std::move(kept);
@@ -214,8 +228,11 @@ void FacePoints::detect_on_face(const cv::Mat1b& image, int face, const Pose<dou
     if (min_gradient_eigenvalue(image, cv::Point(cvRound(p.pixel.x), cvRound(p.pixel.y)), klt_.window_size / 2) < floor) {
       continue;
     }
-    if (!back_project_to_face(geometry_.faces[static_cast<std::size_t>(face)], cMo, camera_, p.pixel, p.point_o)) continue;
-    if (point_is_hidden(faces, own, cMo * p.point_o)) continue;
+    const ModelFace& model_face = geometry_.faces[static_cast<std::size_t>(face)];
+    if (!back_project_to_face(model_face, cMo, camera_, p.pixel, p.point_o)) continue;
+    if (point_is_hidden(faces, own, cMo * p.point_o) || !window_is_clear(model_face, face, cMo, camera_, faces, p.pixel)) {
+      continue;
+    }
     found.push_back(p);
   }
   // A face is tracked by its points only when its texture holds enough of them: a few isolated
