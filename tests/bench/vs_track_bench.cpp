@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -37,7 +38,16 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)))];
 }
 
+// Processor time of this thread: on the shared machine a frame's wall time also counts the time
+// other jobs held the core (the 90th percentile of wall time is mostly that).
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 struct Run {
+  std::vector<double> cpu_ms;
   std::vector<double> total_ms, me_ms, pose_ms, points_ms, refresh_ms, sites, points, t_err, r_err;
   int lost = 0;
 };
@@ -57,7 +67,9 @@ Run track_sequence(const CaoModel& model, const CameraIntrinsics& camera, const 
   Run run;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_ms();
     const FrameQuality q = tracker.track(frames[k]);
+    run.cpu_ms.push_back(thread_cpu_ms() - cpu_start);
     run.total_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     run.me_ms.push_back(q.moving_edges_ms);
     run.pose_ms.push_back(q.pose_ms);
@@ -87,8 +99,10 @@ void print_timing(const char* name, int sample_step, const std::vector<Run>& run
 }
 
 void print_features_timing(const char* name, const std::vector<Run>& runs) {
-  std::vector<double> median, p90, points, me, pose, refresh, points_p90, refresh_p90;
+  std::vector<double> median, p90, points, me, pose, refresh, points_p90, refresh_p90, cpu, cpu_p90;
   for (const Run& r : runs) {
+    cpu.push_back(percentile(r.cpu_ms, 0.5));
+    cpu_p90.push_back(percentile(r.cpu_ms, 0.9));
     points_p90.push_back(percentile(r.points_ms, 0.9));
     refresh_p90.push_back(percentile(r.refresh_ms, 0.9));
     median.push_back(percentile(r.total_ms, 0.5));
@@ -99,11 +113,12 @@ void print_features_timing(const char* name, const std::vector<Run>& runs) {
     refresh.push_back(percentile(r.refresh_ms, 0.5));
   }
   std::printf("{\"name\": \"%s\", \"sites_median\": %.0f, \"points_median\": %.0f, \"median\": %.4f, \"p90\": %.4f, "
+              "\"cpu_median\": %.4f, \"cpu_p90\": %.4f, "
               "\"points_ms_median\": %.4f, \"moving_edges_median\": %.4f, \"pose_median\": %.4f, "
               "\"refresh_median\": %.4f, \"points_ms_p90\": %.4f, \"refresh_p90\": %.4f, \"lost\": %d, "
               "\"unit\": \"ms/frame\", \"runs\": %zu}\n",
               name, percentile(runs.front().sites, 0.5), percentile(runs.front().points, 0.5), percentile(median, 0.5),
-              percentile(p90, 0.5), percentile(points, 0.5), percentile(me, 0.5), percentile(pose, 0.5),
+              percentile(p90, 0.5), percentile(cpu, 0.5), percentile(cpu_p90, 0.5), percentile(points, 0.5), percentile(me, 0.5), percentile(pose, 0.5),
               percentile(refresh, 0.5), percentile(points_p90, 0.5), percentile(refresh_p90, 0.5), runs.front().lost,
               runs.size());
 }

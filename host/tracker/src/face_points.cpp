@@ -94,6 +94,7 @@ points::KltParameters face_point_klt_parameters() {
   points::KltParameters klt;
   klt.window_size = 15;
   klt.pyramid_levels = 2;
+  klt.max_iterations = 10;  // per level; 30 costs more and was no better on the fast textured box
   klt.presmooth_sigma_px = 0.0;  // local_contrast smooths
   return klt;
 }

@@ -31,8 +31,8 @@ struct FacePoint {
 };
 
 // The KLT settings of the face points: a 15 px window on 2 levels reaches about 7 · 2² = 28 px of
-// motion; the images are smoothed before (σ = 1 px) with their local mean removed; the rest are
-// points::KltParameters' defaults (forward–backward 0.5 px, residual 10).
+// motion; at most 10 iterations a level; the images are smoothed before (σ = 1 px) with their local
+// mean removed; the rest are points::KltParameters' defaults (forward–backward 0.5 px, residual 10).
 points::KltParameters face_point_klt_parameters();
 
 // The model point under `pixel` on face `face` at pose cMo; false when the ray misses the face's
