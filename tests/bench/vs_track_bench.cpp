@@ -6,7 +6,7 @@
 //   - how the time grows with the number of sites (sample step 2 … 16);
 //   - accuracy against the ground truth, and cv::solvePnP's given the true corner positions
 //     (exact, and with 0.5 px Gaussian noise, a good corner detector);
-//   - edge-only against hybrid (edges + KLT face points) in the same run: on the box sequence, and
+//   - with --hybrid: edge-only against hybrid (edges + KLT face points) in the same run: on the box sequence, and
 //     on the fast, blurred, richly textured box (speed 3, blur 5, no occluder, no lighting change),
 //     split further into points (KLT, prediction) and refresh (rejection, re-anchoring, detection).
 #include <algorithm>

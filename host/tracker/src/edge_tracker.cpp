@@ -32,8 +32,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kContrastMemoryFrames = 10;
 // Features the edge-level test may drop in one frame (a box shows 7–9 edges).
 constexpr int kMaxDroppedFeatures = 3;
-// Tracked points needed to predict the pose from them alone: well above the 3 a pose needs, so
-// that Tukey's scale has a few to spare.
+// Tracked points needed to predict the pose from them alone: far above the 3 a pose needs, so that
+// their own Tukey scale is measured on enough of them (the faces take 12 or more each).
 constexpr std::size_t kMinPredictingPoints = 20;
 
 const TrackerParameters& validated(const TrackerParameters& parameters) {
