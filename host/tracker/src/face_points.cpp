@@ -30,7 +30,9 @@ constexpr int kCornerBlock = 3;
 // Lucas–Kanade's position error along the weaker direction is σ_noise / √(N λ_min).
 double min_gradient_eigenvalue(const cv::Mat1b& image, cv::Point pixel, int h) {
   if (pixel.x - h < 1 || pixel.y - h < 1 || pixel.x + h >= image.cols - 1 || pixel.y + h >= image.rows - 1) return 0.0;
-  double xx = 0.0, yy = 0.0, xy = 0.0;
+  double xx = 0.0;
+  double yy = 0.0;
+  double xy = 0.0;
   for (int v = pixel.y - h; v <= pixel.y + h; ++v) {
     for (int u = pixel.x - h; u <= pixel.x + h; ++u) {
       const double gx = 0.5 * (image(v, u + 1) - image(v, u - 1));
@@ -61,7 +63,10 @@ cv::Mat1b local_contrast(const cv::Mat1b& image) {
 }
 
 cv::Rect bounding_rect_of(const std::vector<cv::Point2f>& pixels) {
-  float x0 = pixels.front().x, x1 = x0, y0 = pixels.front().y, y1 = y0;
+  float x0 = pixels.front().x;
+  float x1 = x0;
+  float y0 = pixels.front().y;
+  float y1 = y0;
   for (const cv::Point2f& p : pixels) {
     x0 = std::min(x0, p.x);
     x1 = std::max(x1, p.x);
