@@ -8,7 +8,8 @@ readonly timed_out=124      # as coreutils timeout
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)
 readonly here
 # The modules the VM's /init insmods (tests/hil/vm/init), dependencies first.
-readonly vm_modules=(can can-raw can-dev vcan virtio_ring virtio virtio_pci_modern_dev virtio_pci_legacy_dev
+# slcan: an SLCAN adapter on the 4th serial port (--serial-socket) becomes a CAN interface (slcand).
+readonly vm_modules=(can can-raw can-dev slcan vcan virtio_ring virtio virtio_pci_modern_dev virtio_pci_legacy_dev
   virtio_pci netfs fscache 9pnet 9pnet_virtio 9p)
 # The caller's variables the job script passes into the VM (others with --env NAME).
 readonly passed_variables=(PATH HOME USER LOGNAME LANG LANGUAGE LC_ALL LC_CTYPE LC_NUMERIC TZ TERM
@@ -16,7 +17,8 @@ readonly passed_variables=(PATH HOME USER LOGNAME LANG LANGUAGE LC_ALL LC_CTYPE 
 
 usage() {
   cat <<'EOF'
-usage: with_vcan.sh [--vm|--native|--auto] [--timeout SECONDS] [--env NAME]... --out DIR -- COMMAND [ARGS...]
+usage: with_vcan.sh [--vm|--native|--auto] [--timeout SECONDS] [--env NAME]... [--serial-socket PATH]
+                   --out DIR -- COMMAND [ARGS...]
        with_vcan.sh --check [--vm|--native|--auto]
 
 Runs COMMAND with a working, up SocketCAN interface vcan0 and exits with its exit status.
@@ -27,6 +29,9 @@ Runs COMMAND with a working, up SocketCAN interface vcan0 and exits with its exi
   --timeout S  kill COMMAND (or the VM) after S seconds and exit 124 (default 600, 0: never)
   --env NAME   also pass the variable NAME into the VM (PATH, HOME, LANG, LC_*, TZ, PYTHONPATH,
                LD_LIBRARY_PATH, *SAN_OPTIONS and VSERVO_* always are)
+  --serial-socket PATH
+               (VM only) connect the guest's 4th serial port, /dev/ttyS3, to the Unix socket PATH
+               (a listening QEMU chardev: the Cortex-M image's UART), for slcand to attach
   --out DIR    output directory, created if needed; in the VM the one directory COMMAND can write
                to besides the host's /tmp (the rest of the host root is read-only there), mounted
                at the same path
@@ -252,6 +257,11 @@ run_vm() {
     -virtfs local,path=/,mount_tag=hostroot,security_model=none,readonly=on,multidevs=remap
     -virtfs "local,path=${out_dir//,/,,},mount_tag=out,security_model=none,multidevs=remap"
     -virtfs local,path=/tmp,mount_tag=hosttmp,security_model=none,multidevs=remap)
+  # ttyS3: a serial line to another QEMU's UART (an SLCAN adapter, docs/hil.md); the other side
+  # listens, so this one connects and fails at once when nothing is there.
+  if [ -n "${serial_socket}" ]; then
+    qemu+=(-chardev "socket,id=serial3,path=${serial_socket//,/,,}" -serial chardev:serial3)
+  fi
   # The guest's clocks are real time: a vCPU thread that the host deschedules makes the free-running
   # cases miss their deadlines. As root the VM runs at a higher priority than the build jobs and
   # test processes around it, so those cases hold on a loaded machine too.
@@ -296,6 +306,7 @@ timeout_s=600
 out_dir=
 boot_attempt=1
 extra_variables=()
+serial_socket=
 while [ $# -gt 0 ]; do
   case "$1" in
     --vm | --native | --auto) mode=${1#--} ;;
@@ -308,6 +319,11 @@ while [ $# -gt 0 ]; do
     --env)
       [ $# -ge 2 ] && [[ "$2" =~ ^[A-Za-z_][A-Za-z0-9_]*$ ]] || die "--env needs a variable name"
       extra_variables+=("$2")
+      shift
+      ;;
+    --serial-socket)
+      [ $# -ge 2 ] && [ -S "$2" ] || die "--serial-socket needs the path of a listening Unix socket"
+      serial_socket=$2
       shift
       ;;
     --out)
@@ -352,6 +368,9 @@ esac
 mkdir -p -- "${out_dir}" || die "cannot create the output directory ${out_dir}"
 out_dir=$(cd -- "${out_dir}" && pwd -P)
 
+if [ -n "${serial_socket}" ] && [ "${mode}" != vm ]; then
+  die "--serial-socket needs --vm (the serial port is the VM's)"
+fi
 case "${mode}" in
   native)
     native_make_vcan || die "cannot use vcan0 natively: $(native_obstacle || true)"

@@ -49,3 +49,9 @@ configure_file(src/bus_key.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/bus_key.cpp @ONLY)
 vservo_add_image(vservo_controller SOURCES src/controller_image.cpp ${CMAKE_CURRENT_BINARY_DIR}/bus_key.cpp
   LIBS vservo::app HEAP_FREE)
 vservo_firmware_warnings(vservo_controller)
+
+# The lockstep test image: steps once per tracker image on a simulated clock, for the closed loop
+# over a Linux CAN stack under emulation (docs/hil.md, "The Cortex-M image in the loop").
+vservo_add_image(vservo_controller_lockstep SOURCES src/lockstep_controller_image.cpp ${CMAKE_CURRENT_BINARY_DIR}/bus_key.cpp
+  LIBS vservo::app HEAP_FREE)
+vservo_firmware_warnings(vservo_controller_lockstep)

@@ -4,39 +4,7 @@
 
 #include <chrono>
 
-#include "vservo/protocol/bit_field.hpp"
-#include "vservo/protocol/e2e_protection.hpp"
-#include "vservo/protocol/message_catalogue.hpp"
-#include "vservo/protocol/stop_frame.hpp"
-
 namespace vservo::linux_port {
-
-namespace {
-
-// The frame index of a frame of a multiplexed message (catalogue convention: signal 2).
-std::uint64_t frame_index(const protocol::MessageSpec& message, const protocol::CanFrame& frame) {
-  const protocol::SignalSpec& index = message.signals[2];
-  return protocol::read_bits(frame.data, index.start, index.length);
-}
-
-bool completes(protocol::MessageIndex message, const protocol::CanFrame& frame) {
-  const protocol::MessageSpec& spec = protocol::message(message);
-  return frame.id == spec.id && frame_index(spec, frame) == static_cast<std::uint64_t>(spec.authenticator_frame());
-}
-
-}  // namespace
-
-// A sample's last frame (its authenticator) completes it, so that the step sees it whole; a stop
-// steps at its first frame too, since the controller honours that frame alone.
-StepTrigger trigger_of(const protocol::CanFrame& frame) {
-  if (!protocol::frame_crc_ok(frame)) return StepTrigger::none;
-  if (completes(protocol::kTrackingStatus, frame)) return StepTrigger::measurement;
-  if (completes(protocol::kControllerCommand, frame) || completes(protocol::kSessionRequest, frame) ||
-      protocol::is_stop_frame(frame)) {
-    return StepTrigger::command;
-  }
-  return StepTrigger::none;
-}
 
 StepTrigger LockstepBus::wait_for_trigger(int timeout_ms) {
   using Clock = std::chrono::steady_clock;

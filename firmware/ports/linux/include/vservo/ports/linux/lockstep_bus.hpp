@@ -11,10 +11,12 @@
 #include <cstddef>
 
 #include "vservo/hal/can_bus.hpp"
+#include "vservo/protocol/step_trigger.hpp"
 
 namespace vservo::linux_port {
 
-enum class StepTrigger { none, measurement, command };
+using protocol::StepTrigger;
+using protocol::trigger_of;
 
 class LockstepBus final : public hal::CanBus {
  public:
@@ -52,8 +54,5 @@ class LockstepBus final : public hal::CanBus {
   std::size_t head_ = 0;
   std::size_t size_ = 0;
 };
-
-// Whether a frame ends a lockstep period (measurement) or must be acted on now (command).
-StepTrigger trigger_of(const protocol::CanFrame& frame);
 
 }  // namespace vservo::linux_port
