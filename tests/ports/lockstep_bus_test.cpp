@@ -38,6 +38,7 @@ TEST_CASE("lockstep_trigger_is_the_tracking_status_or_a_command_with_a_good_crc"
   CHECK(linux_port::trigger_of(frame_of(protocol::kTrackingStatus).frame) == StepTrigger::measurement);
   CHECK(linux_port::trigger_of(frame_of(protocol::kControllerCommand).frame) == StepTrigger::command);
   CHECK(linux_port::trigger_of(frame_of(protocol::kSessionRequest).frame) == StepTrigger::command);
+  CHECK(linux_port::trigger_of(frame_of(protocol::kArmJoinRequest).frame) == StepTrigger::command);
   // A sample's first frame does not complete it, but for a stop, which acts at its first frame.
   CHECK(linux_port::trigger_of(frame_of(protocol::kTrackingStatus, 0, 0).frame) == StepTrigger::none);
   CHECK(linux_port::trigger_of(frame_of(protocol::kControllerCommand, 1, 0).frame) == StepTrigger::none);

@@ -32,12 +32,16 @@ constexpr bool completes(MessageIndex message_index, const CanFrame& frame) {
 }  // namespace step_trigger_detail
 
 // A sample's last frame completes it, so that the step sees it whole; a stop steps at its first
-// frame too, since the controller honours that frame alone.
+// frame too, since the controller honours that frame alone. An arm node's join request is a
+// command too: the node takes a session only from an announce echoing its newest nonce and asks
+// again after 200 ms of its own clock, so an answer held until the next image (or the tracker's
+// next repetition of its settings, 2 s) would always echo a nonce it had given up.
 constexpr StepTrigger trigger_of(const CanFrame& frame) {
   if (!frame_crc_ok(frame)) return StepTrigger::none;
   if (step_trigger_detail::completes(kTrackingStatus, frame)) return StepTrigger::measurement;
   if (step_trigger_detail::completes(kControllerCommand, frame) ||
-      step_trigger_detail::completes(kSessionRequest, frame) || is_stop_frame(frame)) {
+      step_trigger_detail::completes(kSessionRequest, frame) ||
+      step_trigger_detail::completes(kArmJoinRequest, frame) || is_stop_frame(frame)) {
     return StepTrigger::command;
   }
   return StepTrigger::none;

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""The Cortex-M image's closed loop, the part inside the HIL VM (tests/hil/with_vcan.sh --vm
+--serial-socket): the image's UART is the guest's /dev/ttyS3; the kernel's slcan driver and
+can-utils' slcand make it the CAN interface slcan0, as a USB-CAN adapter would be; vs-arm (the
+simulated arm as a bus node, in lockstep) and vs-sim --can slcan0 (the simulated camera, rendered
+at vs-arm's joints) run against the image as the controller, with a candump -L capture of slcan0.
+Writes everything into OUT; target_loop_test.py checks it on the host.
+
+Usage: target_loop_case.py BIN_DIR SCENARIO OUT
+"""
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TEST_KEY = os.path.join(HERE, "..", "data", "keys", "test.key")
+TTY = "/dev/ttyS3"  # with_vcan.sh's --serial-socket port
+IFACE = "slcan0"
+PERIOD_MS = 20  # the image's control period (protocol::kControlPeriodMs): vs-arm's lockstep step
+# The line's speed for slcand: the 16550's highest (its 1.8432 MHz clock / 16). QEMU carries the
+# bytes at its own pace whatever is set (docs/hil.md measures it); the setting only has to be one
+# the UART accepts.
+BAUD = "115200"
+
+
+def wait_for(predicate, timeout_s):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def text_in(path, text):
+    return lambda: os.path.exists(path) and text in open(path).read()
+
+
+def stop(process, sig=signal.SIGTERM, timeout_s=30):
+    if process.poll() is None:
+        process.send_signal(sig)
+    try:
+        return process.wait(timeout_s)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        return process.wait()
+
+
+def start(args, out, name):
+    err = open(os.path.join(out, name + ".err"), "w")
+    return subprocess.Popen(args, stdout=err, stderr=subprocess.STDOUT, text=True), err
+
+
+def main():
+    bin_dir, scenario, out = sys.argv[1:4]
+    os.makedirs(out, exist_ok=True)
+    # slcand sends C, S6 and O down the line and attaches the slcan line discipline; the image
+    # answers them as an adapter does. Its streams go nowhere: a daemon holding the VM's stderr
+    # relay would keep the VM from powering off.
+    subprocess.run(["slcand", "-o", "-s6", "-S", BAUD, TTY, IFACE], check=True, stdin=subprocess.DEVNULL,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if not wait_for(lambda: os.path.exists(f"/sys/class/net/{IFACE}"), 30):
+        print(f"target_loop_case: slcand made no {IFACE}", file=sys.stderr)
+        return 1
+    # The default queue of 10 frames is less than one image's burst: the senders would see ENOBUFS.
+    subprocess.run(["ip", "link", "set", IFACE, "txqueuelen", "1000"], check=True)
+    subprocess.run(["ip", "link", "set", "up", IFACE], check=True)
+    # The capture goes to /dev/shm first (OUT is a 9p share: each flush a round trip), from a
+    # candump with an 8 MiB socket buffer at a higher priority, as hil_case.py's.
+    local_capture = os.path.join(tempfile.mkdtemp(dir="/dev/shm"), "capture.log")
+    capture = open(local_capture, "w")
+    candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), IFACE], stdout=capture)
+    status = 1
+    arm = tracker = None
+    try:
+        arm, arm_err = start([f"{bin_dir}/vs-arm", "--can", IFACE, "--key", TEST_KEY, "--mode", "lockstep",
+                              "--period-ms", str(PERIOD_MS)], out, "arm")
+        if not wait_for(text_in(arm_err.name, f"on {IFACE}"), 60):
+            print("target_loop_case: the arm node did not start", file=sys.stderr)
+            return 1
+        tracker, terr = start([f"{bin_dir}/vs-sim", scenario, "--can", IFACE, "--mode", "lockstep", "--no-plots",
+                               "--out", f"{out}/tracker", "--timeout", "60", "--key", TEST_KEY], out, "tracker")
+        try:
+            status = tracker.wait(1800)
+        except subprocess.TimeoutExpired:
+            tracker.kill()
+            status = 124
+        time.sleep(0.2)
+    finally:
+        arm_status = stop(arm) if arm else None
+        stop(candump, signal.SIGINT)
+        capture.close()
+        shutil.copyfile(local_capture, os.path.join(out, "capture.log"))
+        # slcand closes the channel (C) and detaches the line discipline on SIGTERM.
+        subprocess.run(["ip", "link", "set", "down", IFACE], check=False)
+        subprocess.run(["pkill", "-TERM", "-x", "slcand"], check=False)
+        wait_for(lambda: subprocess.run(["pgrep", "-x", "slcand"], stdout=subprocess.DEVNULL).returncode != 0, 10)
+    with open(os.path.join(out, "status.txt"), "w") as f:
+        f.write(f"tracker {status}\narm {arm_status}\n")
+    print(open(f"{out}/arm.err").read(), open(f"{out}/tracker.err").read(), sep="\n")
+    return 0 if status == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
