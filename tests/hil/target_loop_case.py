@@ -55,6 +55,19 @@ def start(args, out, name):
     return subprocess.Popen(args, stdout=err, stderr=subprocess.STDOUT, text=True), err
 
 
+def candump_listening(pid):
+    """Whether the process `pid` (candump) holds a socket: it binds it right after opening it; a
+    moment's grace covers the bind."""
+    fd_dir = f"/proc/{pid}/fd"
+    try:
+        has_socket = any(os.readlink(os.path.join(fd_dir, fd)).startswith("socket:") for fd in os.listdir(fd_dir))
+    except OSError:
+        return False
+    if has_socket:
+        time.sleep(0.5)
+    return has_socket
+
+
 def main():
     bin_dir, scenario, out = sys.argv[1:4]
     os.makedirs(out, exist_ok=True)
@@ -74,6 +87,12 @@ def main():
     local_capture = os.path.join(tempfile.mkdtemp(dir="/dev/shm"), "capture.log")
     capture = open(local_capture, "w")
     candump = subprocess.Popen(["nice", "-n", "-10", "candump", "-L", "-r", str(8 << 20), IFACE], stdout=capture)
+    # The capture must hold every frame from the first: the float controller on the host replays
+    # it (target_loop_test.py), and the arm's first join request already makes the image step.
+    # Starting candump takes a moment in the VM, so the others wait until it holds its socket.
+    if not wait_for(lambda: candump_listening(candump.pid), 60):
+        print("target_loop_case: candump did not open its socket", file=sys.stderr)
+        return 1
     status = 1
     arm = tracker = None
     try:

@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""The Cortex-M7 image as the controller of a closed loop over a real Linux CAN stack (label
+hil_target; docs/hil.md, "The Cortex-M image in the loop").
+
+The lockstep image (vservo_controller_lockstep.elf) runs in qemu-system-arm with its UART0 on a
+Unix socket; the HIL VM (with_vcan.sh --vm --serial-socket) gets that socket as its /dev/ttyS3,
+where slcand and the kernel's slcan driver make slcan0; vs-arm and vs-sim --can slcan0 run
+against the image there (target_loop_case.py). Checked here, on the host:
+  - §2.2.1 converges, in the SIL run's image count within 5 (the SIL's controller is the host's
+    double one; the image's float rounding moves the last images of the convergence at most);
+  - the capture (candump -L of slcan0) decodes completely with the DBC, CRCs and counters right,
+    one MomentSample per image;
+  - the image's velocities are the host's float controller's on the same inputs
+    (float_lockstep_replay: the capture's frames from the other nodes fed to the host build of
+    app::Controller<float>), sample by sample: |Δ|∞ ≤ 1e-4 + 1e3 ε_float κ ‖v‖∞ with κ ≤ 30, as
+    tests/target/slcan_replay.py states it, but both sides on the wire: each is its float rounded
+    to the wire's step of 1e-4, and two values a rounding apart can straddle a step boundary, so
+    one whole step rather than half;
+  - figures for docs/hil.md: the images' pace, the round trip from the tracker's last frame of an
+    image to the image's first velocity frame through slcand, the frames a second on the line.
+
+Usage: target_loop_test.py HOST_BIN_DIR SOURCE_DIR OUT_DIR TIMEOUT_S QEMU-COMMAND... (the image last)
+"""
+import json
+import os
+import shutil
+import signal
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import capture_check  # noqa: E402
+
+SCENARIO = "paper_2_2_1_complex_object.yaml"
+TEST_KEY = os.path.join(HERE, "..", "data", "keys", "test.key")
+CAMERA_VELOCITY = "CameraVelocity"
+VELOCITY_SIGNALS = ("Vx", "Vy", "Vz", "Wx", "Wy", "Wz")
+WIRE_STEP = 1e-4
+FLOAT_EPSILON = 2.0 ** -23
+CONDITION_BOUND = 30.0
+ITERATION_SLACK = 5
+TRACKING_STATUS_ID = 0x120
+CAMERA_VELOCITY_ID = 0x180
+failures = []
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what, flush=True)
+    if not condition:
+        failures.append(what)
+
+
+def velocities(decoded):
+    """The complete CameraVelocity samples' counters and six values, in order."""
+    return [(s["counter"], [s["values"][n] for n in VELOCITY_SIGNALS])
+            for s in decoded.samples.get(CAMERA_VELOCITY, []) if all(n in s["values"] for n in VELOCITY_SIGNALS)]
+
+
+def start_image(qemu_command, socket_path, log):
+    """The image in QEMU, its UART0 a listening Unix socket (wait=off: it runs at once, and
+    nothing leaves the line before slcand opens the channel)."""
+    return subprocess.Popen(qemu_command + ["-serial", f"unix:{socket_path},server=on,wait=off"],
+                            stdout=log, stderr=subprocess.STDOUT)
+
+
+def main():
+    if len(sys.argv) < 7:
+        raise SystemExit(__doc__)
+    bin_dir, src, out, timeout_s = sys.argv[1:5]
+    qemu_command, image = sys.argv[5:], sys.argv[-1]
+    scenario = os.path.join(src, "scenarios", SCENARIO)
+    dbc = os.path.join(src, "docs", "vservo.dbc")
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(out)
+    for tool in ("vs-sim", "vs-arm", "float_lockstep_replay"):
+        if not os.access(os.path.join(bin_dir, tool), os.X_OK):
+            raise SystemExit(f"target_loop_test: no {tool} in {bin_dir}: build the release preset first")
+    if not os.path.exists(image):
+        raise SystemExit(f"target_loop_test: no image {image}")
+
+    sil_out = os.path.join(out, "sil")
+    subprocess.run([f"{bin_dir}/vs-sim", scenario, "--out", sil_out, "--no-plots", "--quiet"], check=False)
+
+    # A short socket path: sun_path holds 108 bytes, a build directory's path may not fit.
+    sock_dir = tempfile.mkdtemp(prefix="vservo-uart-")
+    socket_path = os.path.join(sock_dir, "uart0")
+    image_log = open(os.path.join(out, "image.log"), "w")
+    qemu = start_image(qemu_command, socket_path, image_log)
+    started = time.monotonic()
+    try:
+        deadline = time.monotonic() + 30
+        while not os.path.exists(socket_path):
+            if qemu.poll() is not None or time.monotonic() > deadline:
+                raise SystemExit("target_loop_test: qemu-system-arm did not open the UART socket")
+            time.sleep(0.05)
+        run = subprocess.run([os.path.join(HERE, "with_vcan.sh"), "--vm", "--timeout", timeout_s,
+                              "--serial-socket", socket_path, "--out", out, "--",
+                              sys.executable, os.path.join(HERE, "target_loop_case.py"), bin_dir, scenario, out])
+        image_alive = qemu.poll() is None
+    finally:
+        if qemu.poll() is None:
+            qemu.send_signal(signal.SIGTERM)
+        qemu.wait(30)
+        image_log.close()
+        shutil.rmtree(sock_dir, ignore_errors=True)
+    print(f"closed loop: {time.monotonic() - started:.0f} s with the VM's boot")
+    check(image_alive, "the image ran throughout (no fault handler, no semihosting exit)")
+    check(run.returncode == 0, f"the tracker converged in the VM (exit status {run.returncode})")
+    if run.returncode != 0 or not os.path.exists(f"{out}/tracker/summary.json"):
+        return 1
+
+    with open(f"{sil_out}/summary.json") as f:
+        sil = json.load(f)
+    with open(f"{out}/tracker/summary.json") as f:
+        hil = json.load(f)
+    check(hil["converged"] and abs(hil["iterations"] - sil["iterations"]) <= ITERATION_SLACK,
+          f"converged after {hil['iterations']} images, SIL (double) {sil['iterations']} (within {ITERATION_SLACK}); "
+          f"final error {hil['final_translation_error_mm']:.4f} mm {hil['final_rotation_error_deg']:.4f} deg, "
+          f"SIL {sil['final_translation_error_mm']:.4f} mm {sil['final_rotation_error_deg']:.4f} deg")
+
+    capture = os.path.join(out, "capture.log")
+    frames, decoded = capture_check.decode(capture, dbc)
+    problems = decoded.problems()
+    check(not any(problems.values()), f"capture: {len(frames)} frames all decode, CRC and counters right: {problems}")
+    moments = len(decoded.samples.get("MomentSample", []))
+    check(moments == hil["iterations"], f"one MomentSample per image on the bus ({moments})")
+
+    replay_log = os.path.join(out, "float_replay.log")
+    replay = subprocess.run([f"{bin_dir}/float_lockstep_replay", capture, TEST_KEY, replay_log])
+    check(replay.returncode == 0, "the host's float controller replayed the capture")
+    if replay.returncode != 0:
+        return 1
+    _, replayed = capture_check.decode(replay_log, dbc)
+    image_v, host_v = velocities(decoded), velocities(replayed)
+    check(len(image_v) == len(host_v) and len(image_v) > hil["iterations"],
+          f"as many CameraVelocity samples from the image as from the host's float controller "
+          f"({len(image_v)}, {len(host_v)})")
+    worst_ratio, worst, identical = 0.0, 0.0, 0
+    for (ci, a), (ch, b) in zip(image_v, host_v):
+        error = max(abs(x - y) for x, y in zip(a, b))
+        tolerance = WIRE_STEP + 1e3 * FLOAT_EPSILON * CONDITION_BOUND * max(abs(y) for y in b)
+        worst, worst_ratio = max(worst, error), max(worst_ratio, error / tolerance)
+        identical += error == 0.0 and ci == ch
+    check(worst_ratio <= 1.0 and len(image_v) > 0,
+          f"the image's velocities are the host float controller's: worst |Δ|∞ {worst:.2e} "
+          f"({worst_ratio:.2f} of its tolerance), {identical} of {len(image_v)} samples identical")
+
+    # Figures: the pace of the images and the round trip through slcand (the tracker's
+    # TrackingStatus authenticator leaving slcan0, to the image's first CameraVelocity frame
+    # arriving on it: the rest of the image's frames down the line, the step, three frames up).
+    ends = [t for t, i, d in frames if i == TRACKING_STATUS_ID and d[1] >> 4 == 1]
+    round_trips = []
+    for t in ends:
+        answer = next((u for u, i, _ in frames if i == CAMERA_VELOCITY_ID and u >= t), None)
+        if answer is not None:
+            round_trips.append(answer - t)
+    span = frames[-1][0] - frames[0][0]
+    if len(ends) > 1 and round_trips:
+        pace = statistics.median([b - a for a, b in zip(ends, ends[1:])])
+        round_trips.sort()
+        print(f"figures: {len(frames)} frames in {span:.1f} s on slcan0 ({len(frames) / span:.0f} frames/s both ways); "
+              f"an image every {pace * 1e3:.0f} ms (median); TrackingStatus to CameraVelocity through slcand and the "
+              f"image's step: median {statistics.median(round_trips) * 1e3:.1f} ms, "
+              f"95 % {round_trips[int(0.95 * (len(round_trips) - 1))] * 1e3:.1f} ms")
+    if failures:
+        print(f"{len(failures)} check(s) failed")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
