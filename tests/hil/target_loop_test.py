@@ -139,15 +139,23 @@ def main():
     check(len(image_v) == len(host_v) and len(image_v) > hil["iterations"],
           f"as many CameraVelocity samples from the image as from the host's float controller "
           f"({len(image_v)}, {len(host_v)})")
-    worst_ratio, worst, identical = 0.0, 0.0, 0
+    # In wire steps: both sides are integers of 1e-4, so the comparison is of integers (a difference
+    # of one step at a zero velocity is exactly the bound, which a float comparison would get wrong).
+    worst_steps, worst_float_share, identical, one_step, beyond = 0, 0.0, 0, 0, []
     for (ci, a), (ch, b) in zip(image_v, host_v):
-        error = max(abs(x - y) for x, y in zip(a, b))
-        tolerance = WIRE_STEP + 1e3 * FLOAT_EPSILON * CONDITION_BOUND * max(abs(y) for y in b)
-        worst, worst_ratio = max(worst, error), max(worst_ratio, error / tolerance)
-        identical += error == 0.0 and ci == ch
-    check(worst_ratio <= 1.0 and len(image_v) > 0,
-          f"the image's velocities are the host float controller's: worst |Δ|∞ {worst:.2e} "
-          f"({worst_ratio:.2f} of its tolerance), {identical} of {len(image_v)} samples identical")
+        steps = max(round(abs(x - y) / WIRE_STEP) for x, y in zip(a, b))
+        float_bound_steps = 1e3 * FLOAT_EPSILON * CONDITION_BOUND * max(abs(y) for y in b) / WIRE_STEP
+        worst_steps = max(worst_steps, steps)
+        if steps > 1:
+            worst_float_share = max(worst_float_share, (steps - 1) / float_bound_steps)
+        if steps > 1 + float_bound_steps:
+            beyond.append(f"counter {ci}: image {a}, host float {b}, {steps} steps apart")
+        identical += steps == 0 and ci == ch
+        one_step += steps == 1
+    check(len(image_v) > 0 and not beyond,
+          f"the image's velocities are the host float controller's: {identical} of {len(image_v)} samples identical, "
+          f"{one_step} one wire step apart, the worst {worst_steps} steps "
+          f"(beyond the first step, {worst_float_share:.2f} of the float bound 1e3 eps kappa |v|){': ' + '; '.join(beyond[:3]) if beyond else ''}")
 
     # Figures: the pace of the images and the round trip through slcand (the tracker's
     # TrackingStatus authenticator leaving slcan0, to the image's first CameraVelocity frame
