@@ -12,6 +12,8 @@ vservo_add_test(slcan_codec_test slcan_codec_test.cpp LABEL unit LIBS vservo::ha
 vservo_add_test(slcan_bus_test slcan_bus_test.cpp LABEL unit LIBS vservo::hal)
 # The acceptance filters, the same cases over every backend that runs without a CAN interface.
 vservo_add_test(can_filter_test can_filter_test.cpp LABEL unit LIBS vservo::hal_linux vservo::linux_port)
+# The lockstep queue over another bus (the Cortex-M lockstep image's).
+vservo_add_test(lockstep_queue_bus_test lockstep_queue_bus_test.cpp LABEL unit LIBS vservo::hal)
 # The bus-only arm (the Cortex-M image's, vs-controller's "arm: bus_only").
 vservo_add_test(bus_only_arm_test bus_only_arm_test.cpp LABEL unit LIBS vservo::hal)
 
