@@ -106,7 +106,17 @@ add_test(NAME target:stack_budget_exceeded COMMAND ${Python3_EXECUTABLE} ${port_
   --elf $<TARGET_FILE:vservo_controller> --objdump ${CMAKE_OBJDUMP} --budget 1024 ${controller_objects})
 add_test(NAME target:size_budget COMMAND ${Python3_EXECUTABLE} ${port_tools}/size_budget.py
   --elf $<TARGET_FILE:vservo_controller> --size ${CMAKE_SIZE} --flash ${budget_flash_bytes} --ram ${budget_ram_bytes})
-set_tests_properties(target:stack_budget target:stack_budget_exceeded target:size_budget PROPERTIES LABELS target TIMEOUT 120)
+# The lockstep test image (docs/hil.md, "The Cortex-M image in the loop") within the same budgets:
+# its 3 KiB frame queue and its trigger loop are what it adds.
+add_test(NAME target:lockstep_stack_budget COMMAND ${Python3_EXECUTABLE} ${port_tools}/stack_budget.py
+  --elf $<TARGET_FILE:vservo_controller_lockstep> --objdump ${CMAKE_OBJDUMP} --budget ${budget_stack_bytes}
+  ${CMAKE_BINARY_DIR}/firmware/ports/cortex_m/CMakeFiles/vservo_controller_lockstep.dir
+  ${CMAKE_BINARY_DIR}/firmware/ports/cortex_m/CMakeFiles/vservo_cortex_m.dir
+  ${CMAKE_BINARY_DIR}/firmware/app ${CMAKE_BINARY_DIR}/firmware/core)
+add_test(NAME target:lockstep_size_budget COMMAND ${Python3_EXECUTABLE} ${port_tools}/size_budget.py
+  --elf $<TARGET_FILE:vservo_controller_lockstep> --size ${CMAKE_SIZE} --flash ${budget_flash_bytes} --ram ${budget_ram_bytes})
+set_tests_properties(target:stack_budget target:stack_budget_exceeded target:size_budget target:lockstep_stack_budget
+  target:lockstep_size_budget PROPERTIES LABELS target TIMEOUT 120)
 set_tests_properties(target:stack_budget_exceeded PROPERTIES
   PASS_REGULAR_EXPRESSION "FAILED: [0-9]+ bytes exceed the budget of 1024")
 
