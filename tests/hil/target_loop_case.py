@@ -72,8 +72,8 @@ def main():
     bin_dir, scenario, out = sys.argv[1:4]
     os.makedirs(out, exist_ok=True)
     # slcand sends C, S6 and O down the line and attaches the slcan line discipline; the image
-    # answers them as an adapter does. Its streams go nowhere: a daemon holding the VM's stderr
-    # relay would keep the VM from powering off.
+    # answers them as an adapter does. Its streams go to /dev/null: left running on the job's
+    # streams, it once kept the VM from powering off until the runner's timeout.
     subprocess.run(["slcand", "-o", "-s6", "-S", BAUD, TTY, IFACE], check=True, stdin=subprocess.DEVNULL,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     if not wait_for(lambda: os.path.exists(f"/sys/class/net/{IFACE}"), 30):
