@@ -106,7 +106,17 @@ add_test(NAME target:stack_budget_exceeded COMMAND ${Python3_EXECUTABLE} ${port_
   --elf $<TARGET_FILE:vservo_controller> --objdump ${CMAKE_OBJDUMP} --budget 1024 ${controller_objects})
 add_test(NAME target:size_budget COMMAND ${Python3_EXECUTABLE} ${port_tools}/size_budget.py
   --elf $<TARGET_FILE:vservo_controller> --size ${CMAKE_SIZE} --flash ${budget_flash_bytes} --ram ${budget_ram_bytes})
-set_tests_properties(target:stack_budget target:stack_budget_exceeded target:size_budget PROPERTIES LABELS target TIMEOUT 120)
+# The lockstep test image (docs/hil.md, "The Cortex-M image in the loop") within the same budgets:
+# its 3 KiB frame queue and its trigger loop are what it adds.
+add_test(NAME target:lockstep_stack_budget COMMAND ${Python3_EXECUTABLE} ${port_tools}/stack_budget.py
+  --elf $<TARGET_FILE:vservo_controller_lockstep> --objdump ${CMAKE_OBJDUMP} --budget ${budget_stack_bytes}
+  ${CMAKE_BINARY_DIR}/firmware/ports/cortex_m/CMakeFiles/vservo_controller_lockstep.dir
+  ${CMAKE_BINARY_DIR}/firmware/ports/cortex_m/CMakeFiles/vservo_cortex_m.dir
+  ${CMAKE_BINARY_DIR}/firmware/app ${CMAKE_BINARY_DIR}/firmware/core)
+add_test(NAME target:lockstep_size_budget COMMAND ${Python3_EXECUTABLE} ${port_tools}/size_budget.py
+  --elf $<TARGET_FILE:vservo_controller_lockstep> --size ${CMAKE_SIZE} --flash ${budget_flash_bytes} --ram ${budget_ram_bytes})
+set_tests_properties(target:stack_budget target:stack_budget_exceeded target:size_budget target:lockstep_stack_budget
+  target:lockstep_size_budget PROPERTIES LABELS target TIMEOUT 120)
 set_tests_properties(target:stack_budget_exceeded PROPERTIES
   PASS_REGULAR_EXPRESSION "FAILED: [0-9]+ bytes exceed the budget of 1024")
 
@@ -116,6 +126,22 @@ add_test(NAME target:slcan_replay COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_
   ${PROJECT_SOURCE_DIR}/tests/data/replay/moment_servo_float_velocities.txt
   ${VSERVO_QEMU_COMMAND} -kernel $<TARGET_FILE:vservo_controller>)
 set_tests_properties(target:slcan_replay PROPERTIES LABELS target TIMEOUT 300)
+
+# The lockstep image as the controller of §2.2.1's closed loop over a real Linux CAN stack: its
+# UART0 the HIL VM's slcan0 (slcand), vs-arm and vs-sim --can on it there, the host build's
+# binaries from VSERVO_HOST_BIN_DIR (tests/hil/target_loop_test.py, docs/hil.md). Label hil_target
+# only, left out of the presets' runs: about 5 minutes under TCG, beyond what CI has left.
+# Registered when with_vcan.sh finds the VM (its kernel and qemu-system-x86_64).
+set(VSERVO_HOST_BIN_DIR ${PROJECT_SOURCE_DIR}/build/bin CACHE PATH
+  "The host build's executables (vs-sim, vs-arm, float_lockstep_replay) for the target's closed loop")
+execute_process(COMMAND ${PROJECT_SOURCE_DIR}/tests/hil/with_vcan.sh --check --vm
+  RESULT_VARIABLE vservo_vm_check OUTPUT_QUIET ERROR_QUIET)
+if(vservo_vm_check EQUAL 0)
+  add_test(NAME target:slcan_closed_loop COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/hil/target_loop_test.py
+    ${VSERVO_HOST_BIN_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slcan_closed_loop 900
+    ${VSERVO_QEMU_COMMAND} -kernel $<TARGET_FILE:vservo_controller_lockstep>)
+  set_tests_properties(target:slcan_closed_loop PROPERTIES LABELS hil_target RUN_SERIAL ON TIMEOUT 1000)
+endif()
 
 # Instructions per controller step (docs/benchmarks.md): QEMU counting instructions (-icount
 # shift=0: one per virtual nanosecond), SysTick reading the virtual clock. Labelled bench too.
