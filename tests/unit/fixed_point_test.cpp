@@ -300,6 +300,31 @@ TEMPLATE_TEST_CASE("sin_and_cos_are_within_their_stated_bound", "[fixed]", Q16, 
 }
 
 // exp (fixed_point.hpp): ½ ulp + 1e-8 exp(x) from the Q30 kernel; beyond the range it saturates.
+// log (fixed_point.hpp): ½ ulp + 2⁻²⁶ over every positive magnitude, from one ulp to the largest
+// value; exp undoes it; no logarithm of zero or a negative value (the lowest value, counted).
+TEMPLATE_TEST_CASE("log_is_within_its_stated_bound_and_refuses_non_positive_values", "[fixed]", Q16, Fixed<20>, Q24) {
+  using T = TestType;
+  std::mt19937_64 rng(10);
+  long double worst = 0;
+  const SaturationProbe probe;
+  for (int k = 0; k < 200000; ++k) {
+    T x = random_fixed<T>(rng);
+    if (x.raw() < 0) x = -x;
+    if (x.raw() == 0) x = T::ulp();
+    const long double error = std::fabs(exact(log(x)) - std::log(exact(x)));
+    worst = std::max(worst, error - ulp<T>() / 2);
+    REQUIRE(error <= ulp<T>() / 2 + std::ldexp(1.0L, -26));
+  }
+  CHECK(probe.added() == 0);
+  CHECK(log(T(1)) == T(0));
+  CHECK(std::fabs(exact(exp(log(T(3.25)))) - 3.25L) <= 8 * ulp<T>());
+  CHECK(log(T(0)) == T::lowest());
+  CHECK(log(T(-2)) == T::lowest());
+  CHECK(probe.added() == 2);
+  INFO("worst log error beyond ½ ulp: " << static_cast<double>(worst));
+  CHECK(worst <= std::ldexp(1.0L, -26));
+}
+
 TEMPLATE_TEST_CASE("exp_is_within_its_stated_bound_and_saturates_beyond_the_range", "[fixed]", Q16, Q24) {
   using T = TestType;
   std::mt19937_64 rng(9);

@@ -433,6 +433,32 @@ constexpr Fixed<F> exp(Fixed<F> x) noexcept {
   return Fixed<F>::from_raw(detail::round_shift(e, static_cast<int>(shift)));
 }
 
+// ln x = k ln 2 + ln m for x = m · 2^k, m in [1, 2) (the raw value's leading bit), and
+// ln m = 2 atanh t = 2 Σ t^(2n+1)/(2n+1), t = (m − 1)/(m + 1) in [0, 1/3), in Q30: 12 terms leave
+// (1/3)^25/25 < 2⁻⁴⁰, and each rounds by at most 2⁻³¹: within ½ ulp + 2⁻²⁶ of the exact value.
+// x ≤ 0 has no logarithm: the lowest value, counted as a saturation.
+template <int F>
+constexpr Fixed<F> log(Fixed<F> x) noexcept {
+  if (x.raw() <= 0) {
+    detail::note_saturation();
+    return Fixed<F>::lowest();
+  }
+  const std::int64_t raw = x.raw();
+  int top = 0;
+  while ((raw >> static_cast<unsigned>(top + 1)) != 0) ++top;
+  const std::int64_t m = detail::scale_up(raw, detail::kAngleBits - top);  // in [1, 2) · 2³⁰
+  const std::int64_t t = (detail::scale_up(m - detail::kOneQ30, detail::kAngleBits) + (m + detail::kOneQ30) / 2) /
+                         (m + detail::kOneQ30);
+  const std::int64_t t2 = detail::mul_q30(t, t);
+  std::int64_t sum = 0;
+  std::int64_t power = t;  // t^(2n+1)
+  for (std::int64_t n = 0; n < 12; ++n) {
+    sum += (power + n) / (2 * n + 1);
+    power = detail::mul_q30(power, t2);
+  }
+  return from_q30<F>(std::int64_t{top - F} * detail::kLn2Q30 + 2 * sum);
+}
+
 // No infinity and no NaN: an overflow saturates and is counted instead (saturation_count()).
 template <int F>
 constexpr bool isfinite(Fixed<F> /*x*/) noexcept {

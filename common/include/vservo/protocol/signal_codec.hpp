@@ -1,11 +1,13 @@
 // Physical value ⇄ raw integer of one signal. Encoding refuses NaN, infinities and values outside
 // the signal's physical range rather than clipping them: a sender must know it cannot say what it
 // measured. Decoding refuses raw codes outside the range too (a receiver validates every input).
+// With S = SignalCode (signal_code.hpp) the codes pass through unchanged, range-checked the same way.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 
+#include "vservo/protocol/signal_code.hpp"
 #include "vservo/protocol/signal_spec.hpp"
 
 namespace vservo::protocol {
@@ -20,7 +22,7 @@ struct RawSignal {
 template <typename S>
 struct PhysicalSignal {
   SignalStatus status = SignalStatus::ok;
-  S value = S(0);
+  S value{};
 };
 
 constexpr std::uint64_t field_mask(unsigned length) {
@@ -33,6 +35,24 @@ constexpr std::int64_t sign_extend(std::uint64_t raw, unsigned length) {
   const std::uint64_t field = raw & field_mask(length);
   return (field & sign) != 0 ? static_cast<std::int64_t>(field | ~field_mask(length))
                              : static_cast<std::int64_t>(field);
+}
+
+// Whether a code is within the signal's physical range, with half a step of slack (the encoder
+// rounds to the nearest code, so a value at the range limit may come back half a step outside it).
+constexpr bool code_in_range(const SignalSpec& spec, std::int64_t code) {
+  const double value = static_cast<double>(code) * spec.factor + spec.offset;
+  const double slack = 0.5 * spec.factor;
+  return value >= spec.minimum - slack && value <= spec.maximum + slack;
+}
+
+inline RawSignal encode_signal(const SignalSpec& spec, SignalCode code) {
+  RawSignal out;
+  if (!code_in_range(spec, code.code)) {
+    out.status = SignalStatus::out_of_range;
+    return out;
+  }
+  out.raw = static_cast<std::uint64_t>(code.code) & field_mask(spec.length);
+  return out;
 }
 
 template <typename S>
@@ -59,15 +79,15 @@ PhysicalSignal<S> decode_signal(const SignalSpec& spec, std::uint64_t raw) {
   PhysicalSignal<S> out;
   const std::int64_t code =
       spec.is_signed ? sign_extend(raw, spec.length) : static_cast<std::int64_t>(raw & field_mask(spec.length));
-  const double value = static_cast<double>(code) * spec.factor + spec.offset;
-  // Half a step of slack: the encoder rounds to the nearest code, so a value at the range limit
-  // may come back half a step outside it.
-  const double slack = 0.5 * spec.factor;
-  if (value < spec.minimum - slack || value > spec.maximum + slack) {
+  if (!code_in_range(spec, code)) {
     out.status = SignalStatus::out_of_range;
     return out;
   }
-  out.value = static_cast<S>(value);
+  if constexpr (kIsSignalCode<S>) {
+    out.value = SignalCode{code};
+  } else {
+    out.value = static_cast<S>(static_cast<double>(code) * spec.factor + spec.offset);
+  }
   return out;
 }
 

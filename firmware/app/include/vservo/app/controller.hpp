@@ -19,6 +19,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <type_traits>
 #include <utility>
 
 #include "vservo/app/controller_config.hpp"
@@ -36,15 +38,28 @@
 #include "vservo/protocol/pose_codec.hpp"
 #include "vservo/protocol/sample_assembler.hpp"
 #include "vservo/protocol/sample_authentication.hpp"
+#include "vservo/protocol/normalised_moment_codec.hpp"
 #include "vservo/protocol/stop_frame.hpp"
+#include "vservo/protocol/wire_value.hpp"
 
 namespace vservo::app {
 
 using protocol::CommandCode;
 using protocol::ServoMode;
 
+// S is the scalar of the servo: double, float, or a fixed::Fixed<F> for a core without an FPU. An
+// exact (fixed-point) S keeps the received and sent signals as their integer codes and converts
+// each by integer arithmetic (protocol/wire_value.hpp), and takes the moments through their
+// normalised form (protocol/normalised_moment_codec.hpp): its raw moments of order 3 … 6 underflow
+// (docs/math.md, "Fixed point").
 template <typename S>
 class Controller {
+  static constexpr bool kExact = std::numeric_limits<S>::is_exact;
+  using Wire = protocol::WireScalar<S>;
+  using Values = protocol::SignalValues<Wire>;
+  using Sample = protocol::SampleAssembler<Wire>;
+  using Moments = std::conditional_t<kExact, NormalisedMoments<S>, MomentSet<S>>;
+
  public:
   // `random` draws the session values (docs/protocol.md, "Authentication"): the first here.
   Controller(hal::CanBus& bus, hal::Arm& arm, const hal::Clock& clock, hal::RandomSource& random,
@@ -156,7 +171,7 @@ class Controller {
   bool feed(const protocol::CanFrame& frame, std::uint64_t now, bool& fresh) {
     if (receivers_[K].accept(frame, counters_.rx) == protocol::SampleEvent::complete) {
       constexpr Handler handle = kReceived[K].handle;
-      fresh = (this->*handle)(receivers_[K].values(), now);
+      fresh = (this->*handle)(receivers_[K], now);
     }
     return true;
   }
@@ -180,8 +195,18 @@ class Controller {
   void refuse() { protocol::count(counters_.commands_refused); }
 
   // --- the handlers of complete samples: true when a measurement of the active mode came ------
-  bool on_command(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
-    const auto code = static_cast<CommandCode>(v[protocol::kCommandCode]);
+  // Signal K of message M of a received sample, as S or as an integer.
+  template <protocol::MessageIndex M, int K>
+  static S value(const Sample& sample) {
+    return protocol::signal_value<S, M, K>(sample.values());
+  }
+  template <protocol::MessageIndex M, int K>
+  static std::int64_t integer(const Sample& sample) {
+    return protocol::signal_integer<S, M, K>(sample.values());
+  }
+
+  bool on_command(const Sample& sample, std::uint64_t /*now*/) {
+    const auto code = static_cast<CommandCode>(integer<protocol::kControllerCommand, protocol::kCommandCode>(sample));
     switch (code) {
       case CommandCode::enable: enable(); break;
       case CommandCode::disable: supervisor_.disable(); break;
@@ -252,12 +277,23 @@ class Controller {
     return false;
   }
 
+  // The largest integer S holds: a fixed-point S's integer part; beyond any 16-bit signal otherwise.
+  static constexpr std::int64_t largest_integer() {
+    if constexpr (kExact) {
+      return static_cast<std::int64_t>(std::numeric_limits<S>::max());
+    } else {
+      return std::int64_t{1} << 32U;
+    }
+  }
+  static constexpr std::int64_t kLargestInteger = largest_integer();
+
   bool settings_locked() const { return supervisor_.motion_allowed(); }
 
-  bool on_select_mode(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
-    const auto requested = static_cast<ServoMode>(v[protocol::kSelectServoMode]);
-    const int first = static_cast<int>(v[protocol::kSelectFirstInvariant]);
-    const int second = static_cast<int>(v[protocol::kSelectSecondInvariant]);
+  bool on_select_mode(const Sample& sample, std::uint64_t /*now*/) {
+    using protocol::kSelectMode;
+    const auto requested = static_cast<ServoMode>(integer<kSelectMode, protocol::kSelectServoMode>(sample));
+    const auto first = static_cast<int>(integer<kSelectMode, protocol::kSelectFirstInvariant>(sample));
+    const auto second = static_cast<int>(integer<kSelectMode, protocol::kSelectSecondInvariant>(sample));
     const bool automatic = first == 0 && second == 0;
     if (settings_locked() || requested == ServoMode::none ||
         (!automatic && (first == 0 || second == 0 || first == second))) {
@@ -265,14 +301,17 @@ class Controller {
       return false;
     }
     mode_ = requested;
-    config_.feed_forward = v[protocol::kSelectFeedForward] > S(0.5);
+    config_.feed_forward = integer<kSelectMode, protocol::kSelectFeedForward>(sample) != 0;
     error_rate_.reset();
     config_.moments.symmetry =
-        v[protocol::kSelectSymmetry] > S(0.5) ? ObjectSymmetry::centro_symmetric : ObjectSymmetry::non_symmetric;
-    config_.moments.model = static_cast<InteractionModel>(static_cast<int>(v[protocol::kSelectInteraction]));
+        integer<kSelectMode, protocol::kSelectSymmetry>(sample) != 0 ? ObjectSymmetry::centro_symmetric
+                                                                    : ObjectSymmetry::non_symmetric;
+    config_.moments.model =
+        static_cast<InteractionModel>(static_cast<int>(integer<kSelectMode, protocol::kSelectInteraction>(sample)));
     config_.moments.automatic_invariants = automatic;
     config_.moments.law =
-        v[protocol::kSelectMomentLaw] > S(0.5) ? MomentLaw::plane_pose : MomentLaw::decoupled_features;
+        integer<kSelectMode, protocol::kSelectMomentLaw>(sample) != 0 ? MomentLaw::plane_pose
+                                                                     : MomentLaw::decoupled_features;
     if (!automatic) {
       config_.moments.first = static_cast<Invariant>(first - 1);
       config_.moments.second = static_cast<Invariant>(second - 1);
@@ -280,8 +319,10 @@ class Controller {
     return false;
   }
 
-  bool on_set_gain(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
-    const AdaptiveGain<S> gain{v[protocol::kGainZero], v[protocol::kGainInfinity], v[protocol::kGainSlope]};
+  bool on_set_gain(const Sample& sample, std::uint64_t /*now*/) {
+    using protocol::kSetGain;
+    const AdaptiveGain<S> gain{value<kSetGain, protocol::kGainZero>(sample), value<kSetGain, protocol::kGainInfinity>(sample),
+                               value<kSetGain, protocol::kGainSlope>(sample)};
     if (settings_locked() || !gain.valid() || !config_.installation.allow(gain)) {
       refuse();
       return false;
@@ -290,9 +331,13 @@ class Controller {
     return false;
   }
 
-  bool on_set_limits(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
-    const VelocityLimits<S> limits{v[protocol::kMaxLinearSpeed], v[protocol::kMaxAngularSpeed]};
-    const S condition = v[protocol::kMaxCondition];
+  // A condition bound beyond a fixed-point S's range becomes its largest value (a tighter bound).
+  bool on_set_limits(const Sample& sample, std::uint64_t /*now*/) {
+    using protocol::kSetLimits;
+    const VelocityLimits<S> limits{value<kSetLimits, protocol::kMaxLinearSpeed>(sample),
+                                   value<kSetLimits, protocol::kMaxAngularSpeed>(sample)};
+    const std::int64_t bound = integer<kSetLimits, protocol::kMaxCondition>(sample);
+    const S condition = bound < kLargestInteger ? static_cast<S>(bound) : static_cast<S>(kLargestInteger);
     if (settings_locked() || !limits.valid() || !config_.installation.allow(limits) || !(condition >= S(1))) {
       refuse();
       return false;
@@ -302,61 +347,90 @@ class Controller {
     return false;
   }
 
-  bool on_set_target(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
-    const S depth = v[protocol::kTargetDepth];
-    const S steps = v[protocol::kTargetSteps];
-    const S watchdog = v[protocol::kTargetWatchdog];
-    if (settings_locked() || !(depth > S(0)) || !(steps >= S(1)) || !(watchdog >= S(1))) {
+  bool on_set_target(const Sample& sample, std::uint64_t /*now*/) {
+    using protocol::kSetTarget;
+    const S depth = value<kSetTarget, protocol::kTargetDepth>(sample);
+    const std::int64_t steps = integer<kSetTarget, protocol::kTargetSteps>(sample);
+    const std::int64_t watchdog = integer<kSetTarget, protocol::kTargetWatchdog>(sample);
+    if (settings_locked() || !(depth > S(0)) || steps < 1 || watchdog < 1) {
       refuse();
       return false;
     }
     config_.desired_depth = depth;
-    config_.convergence_threshold = v[protocol::kTargetThreshold];
+    config_.convergence_threshold = value<kSetTarget, protocol::kTargetThreshold>(sample);
     config_.convergence_steps = static_cast<std::uint8_t>(steps);
     config_.watchdog_periods = static_cast<std::uint8_t>(watchdog);
     return false;
   }
 
-  bool on_desired_moments(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
+  // The moments of a complete MomentSample or DesiredMoments sample; false (and `out` unchanged)
+  // when they describe no object.
+  static bool decode_moments(const Sample& sample, Moments& out) {
+    if constexpr (kExact) {
+      Moments decoded{};
+      if (!protocol::normalised_moments_from_frames(sample.message(), sample.payloads(), decoded)) return false;
+      out = decoded;
+      return true;
+    } else {
+      const protocol::DecodedMoments<S> decoded = protocol::moments_from_signal_values(sample.values());
+      if (decoded.valid) out = decoded.moments;
+      return decoded.valid;
+    }
+  }
+
+  // An ObjectPose or DesiredPose sample (the two messages share their signals).
+  static protocol::PoseSample<S> decode_pose(const Sample& sample) {
+    if constexpr (kExact) {
+      constexpr protocol::MessageIndex kPose = protocol::kObjectPose;
+      protocol::PoseSample<S> pose;
+      pose.translation << value<kPose, protocol::kPoseTx>(sample), value<kPose, protocol::kPoseTy>(sample),
+          value<kPose, protocol::kPoseTz>(sample);
+      pose.theta_u << value<kPose, protocol::kPoseTux>(sample), value<kPose, protocol::kPoseTuy>(sample),
+          value<kPose, protocol::kPoseTuz>(sample);
+      pose.inlier_ratio = value<kPose, protocol::kPoseInlierRatio>(sample);
+      pose.residual_px = value<kPose, protocol::kPoseResidual>(sample);
+      pose.sites = static_cast<S>(integer<kPose, protocol::kPoseSites>(sample) < kLargestInteger
+                                      ? integer<kPose, protocol::kPoseSites>(sample)
+                                      : kLargestInteger);
+      return pose;
+    } else {
+      return protocol::pose_from_signal_values(sample.values());
+    }
+  }
+
+  bool on_desired_moments(const Sample& sample, std::uint64_t /*now*/) {
     if (settings_locked()) {
       refuse();
       return false;
     }
-    const protocol::DecodedMoments<S> decoded = protocol::moments_from_signal_values(v);
-    has_desired_moments_ = decoded.valid;
-    if (!decoded.valid) {
-      refuse();
-      return false;
-    }
-    desired_moments_ = decoded.moments;
+    has_desired_moments_ = decode_moments(sample, desired_moments_);
+    if (!has_desired_moments_) refuse();
     return false;
   }
 
-  bool on_desired_pose(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
+  bool on_desired_pose(const Sample& sample, std::uint64_t /*now*/) {
     if (settings_locked()) {
       refuse();
       return false;
     }
-    desired_pose_ = protocol::pose_from_signal_values(v);
+    desired_pose_ = decode_pose(sample);
     has_desired_pose_ = pose_is_valid(desired_pose_.translation, desired_pose_.theta_u);
     if (!has_desired_pose_) refuse();
     return false;
   }
 
-  bool on_moment_sample(const protocol::SignalValues<S>& v, std::uint64_t now) {
+  bool on_moment_sample(const Sample& sample, std::uint64_t now) {
     if (mode_ != ServoMode::moments) return false;
-    const protocol::DecodedMoments<S> decoded = protocol::moments_from_signal_values(v);
-    if (!decoded.valid) {
+    if (!decode_moments(sample, moments_)) {
       invalid_measurement_ = true;
       return false;
     }
-    moments_ = decoded.moments;
     return accept_measurement(now);
   }
 
-  bool on_pose_sample(const protocol::SignalValues<S>& v, std::uint64_t now) {
+  bool on_pose_sample(const Sample& sample, std::uint64_t now) {
     if (mode_ != ServoMode::pose) return false;
-    pose_ = protocol::pose_from_signal_values(v);
+    pose_ = decode_pose(sample);
     return accept_measurement(now);
   }
 
@@ -369,32 +443,34 @@ class Controller {
 
   // A new session, asked for by a host that starts (its freshness counters start at 0 again).
   // Refused while the arm may move: the session that is servoing stays until it stops.
-  bool on_session_request(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
+  bool on_session_request(const Sample& sample, std::uint64_t /*now*/) {
     if (supervisor_.motion_allowed()) {
       refuse();
       return false;
     }
-    start_session(halves_to_u32(v[protocol::kRequestNonceLow], v[protocol::kRequestNonceHigh]));
+    start_session(halves_to_u32(integer<protocol::kSessionRequest, protocol::kRequestNonceLow>(sample),
+                                integer<protocol::kSessionRequest, protocol::kRequestNonceHigh>(sample)));
     return false;
   }
 
   // An arm node asks where the CameraVelocity stream is (docs/protocol.md, "Arm nodes"): answered
   // in this step's publish, at any time — it changes nothing here, and the answer only tells the
   // key's holder what it could compute itself. Several requests in one step: the last is answered.
-  bool on_arm_join_request(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
-    join_nonce_ = halves_to_u32(v[protocol::kJoinRequestNonceLow], v[protocol::kJoinRequestNonceHigh]);
+  bool on_arm_join_request(const Sample& sample, std::uint64_t /*now*/) {
+    join_nonce_ = halves_to_u32(integer<protocol::kArmJoinRequest, protocol::kJoinRequestNonceLow>(sample),
+                                integer<protocol::kArmJoinRequest, protocol::kJoinRequestNonceHigh>(sample));
     join_pending_ = true;
     return false;
   }
 
-  static std::uint32_t halves_to_u32(S low, S high) {
+  static std::uint32_t halves_to_u32(std::int64_t low, std::int64_t high) {
     return static_cast<std::uint32_t>(low) | (static_cast<std::uint32_t>(high) << 16U);
   }
-  // A 32-bit value as the two 16-bit signals the catalogue carries it in (every scalar the
-  // controller runs on holds a 16-bit integer exactly).
-  static void put_halves(protocol::SignalValues<S>& v, int low, int high, std::uint32_t value) {
-    v[static_cast<std::size_t>(low)] = static_cast<S>(value & 0xFFFFU);
-    v[static_cast<std::size_t>(high)] = static_cast<S>(value >> 16U);
+  // A 32-bit value as the two 16-bit integer signals the catalogue carries it in.
+  template <protocol::MessageIndex M, int Low, int High>
+  static void put_halves(Values& v, std::uint32_t value) {
+    protocol::set_signal_integer<S, M, Low>(v, value & 0xFFFFU);
+    protocol::set_signal_integer<S, M, High>(v, value >> 16U);
   }
 
   // Draws a session value (never 0, the handshake's) and forgets every freshness reference; the
@@ -411,8 +487,9 @@ class Controller {
     protocol::count(counters_.sessions_started);
   }
 
-  bool on_tracking_status(const protocol::SignalValues<S>& v, std::uint64_t /*now*/) {
-    const auto tracking = static_cast<protocol::TrackingState>(static_cast<int>(v[protocol::kTrackingState]));
+  bool on_tracking_status(const Sample& sample, std::uint64_t /*now*/) {
+    const auto tracking = static_cast<protocol::TrackingState>(
+        static_cast<int>(integer<protocol::kTrackingStatus, protocol::kTrackingState>(sample)));
     if (tracking == protocol::TrackingState::lost && supervisor_.motion_allowed()) {
       supervisor_.raise(protocol::FaultCode::tracking_lost);
     }
@@ -427,7 +504,7 @@ class Controller {
     status,       // the tracker's state: up to max_counter_delta
     handshake,    // session and join requests: any counter (a new node counts from anywhere)
   };
-  using Handler = bool (Controller::*)(const protocol::SignalValues<S>&, std::uint64_t);
+  using Handler = bool (Controller::*)(const Sample&, std::uint64_t);
   struct Received {
     protocol::MessageIndex message;
     Stream stream;
@@ -466,10 +543,10 @@ class Controller {
   }
 
   template <std::size_t... K>
-  static std::array<protocol::SampleAssembler<S>, kReceivedCount> make_receivers(std::uint8_t max_counter_delta,
+  static std::array<Sample, kReceivedCount> make_receivers(std::uint8_t max_counter_delta,
                                                                                  const protocol::SecureChannel* channel,
                                                                                  std::index_sequence<K...> /*k*/) {
-    return {{protocol::SampleAssembler<S>(protocol::message(kReceived[K].message),
+    return {{Sample(protocol::message(kReceived[K].message),
                                           counter_delta(kReceived[K].stream, max_counter_delta), channel)...}};
   }
 
@@ -547,6 +624,7 @@ class Controller {
 
   // --- 3. servo -----------------------------------------------------------------------------
   void servo() {
+    if constexpr (kExact) fixed::clear_saturation();  // the moment servo reads it as its NaN (moment_servo.hpp)
     ControlCommand<S> command;
     if (mode_ == ServoMode::moments) {
       const MomentServoStep<S> out = moment_servo_.step(moments_, config_.law);
@@ -599,11 +677,23 @@ class Controller {
       error_rate_.reset();
       protocol::count(counters_.error_rate_restarts);
     }
-    const S dt = static_cast<S>(config_.period_us) * S(1e-6);
+    const S dt = period_seconds(config_.period_us);
     if (error_rate_.update(error, dt, config_.error_rate) == ErrorRateStatus::clamped) {
       protocol::count(counters_.error_rate_clamps);
     }
     return error_rate_.rate();
+  }
+
+  // The period in seconds. In fixed point 10⁻⁶ is below an ulp (2⁻²⁰ = 9.5e-7 in Q11.20, 0 in
+  // Q15.16 after rounding), so the microseconds are divided in two steps of 1000, each exact in the
+  // format's integer part: ms / 1000 + (µs mod 1000) / 1000 / 1000.
+  static S period_seconds(std::uint32_t period_us) {
+    if constexpr (kExact) {
+      const S thousand(1000);
+      return static_cast<S>(period_us / 1000U) / thousand + static_cast<S>(period_us % 1000U) / thousand / thousand;
+    } else {
+      return static_cast<S>(period_us) * S(1e-6);
+    }
   }
 
   // --- 4. command ---------------------------------------------------------------------------
@@ -620,8 +710,8 @@ class Controller {
   // --- 5. publish ---------------------------------------------------------------------------
   void publish(std::uint64_t now) {
     using namespace protocol;
-    SignalValues<S> v{};
-    for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kVx + k)] = velocity_(k);
+    Values v{};
+    put_six<kCameraVelocity, kVx>(v, velocity_);
     const bool velocity_sent = send(message(kCameraVelocity), v, velocity_counter_, velocity_freshness_);
     unsent_velocity_steps_ = velocity_sent ? 0U : unsent_velocity_steps_ + 1U;
     if (arm_->measures_joints() && due(now, next_joint_position_us_, config_.joint_position_period_us)) {
@@ -632,7 +722,7 @@ class Controller {
     if (changed || due(now, next_heartbeat_us_, config_.heartbeat_period_us)) publish_heartbeat();
     if (due(now, next_joint_velocity_us_, config_.joint_velocity_period_us)) {
       v = {};
-      for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kQd1 + k)] = static_cast<S>(joints_.velocity(k));
+      put_six<kJointVelocity, kQd1>(v, joints_.velocity);
       send(message(kJointVelocity), v, joint_velocity_counter_);
     }
     if (due(now, next_counters_us_, config_.counters_period_us)) publish_counters();
@@ -648,39 +738,39 @@ class Controller {
     using namespace protocol;
     hal::JointState newest;
     if (arm_->read_joint_state(newest) == hal::ArmStatus::ok) joints_ = newest;
-    SignalValues<S> v{};
-    for (int k = 0; k < 6; ++k) v[static_cast<std::size_t>(kQ1 + k)] = static_cast<S>(joints_.position(k));
+    Values v{};
+    put_six<kJointPosition, kQ1>(v, joints_.position);
     send(message(kJointPosition), v, joint_position_counter_);
   }
 
   void publish_arm_join_announce() {
     using namespace protocol;
-    SignalValues<S> v{};
-    put_halves(v, kJoinSessionLow, kJoinSessionHigh, channel_.session());
-    put_halves(v, kJoinVelocityFreshnessLow, kJoinVelocityFreshnessHigh, velocity_freshness_);
-    put_halves(v, kJoinEchoedNonceLow, kJoinEchoedNonceHigh, join_nonce_);
+    Values v{};
+    put_halves<kArmJoinAnnounce, kJoinSessionLow, kJoinSessionHigh>(v, channel_.session());
+    put_halves<kArmJoinAnnounce, kJoinVelocityFreshnessLow, kJoinVelocityFreshnessHigh>(v, velocity_freshness_);
+    put_halves<kArmJoinAnnounce, kJoinEchoedNonceLow, kJoinEchoedNonceHigh>(v, join_nonce_);
     send(message(kArmJoinAnnounce), v, join_announce_counter_);
     join_pending_ = false;
   }
 
   void publish_announce() {
     using namespace protocol;
-    SignalValues<S> v{};
-    put_halves(v, kAnnounceSessionLow, kAnnounceSessionHigh, channel_.session());
-    put_halves(v, kAnnounceNonceLow, kAnnounceNonceHigh, announced_nonce_);
+    Values v{};
+    put_halves<kSessionAnnounce, kAnnounceSessionLow, kAnnounceSessionHigh>(v, channel_.session());
+    put_halves<kSessionAnnounce, kAnnounceNonceLow, kAnnounceNonceHigh>(v, announced_nonce_);
     send(message(kSessionAnnounce), v, announce_counter_);
     announce_pending_ = false;
   }
 
   void publish_heartbeat() {
     using namespace protocol;
-    SignalValues<S> v{};
-    v[kHeartbeatState] = static_cast<S>(supervisor_.state());
-    v[kHeartbeatMode] = static_cast<S>(mode_);
-    v[kHeartbeatFault] = static_cast<S>(supervisor_.fault());
-    v[kHeartbeatSteps] = static_cast<S>(counters_.steps % 65536U);
-    const S norm_limit = static_cast<S>(message(kControllerHeartbeat).signals[kHeartbeatErrorNorm].maximum);
-    v[kHeartbeatErrorNorm] = error_norm_ < norm_limit ? error_norm_ : norm_limit;
+    Values v{};
+    set_signal_integer<S, kControllerHeartbeat, kHeartbeatState>(v, static_cast<std::int64_t>(supervisor_.state()));
+    set_signal_integer<S, kControllerHeartbeat, kHeartbeatMode>(v, static_cast<std::int64_t>(mode_));
+    set_signal_integer<S, kControllerHeartbeat, kHeartbeatFault>(v, static_cast<std::int64_t>(supervisor_.fault()));
+    set_signal_integer<S, kControllerHeartbeat, kHeartbeatSteps>(v, counters_.steps % 65536U);
+    constexpr S norm_limit = static_cast<S>(message(kControllerHeartbeat).signals[kHeartbeatErrorNorm].maximum);
+    set_signal_value<S, kControllerHeartbeat, kHeartbeatErrorNorm>(v, error_norm_ < norm_limit ? error_norm_ : norm_limit);
     // A state change counts as published once its heartbeat went out: one lost in a full queue
     // is sent again at the next step.
     if (!send(message(kControllerHeartbeat), v, heartbeat_counter_)) return;
@@ -703,11 +793,27 @@ class Controller {
                                     rx.authentication_failures,
                                     counters_.sessions_started,
                                     counters_.standstill_violations};
-    SignalValues<S> v{};
-    for (std::size_t k = 0; k < sizeof(values) / sizeof(values[0]); ++k) {
-      v[kCrcErrors + k] = static_cast<S>(values[k] < 65535U ? values[k] : 65535U);  // saturate on the wire
-    }
+    Values v{};
+    put_counts(v, values, std::make_index_sequence<sizeof(values) / sizeof(values[0])>{});
     send(message(kFaultCounters), v, counters_counter_);
+  }
+
+  // Six consecutive signals of message M from First on: a twist or a joint vector.
+  template <protocol::MessageIndex M, int First, typename Vector>
+  static void put_six(Values& v, const Vector& x) {
+    put_each<M, First>(v, x, std::make_index_sequence<6>{});
+  }
+  template <protocol::MessageIndex M, int First, typename Vector, std::size_t... K>
+  static void put_each(Values& v, const Vector& x, std::index_sequence<K...> /*k*/) {
+    (protocol::set_signal_value<S, M, First + static_cast<int>(K)>(v, static_cast<S>(x(static_cast<int>(K)))), ...);
+  }
+
+  // The FaultCounters signals from kCrcErrors on, each saturated to its 16 bits on the wire.
+  template <std::size_t... K>
+  static void put_counts(Values& v, const std::uint32_t* counts, std::index_sequence<K...> /*k*/) {
+    (protocol::set_signal_integer<S, protocol::kFaultCounters, protocol::kCrcErrors + static_cast<int>(K)>(
+         v, counts[K] < 65535U ? counts[K] : 65535U),
+     ...);
   }
 
   // Whether a periodic message is due at `now`; if so, schedules the next one a period later.
@@ -719,10 +825,10 @@ class Controller {
 
   // True when every frame of the sample went out. The handshake messages share one freshness
   // count (their receivers check none); a session-bound stream passes its own.
-  bool send(const protocol::MessageSpec& message, const protocol::SignalValues<S>& values, std::uint8_t& counter) {
+  bool send(const protocol::MessageSpec& message, const Values& values, std::uint8_t& counter) {
     return send(message, values, counter, announce_freshness_);
   }
-  bool send(const protocol::MessageSpec& message, const protocol::SignalValues<S>& values, std::uint8_t& counter,
+  bool send(const protocol::MessageSpec& message, const Values& values, std::uint8_t& counter,
             std::uint32_t& freshness) {
     protocol::EncodedSample sample = protocol::encode_sample(message, values, counter);
     counter = protocol::next_counter(counter);
@@ -751,19 +857,19 @@ class Controller {
   Supervisor supervisor_;
   ControllerCounters counters_;
 
-  std::array<protocol::SampleAssembler<S>, kReceivedCount> receivers_;
+  std::array<Sample, kReceivedCount> receivers_;
 
   ServoMode mode_ = ServoMode::none;
   MomentServo<S> moment_servo_;
   ErrorRateEstimator<S> error_rate_;
   std::uint32_t measurements_at_servo_ = 0;  // counters_.measurements at the last servo step
   std::uint64_t servo_measurement_us_ = 0;   // arrival of the measurement of the last servo step
-  MomentSet<S> desired_moments_{};
+  Moments desired_moments_{};
   bool has_desired_moments_ = false;
   protocol::PoseSample<S> desired_pose_{};
   bool has_desired_pose_ = false;
 
-  MomentSet<S> moments_{};
+  Moments moments_{};
   protocol::PoseSample<S> pose_{};
   bool invalid_measurement_ = false;
   std::uint64_t last_measurement_us_ = 0;

@@ -69,7 +69,8 @@ class ErrorRateEstimator {
  public:
   // Takes e_k, measured dt seconds after e_k−1; returns the status, rate() the estimate.
   ErrorRateStatus update(const FeatureVector<S>& error, S dt, const ErrorRateSettings<S>& settings) {
-    if (!error.allFinite() || !(dt > S(0)) || !std::isfinite(dt) || !settings.valid()) {
+    using std::isfinite;
+    if (!error.allFinite() || !(dt > S(0)) || !isfinite(dt) || !settings.valid()) {
       return ErrorRateStatus::invalid_input;
     }
     if (!has_previous_) {
