@@ -15,6 +15,7 @@ vservo_warnings(vservo_scenario)
 add_library(vservo_sil STATIC
   src/basin_picture.cpp
   src/closed_loop.cpp
+  src/controller_under_test.cpp
   src/forked_runs.cpp
   src/in_process_controller.cpp
   src/object_in_view.cpp

@@ -33,7 +33,7 @@ namespace {
 
 using namespace vservo;
 
-constexpr const char* kUsage = R"(usage: vs-sim SCENARIO.yaml [--out DIR] [--can IFACE [--mode lockstep|free]] [options]
+constexpr const char* kUsage = R"(usage: vs-sim SCENARIO.yaml [--out DIR] [--scalar double|float|fixed] [--can IFACE [--mode lockstep|free]] [options]
 
 Runs the closed loop of a scenario (scenarios/*.yaml, docs/scenarios.md) in simulation: each
 control period the camera image is rendered from the simulated arm's pose, its moments are sent
@@ -56,6 +56,9 @@ scenario's model.cao, initial.pos and desired.pos beside it).
 options:
   --out DIR             output folder, created if needed (default: sim-out/<scenario name>)
   --max-iterations N    override the scenario's run.max_iterations
+  --scalar S            the in-process controller computes in double, float or fixed (Q11.20, the
+                        image of cores without an FPU); overrides the scenario's
+                        run.controller_scalar (default double); not with --can
   --no-plots            write only log.csv, summary.json and tracker.yaml
   --quiet               no progress line
   --can IFACE           run against vs-controller on this CAN interface
@@ -74,6 +77,7 @@ struct Options {
   std::string scenario;
   std::string out;
   int max_iterations = 0;
+  std::optional<sil::ControllerScalar> scalar;
   bool plots = true;
   bool quiet = false;
   bool over_can = false;
@@ -92,6 +96,10 @@ Options parse(int argc, char** argv) {
       o.out = args.value(arg);
     } else if (arg == "--max-iterations") {
       o.max_iterations = static_cast<int>(args.integer(arg, 1, 10000000));
+    } else if (arg == "--scalar") {
+      const std::string name = args.value(arg);
+      o.scalar = sil::controller_scalar_named(name);
+      if (!o.scalar) throw UsageError{"--scalar: '" + name + "' is none of double, float, fixed"};
     } else if (arg == "--no-plots") {
       o.plots = false;
     } else if (arg == "--quiet") {
@@ -107,6 +115,7 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.scenario.empty()) throw UsageError{"give a SCENARIO.yaml"};
+  if (o.scalar && o.over_can) throw UsageError{"--scalar: with --can the controller is vs-controller, in its own scalar"};
   if (o.out.empty()) o.out = "sim-out/" + std::filesystem::path(o.scenario).stem().string();
   o.bus.quiet = o.quiet;
   o.bus.log_name = "vs-sim";
@@ -262,6 +271,10 @@ int run(const Options& o) {
   // The scenario's own settings, not this run's overrides: what a real run of it should use.
   write_tracker_settings(scenario, o.out);
   if (o.max_iterations > 0) scenario.run.max_iterations = o.max_iterations;
+  if (o.scalar) scenario.controller_scalar = *o.scalar;
+  if (o.over_can && scenario.controller_scalar != sil::ControllerScalar::double_precision) {
+    throw DataError{o.scenario + ": run.controller_scalar: vs-controller computes in its own scalar; run it in one process"};
+  }
   if (o.over_can && scenario.arm.home_at == sil::ArmHome::at_desired) {
     throw DataError{o.scenario + ": arm.home_at desired: vs-controller's arm starts at its own home; run it in one process"};
   }

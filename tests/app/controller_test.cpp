@@ -1,6 +1,6 @@
 // The controller application against the loopback bus, with a scripted host/tracker on the other
 // node and a fake arm that moves the camera as commanded: enable → servo → converge (moment and
-// 2½D servo, double and float); watchdog → fault → zero velocity; clear → idle; bad frames counted
+// 2½D servo, double, float and the fixed-point scalar); watchdog → fault → zero velocity; clear → idle; bad frames counted
 // and ignored; every other fault path latched with zero velocity in the step it is raised.
 #include <catch2/catch.hpp>
 
@@ -11,6 +11,7 @@
 #include "planar_scene.hpp"
 #include "scripted_host.hpp"
 #include "vservo/app/controller.hpp"
+#include "vservo/app/controller_scalar.hpp"
 #include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 
@@ -103,7 +104,7 @@ void require_moving(Rig<S>& rig) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("controller_enable_servo_converge_with_moments", "", double, float) {
+TEMPLATE_TEST_CASE("controller_enable_servo_converge_with_moments", "", double, float, app::FixedScalar) {
   Rig<TestType> rig;
   rig.configure_moments();
   CHECK(rig.controller.state() == protocol::SupervisorState::idle);
@@ -494,8 +495,8 @@ TEST_CASE("controller_refuses_gain_and_limits_beyond_the_installation_maxima") {
   CHECK(beyond.controller.fault() == FaultCode::not_configured);
 }
 
-TEST_CASE("controller_pose_servo_converges") {
-  Rig<double> rig(test::camera_pose(0.7, {0.3, -0.4, 0.6}, 0.06, 0.04));
+TEMPLATE_TEST_CASE("controller_pose_servo_converges", "", double, app::FixedScalar) {
+  Rig<TestType> rig(test::camera_pose(0.7, {0.3, -0.4, 0.6}, 0.06, 0.04));
   rig.host.select_mode(ServoMode::pose);
   rig.host.set_target(0.5, 1e-4, 10, 3);
   rig.host.set_gain(2.0);

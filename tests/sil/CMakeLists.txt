@@ -35,3 +35,7 @@ set_tests_properties(basin_rates PROPERTIES LABELS "sil;basin" TIMEOUT 1200)
 vservo_add_test(tracked_points_closed_loop_test tracked_points_closed_loop_test.cpp LABEL sil LIBS vservo::sil)
 target_compile_definitions(tracked_points_closed_loop_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
   VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+
+# Every shipped scenario with the controller in double and in fixed point (30 closed-loop runs).
+vservo_add_test(fixed_point_closed_loop_test fixed_point_closed_loop_test.cpp LABEL sil LIBS vservo::sil)
+target_compile_definitions(fixed_point_closed_loop_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -97,10 +97,17 @@ set(controller_objects
   ${CMAKE_BINARY_DIR}/firmware/ports/cortex_m/CMakeFiles/vservo_cortex_m.dir
   ${CMAKE_BINARY_DIR}/firmware/app ${CMAKE_BINARY_DIR}/firmware/core)
 # Besides the budgeted total, the worst stack of the control step's parts (reported, not budgeted).
+# The image's scalar (firmware/ports/cortex_m/include/vservo/port/image_scalar.hpp): fixed point on
+# a core without an FPU.
+if(VSERVO_ARM_CPU_FLAGS MATCHES "-mfloat-abi=soft")
+  set(image_controller "vservo::app::Controller<vservo::fixed::Fixed<20> >")
+else()
+  set(image_controller "vservo::app::Controller<float>")
+endif()
 add_test(NAME target:stack_budget COMMAND ${Python3_EXECUTABLE} ${port_tools}/stack_budget.py
   --elf $<TARGET_FILE:vservo_controller> --objdump ${CMAKE_OBJDUMP} --budget ${budget_stack_bytes}
-  "--function=vservo::app::Controller<float>::servo" "--function=vservo::app::Controller<float>::route"
-  "--function=vservo::app::Controller<float>::publish" ${controller_objects})
+  "--function=${image_controller}::servo" "--function=${image_controller}::route"
+  "--function=${image_controller}::publish" ${controller_objects})
 # The check can fail: the same analysis against a budget below the measured worst case must.
 add_test(NAME target:stack_budget_exceeded COMMAND ${Python3_EXECUTABLE} ${port_tools}/stack_budget.py
   --elf $<TARGET_FILE:vservo_controller> --objdump ${CMAKE_OBJDUMP} --budget 1024 ${controller_objects})

@@ -30,6 +30,20 @@ hal::SimulatedArm make_arm(const Scenario& s) {
   return hal::SimulatedArm(arm.parameters, *start);
 }
 
+// The scenario's controller scalar, refused when its controller cannot serve the scenario: the
+// fixed-point moment servo takes the wire's normalised moments, from which it computes the
+// decoupled features only (the plane-pose law fits raw moments, which underflow in fixed point:
+// docs/math.md, "The controller in fixed point").
+ControllerScalar served_scalar(const Scenario& s) {
+  const bool plane_pose =
+      s.measurement != MeasurementKind::pose && s.controller.moment_law == runner::MomentLawChoice::plane_pose;
+  if (s.controller_scalar == ControllerScalar::fixed_point && plane_pose) {
+    throw SetupError("the fixed-point controller does not implement the plane-pose moment law: give "
+                     "controller.moment_law: decoupled, or run.controller_scalar: double or float");
+  }
+  return s.controller_scalar;
+}
+
 runner::RunLoopSettings loop_settings(const Scenario& s) {
   runner::RunLoopSettings settings;
   settings.run = s.run;
@@ -54,7 +68,7 @@ ClosedLoop::ClosedLoop(const Scenario& scenario)
                                 return arm_.base_M_camera().inverse() * base_M_object;
                               })),
       measurement_(scenario_measurement(scenario_, *camera_)),
-      controller_(arm_, scenario_controller_config(scenario_, arm_.parameters())) {
+      controller_(arm_, scenario_controller_config(scenario_, arm_.parameters()), served_scalar(scenario_)) {
   DesiredImages desired_images(*camera_, scenario_.desired_pose);
   try {
     const std::unique_ptr<measurement::Measurement> teacher = reference_measurement(scenario_, *camera_, *measurement_);
@@ -81,13 +95,13 @@ ClosedLoop::~ClosedLoop() = default;
 // with the settings it was given; empty when that is not the reason.
 std::string ClosedLoop::reference_refusal() const {
   if (scenario_.measurement == MeasurementKind::pose) return "";
-  const app::ControllerConfig<double>& c = controller_.controller().config();
+  const app::ControllerConfig<double>& c = controller_.controller().config();  // as given, in double
   MomentServo<double> probe;
   const FeatureStatus status = probe.set_desired(desired_.observation.moments, c.desired_depth, c.moments);
   return status == FeatureStatus::ok ? "" : std::string(" (the desired moments: ") + to_string(status) + ")";
 }
 
-const FeatureConfig& ClosedLoop::feature_config() const { return controller_.controller().moment_servo().config(); }
+const FeatureConfig& ClosedLoop::feature_config() const { return controller_.controller().feature_config(); }
 
 Pose<double> ClosedLoop::base_to_object() const {
   return motion_.base_M_object(base_M_object_, scenario_.time_at(images_taken_));
@@ -98,13 +112,13 @@ Pose<double> ClosedLoop::camera_to_object() const { return arm_.base_M_camera().
 runner::RunSummary ClosedLoop::summary() const {
   runner::RunSummary s = loop_->summary(scenario_.name);
   if (scenario_.measurement == MeasurementKind::pose) return s;
-  if (controller_.controller().moment_servo().law() == MomentLaw::plane_pose) {
+  if (controller_.controller().moment_law() == MomentLaw::plane_pose) {
     s.invariants = "none: the plane-pose law";
     return s;
   }
   const FeatureConfig& config = feature_config();
   s.invariants = std::string(invariant_name(config.first)) + ", " + invariant_name(config.second);
-  const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(controller_.controller().moment_servo().desired_interaction());
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(controller_.controller().desired_interaction());
   const auto& sigma = svd.singularValues();
   s.desired_condition_number = sigma(5) > 0.0 ? sigma(0) / sigma(5) : INFINITY;
   return s;
@@ -112,7 +126,7 @@ runner::RunSummary ClosedLoop::summary() const {
 
 runner::RunPictures ClosedLoop::pictures() const {
   const bool pose_features = scenario_.measurement == MeasurementKind::pose ||
-                             controller_.controller().moment_servo().law() == MomentLaw::plane_pose;
+                             controller_.controller().moment_law() == MomentLaw::plane_pose;
   const runner::FeatureNames names =
       pose_features ? runner::pose_feature_names() : runner::feature_names(feature_config());
   runner::RunPictures p = scenario_pictures(scenario_, *camera_, records(), names, camera_to_object());

@@ -18,7 +18,8 @@ void check_link(const LinkStatus& status, const char* what) {
 
 }  // namespace
 
-InProcessController::InProcessController(hal::SimulatedArm& arm, const app::ControllerConfig<double>& config)
+InProcessController::InProcessController(hal::SimulatedArm& arm, const app::ControllerConfig<double>& config,
+                                         ControllerScalar scalar)
     : arm_(&arm),
       period_us_(config.period_us),
       clock_(0),
@@ -26,7 +27,7 @@ InProcessController::InProcessController(hal::SimulatedArm& arm, const app::Cont
       controller_node_(bus_),
       host_node_(bus_),
       key_(config.has_key() ? config.key : ephemeral_key()),
-      controller_(std::make_unique<app::Controller<double>>(controller_node_, arm, clock_, random_, with_key(config))),
+      controller_(make_controller_under_test(scalar, controller_node_, arm, clock_, random_, with_key(config))),
       link_(host_node_, key_) {}
 
 // Host and controller in one process share a key made for the run: nothing to keep, nothing on disk.

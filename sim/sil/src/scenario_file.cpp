@@ -178,6 +178,8 @@ ArmSpec read_arm(FieldReader r) {
 void read_run(FieldReader r, Scenario& s) {
   s.run = runner::read_run_settings(r);
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
+  s.controller_scalar =
+      static_cast<ControllerScalar>(r.choice("controller_scalar", 0, {"double", "float", "fixed"}));
   r.finish();
 }
 

@@ -25,8 +25,9 @@ struct RunEnd {
 
 // Why the controller refused the last image's moments: its own moment servo asked again.
 std::string refusal(const ClosedLoop& loop, const RunEnd& end, FaultCode fault) {
-  if (end.last_moments) {
-    const auto& c = loop.controller();
+  const app::Controller<double>* in_double = loop.controller().in_double();
+  if (end.last_moments && in_double != nullptr) {
+    const auto& c = *in_double;
     MomentServo<double> servo = c.moment_servo();  // a copy: stepping moves a pose estimate's warm start
     const MomentServoStep<double> again = servo.step(*end.last_moments, c.config().law);
     if (again.feature_status != FeatureStatus::ok) return std::string("features: ") + to_string(again.feature_status);
@@ -47,8 +48,9 @@ std::string arm_refusal(const ClosedLoop& loop, const RunEnd& end) {
   if (((q - p.joint_lower).array() < kAtLimit).any() || ((p.joint_upper - q).array() < kAtLimit).any()) {
     return "joint limit";
   }
-  if (!end.last_moments) return "arm fault";
-  const auto& c = loop.controller();
+  const app::Controller<double>* in_double = loop.controller().in_double();
+  if (!end.last_moments || in_double == nullptr) return "arm fault";
+  const auto& c = *in_double;
   MomentServo<double> servo = c.moment_servo();  // a copy: stepping moves a pose estimate's warm start
   const Twist<double> tried = servo.step(*end.last_moments, c.config().law).command.velocity;
   const hal::ResolvedVelocity r =

@@ -1,4 +1,5 @@
-// The controller image: the same app::Controller<float> as the linux port, on the MPS2 board's
+// The controller image: the same app::Controller as the linux port, in float on a core with an FPU
+// and in fixed point on one without (image_scalar.hpp), on the MPS2 board's
 // hardware — SysTick for time, the CAN bus as SLCAN over UART0 (a host attaches it with slcand,
 // as it would a USB-CAN adapter), an arm reached only through the bus (hal/bus_only). One
 // control step per period, the core idle (WFI) in between. Links with the heap banned.
@@ -13,6 +14,7 @@
 #include "vservo/hal/slcan_bus.hpp"
 #include "vservo/port/bus_key.hpp"
 #include "vservo/port/cmsdk_uart.hpp"
+#include "vservo/port/image_scalar.hpp"
 #include "vservo/port/systick_clock.hpp"
 
 namespace {
@@ -28,9 +30,9 @@ int main() {
   static hal::SlcanBus bus(uart, clock);
   static hal::BusOnlyArm arm;
   static hal::SeededRandomSource random(0x5EED);
-  static app::ControllerConfig<float> config{};
+  static app::ControllerConfig<port::ImageScalar> config{};
   config.key = port::installed_bus_key();
-  static app::Controller<float> controller(bus, arm, clock, random, config);
+  static app::Controller<port::ImageScalar> controller(bus, arm, clock, random, config);
   std::uint64_t next = clock.now_us();
   for (;;) {
     controller.step();

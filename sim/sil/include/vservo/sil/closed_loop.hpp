@@ -65,7 +65,7 @@ class ClosedLoop {
   Pose<double> base_to_camera() const { return arm_.base_M_camera(); }
   const runner::TaughtReference& desired() const { return desired_; }
   // The controller application and the arm, for telling why a run ended as it did.
-  const app::Controller<double>& controller() const { return controller_.controller(); }
+  const ControllerUnderTest& controller() const { return controller_.controller(); }
   const hal::SimulatedArm& arm() const { return arm_; }
   ScenarioCamera& camera() { return *camera_; }
   // Observers of every image (the frame, its observation, its record), e.g. an overlay video.

@@ -2,23 +2,26 @@
 // simulated time (the SITL shape of docs/architecture.md, in one process): each image's frames go over the bus, the
 // controller steps once, commanding the simulated arm through the HAL, and the arm moves for one
 // period. The host side reaches it only through the protocol (link()), so nothing shortcuts the
-// wire; what a separate process could not tell (the feature errors) is read from the object.
+// wire; what a separate process could not tell (the feature errors) is read from the object. The
+// controller computes in the scalar asked for (double unless told otherwise).
 #pragma once
 
 #include <memory>
 
-#include "vservo/app/controller.hpp"
+#include "vservo/app/controller_config.hpp"
 #include "vservo/hal/loopback_bus.hpp"
 #include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/hal/simulated_arm.hpp"
 #include "vservo/hal/simulated_clock.hpp"
 #include "vservo/runner/controller_connection.hpp"
+#include "vservo/sil/controller_under_test.hpp"
 
 namespace vservo::sil {
 
 class InProcessController final : public runner::ControllerConnection {
  public:
-  InProcessController(hal::SimulatedArm& arm, const app::ControllerConfig<double>& config);
+  InProcessController(hal::SimulatedArm& arm, const app::ControllerConfig<double>& config,
+                      ControllerScalar scalar = ControllerScalar::double_precision);
 
   ControllerLink& link() override { return link_; }
   void start(const runner::ServoSettings& settings, double desired_depth,
@@ -28,7 +31,7 @@ class InProcessController final : public runner::ControllerConnection {
   void note_step(runner::IterationRecord& record) override;
   void finish() override {}
 
-  const app::Controller<double>& controller() const { return *controller_; }
+  const ControllerUnderTest& controller() const { return *controller_; }
 
  private:
   void exchange();  // one controller step and the telemetry it publishes
@@ -43,7 +46,7 @@ class InProcessController final : public runner::ControllerConnection {
   hal::LoopbackNode host_node_;
   hal::SeededRandomSource random_;  // lockstep simulation: reproducible sessions
   protocol::AesKey key_;
-  std::unique_ptr<app::Controller<double>> controller_;
+  std::unique_ptr<ControllerUnderTest> controller_;
   ControllerLink link_;
 };
 

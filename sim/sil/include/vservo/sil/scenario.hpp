@@ -16,6 +16,7 @@
 #include "vservo/measurement/binarization_settings.hpp"
 #include "vservo/measurement/tracked_point_settings.hpp"
 #include "vservo/runner/servo_settings.hpp"
+#include "vservo/sil/controller_scalar.hpp"
 #include "vservo/sim/scene/object_catalogue.hpp"
 
 namespace vservo::sil {
@@ -166,6 +167,7 @@ struct Scenario {
   ArmSpec arm;
   runner::RunSettings run;
   std::uint64_t seed = 1;  // of the image noise and the point tracker's noise (the file's run.seed)
+  ControllerScalar controller_scalar = ControllerScalar::double_precision;  // run.controller_scalar
 
   // Ẑ* as the controller is told it.
   double told_desired_depth() const;

@@ -1,0 +1,88 @@
+// Every shipped scenario (scenarios/*.yaml) through the SIL closed loop twice, with the controller
+// computing in double and in the fixed-point format of cores without an FPU (app::FixedScalar):
+// the fixed-point controller converges wherever the double one does, its final pose error within
+// twice the double controller's — the arm's true pose against the desired one, translation and
+// rotation each (docs/math.md, "The controller in fixed point"). One test per scenario, so that
+// ctest runs them in parallel.
+#include <algorithm>
+#include <filesystem>
+#include <iterator>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "vservo/sil/closed_loop.hpp"
+#include "vservo/sil/scenario_file.hpp"
+
+using namespace vservo;
+
+namespace {
+
+const std::string kScenarios = VSERVO_SCENARIO_DIR;
+
+// The pose error below which a ratio means nothing: the tracker's and the wire's resolution
+// (2⁻²⁰ m, 2⁻²¹ rad on the wire; the arm's joint telemetry 2⁻²⁰ rad).
+constexpr double kFloorMm = 0.005;
+constexpr double kFloorDeg = 0.0005;
+
+runner::RunSummary run(const std::string& file, sil::ControllerScalar scalar) {
+  sil::Scenario scenario = sil::load_scenario(kScenarios + "/" + file);
+  scenario.controller_scalar = scalar;
+  sil::ClosedLoop loop(scenario);
+  loop.run();
+  return loop.summary();
+}
+
+void check_within_twice_double(const std::string& file) {
+  const runner::RunSummary d = run(file, sil::ControllerScalar::double_precision);
+  const runner::RunSummary f = run(file, sil::ControllerScalar::fixed_point);
+  INFO(file << ": double " << d.stop_reason << " after " << d.iterations << ", " << d.final_translation_error_mm
+            << " mm " << d.final_rotation_error_deg << " deg; fixed " << f.stop_reason << " after " << f.iterations
+            << ", " << f.final_translation_error_mm << " mm " << f.final_rotation_error_deg << " deg; ratio "
+            << f.final_translation_error_mm / d.final_translation_error_mm << ", "
+            << f.final_rotation_error_deg / d.final_rotation_error_deg);
+  REQUIRE(d.converged);
+  CHECK(f.converged);
+  CHECK(f.final_translation_error_mm <= 2.0 * std::max(d.final_translation_error_mm, kFloorMm));
+  CHECK(f.final_rotation_error_deg <= 2.0 * std::max(d.final_rotation_error_deg, kFloorDeg));
+}
+
+}  // namespace
+
+#define VSERVO_SCENARIO_CASE(file) \
+  TEST_CASE("fixed_point_controller_within_twice_double_" file) { check_within_twice_double(file ".yaml"); }
+
+VSERVO_SCENARIO_CASE("paper_2_2_1_complex_object")
+VSERVO_SCENARIO_CASE("paper_2_2_1_plane_pose")
+VSERVO_SCENARIO_CASE("paper_2_2_2_calibration_errors")
+VSERVO_SCENARIO_CASE("paper_2_3_points_klt")
+VSERVO_SCENARIO_CASE("paper_2_3_points_occlusion")
+VSERVO_SCENARIO_CASE("paper_2_3_points_ssd")
+VSERVO_SCENARIO_CASE("paper_3_pose_conveyor")
+VSERVO_SCENARIO_CASE("paper_3_pose_hand_motion")
+VSERVO_SCENARIO_CASE("paper_3_pose_occlusion_lighting")
+VSERVO_SCENARIO_CASE("paper_3_pose_positioning")
+VSERVO_SCENARIO_CASE("paper_3_pose_tracking_lost")
+VSERVO_SCENARIO_CASE("plate_with_holes")
+VSERVO_SCENARIO_CASE("point_set")
+VSERVO_SCENARIO_CASE("symmetric_rectangle")
+VSERVO_SCENARIO_CASE("symmetric_rectangle_plane_pose")
+
+// Every shipped scenario has its case above.
+TEST_CASE("fixed_point_closed_loop_covers_every_shipped_scenario") {
+  // NOLINTNEXTLINE: the list is the macro lines above
+  const char* covered[] = {"paper_2_2_1_complex_object", "paper_2_2_1_plane_pose", "paper_2_2_2_calibration_errors",
+                           "paper_2_3_points_klt", "paper_2_3_points_occlusion", "paper_2_3_points_ssd",
+                           "paper_3_pose_conveyor", "paper_3_pose_hand_motion", "paper_3_pose_occlusion_lighting",
+                           "paper_3_pose_positioning", "paper_3_pose_tracking_lost", "plate_with_holes", "point_set",
+                           "symmetric_rectangle", "symmetric_rectangle_plane_pose"};
+  int shipped = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++shipped;
+    const std::string stem = entry.path().stem().string();
+    INFO(stem);
+    CHECK(std::any_of(std::begin(covered), std::end(covered), [&](const char* c) { return stem == c; }));
+  }
+  CHECK(shipped == static_cast<int>(std::size(covered)));
+}
