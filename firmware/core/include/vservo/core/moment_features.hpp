@@ -67,8 +67,8 @@ struct FeatureFrame {
 };
 
 // The centred moments with each order n = 3 … 5 multiplied by 2^k_n, k_n ≤ 12 the largest that
-// keeps the order's largest |μ| below 1: exact (a shift), and it brings the invariants' factors from
-// a few ulp to full resolution in fixed point.
+// keeps the order's largest |μ| below 1 and 2^k_n within an eighth of the format's range: exact (a
+// shift), and it brings the invariants' factors from a few ulp to full resolution in fixed point.
 template <typename T>
 MomentArray<T> scaled_to_unit_per_order(const MomentArray<T>& mu_all) {
   using S = decltype(value_of(mu_all[0]));
@@ -80,8 +80,11 @@ MomentArray<T> scaled_to_unit_per_order(const MomentArray<T>& mu_all) {
       const S v = abs(value_of(mu(mu_all, n - j, j)));
       if (v > largest) largest = v;
     }
+    // At most 2¹², and never beyond an eighth of the format's range (Q11.20: 2⁸, its four more
+    // fraction bits need four fewer doublings), so that the factor itself and the scaled rows fit.
     S factor = S(1);
-    for (int k = 0; k < 12 && largest * S(2) < S(1); ++k) {
+    const S largest_factor = std::numeric_limits<S>::max() / S(8);
+    for (int k = 0; k < 12 && largest * S(2) < S(1) && factor < largest_factor; ++k) {
       largest = largest * S(2);
       factor = factor * S(2);
     }
