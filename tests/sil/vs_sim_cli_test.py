@@ -20,6 +20,15 @@ r = c.run("a.yaml", "--max-iterations", "zero")
 c.check(r.returncode == 2 and "--max-iterations" in r.stderr, "bad --max-iterations: exit 2 naming the option")
 r = c.run("a.yaml", "--frobnicate")
 c.check(r.returncode == 2 and "--frobnicate" in r.stderr, "unknown option: exit 2 naming it")
+c.check("--scalar" in c.run("--help").stdout, "--help lists --scalar")
+r = c.run("a.yaml", "--scalar", "quad")
+c.check(r.returncode == 2 and "--scalar" in r.stderr and "quad" in r.stderr, "bad --scalar: exit 2 naming it")
+r = c.run("a.yaml", "--scalar", "fixed", "--can", "vcan0")
+c.check(r.returncode == 2 and "--scalar" in r.stderr, "--scalar with --can: exit 2 (vs-controller's own scalar)")
+r = c.run(os.path.join(scenario_dir, "paper_2_2_1_plane_pose.yaml"), "--scalar", "fixed", "--no-plots", "--quiet",
+          "--out", os.path.join(tempfile.gettempdir(), "vs_sim_cli_plane_pose_fixed"))
+c.check(r.returncode == 1 and "plane-pose" in r.stderr and r.stderr.count("\n") == 1,
+        f"the plane-pose law in fixed point: exit 1, one line saying so: {r.stderr.strip()}")
 
 with tempfile.TemporaryDirectory() as tmp:
     bad = os.path.join(tmp, "bad.yaml")
