@@ -5,7 +5,10 @@
 // in tests/data/replay/ must be what this build produces — the frames exactly, the velocities to
 // 1e-6 m/s, rad/s (the same code and compiler; only inlining differences between Release and
 // Debug may move the last float bits, ~1e-7 of values below 0.1). Set VSERVO_UPDATE_REPLAY_DATA=1
-// to rewrite the copy after a deliberate change of the controller.
+// to rewrite the copy after a deliberate change of the controller. The Cortex-M3 image computes in
+// fixed point: the same stream replayed into the host build of app::Controller<FixedScalar> gives
+// its velocities (moment_servo_fixed_velocities.txt), which integer arithmetic makes the image's
+// exactly.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -18,6 +21,8 @@
 #include "planar_scene.hpp"
 #include "scripted_host.hpp"
 #include "vservo/app/controller.hpp"
+#include "vservo/app/controller_scalar.hpp"
+#include "vservo/hal/bus_only_arm.hpp"
 #include "vservo/hal/candump_log.hpp"
 #include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/hal/simulated_clock.hpp"
@@ -92,6 +97,33 @@ std::string run_scenario(const std::string& log_path) {
   return velocities.str();
 }
 
+// The recorded stream fed to a controller of scalar S as the image is fed it: each period's frames
+// (one timestamp), then one step; the velocity lines as run_scenario writes them.
+template <typename S>
+std::string replay(const std::string& log_path) {
+  const hal::CandumpLog log = hal::read_candump_log(log_path);
+  REQUIRE(log.ok());
+  hal::SimulatedClock clock{1000000};
+  hal::LoopbackBus bus{clock};
+  hal::LoopbackNode controller_node{bus};
+  hal::LoopbackNode host_node{bus};
+  hal::BusOnlyArm arm;
+  hal::SeededRandomSource random(0x5EED);  // the image's sessions
+  app::Controller<S> controller(controller_node, arm, clock, random, test::with_test_key<S>());
+  std::ostringstream velocities;
+  velocities.precision(9);
+  for (std::size_t k = 0; k < log.frames.size();) {
+    const std::uint64_t t = log.frames[k].timestamp_us;
+    if (clock.now_us() < t) clock.advance(t - clock.now_us());
+    for (; k < log.frames.size() && log.frames[k].timestamp_us == t; ++k) host_node.send(log.frames[k].frame);
+    controller.step();
+    velocities << t;
+    for (int j = 0; j < 6; ++j) velocities << ' ' << static_cast<double>(controller.velocity()(j));
+    velocities << '\n';
+  }
+  return velocities.str();
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -134,5 +166,34 @@ TEST_CASE("replay_data_is_what_the_host_float_controller_produces") {
   }
   std::string extra;
   CHECK_FALSE(std::getline(stored, extra));
+  CHECK(lines == kPeriods + 1);
+}
+
+TEST_CASE("replay_velocities_are_what_the_host_fixed_point_controller_commands") {
+  const std::string data_dir = VSERVO_REPLAY_DATA_DIR;
+  const std::string velocities = replay<app::FixedScalar>(data_dir + "/moment_servo_float.log");
+  if (std::getenv("VSERVO_UPDATE_REPLAY_DATA") != nullptr) {
+    std::ofstream(data_dir + "/moment_servo_fixed_velocities.txt") << velocities;
+  }
+  // Integer arithmetic: the same velocities, to their printed digits.
+  CHECK(velocities == read_file(data_dir + "/moment_servo_fixed_velocities.txt"));
+  // And near the float controller's (the fixed-point pipeline's error, a few 10⁻⁴ of ‖v‖ here).
+  std::istringstream fixed_lines(velocities), float_lines(read_file(data_dir + "/moment_servo_float_velocities.txt"));
+  int lines = 0;
+  for (std::string a, b; std::getline(fixed_lines, a) && std::getline(float_lines, b);) {
+    std::istringstream pa(a), pb(b);
+    std::uint64_t ta = 0, tb = 0;
+    pa >> ta;
+    pb >> tb;
+    REQUIRE(ta == tb);
+    for (int k = 0; k < 6; ++k) {
+      double va = 0, vb = 0;
+      pa >> va;
+      pb >> vb;
+      INFO("line " << lines + 1 << " component " << k);
+      CHECK(va == Approx(vb).margin(2e-3));
+    }
+    ++lines;
+  }
   CHECK(lines == kPeriods + 1);
 }

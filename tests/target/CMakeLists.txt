@@ -118,9 +118,16 @@ set_tests_properties(target:stack_budget_exceeded PROPERTIES
   PASS_REGULAR_EXPRESSION "FAILED: [0-9]+ bytes exceed the budget of 1024")
 
 # The image fed the recorded stream over UART0 (SLCAN) commands what the host build commanded.
+# A fixed-point image against the host's fixed-point controller on the same stream.
+if(image_controller MATCHES "Fixed")
+  set(replay_reference --fixed ${PROJECT_SOURCE_DIR}/tests/data/replay/moment_servo_float.log
+    ${PROJECT_SOURCE_DIR}/tests/data/replay/moment_servo_fixed_velocities.txt)
+else()
+  set(replay_reference ${PROJECT_SOURCE_DIR}/tests/data/replay/moment_servo_float.log
+    ${PROJECT_SOURCE_DIR}/tests/data/replay/moment_servo_float_velocities.txt)
+endif()
 add_test(NAME target:slcan_replay COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slcan_replay.py
-  ${PROJECT_SOURCE_DIR}/tests/data/replay/moment_servo_float.log
-  ${PROJECT_SOURCE_DIR}/tests/data/replay/moment_servo_float_velocities.txt
+  ${replay_reference}
   ${VSERVO_QEMU_COMMAND} -kernel $<TARGET_FILE:vservo_controller>)
 set_tests_properties(target:slcan_replay PROPERTIES LABELS target TIMEOUT 300)
 

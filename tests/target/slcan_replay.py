@@ -18,8 +18,12 @@ different libm — amplified as tests/unit/float_pipeline_test.cpp bounds the fl
 double: 1e3 ε κ ‖v‖, κ the condition number of L̂ (below 30 for this object and these poses:
 desired_interaction_test.cpp finds 14.8 at the desired pose).
 
-Usage: slcan_replay.py LOG VELOCITIES QEMU-COMMAND... (the image last); exit 0 when every period
-matches.
+A fixed-point image (the Cortex-M3's) is checked against the host's fixed-point velocities
+(--fixed): its integer arithmetic is the host's, so the tolerance is the wire's rounding alone,
+half a step.
+
+Usage: slcan_replay.py [--fixed] LOG VELOCITIES QEMU-COMMAND... (the image last); exit 0 when every
+period matches.
 """
 import os
 import socket
@@ -130,6 +134,9 @@ def velocity_after(image, acks_expected):
 
 
 def main():
+    fixed = len(sys.argv) > 1 and sys.argv[1] == "--fixed"
+    if fixed:
+        del sys.argv[1]
     if len(sys.argv) < 4:
         raise SystemExit(__doc__)
     batches = read_log(sys.argv[1])
@@ -149,7 +156,7 @@ def main():
                     raise SystemExit(f"{sys.argv[2]}: no host velocity for the period at {t} us")
                 error = max(abs(a - b) for a, b in zip(got, want))
                 norm = sum(v * v for v in want) ** 0.5
-                tolerance = WIRE_STEP / 2 + 1e3 * FLOAT_EPSILON * CONDITION_BOUND * norm
+                tolerance = WIRE_STEP / 2 + (1e-9 if fixed else 1e3 * FLOAT_EPSILON * CONDITION_BOUND * norm)
                 worst = max(worst, error / tolerance)
                 worst_abs = max(worst_abs, error)
                 if error > tolerance:
