@@ -443,10 +443,10 @@ constexpr Fixed<F> log(Fixed<F> x) noexcept {
     detail::note_saturation();
     return Fixed<F>::lowest();
   }
-  const std::int64_t raw = x.raw();
+  const auto raw = static_cast<std::uint64_t>(x.raw());
   int top = 0;
   while ((raw >> static_cast<unsigned>(top + 1)) != 0) ++top;
-  const std::int64_t m = detail::scale_up(raw, detail::kAngleBits - top);  // in [1, 2) · 2³⁰
+  const std::int64_t m = detail::scale_up(x.raw(), detail::kAngleBits - top);  // in [1, 2) · 2³⁰
   const std::int64_t t = (detail::scale_up(m - detail::kOneQ30, detail::kAngleBits) + (m + detail::kOneQ30) / 2) /
                          (m + detail::kOneQ30);
   const std::int64_t t2 = detail::mul_q30(t, t);

@@ -40,8 +40,9 @@ constexpr int exact_binary_exponent(double factor) {
 // n with factor = 1/n exactly (as double rounds both), or 0.
 constexpr std::int64_t exact_inverse(double factor) {
   if (!(factor > 0.0) || factor >= 1.0) return 0;
-  const auto n = static_cast<std::int64_t>(1.0 / factor + 0.5);
-  return 1.0 / static_cast<double>(n) == factor ? n : 0;
+  const auto n = static_cast<std::int64_t>(1.0 / factor);  // truncated: n or n + 1
+  if (1.0 / static_cast<double>(n) == factor) return n;
+  return 1.0 / static_cast<double>(n + 1) == factor ? n + 1 : 0;
 }
 
 // round(a / b), b > 0, ties away from zero.

@@ -282,7 +282,7 @@ class Controller {
     if constexpr (kExact) {
       return static_cast<std::int64_t>(std::numeric_limits<S>::max());
     } else {
-      return std::int64_t{1} << 32U;
+      return static_cast<std::int64_t>(std::uint64_t{1} << 32U);
     }
   }
   static constexpr std::int64_t kLargestInteger = largest_integer();
