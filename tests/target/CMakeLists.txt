@@ -127,3 +127,19 @@ vservo_add_target_test(fixed_step_bench ${CMAKE_CURRENT_SOURCE_DIR}/fixed_step_b
 set_tests_properties(target:fixed_step_bench PROPERTIES LABELS "target;bench")
 # The feature path from the wire's normalised moments, in double and fixed point, on the target.
 vservo_add_target_test(normalised_features_target ${unit}/normalised_features_test.cpp)
+
+# The per-function profile of the fixed-point step (profile/): images built on request only
+# (`--target fixed_step_profile fixed_step_profile_baseline`), read by profile_functions.py;
+# docs/benchmarks.md has the command and the breakdown.
+foreach(variant IN ITEMS current desired)
+  foreach(steps IN ITEMS 20 0)
+    set(name fixed_step_profile_${variant}_${steps})
+    vservo_add_image(${name} SOURCES profile/fixed_step_profile.cpp LIBS vservo_target_check)
+    vservo_warnings(${name})
+    target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti)
+    target_compile_definitions(${name} PRIVATE VSERVO_PROFILE_STEPS=${steps}
+      $<$<STREQUAL:${variant},desired>:VSERVO_PROFILE_DESIRED>)
+    target_link_options(${name} PRIVATE "LINKER:--defsym=vservo_stack_size=0x10000")
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endforeach()
+endforeach()

@@ -39,7 +39,8 @@ inline std::uint32_t& saturation_counter() noexcept {
   return count;
 }
 
-inline void note_saturation() noexcept {
+// Out of line and cold: the arithmetic's fast path is the compare that finds no overflow.
+[[gnu::noinline, gnu::cold]] inline void note_saturation() noexcept {
   std::uint32_t& count = saturation_counter();
   if (count != std::numeric_limits<std::uint32_t>::max()) ++count;
 }
@@ -61,6 +62,24 @@ constexpr std::int64_t round_shift(std::int64_t v, int s) noexcept {
   return with_sign((magnitude(v) + half) >> static_cast<unsigned>(s), v < 0);
 }
 
+// v / 2^s rounded to nearest, ties away from zero, for |v| < 2⁶² (a product of two int32, s in
+// 1…31), without branches: ⌊(v + 2^(s−1) − [v < 0]) / 2^s⌋ is the same rounding (for v = −m < 0 it
+// is −⌊(m + 2^(s−1)) / 2^s⌋), and the floor is an unsigned shift of v offset by 2⁶², no shift of a
+// negative value. Inlined: it is the multiply's whole rounding (ARMv7-M: adds, adc, two shifts).
+[[gnu::always_inline]] constexpr std::int64_t round_shift_product(std::int64_t v, int s) noexcept {
+  constexpr std::uint64_t offset = std::uint64_t{1} << 62U;
+  const std::uint64_t half = (std::uint64_t{1} << static_cast<unsigned>(s - 1)) - (v < 0 ? 1U : 0U);
+  const std::uint64_t shifted = (static_cast<std::uint64_t>(v) + offset + half) >> static_cast<unsigned>(s);
+  return static_cast<std::int64_t>(shifted - (offset >> static_cast<unsigned>(s)));
+}
+
+// ⌊n / d⌋, d < 2³²: in one 32-bit division (ARMv7-M's UDIV) when n fits a word, as it does for a
+// quotient |a / b| of |a| < 1 in Q15.16, rather than the library's 64-bit one.
+constexpr std::uint64_t divide(std::uint64_t n, std::uint64_t d) noexcept {
+  if (n <= std::numeric_limits<std::uint32_t>::max()) return static_cast<std::uint32_t>(n) / static_cast<std::uint32_t>(d);
+  return n / d;
+}
+
 // ⌊v / 2^s⌋ for any sign of v (s in 0…62): the arithmetic shift, written without shifting a
 // negative value.
 constexpr std::int64_t floor_shift(std::int64_t v, int s) noexcept {
@@ -74,11 +93,12 @@ constexpr std::int64_t scale_up(std::int64_t v, int s) noexcept {
   return v * static_cast<std::int64_t>(std::uint64_t{1} << static_cast<unsigned>(s));
 }
 
-// ⌊√u⌋ by the digit-by-digit method (one result bit per step, 32 steps for 64 bits).
-constexpr std::uint64_t isqrt(std::uint64_t u) noexcept {
-  std::uint64_t root = 0;
-  std::uint64_t bit = std::uint64_t{1} << 62U;
-  while (bit > u) bit >>= 2U;
+// ⌊√u⌋ by the digit-by-digit method (one result bit per step), started at the highest power of 4
+// not above u (from its leading zeros) and run in 32-bit words when u fits one: the root of a
+// 32-bit u has 16 bits, and ARMv7-M has no 64-bit registers, so each 64-bit step costs twice.
+template <typename U>
+constexpr U isqrt_digits(U u, U bit) noexcept {
+  U root = 0;
   while (bit != 0) {
     if (u >= root + bit) {
       u -= root + bit;
@@ -89,6 +109,15 @@ constexpr std::uint64_t isqrt(std::uint64_t u) noexcept {
     bit >>= 2U;
   }
   return root;
+}
+
+constexpr std::uint64_t isqrt(std::uint64_t u) noexcept {
+  if (u == 0) return 0;
+  const auto top = static_cast<unsigned>(63 - __builtin_clzll(u)) & ~1U;  // an even bit index
+  if (u <= std::numeric_limits<std::uint32_t>::max()) {
+    return isqrt_digits<std::uint32_t>(static_cast<std::uint32_t>(u), std::uint32_t{1} << top);
+  }
+  return isqrt_digits<std::uint64_t>(u, std::uint64_t{1} << top);
 }
 
 // The CORDIC kernels work with angles in Q30 radians (π = 3 373 259 426 · 2⁻³⁰) and coordinates
@@ -234,7 +263,7 @@ class Fixed {
   constexpr explicit Fixed(A value) noexcept : raw_(raw_from_double(static_cast<double>(value))) {}
 
   // The stored integer: the value times 2^FractionBits. INT32_MIN is clamped to −INT32_MAX (counted).
-  static constexpr Fixed from_raw(std::int64_t raw) noexcept { return Fixed(Tag{}, saturate(raw)); }
+  [[gnu::always_inline]] static constexpr Fixed from_raw(std::int64_t raw) noexcept { return Fixed(Tag{}, saturate(raw)); }
   constexpr Raw raw() const noexcept { return raw_; }
 
   static constexpr Fixed max() noexcept { return Fixed(Tag{}, kRawMax); }
@@ -252,18 +281,20 @@ class Fixed {
     return static_cast<I>(whole);
   }
 
-  constexpr Fixed operator-() const noexcept { return Fixed(Tag{}, -raw_); }
+  [[gnu::always_inline]] constexpr Fixed operator-() const noexcept { return Fixed(Tag{}, -raw_); }
   constexpr Fixed operator+() const noexcept { return *this; }
 
-  friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
+  // The operators are forced inline: at -Os a call per operation would cost more than the
+  // arithmetic (a product is SMULL, the rounding and a compare against the range).
+  [[gnu::always_inline]] friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
     return from_raw(std::int64_t{a.raw_} + std::int64_t{b.raw_});
   }
-  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
+  [[gnu::always_inline]] friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
     return from_raw(std::int64_t{a.raw_} - std::int64_t{b.raw_});
   }
   // The exact product has 2·FractionBits of fraction; rounded back to FractionBits (≤ ½ ulp).
-  friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
-    return from_raw(detail::round_shift(std::int64_t{a.raw_} * std::int64_t{b.raw_}, FractionBits));
+  [[gnu::always_inline]] friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
+    return from_raw(detail::round_shift_product(std::int64_t{a.raw_} * std::int64_t{b.raw_}, FractionBits));
   }
   // (a · 2^F) / b rounded to nearest (≤ ½ ulp); b = 0 gives ±max (0 for 0/0), counted.
   friend constexpr Fixed operator/(Fixed a, Fixed b) noexcept {
@@ -273,7 +304,7 @@ class Fixed {
     }
     const std::uint64_t n = detail::magnitude(detail::scale_up(a.raw_, FractionBits));
     const std::uint64_t d = detail::magnitude(b.raw_);
-    const std::uint64_t q = (n + d / 2) / d;
+    const std::uint64_t q = detail::divide(n + d / 2, d);
     const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
     if (q > static_cast<std::uint64_t>(kRawMax)) {
       detail::note_saturation();
@@ -282,9 +313,9 @@ class Fixed {
     return Fixed(Tag{}, static_cast<Raw>(detail::with_sign(q, negative)));
   }
 
-  constexpr Fixed& operator+=(Fixed b) noexcept { return *this = *this + b; }
-  constexpr Fixed& operator-=(Fixed b) noexcept { return *this = *this - b; }
-  constexpr Fixed& operator*=(Fixed b) noexcept { return *this = *this * b; }
+  [[gnu::always_inline]] constexpr Fixed& operator+=(Fixed b) noexcept { return *this = *this + b; }
+  [[gnu::always_inline]] constexpr Fixed& operator-=(Fixed b) noexcept { return *this = *this - b; }
+  [[gnu::always_inline]] constexpr Fixed& operator*=(Fixed b) noexcept { return *this = *this * b; }
   constexpr Fixed& operator/=(Fixed b) noexcept { return *this = *this / b; }
 
   friend constexpr bool operator==(Fixed a, Fixed b) noexcept { return a.raw_ == b.raw_; }
@@ -298,7 +329,7 @@ class Fixed {
   struct Tag {};
   constexpr Fixed(Tag /*raw*/, Raw raw) noexcept : raw_(raw) {}
 
-  static constexpr Raw saturate(std::int64_t raw) noexcept {
+  [[gnu::always_inline]] static constexpr Raw saturate(std::int64_t raw) noexcept {
     if (raw > kRawMax) {
       detail::note_saturation();
       return kRawMax;

@@ -1,0 +1,63 @@
+// The fixed-point moment servo's step (fixed_step_bench.cpp's Q15.16 run) repeated on one sample,
+// for a per-function instruction profile (profile_functions.py): the sample is encoded once, then
+// decoded and stepped VSERVO_PROFILE_STEPS times. An image with 0 steps is the baseline the
+// profiler subtracts (set-up, encoding, start and exit), so the difference is the steps' alone.
+#include <catch2/catch.hpp>
+
+#include "planar_scene.hpp"
+#include "vservo/core/moment_servo.hpp"
+#include "vservo/fixed/fixed_point.hpp"
+#include "vservo/protocol/normalised_moment_codec.hpp"
+
+#ifndef VSERVO_PROFILE_STEPS
+#define VSERVO_PROFILE_STEPS 20
+#endif
+
+using namespace vservo;
+
+namespace {
+
+using Q16 = fixed::Fixed<16>;
+
+std::array<protocol::Payload, protocol::kMaxFramesPerMessage> frames_of(const MomentSet<double>& m) {
+  const protocol::EncodedSample sample = protocol::encode_moments(protocol::message(protocol::kMomentSample), m, 0);
+  std::array<protocol::Payload, protocol::kMaxFramesPerMessage> payloads{};
+  for (std::uint8_t k = 0; k < sample.frame_count; ++k) payloads[k] = sample.frames[k].data;
+  return payloads;
+}
+
+InteractionModel profiled_model() {
+#ifdef VSERVO_PROFILE_DESIRED
+  return InteractionModel::desired;
+#else
+  return InteractionModel::current;
+#endif
+}
+
+}  // namespace
+
+TEST_CASE("fixed_moment_servo_step_profile") {
+  const auto shape = test::complex_shape();
+  const auto spec = protocol::message(protocol::kMomentSample);
+  MomentServoSettings settings;
+  settings.automatic_invariants = false;
+  settings.first = Invariant::c6;
+  settings.second = Invariant::c7;
+  settings.model = profiled_model();
+  NormalisedMoments<Q16> moments;
+  const auto desired = frames_of(test::image_polygon_moments(test::camera_pose(0.5), shape));
+  REQUIRE(protocol::normalised_moments_from_frames(spec, desired.data(), moments));
+  MomentServo<Q16> servo;
+  REQUIRE(servo.set_desired(moments, Q16(0.5), settings) == FeatureStatus::ok);
+  ControlLawConfig<Q16> law;
+  law.gain = {Q16(1.0), Q16(1.0), Q16(0)};
+  const auto current =
+      frames_of(test::image_polygon_moments(test::camera_pose(0.56, {0.12, -0.1, 0.35}, 0.03, -0.02), shape));
+  int ok = 0;
+  for (int k = 0; k < VSERVO_PROFILE_STEPS; ++k) {
+    fixed::clear_saturation();
+    const bool decoded = protocol::normalised_moments_from_frames(spec, current.data(), moments);
+    ok += decoded && servo.step(moments, law).ok() ? 1 : 0;
+  }
+  CHECK(ok == VSERVO_PROFILE_STEPS);
+}
