@@ -66,7 +66,7 @@ S jacobi_tangent(const S& alpha, const S& beta, const S& gamma) {
 }
 
 template <typename S, int Rows, int Cols>
-SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
+[[gnu::flatten]] SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
   static_assert(Rows >= Cols, "one-sided Jacobi orthogonalises columns: needs rows >= cols");
   using std::abs;
   using std::sqrt;

@@ -98,7 +98,7 @@ MomentArray<T> scaled_to_unit_per_order(const MomentArray<T>& mu_all) {
 // The invariants, α and its signature are functions of the centred moments that do not change when
 // the coordinates are scaled (invariant.hpp, orientation.hpp), so only xn, yn, an read the frame.
 template <typename T, typename S>
-FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const FeatureConfig& config,
+[[gnu::flatten]] FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const FeatureConfig& config,
                                 const FeatureReference<S>& reference, const FeatureFrame<S>& frame,
                                 std::array<T, kFeatureCount>& s) {
   using std::isfinite;
