@@ -11,6 +11,7 @@
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/interaction_model.hpp"
 #include "vservo/core/invariant_selection.hpp"
+#include "vservo/fixed/fixed_point.hpp"
 
 using namespace vservo;
 
@@ -171,4 +172,42 @@ TEST_CASE("control_law_refuses_bad_input_with_zero_velocity", "[control]") {
   bad = config;
   bad.gain = AdaptiveGain<double>::constant(std::numeric_limits<double>::quiet_NaN());
   expect_refused(compute_velocity(e, servo.desired_interaction, bad), ControlStatus::invalid_config);
+}
+
+// The law on a pseudo-inverse computed once (MomentServo's L* for L̂ = L*) is the law on its
+// matrix, bit for bit: same velocity, gain, rank, condition number and the same refusals of a
+// rank-deficient or ill-conditioned L̂, in double and in Q15.16.
+template <typename S>
+ControlStatus check_precomputed_inverse_matches(const InteractionMatrix<double>& l, const FeatureVector<double>& e) {
+  const InteractionMatrix<S> ls = l.cast<S>();
+  const FeatureVector<S> es = e.cast<S>();
+  ControlLawConfig<S> config;
+  config.gain = AdaptiveGain<S>::constant(S(0.5));
+  const ControlCommand<S> direct = compute_velocity(es, ls, config);
+  const ControlCommand<S> cached = compute_velocity(es, pseudo_inverse(ls), config);
+  CHECK(cached.status == direct.status);
+  CHECK(cached.rank == direct.rank);
+  CHECK(cached.condition_number == direct.condition_number);
+  CHECK(cached.gain == direct.gain);
+  CHECK(cached.saturation_scale == direct.saturation_scale);
+  for (int k = 0; k < 6; ++k) CHECK(cached.velocity(k) == direct.velocity(k));
+  return direct.status;
+}
+
+TEST_CASE("a_precomputed_pseudo_inverse_gives_the_law_of_its_matrix_bit_for_bit", "[control]") {
+  const Servo servo = make_servo(test::complex_shape(), true, ObjectSymmetry::non_symmetric);
+  const FeatureVector<double> e = (FeatureVector<double>() << 0.01, -0.02, 0.015, 0.05, -0.03, 0.1).finished();
+  InteractionMatrix<double> singular = servo.desired_interaction;
+  singular.row(4) = singular.row(3);
+  InteractionMatrix<double> ill = servo.desired_interaction;
+  ill.row(4) = ill.row(3) + 1e-4 * ill.row(4);
+  using Q16 = fixed::Fixed<16>;
+  CHECK(check_precomputed_inverse_matches<double>(servo.desired_interaction, e) == ControlStatus::ok);
+  CHECK(check_precomputed_inverse_matches<double>(singular, e) == ControlStatus::rank_deficient);
+  CHECK(check_precomputed_inverse_matches<double>(ill, e) == ControlStatus::ill_conditioned);
+  // In Q15.16 the equal rows leave σ_min a few ulp: refused as rank-deficient or ill-conditioned.
+  fixed::clear_saturation();
+  CHECK(check_precomputed_inverse_matches<Q16>(servo.desired_interaction, e) == ControlStatus::ok);
+  CHECK(check_precomputed_inverse_matches<Q16>(singular, e) != ControlStatus::ok);
+  CHECK(check_precomputed_inverse_matches<Q16>(ill, e) != ControlStatus::ok);
 }

@@ -56,19 +56,13 @@ struct ControlCommand {
   S saturation_scale = S(1);
 };
 
+namespace detail {
+
+// The refusals of L̂ from its pseudo-inverse (rank, condition, convergence), else the velocity.
 template <typename S>
-ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
-                                   const ControlLawConfig<S>& config, const FeatureVector<S>& error_rate) {
+ControlCommand<S> velocity_from_inverse(const FeatureVector<S>& error, const PseudoInverse<S, kFeatureCount, 6>& inverse,
+                                        const ControlLawConfig<S>& config, const FeatureVector<S>& error_rate) {
   ControlCommand<S> out;
-  if (!config.gain.valid() || !config.limits.valid() || !(config.max_condition_number >= S(1))) {
-    out.status = ControlStatus::invalid_config;
-    return out;
-  }
-  if (!error.allFinite() || !interaction.allFinite() || !error_rate.allFinite()) {
-    out.status = ControlStatus::non_finite_input;
-    return out;
-  }
-  const PseudoInverse<S, kFeatureCount, 6> inverse = pseudo_inverse(interaction);
   out.condition_number = inverse.condition_number;
   out.rank = inverse.rank;
   if (!inverse.converged) {
@@ -90,11 +84,55 @@ ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const Interact
   return out;
 }
 
+template <typename S>
+bool valid_config(const ControlLawConfig<S>& config) {
+  return config.gain.valid() && config.limits.valid() && config.max_condition_number >= S(1);
+}
+
+}  // namespace detail
+
+template <typename S>
+ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
+                                   const ControlLawConfig<S>& config, const FeatureVector<S>& error_rate) {
+  ControlCommand<S> out;
+  if (!detail::valid_config(config)) {
+    out.status = ControlStatus::invalid_config;
+    return out;
+  }
+  if (!error.allFinite() || !interaction.allFinite() || !error_rate.allFinite()) {
+    out.status = ControlStatus::non_finite_input;
+    return out;
+  }
+  return detail::velocity_from_inverse(error, pseudo_inverse(interaction), config, error_rate);
+}
+
+// The law on a pseudo-inverse computed once, for a constant L̂ (L*): the refusals and the velocity
+// of compute_velocity on that L̂, bit for bit, without its SVD every step.
+template <typename S>
+ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const PseudoInverse<S, kFeatureCount, 6>& inverse,
+                                   const ControlLawConfig<S>& config, const FeatureVector<S>& error_rate) {
+  ControlCommand<S> out;
+  if (!detail::valid_config(config)) {
+    out.status = ControlStatus::invalid_config;
+    return out;
+  }
+  if (!error.allFinite() || !inverse.matrix.allFinite() || !error_rate.allFinite()) {
+    out.status = ControlStatus::non_finite_input;
+    return out;
+  }
+  return detail::velocity_from_inverse(error, inverse, config, error_rate);
+}
+
 // The plain law, v = −λ L̂⁺ e (no feed-forward).
 template <typename S>
 ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
                                    const ControlLawConfig<S>& config) {
   return compute_velocity(error, interaction, config, FeatureVector<S>::Zero().eval());
+}
+template <typename S>
+ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const PseudoInverse<S, kFeatureCount, 6>& inverse,
+                                   const ControlLawConfig<S>& config) {
+  return compute_velocity(error, inverse, config, FeatureVector<S>::Zero().eval());
 }
 
 }  // namespace vservo

@@ -132,6 +132,7 @@ class MomentServo {
     if (star.status != FeatureStatus::ok) return star.status;
     desired_features_ = star.s;
     desired_interaction_ = star.interaction;
+    cache_desired_inverse();
     kind_ = desired.kind;
     ready_ = true;
     return FeatureStatus::ok;
@@ -146,6 +147,34 @@ class MomentServo {
       return largest * (e / largest).norm();
     } else {
       return e.norm();
+    }
+  }
+
+  // L*'s pseudo-inverse, for L̂ = L*: computed once here rather than by an SVD every step. Kept only
+  // when L* is finite and its SVD saturated nothing (a saturation is the per-step refusal, which
+  // the step then meets again by taking L* itself).
+  void cache_desired_inverse() {
+    desired_inverse_cached_ = false;
+    if (!desired_interaction_.allFinite()) return;
+    const std::uint32_t before = saturation_count();
+    if (before == std::numeric_limits<std::uint32_t>::max()) return;  // a new saturation would not show
+    desired_inverse_ = pseudo_inverse(desired_interaction_);
+    desired_inverse_cached_ = saturation_count() == before;
+  }
+
+  ControlCommand<S> command(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
+                            const ControlLawConfig<S>& law) const {
+    if (settings_.model == InteractionModel::desired && desired_inverse_cached_) {
+      return compute_velocity(error, desired_inverse_, law);
+    }
+    return compute_velocity(error, interaction, law);
+  }
+
+  static std::uint32_t saturation_count() {
+    if constexpr (std::numeric_limits<S>::is_exact) {
+      return fixed::saturation_count();
+    } else {
+      return 0;
     }
   }
 
@@ -176,7 +205,7 @@ class MomentServo {
     if (out.feature_status != FeatureStatus::ok) return out;
     out.error = feature_error(s, desired_features_, config_.alpha);
     out.error_norm = error_norm(out.error);
-    out.command = compute_velocity(out.error, interaction, law);
+    out.command = command(out.error, interaction, law);
     if (out.command.status == ControlStatus::ok && saturated()) {
       out.command = ControlCommand<S>{};
       out.command.status = ControlStatus::non_finite_input;
@@ -263,6 +292,8 @@ class MomentServo {
   Plane<S> plane_ = Plane<S>::fronto_parallel(S(1));
   FeatureVector<S> desired_features_ = FeatureVector<S>::Zero();
   InteractionMatrix<S> desired_interaction_ = InteractionMatrix<S>::Zero();
+  PseudoInverse<S, kFeatureCount, 6> desired_inverse_{};
+  bool desired_inverse_cached_ = false;
   MomentKind kind_ = MomentKind::dense;
   bool ready_ = false;
 };
