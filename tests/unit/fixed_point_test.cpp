@@ -236,6 +236,34 @@ TEMPLATE_TEST_CASE("sqrt_is_correctly_rounded_over_the_whole_range", "[fixed]", 
   CHECK(std::fabs(exact(sqrt(T::max())) - std::sqrt(exact(T::max()))) <= ulp<T>() / 2);
 }
 
+// ⌊√u⌋ of the integer kernel, through each of its three paths (one word, two words below 2⁵⁶, the
+// 64-bit digits above): u and u ± 1 at every power of two and every square, and random u of every
+// bit length, against r² ≤ u < (r + 1)².
+TEST_CASE("integer_sqrt_is_the_floor_of_the_root_at_every_bit_length", "[fixed]") {
+  using vservo::fixed::detail::isqrt;
+  const auto is_floor_root = [](std::uint64_t u) {
+    const std::uint64_t r = isqrt(u);
+    // (r + 1)² is 2⁶⁴ at the largest root, beyond every u.
+    return r <= 0xFFFFFFFFu && r * r <= u && (r == 0xFFFFFFFFu || (r + 1) * (r + 1) > u);
+  };
+  CHECK(isqrt(0) == 0);
+  CHECK(isqrt(std::numeric_limits<std::uint64_t>::max()) == 0xFFFFFFFFu);
+  for (unsigned e = 1; e < 64; ++e) {
+    const std::uint64_t p = std::uint64_t{1} << e;
+    const std::uint64_t q = std::uint64_t{1} << (e / 2);
+    for (const std::uint64_t u : {p - 1, p, p + 1, q * q - 1, q * q + 1}) REQUIRE(is_floor_root(u));
+  }
+  std::mt19937_64 rng(11);
+  for (unsigned bits = 1; bits <= 64; ++bits) {
+    for (int k = 0; k < 4000; ++k) {
+      const std::uint64_t u = bits == 64 ? rng() : rng() >> (64 - bits);
+      REQUIRE(is_floor_root(u));
+      const std::uint64_t r = isqrt(u);
+      if (r < 0xFFFFFFFFu) REQUIRE(is_floor_root(r * r));
+    }
+  }
+}
+
 // Error bound of the CORDIC atan2 (fixed_point.hpp, detail::atan2_q30): ≤ 48 · 2⁻³⁰ ≈ 4.5e-8 rad
 // before the final rounding to F bits, which adds ½ ulp. For Q15.16 that is 0.503 ulp, for Q7.24 1.25.
 TEMPLATE_TEST_CASE("atan2_is_within_its_stated_bound_in_every_quadrant", "[fixed]", Q16, Q24) {

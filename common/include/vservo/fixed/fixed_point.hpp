@@ -111,11 +111,36 @@ constexpr U isqrt_digits(U u, U bit) noexcept {
   return root;
 }
 
+// The same digits for 2³² ≤ u < 2⁵⁶, taken two bits of u at a time into a remainder that stays in
+// a word: after each step rem ≤ 2·root with root < 2²⁸, so 4·rem + 3 < 2³¹. The pairs come from
+// the high word, then the low one (32-bit shifts only).
+struct RootAndRemainder {
+  std::uint32_t root;
+  std::uint32_t remainder;
+};
+
+constexpr RootAndRemainder isqrt_pairs(RootAndRemainder r, std::uint32_t word, int top_shift) noexcept {
+  for (int shift = top_shift; shift >= 0; shift -= 2) {
+    r.remainder = (r.remainder << 2U) | ((word >> static_cast<unsigned>(shift)) & 3U);
+    r.root <<= 1U;
+    const std::uint32_t trial = (r.root << 1U) | 1U;
+    if (r.remainder >= trial) {
+      r.remainder -= trial;
+      r.root |= 1U;
+    }
+  }
+  return r;
+}
+
 constexpr std::uint64_t isqrt(std::uint64_t u) noexcept {
   if (u == 0) return 0;
   const auto top = static_cast<unsigned>(63 - __builtin_clzll(u)) & ~1U;  // an even bit index
   if (u <= std::numeric_limits<std::uint32_t>::max()) {
     return isqrt_digits<std::uint32_t>(static_cast<std::uint32_t>(u), std::uint32_t{1} << top);
+  }
+  if (u < (std::uint64_t{1} << 56U)) {
+    const RootAndRemainder high = isqrt_pairs({0, 0}, static_cast<std::uint32_t>(u >> 32U), static_cast<int>(top) - 32);
+    return isqrt_pairs(high, static_cast<std::uint32_t>(u), 30).root;
   }
   return isqrt_digits<std::uint64_t>(u, std::uint64_t{1} << top);
 }

@@ -36,12 +36,14 @@ template <int Rows, typename S>
 S orthogonality_tolerance(const S& alpha, const S& beta) {
   using std::sqrt;
   const S eps = Eigen::NumTraits<S>::epsilon();
-  const S relative = S(Rows) * eps * sqrt(alpha * beta);
   if constexpr (std::numeric_limits<S>::is_exact) {
-    const S absolute = S(Rows) * eps * sqrt(alpha + beta);
-    return relative > absolute ? relative : absolute;
+    // max(Rows·ε·√(αβ), Rows·ε·√(α + β)) with one square root: a rounded square root and a rounded
+    // product by a constant are non-decreasing, so the larger argument gives the larger tolerance.
+    const S product = alpha * beta;
+    const S sum = alpha + beta;
+    return S(Rows) * eps * sqrt(product > sum ? product : sum);
   } else {
-    return relative;
+    return S(Rows) * eps * sqrt(alpha * beta);
   }
 }
 
