@@ -23,6 +23,7 @@ vservo_add_test(float_pipeline_test float_pipeline_test.cpp LABEL unit)
 vservo_add_test(fixed_point_test fixed_point_test.cpp LABEL unit)
 vservo_add_test(fixed_core_test fixed_core_test.cpp LABEL unit)
 vservo_add_test(normalised_features_test normalised_features_test.cpp LABEL unit)
+vservo_add_test(centred_moments_at_origin_test centred_moments_at_origin_test.cpp LABEL unit)
 
 # ... and of host/ (OpenCV).
 vservo_add_test(dense_moments_test dense_moments_test.cpp LABEL unit LIBS vservo::host)

@@ -11,6 +11,7 @@
 #include "vservo/common/centred_moments.hpp"
 #include "vservo/common/jet.hpp"
 #include "vservo/common/moment_set.hpp"
+#include "vservo/core/centred_moments_at_origin.hpp"
 #include "vservo/core/feature_set.hpp"
 
 namespace vservo {
@@ -104,7 +105,7 @@ template <typename T, typename S>
   using std::isfinite;
   using std::sqrt;
   const T& m00 = m[0];
-  const MomentArray<T> mu_all = centred_moments(m, kMaxInteractionOrder);
+  const MomentArray<T> mu_all = centred_moments_at_origin(m, kMaxInteractionOrder);
   const T spread = mu(mu_all, 2, 0) + mu(mu_all, 0, 2);
   if (!has_spread(m, spread)) return FeatureStatus::degenerate_spread;
 
