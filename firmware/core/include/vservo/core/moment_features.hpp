@@ -11,6 +11,7 @@
 #include "vservo/common/centred_moments.hpp"
 #include "vservo/common/jet.hpp"
 #include "vservo/common/moment_set.hpp"
+#include "vservo/core/centred_moments_at_origin.hpp"
 #include "vservo/core/feature_set.hpp"
 
 namespace vservo {
@@ -101,13 +102,13 @@ MomentArray<T> scaled_to_unit_per_order(const MomentArray<T>& mu_all) {
 // The invariants, α and its signature are functions of the centred moments that do not change when
 // the coordinates are scaled (invariant.hpp, orientation.hpp), so only xn, yn, an read the frame.
 template <typename T, typename S>
-FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const FeatureConfig& config,
+[[gnu::flatten]] FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const FeatureConfig& config,
                                 const FeatureReference<S>& reference, const FeatureFrame<S>& frame,
                                 std::array<T, kFeatureCount>& s) {
   using std::isfinite;
   using std::sqrt;
   const T& m00 = m[0];
-  const MomentArray<T> mu_all = centred_moments(m, kMaxInteractionOrder);
+  const MomentArray<T> mu_all = centred_moments_at_origin(m, kMaxInteractionOrder);
   const T spread = mu(mu_all, 2, 0) + mu(mu_all, 0, 2);
   if (!has_spread(m, spread)) return FeatureStatus::degenerate_spread;
 
