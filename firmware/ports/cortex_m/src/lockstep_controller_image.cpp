@@ -14,6 +14,7 @@
 #include "vservo/hal/slcan_bus.hpp"
 #include "vservo/port/bus_key.hpp"
 #include "vservo/port/cmsdk_uart.hpp"
+#include "vservo/port/image_scalar.hpp"
 #include "vservo/port/systick_clock.hpp"
 
 namespace {
@@ -36,9 +37,10 @@ int main() {
   static hal::BusOnlyArm arm;
   // The seed of controller_image.cpp: both images draw the same sessions.
   static hal::SeededRandomSource random(0x5EED);
-  static app::ControllerConfig<float> config{};
+  // controller_image.cpp's scalar: float on a core with an FPU, fixed point on one without.
+  static app::ControllerConfig<port::ImageScalar> config{};
   config.key = port::installed_bus_key();
-  static app::Controller<float> controller(bus, arm, simulated_clock, random, config);
+  static app::Controller<port::ImageScalar> controller(bus, arm, simulated_clock, random, config);
   for (;;) {
     const protocol::StepTrigger trigger = bus.take_until_trigger();
     if (trigger == protocol::StepTrigger::none) {
