@@ -94,10 +94,10 @@ if(VSERVO_HIL_ENABLED)
   set_tests_properties(hil_fault_campaign PROPERTIES LABELS "hil;hil_processes;hil_campaign" RUN_SERIAL ON TIMEOUT 1900)
 endif()
 
-# The host's float controller replaying a capture of the Cortex-M lockstep image's closed loop
-# (float_lockstep_replay.cpp): the reference of the image's velocities in the Cortex-M7 build's
-# closed-loop test (tests/target/CMakeLists.txt, target_loop_test.py), built here whether or not
-# this build registers the HIL tests, since that test runs from the other build.
-add_executable(float_lockstep_replay float_lockstep_replay.cpp)
-target_link_libraries(float_lockstep_replay PRIVATE vservo::linux_port)
-vservo_warnings(float_lockstep_replay)
+# The host's controller, in float or fixed point, replaying a capture of the Cortex-M lockstep
+# image's closed loop (lockstep_replay.cpp): the reference of the image's velocities in the
+# Cortex-M builds' closed-loop test (tests/target/CMakeLists.txt, target_loop_test.py), built here
+# whether or not this build registers the HIL tests, since that test runs from the other build.
+add_executable(lockstep_replay lockstep_replay.cpp)
+target_link_libraries(lockstep_replay PRIVATE vservo::linux_port)
+vservo_warnings(lockstep_replay)
