@@ -1,25 +1,32 @@
 #!/usr/bin/env python3
-"""The Cortex-M7 image as the controller of a closed loop over a real Linux CAN stack (label
+"""The Cortex-M lockstep image as the controller of a closed loop over a real Linux CAN stack (label
 hil_target; docs/hil.md, "The Cortex-M image in the loop").
 
 The lockstep image (vservo_controller_lockstep.elf) runs in qemu-system-arm with its UART0 on a
 Unix socket; the HIL VM (with_vcan.sh --vm --serial-socket) gets that socket as its /dev/ttyS3,
 where slcand and the kernel's slcan driver make slcan0; vs-arm and vs-sim --can slcan0 run
 against the image there (target_loop_case.py). Checked here, on the host:
-  - §2.2.1 converges, in the SIL run's image count within 5 (the SIL's controller is the host's
-    double one; the image's float rounding moves the last images of the convergence at most);
+  - §2.2.1 converges, in the SIL run's image count within 5 (a float image against the SIL's
+    double controller: the image's float rounding moves the last images of the convergence at
+    most; a fixed-point image, the Cortex-M3's, against the SIL's fixed-point one, vs-sim --scalar
+    fixed, which differs from the loop only by the wire's rounding of the velocities and the
+    moments);
   - the capture (candump -L of slcan0) decodes completely with the DBC, CRCs and counters right,
     one MomentSample per image;
-  - the image's velocities are the host's float controller's on the same inputs
-    (float_lockstep_replay: the capture's frames from the other nodes fed to the host build of
-    app::Controller<float>), sample by sample: |Δ|∞ ≤ 1e-4 + 1e3 ε_float κ ‖v‖∞ with κ ≤ 30, as
-    tests/target/slcan_replay.py states it, but both sides on the wire: each is its float rounded
-    to the wire's step of 1e-4, and two values a rounding apart can straddle a step boundary, so
-    one whole step rather than half;
+  - the image's velocities are the host's controller's in the image's scalar on the same inputs
+    (lockstep_replay: the capture's frames from the other nodes fed to the host build of
+    app::Controller<float> or <FixedScalar>), sample by sample. Float: |Δ|∞ ≤ 1e-4 + 1e3 ε_float
+    κ ‖v‖∞ with κ ≤ 30, as tests/target/slcan_replay.py states it, but both sides on the wire:
+    each is its float rounded to the wire's step of 1e-4, and two values a rounding apart can
+    straddle a step boundary, so one whole step rather than half. Fixed point: identical wire
+    values, since the image's integer arithmetic is the host's operation for operation and the
+    few conversions from float (the configuration's gains, the moments' decoding) are IEEE-exact
+    on both, soft-float or not; slcan_replay.py's half step is this, on the wire's integers;
   - figures for docs/hil.md: the images' pace, the round trip from the tracker's last frame of an
     image to the image's first velocity frame through slcand, the frames a second on the line.
 
-Usage: target_loop_test.py HOST_BIN_DIR SOURCE_DIR OUT_DIR TIMEOUT_S QEMU-COMMAND... (the image last)
+Usage: target_loop_test.py [--scalar float|fixed] HOST_BIN_DIR SOURCE_DIR OUT_DIR TIMEOUT_S
+       QEMU-COMMAND... (the image last; --scalar: the image's, float by default)
 """
 import json
 import os
@@ -68,22 +75,29 @@ def start_image(qemu_command, socket_path, log):
 
 
 def main():
-    if len(sys.argv) < 7:
+    args = sys.argv[1:]
+    scalar = "float"
+    if args[:1] == ["--scalar"] and len(args) > 1:
+        scalar, args = args[1], args[2:]
+    if len(args) < 6 or scalar not in ("float", "fixed"):
         raise SystemExit(__doc__)
-    bin_dir, src, out, timeout_s = sys.argv[1:5]
-    qemu_command, image = sys.argv[5:], sys.argv[-1]
+    fixed = scalar == "fixed"
+    bin_dir, src, out, timeout_s = args[:4]
+    qemu_command, image = args[4:], args[-1]
     scenario = os.path.join(src, "scenarios", SCENARIO)
     dbc = os.path.join(src, "docs", "vservo.dbc")
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
-    for tool in ("vs-sim", "vs-arm", "float_lockstep_replay"):
+    for tool in ("vs-sim", "vs-arm", "lockstep_replay"):
         if not os.access(os.path.join(bin_dir, tool), os.X_OK):
             raise SystemExit(f"target_loop_test: no {tool} in {bin_dir}: build the release preset first")
     if not os.path.exists(image):
         raise SystemExit(f"target_loop_test: no image {image}")
 
     sil_out = os.path.join(out, "sil")
-    subprocess.run([f"{bin_dir}/vs-sim", scenario, "--out", sil_out, "--no-plots", "--quiet"], check=False)
+    sil_scalar = ["--scalar", "fixed"] if fixed else []
+    sil_name = "fixed" if fixed else "double"
+    subprocess.run([f"{bin_dir}/vs-sim", scenario, "--out", sil_out, "--no-plots", "--quiet"] + sil_scalar, check=False)
 
     # A short socket path: sun_path holds 108 bytes, a build directory's path may not fit.
     sock_dir = tempfile.mkdtemp(prefix="vservo-uart-")
@@ -118,7 +132,7 @@ def main():
     with open(f"{out}/tracker/summary.json") as f:
         hil = json.load(f)
     check(hil["converged"] and abs(hil["iterations"] - sil["iterations"]) <= ITERATION_SLACK,
-          f"converged after {hil['iterations']} images, SIL (double) {sil['iterations']} (within {ITERATION_SLACK}); "
+          f"converged after {hil['iterations']} images, SIL ({sil_name}) {sil['iterations']} (within {ITERATION_SLACK}); "
           f"final error {hil['final_translation_error_mm']:.4f} mm {hil['final_rotation_error_deg']:.4f} deg, "
           f"SIL {sil['final_translation_error_mm']:.4f} mm {sil['final_rotation_error_deg']:.4f} deg")
 
@@ -129,15 +143,16 @@ def main():
     moments = len(decoded.samples.get("MomentSample", []))
     check(moments == hil["iterations"], f"one MomentSample per image on the bus ({moments})")
 
-    replay_log = os.path.join(out, "float_replay.log")
-    replay = subprocess.run([f"{bin_dir}/float_lockstep_replay", capture, TEST_KEY, replay_log])
-    check(replay.returncode == 0, "the host's float controller replayed the capture")
+    replay_log = os.path.join(out, f"{scalar}_replay.log")
+    replay = subprocess.run([f"{bin_dir}/lockstep_replay", "--scalar", scalar, capture, TEST_KEY, replay_log])
+    host_name = "fixed-point" if fixed else "float"
+    check(replay.returncode == 0, f"the host's {host_name} controller replayed the capture")
     if replay.returncode != 0:
         return 1
     _, replayed = capture_check.decode(replay_log, dbc)
     image_v, host_v = velocities(decoded), velocities(replayed)
     check(len(image_v) == len(host_v) and len(image_v) > hil["iterations"],
-          f"as many CameraVelocity samples from the image as from the host's float controller "
+          f"as many CameraVelocity samples from the image as from the host's {host_name} controller "
           f"({len(image_v)}, {len(host_v)})")
     # In wire steps: both sides are integers of 1e-4, so the comparison is of integers (a difference
     # of one step at a zero velocity is exactly the bound, which a float comparison would get wrong).
@@ -146,16 +161,18 @@ def main():
         steps = max(round(abs(x - y) / WIRE_STEP) for x, y in zip(a, b))
         float_bound_steps = 1e3 * FLOAT_EPSILON * CONDITION_BOUND * max(abs(y) for y in b) / WIRE_STEP
         worst_steps = max(worst_steps, steps)
-        if steps > 1:
+        if steps > 1 and not fixed:
             worst_float_share = max(worst_float_share, (steps - 1) / float_bound_steps)
-        if steps > 1 + float_bound_steps:
-            beyond.append(f"counter {ci}: image {a}, host float {b}, {steps} steps apart")
+        if steps > (0 if fixed else 1 + float_bound_steps):
+            beyond.append(f"counter {ci}: image {a}, host {host_name} {b}, {steps} steps apart")
         identical += steps == 0 and ci == ch
         one_step += steps == 1
+    bound = "none apart (fixed point)" if fixed else \
+        f"beyond the first step, {worst_float_share:.2f} of the float bound 1e3 eps kappa |v|"
     check(len(image_v) > 0 and not beyond,
-          f"the image's velocities are the host float controller's: {identical} of {len(image_v)} samples identical, "
-          f"{one_step} one wire step apart, the worst {worst_steps} steps "
-          f"(beyond the first step, {worst_float_share:.2f} of the float bound 1e3 eps kappa |v|){': ' + '; '.join(beyond[:3]) if beyond else ''}")
+          f"the image's velocities are the host {host_name} controller's: {identical} of {len(image_v)} samples "
+          f"identical, {one_step} one wire step apart, the worst {worst_steps} steps "
+          f"({bound}){': ' + '; '.join(beyond[:3]) if beyond else ''}")
 
     # Figures: the pace of the images and the round trip through slcand (the tracker's
     # TrackingStatus authenticator leaving slcan0, to the image's first CameraVelocity frame

@@ -143,16 +143,22 @@ set_tests_properties(target:slcan_replay PROPERTIES LABELS target TIMEOUT 300)
 
 # The lockstep image as the controller of §2.2.1's closed loop over a real Linux CAN stack: its
 # UART0 the HIL VM's slcan0 (slcand), vs-arm and vs-sim --can on it there, the host build's
-# binaries from VSERVO_HOST_BIN_DIR (tests/hil/target_loop_test.py, docs/hil.md). Label hil_target
-# only, left out of the presets' runs: about 5 minutes under TCG, beyond what CI has left.
+# binaries from VSERVO_HOST_BIN_DIR (tests/hil/target_loop_test.py, docs/hil.md); its velocities
+# checked against the host's controller in the image's scalar. Label hil_target only, left out of
+# the presets' runs: about 4 minutes under TCG, beyond what CI has left.
 # Registered when with_vcan.sh finds the VM (its kernel and qemu-system-x86_64).
 set(VSERVO_HOST_BIN_DIR ${PROJECT_SOURCE_DIR}/build/bin CACHE PATH
-  "The host build's executables (vs-sim, vs-arm, float_lockstep_replay) for the target's closed loop")
+  "The host build's executables (vs-sim, vs-arm, lockstep_replay) for the target's closed loop")
 execute_process(COMMAND ${PROJECT_SOURCE_DIR}/tests/hil/with_vcan.sh --check --vm
   RESULT_VARIABLE vservo_vm_check OUTPUT_QUIET ERROR_QUIET)
 if(vservo_vm_check EQUAL 0)
+  if(image_controller MATCHES "Fixed")
+    set(loop_scalar fixed)
+  else()
+    set(loop_scalar float)
+  endif()
   add_test(NAME target:slcan_closed_loop COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/hil/target_loop_test.py
-    ${VSERVO_HOST_BIN_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slcan_closed_loop 900
+    --scalar ${loop_scalar} ${VSERVO_HOST_BIN_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slcan_closed_loop 900
     ${VSERVO_QEMU_COMMAND} -kernel $<TARGET_FILE:vservo_controller_lockstep>)
   set_tests_properties(target:slcan_closed_loop PROPERTIES LABELS hil_target RUN_SERIAL ON TIMEOUT 1000)
 endif()
