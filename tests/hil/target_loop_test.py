@@ -20,8 +20,10 @@ against the image there (target_loop_case.py). Checked here, on the host:
     each is its float rounded to the wire's step of 1e-4, and two values a rounding apart can
     straddle a step boundary, so one whole step rather than half. Fixed point: identical wire
     values, since the image's integer arithmetic is the host's operation for operation and the
-    few conversions from float (the configuration's gains, the moments' decoding) are IEEE-exact
-    on both, soft-float or not; slcan_replay.py's half step is this, on the wire's integers;
+    inputs reach it without libm (the wire's moments decode from integers to raw values, the
+    default configuration converts by IEEE basic operations, Fixed's raw_from_double, which
+    libgcc's soft-float rounds as the host's SSE does); slcan_replay.py's half step is this, on
+    the wire's integers;
   - figures for docs/hil.md: the images' pace, the round trip from the tracker's last frame of an
     image to the image's first velocity frame through slcand, the frames a second on the line.
 
