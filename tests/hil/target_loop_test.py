@@ -9,8 +9,8 @@ against the image there (target_loop_case.py). Checked here, on the host:
   - §2.2.1 converges, in the SIL run's image count within 5 (a float image against the SIL's
     double controller: the image's float rounding moves the last images of the convergence at
     most; a fixed-point image, the Cortex-M3's, against the SIL's fixed-point one, vs-sim --scalar
-    fixed, which differs from the loop only by the wire's rounding of the velocities and the
-    moments);
+    fixed: the same arithmetic, the arm in process rather than vs-arm on the bus, which moves the
+    last images at most likewise);
   - the capture (candump -L of slcan0) decodes completely with the DBC, CRCs and counters right,
     one MomentSample per image;
   - the image's velocities are the host's controller's in the image's scalar on the same inputs
