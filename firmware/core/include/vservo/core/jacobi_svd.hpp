@@ -13,6 +13,7 @@
 #include <utility>
 
 #include <Eigen/Core>
+#include "vservo/core/flatten.hpp"
 
 namespace vservo {
 
@@ -68,7 +69,7 @@ S jacobi_tangent(const S& alpha, const S& beta, const S& gamma) {
 }
 
 template <typename S, int Rows, int Cols>
-[[gnu::flatten]] SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
+VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
   static_assert(Rows >= Cols, "one-sided Jacobi orthogonalises columns: needs rows >= cols");
   using std::abs;
   using std::sqrt;

@@ -13,6 +13,7 @@
 #include "vservo/common/moment_set.hpp"
 #include "vservo/core/centred_moments_at_origin.hpp"
 #include "vservo/core/feature_set.hpp"
+#include "vservo/core/flatten.hpp"
 
 namespace vservo {
 
@@ -102,7 +103,7 @@ MomentArray<T> scaled_to_unit_per_order(const MomentArray<T>& mu_all) {
 // The invariants, α and its signature are functions of the centred moments that do not change when
 // the coordinates are scaled (invariant.hpp, orientation.hpp), so only xn, yn, an read the frame.
 template <typename T, typename S>
-[[gnu::flatten]] FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const FeatureConfig& config,
+VSERVO_FLATTEN FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKind kind, const FeatureConfig& config,
                                 const FeatureReference<S>& reference, const FeatureFrame<S>& frame,
                                 std::array<T, kFeatureCount>& s) {
   using std::isfinite;

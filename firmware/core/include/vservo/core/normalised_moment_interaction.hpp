@@ -27,6 +27,7 @@
 #include "vservo/common/jet.hpp"
 #include "vservo/common/normalised_moments.hpp"
 #include "vservo/core/plane.hpp"
+#include "vservo/core/flatten.hpp"
 
 namespace vservo {
 
@@ -107,7 +108,7 @@ ScaledMotionField<S> scaled_motion_field(const NormalisedMoments<S>& n, const Pl
 // The normalised moments as Jets carrying their interaction rows. Order 6 has no row (it would
 // read order 7): its gradient is left zero, and no feature reads it (kMaxInteractionOrder).
 template <typename S>
-[[gnu::flatten]] MomentArray<Jet<S, 6>> normalised_moment_jets(const NormalisedMoments<S>& n, const Plane<S>& plane) {
+VSERVO_FLATTEN MomentArray<Jet<S, 6>> normalised_moment_jets(const NormalisedMoments<S>& n, const Plane<S>& plane) {
   using Row = detail::TwistRow<S>;
   const detail::ScaledMotionField<S> f = detail::scaled_motion_field(n, plane);
   // D = ∂u̇/∂u + ∂v̇/∂v: coefficients of 1, u, v.
