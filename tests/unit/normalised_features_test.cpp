@@ -252,3 +252,75 @@ TEST_CASE("fixed_moment_servo_converges_in_closed_loop_from_the_wire", "[normali
     CHECK(q20.rotation < 1.5 * d.rotation);
   }
 }
+
+namespace {
+
+using Q20 = fixed::Fixed<20>;
+
+// The DesiredMoments sample of scenarios/paper_2_3_points_ssd.yaml as the controller receives it
+// (its 16 frames' payloads): the desired image's 30 Harris corners tracked by integer SSD, a noisy
+// point set whose c3 numerator is 1/30 of its denominator.
+constexpr std::uint8_t kSsdDesiredFrames[16][8] = {
+    {24, 0, 1, 0, 0, 0, 96, 1},          {165, 16, 241, 207, 0, 227, 184, 255}, {32, 32, 10, 51, 101, 5, 0, 0},
+    {82, 48, 245, 13, 3, 55, 204, 237},  {19, 64, 209, 50, 251, 99, 134, 0},    {142, 80, 130, 244, 1, 113, 196, 30},
+    {16, 96, 28, 26, 5, 108, 172, 5},    {53, 112, 143, 167, 255, 156, 117, 7}, {142, 128, 33, 154, 226, 199, 96, 249},
+    {67, 144, 224, 60, 255, 71, 101, 0}, {225, 160, 44, 104, 0, 185, 69, 1},    {228, 176, 177, 242, 31, 168, 156, 5},
+    {46, 192, 14, 237, 2, 137, 154, 0},  {91, 208, 50, 141, 1, 224, 114, 255},  {55, 224, 220, 240, 2, 218, 5, 41},
+    {128, 240, 0, 0, 134, 48, 246, 60}};
+
+template <typename S>
+NormalisedMoments<S> ssd_desired_moments() {
+  std::array<protocol::Payload, protocol::kMaxFramesPerMessage> payloads{};
+  for (std::size_t f = 0; f < 16; ++f) {
+    for (std::size_t b = 0; b < 8; ++b) payloads[f][b] = kSsdDesiredFrames[f][b];
+  }
+  NormalisedMoments<S> n;
+  REQUIRE(protocol::normalised_moments_from_frames(protocol::message(protocol::kDesiredMoments), payloads.data(), n));
+  return n;
+}
+
+}  // namespace
+
+// Q11.20 against double on the same codes, at the desired pose of the SSD point set: the pair the
+// controller selects (c3, c9) and their L* rows. c3 = I5/I6 cancels: in the unit frame its numerator
+// is 9.95e-6 against terms of 1e-3, and once order 3 is scaled by 2 (largest |η3| = 0.28 below 1)
+// it is 168 ulp, so the ½ ulp rounding of each of its ~12 products left c3 5.7e-3 off (0.0334
+// against 0.0332) and its row 5e-3 of its size off. Scaled by 4 (largest |μ3| below 2) it is 2670
+// ulp: a few ulp of rounding are ≤ 1e-3 of it, and the decode's ½ ulp on each η (2 of the wire's 22
+// fraction bits lost) moves c3 by Σ|∂c3/∂η| · 2⁻²¹ ≈ 2e-4 of itself at most. c9 (order 5, sums of
+// squares, no cancellation) is within 1e-4 of itself.
+TEST_CASE("q11_20_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fixed]") {
+  const auto d = ssd_desired_moments<double>();
+  const auto q = ssd_desired_moments<Q20>();
+  const auto plane_d = Plane<double>::fronto_parallel(0.5);
+  const auto plane_q = Plane<Q20>::fronto_parallel(Q20(0.5));
+  const auto choice_d = select_invariants(d, plane_d, 0.5, ObjectSymmetry::non_symmetric);
+  const auto choice_q = select_invariants(q, plane_q, Q20(0.5), ObjectSymmetry::non_symmetric);
+  REQUIRE(choice_d.status == FeatureStatus::ok);
+  REQUIRE(choice_q.status == FeatureStatus::ok);
+  CHECK(choice_d.config.first == Invariant::c3);
+  CHECK(choice_d.config.second == Invariant::c9);
+  CHECK(choice_q.config.first == choice_d.config.first);
+  CHECK(choice_q.config.second == choice_d.config.second);
+
+  const auto ref_d = make_feature_reference(d, 0.5, choice_d.config);
+  fixed::clear_saturation();
+  const auto ref_q = make_feature_reference(q, Q20(0.5), choice_d.config);
+  const auto star_d = compute_features_and_interaction(d, plane_d, choice_d.config, ref_d.reference);
+  const auto star_q = compute_features_and_interaction(q, plane_q, choice_d.config, ref_q.reference);
+  REQUIRE(star_d.status == FeatureStatus::ok);
+  REQUIRE(star_q.status == FeatureStatus::ok);
+  CHECK(fixed::saturation_count() == 0);
+  for (int k : {kR1, kR2}) {
+    const double size = std::abs(star_d.s(k));
+    const double row_size = star_d.interaction.row(k).cwiseAbs().maxCoeff();
+    const double ds = std::abs(star_q.s(k).to_double() - star_d.s(k)) / size;
+    const double dl = (star_q.interaction.row(k).cast<double>() - star_d.interaction.row(k)).cwiseAbs().maxCoeff() /
+                      row_size;
+    REPORT("ssd %s: double %.9g, Q11.20 %.9g: ds %.3g, dL %.3g (of the size)\n",
+           invariant_name(k == kR1 ? choice_d.config.first : choice_d.config.second), star_d.s(k),
+           star_q.s(k).to_double(), ds, dl);
+    CHECK(ds <= (k == kR1 ? 1e-3 : 1e-4));
+    CHECK(dl <= 1e-3);
+  }
+}
