@@ -82,15 +82,9 @@ MomentArray<T> scaled_to_unit_per_order(const MomentArray<T>& mu_all) {
     }
     // At most 2¹², and never beyond an eighth of the format's range (Q11.20: 2⁸, its four more
     // fraction bits need four fewer doublings), so that the factor itself and the scaled rows fit.
-    // Order 3 is scaled until its largest |μ| is below 2, not 1: its invariants (c2 … c6) are of
-    // degree 4, so each product's absolute rounding of ½ ulp is 16 times smaller against them than
-    // at 1, and their numerators cancel (c3's of a noisy point set is 1/30 of its denominator).
-    // Bounded: each numerator or denominator has coefficients summing to at most 30, ≤ 30 · 2⁴ =
-    // 480 in value. Orders 4 and 5 enter invariants of degree 2 and keep the bound 1.
-    const S bound = n == 3 ? S(2) : S(1);
     S factor = S(1);
     const S largest_factor = std::numeric_limits<S>::max() / S(8);
-    for (int k = 0; k < 12 && largest * S(2) < bound && factor < largest_factor; ++k) {
+    for (int k = 0; k < 12 && largest * S(2) < S(1) && factor < largest_factor; ++k) {
       largest = largest * S(2);
       factor = factor * S(2);
     }
