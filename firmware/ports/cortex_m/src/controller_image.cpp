@@ -15,18 +15,13 @@
 #include "vservo/port/bus_key.hpp"
 #include "vservo/port/cmsdk_uart.hpp"
 #include "vservo/port/image_scalar.hpp"
+#include "vservo/port/mps2_board.hpp"
 #include "vservo/port/systick_clock.hpp"
-
-namespace {
-// QEMU's MPS2 boards clock the core, SysTick and the APB peripherals at 25 MHz (hw/arm/mps2.c).
-constexpr std::uint32_t kCoreHz = 25000000;
-constexpr std::uint32_t kBaud = 115200;
-}  // namespace
 
 int main() {
   using namespace vservo;
-  static port::SysTickClock clock(kCoreHz);
-  static port::CmsdkUart uart(kCoreHz, kBaud);
+  static port::SysTickClock clock(port::kCoreHz);
+  static port::CmsdkUart uart(port::kCoreHz, port::kSlcanBaud);
   static hal::SlcanBus bus(uart, clock);
   static hal::BusOnlyArm arm;
   static hal::SeededRandomSource random(0x5EED);

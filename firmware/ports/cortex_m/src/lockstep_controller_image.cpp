@@ -15,12 +15,10 @@
 #include "vservo/port/bus_key.hpp"
 #include "vservo/port/cmsdk_uart.hpp"
 #include "vservo/port/image_scalar.hpp"
+#include "vservo/port/mps2_board.hpp"
 #include "vservo/port/systick_clock.hpp"
 
 namespace {
-// QEMU's MPS2 boards clock the core, SysTick and the APB peripherals at 25 MHz (hw/arm/mps2.c).
-constexpr std::uint32_t kCoreHz = 25000000;
-constexpr std::uint32_t kBaud = 115200;
 // Frames for the controller between two triggers: a tracker image brings about 19 (the moment
 // sample's frames, the tracking status, settings), the start-up burst of settings more; 128 is
 // several times either, in 3 KiB.
@@ -29,8 +27,8 @@ constexpr std::size_t kQueueFrames = 128;
 
 int main() {
   using namespace vservo;
-  static port::SysTickClock clock(kCoreHz);
-  static port::CmsdkUart uart(kCoreHz, kBaud);
+  static port::SysTickClock clock(port::kCoreHz);
+  static port::CmsdkUart uart(port::kCoreHz, port::kSlcanBaud);
   static hal::SlcanBus line(uart, clock);
   static hal::LockstepQueueBus<kQueueFrames> bus(line);
   static hal::SimulatedClock simulated_clock(0);
