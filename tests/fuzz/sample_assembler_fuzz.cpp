@@ -10,7 +10,8 @@
 //    to a sample that decodes to the same values (what a receiver accepts, a sender can say);
 //  - a single bit error in an encoded frame is always a CRC error;
 //  - the receivers check authenticators with the key in a fuzzed session: a whole sample sent
-//    with a wrong MAC is never complete and counts one authentication failure, and, in an input
+//    with a wrong MAC is never the sample completed (one of its frames may complete an earlier
+//    sample with the same counter) and counts at most one authentication failure, and, in an input
 //    of encoded frames only, no more samples of an authenticated message complete than were sent
 //    with the key (raw frames may be authentic: the seeds' are real traffic of that key).
 // Built with clang by scripts/fuzz.sh (the CTest test sample_assembler_fuzz runs it for 30 s).
@@ -161,6 +162,14 @@ bool authenticate_fuzzed(ByteReader& in, const MessageSpec& message, EncodedSamp
   return true;
 }
 
+// Whether the sample the assembler completed last is made of exactly these frames' payloads.
+bool is_this_sample(const SampleAssembler<double>& assembler, const EncodedSample& sample) {
+  for (std::uint8_t k = 0; k < sample.frame_count; ++k) {
+    if (assembler.payloads()[k] != sample.frames[k].data) return false;
+  }
+  return true;
+}
+
 void flip_one_bit(ByteReader& in, CanFrame& frame) {
   const unsigned bit = in.u16() % (8U * frame.length);
   frame.data[bit / 8U] = static_cast<std::uint8_t>(frame.data[bit / 8U] ^ (1U << (bit % 8U)));
@@ -214,14 +223,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check(sample.status == FrameStatus::ok);
       const bool forged = message.authenticated() && authenticate_fuzzed(in, message, sample, channel, receivers[m]);
       const std::uint32_t failures_before = receivers[m].double_counters.authentication_failures;
-      bool completed = false;
+      bool forgery_taken = false;
       for (std::uint8_t k = 0; k < sample.frame_count; ++k) {
         const std::uint32_t ok_before = receivers[m].double_counters.samples_ok;
         feed(message, receivers[m], sample.frames[k]);
-        completed = completed || receivers[m].double_counters.samples_ok != ok_before;
+        // A frame of this sample may complete an earlier one with the same counter (whose other
+        // frames, its authenticator among them, came before): that is the earlier sample, its own
+        // MAC checked. The forgery is taken only if the completed sample is these frames.
+        const bool completed = receivers[m].double_counters.samples_ok != ok_before;
+        forgery_taken = forgery_taken || (completed && is_this_sample(receivers[m].as_double, sample));
       }
       if (forged) {
-        check(!completed);
+        check(!forgery_taken);
         check(receivers[m].double_counters.authentication_failures <= failures_before + 1);
       }
     }
