@@ -32,9 +32,10 @@ std::string write_file(const std::string& name, const std::string& text) {
   return path;
 }
 
-// The error message of loading `body` (appended to the minimal file's poses).
+// The error message of loading `body` (appended to the minimal file's poses), from a file named
+// after the test case: CTest runs the cases in parallel, each must write its own.
 std::string error_of(const std::string& body, const std::string& poses = kMinimal) {
-  const std::string path = write_file("bad.yaml", poses + body);
+  const std::string path = write_file("bad_" + Catch::getResultCapture().getCurrentTestName() + ".yaml", poses + body);
   try {
     load_scenario(path);
   } catch (const ScenarioError& e) {
@@ -116,7 +117,7 @@ TEST_CASE("lighting_phases_apply_from_their_iteration") {
 TEST_CASE("scenario_errors_name_the_file_and_the_field") {
   using Catch::Matchers::Contains;
   CHECK_THAT(error_of("", "%YAML:1.0\n---\ninitial_pose: [0, 0, 0.5, 0, 0, 0]\n"),
-             Contains("bad.yaml") && Contains("desired_pose") && Contains("required"));
+             Contains("bad_scenario_errors_name_the_file_and_the_field.yaml") && Contains("desired_pose") && Contains("required"));
   CHECK_THAT(error_of("controller:\n  gain: -1\n"), Contains("controller.gain") && Contains("-1"));
   CHECK_THAT(error_of("controler:\n  gain: 1\n"), Contains("controler: unknown field"));
   CHECK_THAT(error_of("controller:\n  gian: 1\n"), Contains("controller.gian: unknown field"));
