@@ -66,10 +66,11 @@ VSERVO_PLANE_POSE_CASE("paper_2_2_1_plane_pose")
 VSERVO_SCENARIO_CASE("paper_2_2_2_calibration_errors")
 VSERVO_SCENARIO_CASE("paper_2_3_points_klt")
 VSERVO_SCENARIO_CASE("paper_2_3_points_occlusion")
-// Known to fail (tagged may-fail, reported, not counted): in Q11.20 the desired c3 of the SSD
-// point set is 0.57 % off double's (the same pair is chosen, no saturation), a steady offset of
-// the features, and the arm stops 8.7 mm from the desired pose against double's 1.2 mm.
-TEST_CASE("fixed_point_controller_within_twice_double_paper_2_3_points_ssd", "[!mayfail]") {
+// Known to fail, and pinned so (should-fail: this case fails the run the day it passes, and the
+// tag comes off): in Q11.20 the desired c3 of the SSD point set is 0.57 % off double's (the same
+// pair is chosen, no saturation; its numerator cancels, docs/math.md), a steady offset of the
+// features, and the arm stops 8.7 mm from the desired pose against double's 1.2 mm.
+TEST_CASE("fixed_point_controller_within_twice_double_paper_2_3_points_ssd", "[!shouldfail]") {
   check_within_twice_double("paper_2_3_points_ssd.yaml");
 }
 VSERVO_SCENARIO_CASE("paper_3_pose_conveyor")
