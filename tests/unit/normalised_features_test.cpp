@@ -294,6 +294,8 @@ NormalisedMoments<S> ssd_desired_moments() {
 // c9 (order 5, sums of squares, no cancellation) is within 1e-4. Expected to fail until order 3
 // is scaled that far: the scaling alone makes paper_2_3_points_occlusion lose its tracker in
 // closed loop (docs/math.md, "The controller in fixed point").
+// On the host only: the target images' test runner does not honour should-fail.
+#if !defined(__arm__)
 TEST_CASE("q11_20_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fixed][!shouldfail]") {
   const auto d = ssd_desired_moments<double>();
   const auto q = ssd_desired_moments<Q20>();
@@ -329,3 +331,4 @@ TEST_CASE("q11_20_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fi
     CHECK(dl <= 1e-3);
   }
 }
+#endif  // !defined(__arm__)

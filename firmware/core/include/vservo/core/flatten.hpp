@@ -1,12 +1,11 @@
-// VSERVO_FLATTEN: inline every call made inside a function into it ([[gnu::flatten]]), on the
-// Cortex-M3 only. There the fixed-point step, built at -Os, otherwise calls out of line for each
-// scalar operation and each Eigen coefficient (docs/benchmarks.md, "The fixed-point moment servo
-// on the Cortex-M3": the profile before and after). Everywhere else it would only multiply the compile time
-// of every file that instantiates the core (minutes each, for every scalar), for a speed no test or
-// benchmark measures, so it is empty there.
+// VSERVO_FLATTEN: inline every call made inside a function into it ([[gnu::flatten]]), where a
+// build asks for it (VSERVO_FLATTEN_CORE defined). It took the Cortex-M3's fixed-point step from
+// 399 k to the figures in docs/benchmarks.md ("The fixed-point moment servo on the Cortex-M3"), but
+// it also made the M3 controller image 568 KiB of flash against its 96 KiB budget, and multiplied
+// the compile time of every file that instantiates the core; so no build defines it today.
 #pragma once
 
-#if defined(__ARM_ARCH_7M__)
+#if defined(VSERVO_FLATTEN_CORE)
 #define VSERVO_FLATTEN [[gnu::flatten]]
 #else
 #define VSERVO_FLATTEN
