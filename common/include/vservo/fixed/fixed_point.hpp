@@ -66,7 +66,7 @@ constexpr std::int64_t round_shift(std::int64_t v, int s) noexcept {
 // 1…31), without branches: ⌊(v + 2^(s−1) − [v < 0]) / 2^s⌋ is the same rounding (for v = −m < 0 it
 // is −⌊(m + 2^(s−1)) / 2^s⌋), and the floor is an unsigned shift of v offset by 2⁶², no shift of a
 // negative value. Inlined: it is the multiply's whole rounding (ARMv7-M: adds, adc, two shifts).
-[[gnu::always_inline]] constexpr std::int64_t round_shift_product(std::int64_t v, int s) noexcept {
+constexpr std::int64_t round_shift_product(std::int64_t v, int s) noexcept {
   constexpr std::uint64_t offset = std::uint64_t{1} << 62U;
   const std::uint64_t half = (std::uint64_t{1} << static_cast<unsigned>(s - 1)) - (v < 0 ? 1U : 0U);
   const std::uint64_t shifted = (static_cast<std::uint64_t>(v) + offset + half) >> static_cast<unsigned>(s);
@@ -288,7 +288,7 @@ class Fixed {
   constexpr explicit Fixed(A value) noexcept : raw_(raw_from_double(static_cast<double>(value))) {}
 
   // The stored integer: the value times 2^FractionBits. INT32_MIN is clamped to −INT32_MAX (counted).
-  [[gnu::always_inline]] static constexpr Fixed from_raw(std::int64_t raw) noexcept { return Fixed(Tag{}, saturate(raw)); }
+  static constexpr Fixed from_raw(std::int64_t raw) noexcept { return Fixed(Tag{}, saturate(raw)); }
   constexpr Raw raw() const noexcept { return raw_; }
 
   static constexpr Fixed max() noexcept { return Fixed(Tag{}, kRawMax); }
@@ -306,19 +306,19 @@ class Fixed {
     return static_cast<I>(whole);
   }
 
-  [[gnu::always_inline]] constexpr Fixed operator-() const noexcept { return Fixed(Tag{}, -raw_); }
+  constexpr Fixed operator-() const noexcept { return Fixed(Tag{}, -raw_); }
   constexpr Fixed operator+() const noexcept { return *this; }
 
   // The operators are forced inline: at -Os a call per operation would cost more than the
   // arithmetic (a product is SMULL, the rounding and a compare against the range).
-  [[gnu::always_inline]] friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
+  friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
     return from_raw(std::int64_t{a.raw_} + std::int64_t{b.raw_});
   }
-  [[gnu::always_inline]] friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
+  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
     return from_raw(std::int64_t{a.raw_} - std::int64_t{b.raw_});
   }
   // The exact product has 2·FractionBits of fraction; rounded back to FractionBits (≤ ½ ulp).
-  [[gnu::always_inline]] friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
+  friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
     return from_raw(detail::round_shift_product(std::int64_t{a.raw_} * std::int64_t{b.raw_}, FractionBits));
   }
   // (a · 2^F) / b rounded to nearest (≤ ½ ulp); b = 0 gives ±max (0 for 0/0), counted.
@@ -338,9 +338,9 @@ class Fixed {
     return Fixed(Tag{}, static_cast<Raw>(detail::with_sign(q, negative)));
   }
 
-  [[gnu::always_inline]] constexpr Fixed& operator+=(Fixed b) noexcept { return *this = *this + b; }
-  [[gnu::always_inline]] constexpr Fixed& operator-=(Fixed b) noexcept { return *this = *this - b; }
-  [[gnu::always_inline]] constexpr Fixed& operator*=(Fixed b) noexcept { return *this = *this * b; }
+  constexpr Fixed& operator+=(Fixed b) noexcept { return *this = *this + b; }
+  constexpr Fixed& operator-=(Fixed b) noexcept { return *this = *this - b; }
+  constexpr Fixed& operator*=(Fixed b) noexcept { return *this = *this * b; }
   constexpr Fixed& operator/=(Fixed b) noexcept { return *this = *this / b; }
 
   friend constexpr bool operator==(Fixed a, Fixed b) noexcept { return a.raw_ == b.raw_; }
@@ -354,7 +354,7 @@ class Fixed {
   struct Tag {};
   constexpr Fixed(Tag /*raw*/, Raw raw) noexcept : raw_(raw) {}
 
-  [[gnu::always_inline]] static constexpr Raw saturate(std::int64_t raw) noexcept {
+  static constexpr Raw saturate(std::int64_t raw) noexcept {
     if (raw > kRawMax) {
       detail::note_saturation();
       return kRawMax;
