@@ -309,8 +309,9 @@ class Fixed {
   constexpr Fixed operator-() const noexcept { return Fixed(Tag{}, -raw_); }
   constexpr Fixed operator+() const noexcept { return *this; }
 
-  // The operators are forced inline: at -Os a call per operation would cost more than the
-  // arithmetic (a product is SMULL, the rounding and a compare against the range).
+  // Not forced inline: at -Os a call per operation costs more than the arithmetic (a product is
+  // SMULL, the rounding and a compare against the range), but forced, the M3 image outgrows its
+  // flash budget; the compiler chooses.
   friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
     return from_raw(std::int64_t{a.raw_} + std::int64_t{b.raw_});
   }
