@@ -133,6 +133,34 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// Compares two velocity files line by line (a timestamp, then six components): every line of
+// `produced` has one in `stored` with the same timestamp and components within `margin`. Returns
+// the number of lines compared.
+int check_velocity_lines(std::istream& produced, std::istream& stored, double margin) {
+  int lines = 0;
+  for (std::string a, b; std::getline(produced, a);) {
+    REQUIRE(std::getline(stored, b));
+    std::istringstream pa(a), pb(b);
+    std::uint64_t ta = 0, tb = 0;
+    pa >> ta;
+    pb >> tb;
+    REQUIRE(ta == tb);
+    for (int k = 0; k < 6; ++k) {
+      double va = 0, vb = 0;
+      pa >> va;
+      pb >> vb;
+      INFO("line " << lines + 1 << " component " << k);
+      CHECK(va == Approx(vb).margin(margin));
+    }
+    ++lines;
+  }
+  return lines;
+}
+
+}  // namespace
+
 TEST_CASE("replay_data_is_what_the_host_float_controller_produces") {
   const std::string data_dir = VSERVO_REPLAY_DATA_DIR;
   const std::string log_path = "slcan_replay_reference.log";
@@ -147,23 +175,7 @@ TEST_CASE("replay_data_is_what_the_host_float_controller_produces") {
   CHECK(log == read_file(data_dir + "/moment_servo_float.log"));
   // The velocities, line by line, to 1e-6.
   std::istringstream produced(velocities), stored(read_file(data_dir + "/moment_servo_float_velocities.txt"));
-  int lines = 0;
-  for (std::string a, b; std::getline(produced, a);) {
-    REQUIRE(std::getline(stored, b));
-    std::istringstream pa(a), pb(b);
-    std::uint64_t ta = 0, tb = 0;
-    pa >> ta;
-    pb >> tb;
-    REQUIRE(ta == tb);
-    for (int k = 0; k < 6; ++k) {
-      double va = 0, vb = 0;
-      pa >> va;
-      pb >> vb;
-      INFO("line " << lines + 1 << " component " << k);
-      CHECK(va == Approx(vb).margin(1e-6));
-    }
-    ++lines;
-  }
+  const int lines = check_velocity_lines(produced, stored, 1e-6);
   std::string extra;
   CHECK_FALSE(std::getline(stored, extra));
   CHECK(lines == kPeriods + 1);
@@ -179,21 +191,6 @@ TEST_CASE("replay_velocities_are_what_the_host_fixed_point_controller_commands")
   CHECK(velocities == read_file(data_dir + "/moment_servo_fixed_velocities.txt"));
   // And near the float controller's (the fixed-point pipeline's error, a few 10⁻⁴ of ‖v‖ here).
   std::istringstream fixed_lines(velocities), float_lines(read_file(data_dir + "/moment_servo_float_velocities.txt"));
-  int lines = 0;
-  for (std::string a, b; std::getline(fixed_lines, a) && std::getline(float_lines, b);) {
-    std::istringstream pa(a), pb(b);
-    std::uint64_t ta = 0, tb = 0;
-    pa >> ta;
-    pb >> tb;
-    REQUIRE(ta == tb);
-    for (int k = 0; k < 6; ++k) {
-      double va = 0, vb = 0;
-      pa >> va;
-      pb >> vb;
-      INFO("line " << lines + 1 << " component " << k);
-      CHECK(va == Approx(vb).margin(2e-3));
-    }
-    ++lines;
-  }
+  const int lines = check_velocity_lines(fixed_lines, float_lines, 2e-3);
   CHECK(lines == kPeriods + 1);
 }
