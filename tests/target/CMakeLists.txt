@@ -126,6 +126,10 @@ set_tests_properties(target:stack_budget target:stack_budget_exceeded target:siz
   target:lockstep_size_budget PROPERTIES LABELS target TIMEOUT 120)
 set_tests_properties(target:stack_budget_exceeded PROPERTIES
   PASS_REGULAR_EXPRESSION "FAILED: [0-9]+ bytes exceed the budget of 1024")
+# The catalogue's comments stay on the host (catalogue_prose.hpp): the image has its names, none of them.
+add_test(NAME target:catalogue_prose_compiled_out COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_prose_check.py --elf $<TARGET_FILE:vservo_controller> --objcopy ${CMAKE_OBJCOPY})
+set_tests_properties(target:catalogue_prose_compiled_out PROPERTIES LABELS target TIMEOUT 60)
 
 # The image fed the recorded stream over UART0 (SLCAN) commands what the host build commanded.
 # A fixed-point image against the host's fixed-point controller on the same stream.

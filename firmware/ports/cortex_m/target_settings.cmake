@@ -10,6 +10,9 @@
 #    LDRD/VLDR). Eigen's default of 16 would only pad fixed-size objects and stack frames.
 #  - EIGEN_DONT_VECTORIZE: the same fact, stated to Eigen's packet math.
 add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=8 EIGEN_MAX_STATIC_ALIGN_BYTES=8 EIGEN_DONT_VECTORIZE)
+# The message catalogue's comments are the host's (the DBC export); no image reads them
+# (common/include/vservo/protocol/catalogue_prose.hpp).
+add_compile_definitions(VSERVO_CATALOGUE_WITHOUT_PROSE)
 # -fstack-usage: a .su file per object with each function's frame; -fcallgraph-info=su: a .ci call
 # graph (VCG) per object carrying the same figures, from which tools/stack_budget.py finds the
 # deepest path. No threads, no reentrancy: function-local statics need no guards.

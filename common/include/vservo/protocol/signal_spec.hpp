@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include "vservo/protocol/catalogue_prose.hpp"
+
 namespace vservo::protocol {
 
 enum class SignalRole : std::uint8_t {
@@ -47,7 +49,7 @@ constexpr SignalSpec crc_signal(const char* name) {
           "",
           SignalRole::crc,
           kNotMultiplexed,
-          "CRC-8 SAE J1850 over the data ID (CAN id, 2 bytes) and data bytes 1..n-1"};
+          prose("CRC-8 SAE J1850 over the data ID (CAN id, 2 bytes) and data bytes 1..n-1")};
 }
 constexpr SignalSpec counter_signal(const char* name) {
   return {name,
@@ -61,7 +63,7 @@ constexpr SignalSpec counter_signal(const char* name) {
           "",
           SignalRole::counter,
           kNotMultiplexed,
-          "alive counter, +1 (mod 16) per sample; all frames of one sample carry the same value"};
+          prose("alive counter, +1 (mod 16) per sample; all frames of one sample carry the same value")};
 }
 constexpr SignalSpec multiplexor_signal(const char* name) {
   return {name,
@@ -75,13 +77,13 @@ constexpr SignalSpec multiplexor_signal(const char* name) {
           "",
           SignalRole::multiplexor,
           kNotMultiplexed,
-          "frame index within the sample"};
+          prose("frame index within the sample")};
 }
 // The two signals of an authenticated message's last frame, the authenticator
 // (sample_authentication.hpp): bytes 2-3 and 4-7.
 constexpr SignalSpec freshness_signal(const char* name, int mux) {
   return {name, 16, 16, false, 1.0, 0.0, 0.0, 65535.0, "", SignalRole::freshness, mux,
-          "low 16 bits of the sample's freshness value (a counter per message and session)"};
+          prose("low 16 bits of the sample's freshness value (a counter per message and session)")};
 }
 constexpr SignalSpec mac_signal(const char* name, int mux) {
   return {name,
@@ -95,7 +97,7 @@ constexpr SignalSpec mac_signal(const char* name, int mux) {
           "",
           SignalRole::mac,
           mux,
-          "AES-128-CMAC over id, session, freshness and the sample's frames, first 4 bytes"};
+          prose("AES-128-CMAC over id, session, freshness and the sample's frames, first 4 bytes")};
 }
 // Full-range fixed-point signals: the physical range is everything the raw field can hold.
 constexpr double max_unsigned_code(unsigned length) { return static_cast<double>((std::uint64_t{1} << length) - 1U); }
@@ -106,23 +108,23 @@ constexpr double max_signed_code(unsigned length) {
 constexpr SignalSpec unsigned_signal(const char* name, std::uint8_t start, std::uint8_t length, double factor,
                                      const char* unit, const char* comment, int mux = kNotMultiplexed) {
   return {name, start,  length, false, factor, 0.0, 0.0, factor * max_unsigned_code(length), unit, SignalRole::value,
-          mux,  comment};
+          mux,  prose(comment)};
 }
 constexpr SignalSpec signed_signal(const char* name, std::uint8_t start, std::uint8_t length, double factor,
                                    const char* unit, const char* comment, int mux = kNotMultiplexed) {
   const double limit = factor * max_signed_code(length);
-  return {name, start, length, true, factor, 0.0, -limit, limit, unit, SignalRole::value, mux, comment};
+  return {name, start, length, true, factor, 0.0, -limit, limit, unit, SignalRole::value, mux, prose(comment)};
 }
 // An unsigned signal whose physical range is narrower than its field, e.g. a ratio in [0, 1].
 constexpr SignalSpec bounded_signal(const char* name, std::uint8_t start, std::uint8_t length, double factor,
                                     double minimum, double maximum, const char* unit, const char* comment,
                                     int mux = kNotMultiplexed) {
-  return {name, start, length, false, factor, 0.0, minimum, maximum, unit, SignalRole::value, mux, comment};
+  return {name, start, length, false, factor, 0.0, minimum, maximum, unit, SignalRole::value, mux, prose(comment)};
 }
 // An enumeration: raw = physical, 0…maximum.
 constexpr SignalSpec enum_signal(const char* name, std::uint8_t start, std::uint8_t length, int maximum,
                                  const char* comment, int mux = kNotMultiplexed) {
-  return {name, start, length, false, 1.0, 0.0, 0.0, static_cast<double>(maximum), "", SignalRole::value, mux, comment};
+  return {name, start, length, false, 1.0, 0.0, 0.0, static_cast<double>(maximum), "", SignalRole::value, mux, prose(comment)};
 }
 
 }  // namespace vservo::protocol
