@@ -175,6 +175,9 @@ set_tests_properties(target:step_bench PROPERTIES LABELS "target;bench")
 # The fixed-point moment servo's step beside float's (fixed_step_bench.cpp), labelled bench too.
 vservo_add_target_test(fixed_step_bench ${CMAKE_CURRENT_SOURCE_DIR}/fixed_step_bench.cpp QEMU_OPTIONS -icount shift=0)
 set_tests_properties(target:fixed_step_bench PROPERTIES LABELS "target;bench")
+# The port's SysTick clock read across its millisecond reloads, counting instructions (-icount
+# shift=0) so that each run reads the same instants.
+vservo_add_target_test(systick_clock_target ${CMAKE_CURRENT_SOURCE_DIR}/systick_clock_test.cpp QEMU_OPTIONS -icount shift=0)
 # The feature path from the wire's normalised moments, in double and fixed point, on the target.
 vservo_add_target_test(normalised_features_target ${unit}/normalised_features_test.cpp)
 
