@@ -211,3 +211,40 @@ TEST_CASE("a_precomputed_pseudo_inverse_gives_the_law_of_its_matrix_bit_for_bit"
   CHECK(check_precomputed_inverse_matches<Q16>(singular, e) != ControlStatus::ok);
   CHECK(check_precomputed_inverse_matches<Q16>(ill, e) != ControlStatus::ok);
 }
+
+// The law with the SVD started from the previous step's V, along the real servo of the complex
+// shape with L̂ = L: each step's velocity is the cold law's to the rounding of the rotations
+// (1e-12 of its size in double), the refusals are the cold law's, and the start carried is V.
+TEST_CASE("the_warm_started_law_gives_the_cold_laws_velocity_along_a_servo", "[control]") {
+  const Servo servo = make_servo(test::complex_shape(), true, ObjectSymmetry::non_symmetric);
+  const auto config = unsaturated(1.0);
+  Pose<double> cMo = test::camera_pose(0.6, Eigen::Vector3d(0.2, -0.15, 0.5), 0.05, -0.03);
+  Eigen::Matrix<double, 6, 6> start = Eigen::Matrix<double, 6, 6>::Identity();
+  double worst = 0;
+  for (int k = 0; k < 300; ++k) {
+    const auto sample = compute_features_and_interaction(servo.moments_of(cMo, servo.object), test::object_plane(cMo),
+                                                         servo.config, servo.reference);
+    REQUIRE(sample.status == FeatureStatus::ok);
+    const FeatureVector<double> e = feature_error(sample.s, servo.desired, servo.config.alpha);
+    const auto cold = compute_velocity(e, sample.interaction, config);
+    const auto warm = compute_velocity(e, sample.interaction, config, start);
+    REQUIRE(cold.status == ControlStatus::ok);
+    REQUIRE(warm.status == ControlStatus::ok);
+    CHECK(warm.rank == cold.rank);
+    CHECK(warm.condition_number == Approx(cold.condition_number).epsilon(1e-12));
+    worst = std::max(worst, (warm.velocity - cold.velocity).norm() / cold.velocity.norm());
+    // The start carried is this L̂'s V: L̂ V has orthogonal columns (VᵀL̂ᵀL̂V = Σ², diagonal).
+    const Eigen::Matrix<double, 6, 6> gram = (sample.interaction * start).transpose() * (sample.interaction * start);
+    CHECK((gram - Eigen::Matrix<double, 6, 6>(gram.diagonal().asDiagonal())).cwiseAbs().maxCoeff() < 1e-12);
+    cMo = test::move_camera(cMo, 0.01 * warm.velocity);
+  }
+  INFO("worst relative velocity difference " << worst);
+  CHECK(worst < 1e-12);
+  InteractionMatrix<double> singular = servo.desired_interaction;
+  singular.row(4) = singular.row(3);
+  const FeatureVector<double> e = FeatureVector<double>::Constant(0.01);
+  CHECK(compute_velocity(e, singular, config, start).status == compute_velocity(e, singular, config).status);
+  InteractionMatrix<double> not_finite = servo.desired_interaction;
+  not_finite(2, 3) = std::numeric_limits<double>::quiet_NaN();
+  CHECK(compute_velocity(e, not_finite, config, start).status == ControlStatus::non_finite_input);
+}

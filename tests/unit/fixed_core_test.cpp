@@ -200,3 +200,47 @@ TEST_CASE("fixed_features_from_raw_moments_underflow_and_are_refused", "[fixed]"
     CHECK(fixed::saturation_count() == 0);
   }
 }
+
+// The warm start in Q15.16, as a control step uses it: the SVD of A + a step of 1e-3 started from
+// A's V (carried in fixed point, not re-derived). The same bounds as from the identity, in fewer
+// sweeps: the Gram–Schmidt pass that makes the start orthonormal adds a few ulp to V.
+TEST_CASE("fixed_jacobi_svd_from_the_previous_v_keeps_its_bounds_in_fewer_sweeps", "[fixed]") {
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::normal_distribution<double> step(0.0, 1e-3);
+  const double ulp = std::ldexp(1.0, -16);
+  double worst_rebuild = 0;
+  double worst_orthogonality = 0;
+  int cold_sweeps = 0, warm_sweeps = 0;
+  fixed::clear_saturation();
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::Matrix<double, 6, 6> a;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) a(r, c) = u(rng);
+    Eigen::Matrix<double, 6, 6> next = a;
+    for (int k = 0; k < 36; ++k) next(k) += step(rng);
+    const Eigen::Matrix<Q16, 6, 6> q_next = quantise<Q16>(next);
+    const Eigen::Matrix<double, 6, 6> aq = q_next.cast<double>();
+    const auto cold = jacobi_svd(q_next);
+    const auto warm = jacobi_svd(q_next, jacobi_svd(quantise<Q16>(a)).v);
+    REQUIRE(cold.converged);
+    REQUIRE(warm.converged);
+    cold_sweeps += cold.sweeps;
+    warm_sweeps += warm.sweeps;
+    const Eigen::Matrix<double, 6, 6> us = warm.u.cast<double>();
+    const Eigen::Matrix<double, 6, 6> vs = warm.v.cast<double>();
+    const Eigen::Matrix<double, 6, 1> sigma = warm.sigma.cast<double>();
+    worst_rebuild = std::max(worst_rebuild, (us * sigma.asDiagonal() * vs.transpose() - aq).cwiseAbs().maxCoeff() /
+                                                (ulp * sigma(0)));
+    worst_orthogonality =
+        std::max(worst_orthogonality, (vs.transpose() * vs - Eigen::Matrix<double, 6, 6>::Identity()).cwiseAbs().maxCoeff() / ulp);
+  }
+  CHECK(fixed::saturation_count() == 0);
+  INFO("warm: worst |UΣVᵀ − A| " << worst_rebuild << " ulp·σmax, |VᵀV − I| " << worst_orthogonality << " ulp; sweeps "
+                                 << warm_sweeps << " against " << cold_sweeps << " cold");
+  std::cout << "fixed SVD, warm: worst |UΣVᵀ − A| " << worst_rebuild << " ulp·σmax, |VᵀV − I| " << worst_orthogonality
+            << " ulp; sweeps " << warm_sweeps << " against " << cold_sweeps << " cold\n";
+  CHECK(worst_rebuild <= 64);
+  CHECK(worst_orthogonality <= 64);
+  CHECK(2 * warm_sweeps < cold_sweeps);
+}

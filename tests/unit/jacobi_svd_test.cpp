@@ -1,8 +1,9 @@
 // The bounded one-sided Jacobi SVD and the pseudo-inverse, for double and float: reconstruction,
 // orthogonality, agreement with Eigen's JacobiSVD, rank and condition number of rank-deficient
-// and ill-conditioned matrices, Moore–Penrose identities. Tolerances are multiples of the scalar's ε.
+// and ill-conditioned matrices, Moore–Penrose identities; the start from a previous V. Tolerances are multiples of the scalar's ε.
 #include <catch2/catch.hpp>
 
+#include <limits>
 #include <random>
 
 #include <Eigen/QR>
@@ -128,5 +129,69 @@ TEMPLATE_TEST_CASE("jacobi_svd_converges_for_nearly_equal_singular_values", "[sv
     INFO("trial " << trial << " spread " << scale);
     CHECK(svd.converged);
     CHECK((svd.u * svd.sigma.asDiagonal() * svd.v.transpose() - a).cwiseAbs().maxCoeff() < S(50) * eps);
+  }
+}
+
+// The warm start: A' = A + a small step (an L̂ one control period later), decomposed from A's V:
+// the singular values and the rebuild of the cold decomposition's accuracy, in a quarter fewer
+// sweeps at least (floating point's stopping rule asks for a sweep without rotation at ε; in fixed
+// point, whose floor is coarser, it is under half: fixed_core_test).
+TEMPLATE_TEST_CASE("jacobi_svd_from_the_previous_steps_v_matches_the_cold_decomposition_in_fewer_sweeps", "[svd]",
+                   double, float) {
+  using S = TestType;
+  const S eps = Eigen::NumTraits<S>::epsilon();
+  std::mt19937 rng(43);
+  std::normal_distribution<double> step(0.0, 1e-3);
+  int cold_sweeps = 0, warm_sweeps = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Matrix<S, 6, 6> a = random_matrix<S>(rng);
+    Eigen::Matrix<S, 6, 6> next = a;
+    for (int k = 0; k < 36; ++k) next(k) += static_cast<S>(step(rng));
+    const auto cold = jacobi_svd(next);
+    const auto warm = jacobi_svd(next, jacobi_svd(a).v);
+    REQUIRE(cold.converged);
+    REQUIRE(warm.converged);
+    cold_sweeps += cold.sweeps;
+    warm_sweeps += warm.sweeps;
+    CHECK(warm.sweeps <= 4);  // two to reach ε from 1e-3 (the convergence is quadratic), one to confirm
+    CHECK((warm.sigma - cold.sigma).cwiseAbs().maxCoeff() < S(50) * eps * cold.sigma(0));
+    CHECK((warm.u * warm.sigma.asDiagonal() * warm.v.transpose() - next).cwiseAbs().maxCoeff() < S(50) * eps * cold.sigma(0));
+    CHECK((warm.v.transpose() * warm.v - Eigen::Matrix<S, 6, 6>::Identity()).cwiseAbs().maxCoeff() < S(50) * eps);
+    CHECK((warm.u.transpose() * warm.u - Eigen::Matrix<S, 6, 6>::Identity()).cwiseAbs().maxCoeff() < S(50) * eps);
+  }
+  INFO("sweeps over 50 matrices: cold " << cold_sweeps << ", warm " << warm_sweeps);
+  CHECK(4 * warm_sweeps < 3 * cold_sweeps);  // measured: double 200 against 311
+}
+
+// V carried from step to step picks up rounding; the start is made orthonormal before it is used,
+// so a start that is off by 1e-3 still gives an orthogonal V.
+TEMPLATE_TEST_CASE("jacobi_svd_orthonormalises_a_start_that_has_drifted", "[svd]", double, float) {
+  using S = TestType;
+  const S eps = Eigen::NumTraits<S>::epsilon();
+  std::mt19937 rng(47);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Matrix<S, 6, 6> a = random_matrix<S>(rng);
+    const Eigen::Matrix<S, 6, 6> drifted = jacobi_svd(a).v + S(1e-3) * random_matrix<S>(rng);
+    const auto warm = jacobi_svd(a, drifted);
+    REQUIRE(warm.converged);
+    CHECK((warm.v.transpose() * warm.v - Eigen::Matrix<S, 6, 6>::Identity()).cwiseAbs().maxCoeff() < S(50) * eps);
+    CHECK((warm.u * warm.sigma.asDiagonal() * warm.v.transpose() - a).cwiseAbs().maxCoeff() < S(50) * eps * warm.sigma(0));
+  }
+}
+
+// A start with dependent columns (or none: zeros, non-finite) says nothing: the identity's result.
+TEST_CASE("jacobi_svd_from_a_start_of_lower_rank_is_the_cold_decomposition", "[svd]") {
+  std::mt19937 rng(53);
+  const Eigen::Matrix<double, 6, 6> a = random_matrix<double>(rng);
+  const auto cold = jacobi_svd(a);
+  Eigen::Matrix<double, 6, 6> dependent = Eigen::Matrix<double, 6, 6>::Identity();
+  dependent.col(3) = dependent.col(1);
+  Eigen::Matrix<double, 6, 6> not_finite = Eigen::Matrix<double, 6, 6>::Identity();
+  not_finite(2, 2) = std::numeric_limits<double>::quiet_NaN();
+  for (const Eigen::Matrix<double, 6, 6>& start : {Eigen::Matrix<double, 6, 6>::Zero().eval(), dependent, not_finite}) {
+    const auto warm = jacobi_svd(a, start);
+    CHECK(warm.sweeps == cold.sweeps);
+    CHECK(warm.sigma == cold.sigma);
+    CHECK(warm.v == cold.v);
   }
 }

@@ -288,7 +288,7 @@ class Fixed {
   constexpr explicit Fixed(A value) noexcept : raw_(raw_from_double(static_cast<double>(value))) {}
 
   // The stored integer: the value times 2^FractionBits. INT32_MIN is clamped to −INT32_MAX (counted).
-  static constexpr Fixed from_raw(std::int64_t raw) noexcept { return Fixed(Tag{}, saturate(raw)); }
+  [[gnu::always_inline]] static constexpr Fixed from_raw(std::int64_t raw) noexcept { return Fixed(Tag{}, saturate(raw)); }
   constexpr Raw raw() const noexcept { return raw_; }
 
   static constexpr Fixed max() noexcept { return Fixed(Tag{}, kRawMax); }
@@ -311,7 +311,9 @@ class Fixed {
 
   // Not forced inline: at -Os a call per operation costs more than the arithmetic (a product is
   // SMULL, the rounding and a compare against the range), but forced, the M3 image outgrows its
-  // flash budget; the compiler chooses.
+  // flash budget (+28 KiB; + and − alone, +6 KiB for 1 % of the step); the compiler chooses. Their
+  // range check, from_raw, is forced into each of them: one call per operation rather than two
+  // (7 % of the Cortex-M3's step for 1.6 KiB; docs/benchmarks.md).
   friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
     return from_raw(std::int64_t{a.raw_} + std::int64_t{b.raw_});
   }
@@ -355,7 +357,7 @@ class Fixed {
   struct Tag {};
   constexpr Fixed(Tag /*raw*/, Raw raw) noexcept : raw_(raw) {}
 
-  static constexpr Raw saturate(std::int64_t raw) noexcept {
+  [[gnu::always_inline]] static constexpr Raw saturate(std::int64_t raw) noexcept {
     if (raw > kRawMax) {
       detail::note_saturation();
       return kRawMax;

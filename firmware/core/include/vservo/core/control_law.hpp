@@ -106,6 +106,28 @@ ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const Interact
   return detail::velocity_from_inverse(error, pseudo_inverse(interaction), config, error_rate);
 }
 
+// The plain law with L̂'s SVD started from `svd_start` (jacobi_svd's warm start), for an L̂ that
+// changes a little every step (L at the current pose): the refusals and, to the rounding of the
+// rotations, the velocity of compute_velocity(error, interaction, config) in a fraction of its
+// sweeps. `svd_start` becomes this L̂'s right singular vectors, the next step's start (the
+// identity again after an SVD that did not converge).
+template <typename S>
+ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
+                                   const ControlLawConfig<S>& config, Eigen::Matrix<S, 6, 6>& svd_start) {
+  ControlCommand<S> out;
+  if (!detail::valid_config(config)) {
+    out.status = ControlStatus::invalid_config;
+    return out;
+  }
+  if (!error.allFinite() || !interaction.allFinite()) {
+    out.status = ControlStatus::non_finite_input;
+    return out;
+  }
+  const SvdResult<S, kFeatureCount, 6> svd = jacobi_svd(interaction, svd_start);
+  svd_start = svd.converged ? svd.v : Eigen::Matrix<S, 6, 6>::Identity();
+  return detail::velocity_from_inverse(error, pseudo_inverse_of(svd), config, FeatureVector<S>::Zero().eval());
+}
+
 // The law on a pseudo-inverse computed once, for a constant L̂ (L*): the refusals and the velocity
 // of compute_velocity on that L̂, bit for bit, without its SVD every step.
 template <typename S>

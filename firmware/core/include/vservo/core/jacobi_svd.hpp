@@ -68,18 +68,21 @@ S jacobi_tangent(const S& alpha, const S& beta, const S& gamma) {
   return (zeta >= S(0) ? S(1) : S(-1)) / (abs(zeta) + sqrt(S(1) + zeta * zeta));
 }
 
+namespace detail {
+
+// The sweeps on W = A V from a start V with orthonormal columns: each rotation R keeps A V R = W R,
+// so at the end W = U Σ and A = U Σ Vᵀ with V the start's product with every rotation.
 template <typename S, int Rows, int Cols>
-VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
+VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Cols> w, Eigen::Matrix<S, Cols, Cols> v,
+                                                      const S& a_squared_norm) {
   static_assert(Rows >= Cols, "one-sided Jacobi orthogonalises columns: needs rows >= cols");
   using std::abs;
   using std::sqrt;
   const S eps = Eigen::NumTraits<S>::epsilon();
-  Eigen::Matrix<S, Rows, Cols> w = a;
-  Eigen::Matrix<S, Cols, Cols> v = Eigen::Matrix<S, Cols, Cols>::Identity();
 
   // Columns whose norm has fallen below ε·‖A‖ are zero to working precision: rotating them
   // against others only stirs rounding noise (and would never stop).
-  const S negligible = eps * eps * a.squaredNorm();
+  const S negligible = eps * eps * a_squared_norm;
 
   SvdResult<S, Rows, Cols> out;
   for (int sweep = 0; sweep < kMaxJacobiSweeps && !out.converged; ++sweep) {
@@ -137,6 +140,41 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, 
     out.u.col(k) = sigma(k) > S(0) ? Eigen::Matrix<S, Rows, 1>(w.col(k) / sigma(k)) : Eigen::Matrix<S, Rows, 1>::Zero();
   }
   return out;
+}
+
+// Modified Gram–Schmidt on the columns of m, in place; false (m unusable) when a column is not
+// independent of the ones before it to within √ε of its norm.
+template <typename S, int N>
+bool orthonormalise_columns(Eigen::Matrix<S, N, N>& m) {
+  using std::sqrt;
+  const S floor = Eigen::NumTraits<S>::epsilon();
+  for (int k = 0; k < N; ++k) {
+    const S original = m.col(k).squaredNorm();
+    for (int j = 0; j < k; ++j) m.col(k) -= m.col(j).dot(m.col(k)) * m.col(j);
+    const S remaining = m.col(k).squaredNorm();
+    if (!(original > S(0)) || !(remaining > floor * original)) return false;
+    m.col(k) /= sqrt(remaining);
+  }
+  return true;
+}
+
+}  // namespace detail
+
+template <typename S, int Rows, int Cols>
+SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
+  return detail::jacobi_sweeps<S, Rows, Cols>(a, Eigen::Matrix<S, Cols, Cols>::Identity(), a.squaredNorm());
+}
+
+// The same decomposition started from a guess of V, e.g. the previous control step's for an L̂
+// that changes little between steps: W = A V₀ is then nearly orthogonal already and one or two
+// sweeps finish it, where a start from the identity takes five to seven. The guess is first made
+// orthonormal (Gram–Schmidt), so that rounding carried from step to step never accumulates in V;
+// a guess of lower rank falls back to the identity. Same result as jacobi_svd(a) to the rounding of
+// the rotations, and the same sweep limit.
+template <typename S, int Rows, int Cols>
+SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
+  if (!start.allFinite() || !detail::orthonormalise_columns(start)) return jacobi_svd(a);
+  return detail::jacobi_sweeps<S, Rows, Cols>(a * start, start, a.squaredNorm());
 }
 
 }  // namespace vservo

@@ -133,6 +133,7 @@ class MomentServo {
     desired_features_ = star.s;
     desired_interaction_ = star.interaction;
     cache_desired_inverse();
+    svd_start_ = Eigen::Matrix<S, 6, 6>::Identity();
     kind_ = desired.kind;
     ready_ = true;
     return FeatureStatus::ok;
@@ -162,12 +163,15 @@ class MomentServo {
     desired_inverse_cached_ = saturation_count() == before;
   }
 
+  // L̂ = L* from its cached inverse; an L̂ that moves with the pose (L, ½(L + L*)) by an SVD
+  // started from the previous step's.
   ControlCommand<S> command(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
-                            const ControlLawConfig<S>& law) const {
-    if (settings_.model == InteractionModel::desired && desired_inverse_cached_) {
-      return compute_velocity(error, desired_inverse_, law);
+                            const ControlLawConfig<S>& law) {
+    if (settings_.model == InteractionModel::desired) {
+      if (desired_inverse_cached_) return compute_velocity(error, desired_inverse_, law);
+      return compute_velocity(error, interaction, law);
     }
-    return compute_velocity(error, interaction, law);
+    return compute_velocity(error, interaction, law, svd_start_);
   }
 
   static std::uint32_t saturation_count() {
@@ -294,6 +298,7 @@ class MomentServo {
   InteractionMatrix<S> desired_interaction_ = InteractionMatrix<S>::Zero();
   PseudoInverse<S, kFeatureCount, 6> desired_inverse_{};
   bool desired_inverse_cached_ = false;
+  Eigen::Matrix<S, 6, 6> svd_start_ = Eigen::Matrix<S, 6, 6>::Identity();  // the last L̂'s V (command())
   MomentKind kind_ = MomentKind::dense;
   bool ready_ = false;
 };

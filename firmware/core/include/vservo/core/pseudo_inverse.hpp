@@ -25,10 +25,14 @@ struct PseudoInverse {
 // Default tolerance: singular values below max(rows, cols) · ε · σ_max are zero (as in LAPACK's
 // and NumPy's pinv).
 template <typename S, int Rows, int Cols>
-PseudoInverse<S, Rows, Cols> pseudo_inverse(const Eigen::Matrix<S, Rows, Cols>& a,
-                                            S relative_tolerance = S(std::max(Rows, Cols)) *
-                                                                   Eigen::NumTraits<S>::epsilon()) {
-  const SvdResult<S, Rows, Cols> svd = jacobi_svd(a);
+S default_pseudo_inverse_tolerance() {
+  return S(std::max(Rows, Cols)) * Eigen::NumTraits<S>::epsilon();
+}
+
+// The pseudo-inverse from A's decomposition.
+template <typename S, int Rows, int Cols>
+PseudoInverse<S, Rows, Cols> pseudo_inverse_of(const SvdResult<S, Rows, Cols>& svd,
+                                               S relative_tolerance = default_pseudo_inverse_tolerance<S, Rows, Cols>()) {
   PseudoInverse<S, Rows, Cols> out;
   out.converged = svd.converged;
   const S largest = svd.sigma(0);
@@ -40,6 +44,12 @@ PseudoInverse<S, Rows, Cols> pseudo_inverse(const Eigen::Matrix<S, Rows, Cols>& 
     ++out.rank;
   }
   return out;
+}
+
+template <typename S, int Rows, int Cols>
+PseudoInverse<S, Rows, Cols> pseudo_inverse(const Eigen::Matrix<S, Rows, Cols>& a,
+                                            S relative_tolerance = default_pseudo_inverse_tolerance<S, Rows, Cols>()) {
+  return pseudo_inverse_of(jacobi_svd(a), relative_tolerance);
 }
 
 }  // namespace vservo
