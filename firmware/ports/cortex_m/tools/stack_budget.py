@@ -101,7 +101,7 @@ VPUSH = re.compile(r"\tvpush\s*\{([^}]*)\}")
 SUB_SP = re.compile(r"\tsub(?:\.w|w)?\tsp, (?:sp, )?#(\d+)")
 CALL = re.compile(r"\t(?:bl|b\.w|b)\t[0-9a-f]+ <([^>+]+)>")
 BLX_REG = re.compile(r"\tblx\tr\d+")
-FUNCTION = re.compile(r"^[0-9a-f]+ <([^>]+)>:$")
+FUNCTION = re.compile(r"^([0-9a-f]+) <([^>]+)>:$")
 
 
 def register_count(registers):
@@ -126,7 +126,7 @@ def read_disassembly(elf, objdump):
     for line in text.splitlines():
         m = FUNCTION.match(line)
         if m:
-            current = m.group(1)
+            current = m.group(2)
             frames[current], calls[current] = 0, set()
             continue
         if current is None:
@@ -143,6 +143,31 @@ def read_disassembly(elf, objdump):
                 calls[current].add(m.group(1))
         elif BLX_REG.search(line):
             calls[current].add(INDIRECT)
+    return frames, calls
+
+
+def add_aliases(elf, objdump, disassembly):
+    """The disassembly labels an address with one of its symbols; libgcc gives several of its
+    functions a second name at the same address (ARMv6-M's __aeabi_uidiv is __udivsi3, called by the
+    compiler under the first name, labelled by objdump with the second). Every function symbol at a
+    labelled address gets that label's frame and calls."""
+    frames, calls = disassembly
+    text = subprocess.run([objdump, "-t", elf], check=True, capture_output=True, text=True).stdout
+    names = {}
+    for line in text.splitlines():
+        parts = line.split()
+        if len(parts) >= 6 and "F" in parts[2:4]:
+            names.setdefault(int(parts[0], 16) & ~1, []).append(parts[-1])
+    labelled = {}
+    for address, group in names.items():
+        for name in group:
+            if name in frames:
+                labelled[address] = name
+                break
+    for address, label in labelled.items():
+        for name in names[address]:
+            if name not in frames:
+                frames[name], calls[name] = frames[label], calls[label]
     return frames, calls
 
 
@@ -254,7 +279,7 @@ def main():
     parser.add_argument("ci_dirs", nargs="+", help="directories holding the image's objects' .ci files")
     args = parser.parse_args()
     try:
-        graph = Graph(read_callgraphs(args.ci_dirs), read_disassembly(args.elf, args.objdump))
+        graph = Graph(read_callgraphs(args.ci_dirs), add_aliases(args.elf, args.objdump, read_disassembly(args.elf, args.objdump)))
         names = symbols_by_address(args.elf, args.objdump)
         vectors = vector_table(args.elf, args.objdump)
         graph.constructors = [names[w & ~1] for w in section_words(args.elf, args.objdump, ".init_array")]
