@@ -1,6 +1,6 @@
-# firmware/ports/cortex_m/: bare-metal Cortex-M (ARMv7-M) on QEMU's MPS2 boards — startup and
-# vector table, linker script, SysTick clock, semihosting console, CMSDK UART, SLCAN CAN backend —
-# and the controller image. Configured only in an arm-none-eabi cross build (toolchains/).
+# firmware/ports/cortex_m/: bare-metal Cortex-M (ARMv7-M and ARMv6-M) on QEMU's MPS2 boards —
+# startup and vector table, linker script, SysTick clock, semihosting console, CMSDK UART, SLCAN CAN
+# backend — and the controller image. Configured only in an arm-none-eabi cross build (toolchains/).
 set(VSERVO_CORTEX_M_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 set(VSERVO_CORTEX_M_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld CACHE INTERNAL "")
 include(${CMAKE_CURRENT_SOURCE_DIR}/heap_ban.cmake)

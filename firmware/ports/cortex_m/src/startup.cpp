@@ -1,5 +1,5 @@
-// Reset and the vector table of an ARMv7-M core (ARM DDI 0403, B1.5.2–B1.5.3): the core loads SP
-// from word 0 and jumps to word 1. The reset handler enables the FPU (before any floating-point
+// Reset and the vector table of an ARMv7-M core (ARM DDI 0403, B1.5.2–B1.5.3) or an ARMv6-M one
+// (ARM DDI 0419, B1.5.2–B1.5.3): the core loads SP from word 0 and jumps to word 1. The reset handler enables the FPU (before any floating-point
 // instruction can run), copies .data from flash, zeroes .bss, runs the static constructors, calls
 // main and reports its return value as the exit status (semihosting).
 //
@@ -49,9 +49,13 @@ void init_memory() {
 
 [[noreturn]] void unexpected_exception() { vservo::port::fatal("unexpected exception or interrupt"); }
 [[noreturn]] void hard_fault() { vservo::port::fatal("hard fault"); }
+// ARMv6-M has neither the configurable faults nor the debug monitor: every fault escalates to
+// HardFault, and their vector table words are reserved.
+#if !defined(__ARM_ARCH_6M__)
 [[noreturn]] void memory_fault() { vservo::port::fatal("memory management fault"); }
 [[noreturn]] void bus_fault() { vservo::port::fatal("bus fault"); }
 [[noreturn]] void usage_fault() { vservo::port::fatal("usage fault"); }
+#endif
 
 using Handler = void (*)();
 constexpr int kSystemVectors = 16;
@@ -76,15 +80,25 @@ __attribute__((section(".vectors"), used)) const Handler vservo_vectors[kSystemV
     vservo_reset_handler,
     unexpected_exception,  // NMI
     hard_fault,
+#if defined(__ARM_ARCH_6M__)
+    nullptr,
+    nullptr,
+    nullptr,               // reserved
+#else
     memory_fault,
     bus_fault,
     usage_fault,
+#endif
     nullptr,
     nullptr,
     nullptr,
     nullptr,               // reserved
     unexpected_exception,  // SVCall
+#if defined(__ARM_ARCH_6M__)
+    nullptr,               // reserved
+#else
     unexpected_exception,  // debug monitor
+#endif
     nullptr,               // reserved
     unexpected_exception,  // PendSV
     vservo_systick_handler,
