@@ -178,6 +178,56 @@ set_tests_properties(target:fixed_step_bench PROPERTIES LABELS "target;bench")
 # The feature path from the wire's normalised moments, in double and fixed point, on the target.
 vservo_add_target_test(normalised_features_target ${unit}/normalised_features_test.cpp)
 
+# ARMv6-M on a Cortex-M0 model: QEMU's only one is the micro:bit (nRF51822: 256 KiB of flash at 0,
+# 16 KiB of RAM at 0x20000000, SysTick on the 16 MHz HCLK). The images run above execute on
+# mps2-an385's Cortex-M3; these few run where the core is an M0 (v6-M's faults on unaligned
+# access and v7-M-only instructions included), on the MPS2 linker script with the micro:bit's
+# memory and a small heap and stack. The controller image needs 24.5 KiB of RAM: not here.
+if(VSERVO_ARM_CPU_FLAGS MATCHES "-mcpu=cortex-m0")
+  file(READ ${VSERVO_CORTEX_M_LINKER_SCRIPT} microbit_ld)
+  string(REPLACE "FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 4M" "FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 256K"
+    microbit_ld "${microbit_ld}")
+  string(REPLACE "RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 4M" "RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 16K"
+    microbit_ld "${microbit_ld}")
+  if(NOT microbit_ld MATCHES "LENGTH = 256K" OR NOT microbit_ld MATCHES "LENGTH = 16K")
+    message(FATAL_ERROR "${VSERVO_CORTEX_M_LINKER_SCRIPT}: memory regions not found for the micro:bit's script")
+  endif()
+  set(microbit_ld_file ${CMAKE_CURRENT_BINARY_DIR}/microbit.ld)
+  file(CONFIGURE OUTPUT ${microbit_ld_file} CONTENT
+    "/* Generated from mps2.ld (tests/target/CMakeLists.txt): the micro:bit's nRF51822 memory. */\n${microbit_ld}" @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VSERVO_CORTEX_M_LINKER_SCRIPT})
+
+  set(VSERVO_MICROBIT_HEAP_BYTES 2048 CACHE STRING "Test heap of the micro:bit's target tests")
+  add_library(vservo_target_check_microbit OBJECT support/check.cpp support/test_heap.cpp)
+  target_include_directories(vservo_target_check_microbit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/shim
+    ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/sim/include)
+  target_link_libraries(vservo_target_check_microbit PUBLIC vservo::core vservo::cortex_m)
+  target_compile_definitions(vservo_target_check_microbit PUBLIC _GNU_SOURCE)
+  target_compile_definitions(vservo_target_check_microbit PRIVATE VSERVO_TEST_HEAP_BYTES=${VSERVO_MICROBIT_HEAP_BYTES})
+  vservo_warnings(vservo_target_check_microbit)
+  target_compile_options(vservo_target_check_microbit PRIVATE -fno-exceptions -fno-rtti)
+
+  # vservo_add_microbit_test(NAME source STACK bytes [LIBS lib...] [QEMU_OPTIONS opt...]): as
+  # vservo_add_target_test, on -M microbit with a stack of STACK bytes.
+  function(vservo_add_microbit_test name source)
+    cmake_parse_arguments(arg "" "STACK" "LIBS;QEMU_OPTIONS" ${ARGN})
+    vservo_add_image(${name} SOURCES ${source} LIBS vservo_target_check_microbit ${arg_LIBS}
+      LINKER_SCRIPT ${microbit_ld_file})
+    vservo_warnings(${name})
+    target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti)
+    target_link_options(${name} PRIVATE "LINKER:--defsym=vservo_stack_size=${arg_STACK}")
+    add_test(NAME target:${name} COMMAND ${VSERVO_QEMU_SYSTEM_ARM} -M microbit -nographic -monitor none
+      -semihosting-config enable=on,target=native ${arg_QEMU_OPTIONS} -serial null -kernel $<TARGET_FILE:${name}>)
+    set_tests_properties(target:${name} PROPERTIES LABELS target TIMEOUT 300)
+  endfunction()
+  vservo_add_microbit_test(crc8_microbit ${unit}/crc8_test.cpp STACK 8192)
+  vservo_add_microbit_test(frame_codec_microbit ${unit}/frame_codec_test.cpp STACK 8192)
+  vservo_add_microbit_test(fixed_step_bench_microbit ${CMAKE_CURRENT_SOURCE_DIR}/fixed_step_bench.cpp STACK 12288
+    QEMU_OPTIONS -icount shift=0)
+  target_compile_definitions(fixed_step_bench_microbit PRIVATE VSERVO_BENCH_CORE_HZ=16000000)
+  set_tests_properties(target:fixed_step_bench_microbit PROPERTIES LABELS "target;bench")
+endif()
+
 # The per-function profile of the fixed-point step (profile/): images built on request only
 # (`--target fixed_step_profile fixed_step_profile_baseline`), read by profile_functions.py;
 # docs/benchmarks.md has the command and the breakdown.

@@ -7,7 +7,7 @@
 // control law (MomentServo::step). The bus, the authenticator and the telemetry of a controller
 // step are not in these figures (step_bench has them: about 20 000 instructions on the M3 with
 // the MAC). QEMU -icount shift=0: one instruction a virtual nanosecond, SysTick at 25 MHz, so
-// instructions = ticks × 40 (±40). Printed for docs/benchmarks.md; the test asserts that each run
+// instructions = ticks × 40 (±40; on the micro:bit's 16 MHz, × 62.5). Printed for docs/benchmarks.md; the test asserts that each run
 // servoed without a refusal and came within 1 mm of the pose (timings are never asserted).
 #include <catch2/catch.hpp>
 
@@ -22,8 +22,15 @@ using namespace vservo;
 
 namespace {
 
+// SysTick's clock: the MPS2 boards' 25 MHz unless the build names another board's.
+#if defined(VSERVO_BENCH_CORE_HZ)
+constexpr std::uint32_t kCoreHz = VSERVO_BENCH_CORE_HZ;
+#else
 constexpr std::uint32_t kCoreHz = 25000000;
-constexpr std::uint64_t kInstructionsPerTick = 1000000000 / kCoreHz;
+#endif
+// -icount shift=0: one instruction a nanosecond. Ticks are scaled before dividing: the micro:bit's
+// 16 MHz tick is 62.5 instructions.
+constexpr std::uint64_t instructions(std::uint64_t ticks) { return ticks * 1000000000u / kCoreHz; }
 constexpr int kPeriods = 300;
 
 struct Figures {
@@ -100,9 +107,9 @@ Figures run(const port::SysTickClock& timer, InteractionModel model) {
 void report(const char* scalar, const char* model, const Figures& f) {
   vservo_check::Message m;
   m << "servo_step_instructions scalar=" << scalar << " model=" << model << " steps=" << f.steps
-    << " mean=" << static_cast<unsigned long long>(f.total * kInstructionsPerTick / static_cast<std::uint64_t>(f.steps))
-    << " min=" << static_cast<unsigned long long>(f.min * kInstructionsPerTick)
-    << " max=" << static_cast<unsigned long long>(f.max * kInstructionsPerTick)
+    << " mean=" << static_cast<unsigned long long>(instructions(f.total) / static_cast<std::uint64_t>(f.steps))
+    << " min=" << static_cast<unsigned long long>(instructions(f.min))
+    << " max=" << static_cast<unsigned long long>(instructions(f.max))
     << " final_um=" << static_cast<unsigned long long>(f.translation * 1e6) << "\n";
   port::semihost_write(m.text());
 }

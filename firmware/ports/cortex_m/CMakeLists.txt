@@ -18,15 +18,18 @@ target_include_directories(vservo_cortex_m PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(vservo_cortex_m PUBLIC vservo::hal)
 vservo_firmware_warnings(vservo_cortex_m)
 
-# vservo_add_image(NAME SOURCES src... [LIBS lib...] [HEAP_FREE]): a bare-metal executable NAME.elf
-# on the MPS2 memory map, with its link map (NAME.elf.map) next to it; HEAP_FREE bans every
-# allocation entry point (heap_ban.cmake).
+# vservo_add_image(NAME SOURCES src... [LIBS lib...] [HEAP_FREE] [LINKER_SCRIPT file]): a bare-metal
+# executable NAME.elf on the MPS2 memory map (or LINKER_SCRIPT's), with its link map (NAME.elf.map)
+# next to it; HEAP_FREE bans every allocation entry point (heap_ban.cmake).
 function(vservo_add_image name)
-  cmake_parse_arguments(arg "HEAP_FREE" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(arg "HEAP_FREE" "LINKER_SCRIPT" "SOURCES;LIBS" ${ARGN})
+  if(NOT arg_LINKER_SCRIPT)
+    set(arg_LINKER_SCRIPT ${VSERVO_CORTEX_M_LINKER_SCRIPT})
+  endif()
   add_executable(${name} ${arg_SOURCES})
-  set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS ${VSERVO_CORTEX_M_LINKER_SCRIPT})
+  set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS ${arg_LINKER_SCRIPT})
   target_link_libraries(${name} PRIVATE vservo::cortex_m ${arg_LIBS})
-  target_link_options(${name} PRIVATE -T${VSERVO_CORTEX_M_LINKER_SCRIPT} "LINKER:-Map=$<TARGET_FILE:${name}>.map")
+  target_link_options(${name} PRIVATE -T${arg_LINKER_SCRIPT} "LINKER:-Map=$<TARGET_FILE:${name}>.map")
   if(arg_HEAP_FREE)
     vservo_ban_heap(${name})
   endif()

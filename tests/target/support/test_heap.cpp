@@ -9,7 +9,12 @@
 #include "vservo/port/fault.hpp"
 
 namespace {
-constexpr std::size_t kHeapBytes = 1u << 20;  // 1 MiB of the board's 4 MiB SSRAM2&3
+// 1 MiB of the MPS2 board's 4 MiB SSRAM2&3; a build for a board with less RAM defines its own.
+#if defined(VSERVO_TEST_HEAP_BYTES)
+constexpr std::size_t kHeapBytes = VSERVO_TEST_HEAP_BYTES;
+#else
+constexpr std::size_t kHeapBytes = 1u << 20;
+#endif
 alignas(8) unsigned char g_heap[kHeapBytes];
 std::size_t g_heap_used = 0;
 }  // namespace
