@@ -7,7 +7,9 @@
 # code the shorter closed-loop tests run under the sanitizers) under it; then cross-compile the
 # firmware: the Cortex-M7, Cortex-M4F and Cortex-M3 images and their target tests run in QEMU (all
 # of them: the core's unit tests on each core's FPU or soft float, the fixed-point servo on the M3
-# among them, heap, stack, size and replay checks), the aarch64 Linux port compiled
+# among them, heap, stack, size and replay checks), the Cortex-M0+ image built and held to the same
+# stack and size budgets (its target tests, 6 min more, are `ctest --preset cortex-m0plus`:
+# docs/target.md), the aarch64 Linux port compiled
 # and its vs-controller run in qemu-aarch64-static (--help and a replay). A missing cross compiler
 # or qemu-system-arm fails the configure (find_program REQUIRED), a missing qemu-aarch64-static the
 # stage, never skips. Run as root (or it asks sudo for the setup). Exit status non-zero on any
@@ -34,6 +36,10 @@ for target in cortex-m4f cortex-m3; do
   cmake --build --preset "${target}"
   ctest --preset "${target}"
 done
+echo "== Cortex-M0+ image (ARMv6-M, fixed point): its stack and size budgets, its catalogue without prose"
+cmake --preset cortex-m0plus
+cmake --build --preset cortex-m0plus --target vservo_controller vservo_controller_lockstep
+ctest --preset cortex-m0plus -R "budget|catalogue_prose"
 echo "== aarch64 Linux port: cross-compiled, vs-controller run in qemu-aarch64-static"
 cmake --preset aarch64
 cmake --build --preset aarch64
