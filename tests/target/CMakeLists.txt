@@ -149,7 +149,8 @@ set_tests_properties(target:slcan_replay PROPERTIES LABELS target TIMEOUT 300)
 # UART0 the HIL VM's slcan0 (slcand), vs-arm and vs-sim --can on it there, the host build's
 # binaries from VSERVO_HOST_BIN_DIR (tests/hil/target_loop_test.py, docs/hil.md); its velocities
 # checked against the host's controller in the image's scalar. Label hil_target only, left out of
-# the presets' runs: about 4 minutes under TCG, beyond what CI has left.
+# the presets' runs (it needs the host build and the VM): scripts/test.sh runs it by label, 1–4
+# minutes under TCG depending on the machine's load.
 # Registered when with_vcan.sh finds the VM (its kernel and qemu-system-x86_64).
 set(VSERVO_HOST_BIN_DIR ${PROJECT_SOURCE_DIR}/build/bin CACHE PATH
   "The host build's executables (vs-sim, vs-arm, lockstep_replay) for the target's closed loop")
