@@ -11,29 +11,53 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # One command line for every image: no display, semihosting on (console and exit status), the
 # board of the toolchain file; the unit tests leave UART0 unconnected.
-set(VSERVO_QEMU_COMMAND ${VSERVO_QEMU_SYSTEM_ARM} -M ${VSERVO_QEMU_MACHINE} -nographic -monitor none
-  -semihosting-config enable=on,target=native)
+set(vservo_qemu_console -nographic -monitor none -semihosting-config enable=on,target=native)
+set(VSERVO_QEMU_COMMAND ${VSERVO_QEMU_SYSTEM_ARM} -M ${VSERVO_QEMU_MACHINE} ${vservo_qemu_console})
 
-add_library(vservo_target_check OBJECT support/check.cpp support/test_heap.cpp)
-target_include_directories(vservo_target_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/shim
-  ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/sim/include)
-target_link_libraries(vservo_target_check PUBLIC vservo::core vservo::cortex_m)
-# newlib hides M_PI and friends under strict ISO C++ unless asked; glibc's g++ always asks.
-target_compile_definitions(vservo_target_check PUBLIC _GNU_SOURCE)
-vservo_warnings(vservo_target_check)
-target_compile_options(vservo_target_check PRIVATE -fno-exceptions -fno-rtti)
+# vservo_add_target_check(NAME [HEAP_BYTES n]): the tests' support (the Catch2 subset's runner and
+# the test heap, test_heap.cpp's 1 MiB unless HEAP_BYTES says otherwise).
+function(vservo_add_target_check name)
+  cmake_parse_arguments(arg "" "HEAP_BYTES" "" ${ARGN})
+  add_library(${name} OBJECT support/check.cpp support/test_heap.cpp)
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/shim
+    ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/sim/include)
+  target_link_libraries(${name} PUBLIC vservo::core vservo::cortex_m)
+  # newlib hides M_PI and friends under strict ISO C++ unless asked; glibc's g++ always asks.
+  target_compile_definitions(${name} PUBLIC _GNU_SOURCE)
+  if(arg_HEAP_BYTES)
+    target_compile_definitions(${name} PRIVATE VSERVO_TEST_HEAP_BYTES=${arg_HEAP_BYTES})
+  endif()
+  vservo_warnings(${name})
+  target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti)
+endfunction()
+vservo_add_target_check(vservo_target_check)
 
-# vservo_add_target_test(NAME source [LIBS lib...] [QEMU_OPTIONS opt...]): the host test source
-# built as NAME.elf, run under QEMU; its exit status (semihosting SYS_EXIT_EXTENDED) is the test's.
+# vservo_add_target_test(NAME source [LIBS lib...] [QEMU_OPTIONS opt...] [QEMU command...]
+#   [CHECK lib] [LINKER_SCRIPT file] [STACK bytes]): the host test source built as NAME.elf, run
+# under QEMU (the board of the toolchain file unless QEMU gives another command line); its exit
+# status (semihosting SYS_EXIT_EXTENDED) is the test's. The support library, the memory map and
+# the stack are the MPS2 board's (vservo_target_check, mps2.ld, 64 KiB) unless given.
 function(vservo_add_target_test name source)
-  cmake_parse_arguments(arg "" "" "LIBS;QEMU_OPTIONS" ${ARGN})
-  vservo_add_image(${name} SOURCES ${source} LIBS vservo_target_check ${arg_LIBS})
+  cmake_parse_arguments(arg "" "CHECK;LINKER_SCRIPT;STACK" "LIBS;QEMU_OPTIONS;QEMU" ${ARGN})
+  if(NOT arg_CHECK)
+    set(arg_CHECK vservo_target_check)
+  endif()
+  if(NOT arg_LINKER_SCRIPT)
+    set(arg_LINKER_SCRIPT ${VSERVO_CORTEX_M_LINKER_SCRIPT})
+  endif()
+  # The deepest numerics test frames hold a few 14×6 double matrices per level: 64 KiB of stack.
+  if(NOT arg_STACK)
+    set(arg_STACK 0x10000)
+  endif()
+  if(NOT arg_QEMU)
+    set(arg_QEMU ${VSERVO_QEMU_COMMAND})
+  endif()
+  vservo_add_image(${name} SOURCES ${source} LIBS ${arg_CHECK} ${arg_LIBS} LINKER_SCRIPT ${arg_LINKER_SCRIPT})
   # Test-case bodies are the host's: they may promote float to double (host warnings apply).
   vservo_warnings(${name})
   target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti)
-  # The deepest numerics test frames hold a few 14×6 double matrices per level: 64 KiB of stack.
-  target_link_options(${name} PRIVATE "LINKER:--defsym=vservo_stack_size=0x10000")
-  add_test(NAME target:${name} COMMAND ${VSERVO_QEMU_COMMAND} ${arg_QEMU_OPTIONS} -serial null -kernel $<TARGET_FILE:${name}>)
+  target_link_options(${name} PRIVATE "LINKER:--defsym=vservo_stack_size=${arg_STACK}")
+  add_test(NAME target:${name} COMMAND ${arg_QEMU} ${arg_QEMU_OPTIONS} -serial null -kernel $<TARGET_FILE:${name}>)
   set_tests_properties(target:${name} PROPERTIES LABELS target TIMEOUT 300)
 endfunction()
 
@@ -202,27 +226,13 @@ if(VSERVO_ARM_CPU_FLAGS MATCHES "-mcpu=cortex-m0")
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VSERVO_CORTEX_M_LINKER_SCRIPT})
 
   set(VSERVO_MICROBIT_HEAP_BYTES 2048 CACHE STRING "Test heap of the micro:bit's target tests")
-  add_library(vservo_target_check_microbit OBJECT support/check.cpp support/test_heap.cpp)
-  target_include_directories(vservo_target_check_microbit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/shim
-    ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/sim/include)
-  target_link_libraries(vservo_target_check_microbit PUBLIC vservo::core vservo::cortex_m)
-  target_compile_definitions(vservo_target_check_microbit PUBLIC _GNU_SOURCE)
-  target_compile_definitions(vservo_target_check_microbit PRIVATE VSERVO_TEST_HEAP_BYTES=${VSERVO_MICROBIT_HEAP_BYTES})
-  vservo_warnings(vservo_target_check_microbit)
-  target_compile_options(vservo_target_check_microbit PRIVATE -fno-exceptions -fno-rtti)
+  vservo_add_target_check(vservo_target_check_microbit HEAP_BYTES ${VSERVO_MICROBIT_HEAP_BYTES})
 
-  # vservo_add_microbit_test(NAME source STACK bytes [LIBS lib...] [QEMU_OPTIONS opt...]): as
-  # vservo_add_target_test, on -M microbit with a stack of STACK bytes.
+  # vservo_add_microbit_test(NAME source STACK bytes [LIBS lib...] [QEMU_OPTIONS opt...]): a target
+  # test on -M microbit, its memory and a stack of STACK bytes.
   function(vservo_add_microbit_test name source)
-    cmake_parse_arguments(arg "" "STACK" "LIBS;QEMU_OPTIONS" ${ARGN})
-    vservo_add_image(${name} SOURCES ${source} LIBS vservo_target_check_microbit ${arg_LIBS}
-      LINKER_SCRIPT ${microbit_ld_file})
-    vservo_warnings(${name})
-    target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti)
-    target_link_options(${name} PRIVATE "LINKER:--defsym=vservo_stack_size=${arg_STACK}")
-    add_test(NAME target:${name} COMMAND ${VSERVO_QEMU_SYSTEM_ARM} -M microbit -nographic -monitor none
-      -semihosting-config enable=on,target=native ${arg_QEMU_OPTIONS} -serial null -kernel $<TARGET_FILE:${name}>)
-    set_tests_properties(target:${name} PROPERTIES LABELS target TIMEOUT 300)
+    vservo_add_target_test(${name} ${source} CHECK vservo_target_check_microbit LINKER_SCRIPT ${microbit_ld_file}
+      QEMU ${VSERVO_QEMU_SYSTEM_ARM} -M microbit ${vservo_qemu_console} ${ARGN})
   endfunction()
   vservo_add_microbit_test(crc8_microbit ${unit}/crc8_test.cpp STACK 8192)
   vservo_add_microbit_test(frame_codec_microbit ${unit}/frame_codec_test.cpp STACK 8192)

@@ -14,6 +14,7 @@
 #include "planar_scene.hpp"
 #include "vservo/fixed/fixed_point.hpp"
 #include "vservo/core/moment_servo.hpp"
+#include "vservo/port/mps2_board.hpp"
 #include "vservo/port/semihosting.hpp"
 #include "vservo/port/systick_clock.hpp"
 #include "vservo/protocol/normalised_moment_codec.hpp"
@@ -22,11 +23,11 @@ using namespace vservo;
 
 namespace {
 
-// SysTick's clock: the MPS2 boards' 25 MHz unless the build names another board's.
+// SysTick's clock: the MPS2 boards' unless the build names another board's.
 #if defined(VSERVO_BENCH_CORE_HZ)
 constexpr std::uint32_t kCoreHz = VSERVO_BENCH_CORE_HZ;
 #else
-constexpr std::uint32_t kCoreHz = 25000000;
+constexpr std::uint32_t kCoreHz = port::kCoreHz;
 #endif
 // -icount shift=0: one instruction a nanosecond. Ticks are scaled before dividing: the micro:bit's
 // 16 MHz tick is 62.5 instructions.

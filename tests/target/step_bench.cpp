@@ -14,6 +14,7 @@
 #include "vservo/hal/seeded_random_source.hpp"
 #include "vservo/app/controller.hpp"
 #include "vservo/hal/simulated_clock.hpp"
+#include "vservo/port/mps2_board.hpp"
 #include "vservo/port/semihosting.hpp"
 #include "vservo/port/systick_clock.hpp"
 
@@ -21,7 +22,7 @@ using namespace vservo;
 
 namespace {
 
-constexpr std::uint32_t kCoreHz = 25000000;                           // QEMU MPS2: SysTick's clock
+constexpr std::uint32_t kCoreHz = port::kCoreHz;                      // QEMU MPS2: SysTick's clock
 constexpr std::uint64_t kInstructionsPerTick = 1000000000 / kCoreHz;  // -icount shift=0: 1 ns each
 constexpr int kPeriods = 300;
 

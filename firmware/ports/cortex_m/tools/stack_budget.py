@@ -101,7 +101,7 @@ VPUSH = re.compile(r"\tvpush\s*\{([^}]*)\}")
 SUB_SP = re.compile(r"\tsub(?:\.w|w)?\tsp, (?:sp, )?#(\d+)")
 CALL = re.compile(r"\t(?:bl|b\.w|b)\t[0-9a-f]+ <([^>+]+)>")
 BLX_REG = re.compile(r"\tblx\tr\d+")
-FUNCTION = re.compile(r"^([0-9a-f]+) <([^>]+)>:$")
+FUNCTION = re.compile(r"^[0-9a-f]+ <([^>]+)>:$")
 
 
 def register_count(registers):
@@ -126,7 +126,7 @@ def read_disassembly(elf, objdump):
     for line in text.splitlines():
         m = FUNCTION.match(line)
         if m:
-            current = m.group(2)
+            current = m.group(1)
             frames[current], calls[current] = 0, set()
             continue
         if current is None:
@@ -146,26 +146,17 @@ def read_disassembly(elf, objdump):
     return frames, calls
 
 
-def add_aliases(elf, objdump, disassembly):
+def add_aliases(disassembly, symbols):
     """The disassembly labels an address with one of its symbols; libgcc gives several of its
     functions a second name at the same address (ARMv6-M's __aeabi_uidiv is __udivsi3, called by the
     compiler under the first name, labelled by objdump with the second). Every function symbol at a
     labelled address gets that label's frame and calls."""
     frames, calls = disassembly
-    text = subprocess.run([objdump, "-t", elf], check=True, capture_output=True, text=True).stdout
-    names = {}
-    for line in text.splitlines():
-        parts = line.split()
-        if len(parts) >= 6 and "F" in parts[2:4]:
-            names.setdefault(int(parts[0], 16) & ~1, []).append(parts[-1])
-    labelled = {}
-    for address, group in names.items():
+    for group in symbols.values():
+        label = next((name for name in group if name in frames), None)
+        if label is None:
+            continue
         for name in group:
-            if name in frames:
-                labelled[address] = name
-                break
-    for address, label in labelled.items():
-        for name in names[address]:
             if name not in frames:
                 frames[name], calls[name] = frames[label], calls[label]
     return frames, calls
@@ -188,13 +179,14 @@ def vector_table(elf, objdump):
     return words
 
 
-def symbols_by_address(elf, objdump):
+def function_symbols(elf, objdump):
+    """Every function symbol's names by address (the Thumb bit cleared), in the symbol table's order."""
     text = subprocess.run([objdump, "-t", elf], check=True, capture_output=True, text=True).stdout
     out = {}
     for line in text.splitlines():
         parts = line.split()
         if len(parts) >= 6 and "F" in parts[2:4]:
-            out.setdefault(int(parts[0], 16), parts[-1])
+            out.setdefault(int(parts[0], 16) & ~1, []).append(parts[-1])
     return out
 
 
@@ -279,8 +271,9 @@ def main():
     parser.add_argument("ci_dirs", nargs="+", help="directories holding the image's objects' .ci files")
     args = parser.parse_args()
     try:
-        graph = Graph(read_callgraphs(args.ci_dirs), add_aliases(args.elf, args.objdump, read_disassembly(args.elf, args.objdump)))
-        names = symbols_by_address(args.elf, args.objdump)
+        symbols = function_symbols(args.elf, args.objdump)
+        graph = Graph(read_callgraphs(args.ci_dirs), add_aliases(read_disassembly(args.elf, args.objdump), symbols))
+        names = {address: group[0] for address, group in symbols.items()}
         vectors = vector_table(args.elf, args.objdump)
         graph.constructors = [names[w & ~1] for w in section_words(args.elf, args.objdump, ".init_array")]
         def handler(index):

@@ -89,20 +89,23 @@ bool valid_config(const ControlLawConfig<S>& config) {
   return config.gain.valid() && config.limits.valid() && config.max_condition_number >= S(1);
 }
 
+// The refusals every form of the law makes before it looks at L̂: a configuration it cannot use,
+// then any input that is not finite (ok when neither).
+template <typename S, typename... Inputs>
+ControlStatus input_status(const ControlLawConfig<S>& config, const Inputs&... inputs) {
+  if (!valid_config(config)) return ControlStatus::invalid_config;
+  if (!(inputs.allFinite() && ...)) return ControlStatus::non_finite_input;
+  return ControlStatus::ok;
+}
+
 }  // namespace detail
 
 template <typename S>
 ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
                                    const ControlLawConfig<S>& config, const FeatureVector<S>& error_rate) {
   ControlCommand<S> out;
-  if (!detail::valid_config(config)) {
-    out.status = ControlStatus::invalid_config;
-    return out;
-  }
-  if (!error.allFinite() || !interaction.allFinite() || !error_rate.allFinite()) {
-    out.status = ControlStatus::non_finite_input;
-    return out;
-  }
+  out.status = detail::input_status(config, error, interaction, error_rate);
+  if (out.status != ControlStatus::ok) return out;
   return detail::velocity_from_inverse(error, pseudo_inverse(interaction), config, error_rate);
 }
 
@@ -115,14 +118,8 @@ template <typename S>
 ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
                                    const ControlLawConfig<S>& config, Eigen::Matrix<S, 6, 6>& svd_start) {
   ControlCommand<S> out;
-  if (!detail::valid_config(config)) {
-    out.status = ControlStatus::invalid_config;
-    return out;
-  }
-  if (!error.allFinite() || !interaction.allFinite()) {
-    out.status = ControlStatus::non_finite_input;
-    return out;
-  }
+  out.status = detail::input_status(config, error, interaction);
+  if (out.status != ControlStatus::ok) return out;
   const SvdResult<S, kFeatureCount, 6> svd = jacobi_svd(interaction, svd_start);
   svd_start = svd.converged ? svd.v : Eigen::Matrix<S, 6, 6>::Identity();
   return detail::velocity_from_inverse(error, pseudo_inverse_of(svd), config, FeatureVector<S>::Zero().eval());
@@ -134,14 +131,8 @@ template <typename S>
 ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const PseudoInverse<S, kFeatureCount, 6>& inverse,
                                    const ControlLawConfig<S>& config, const FeatureVector<S>& error_rate) {
   ControlCommand<S> out;
-  if (!detail::valid_config(config)) {
-    out.status = ControlStatus::invalid_config;
-    return out;
-  }
-  if (!error.allFinite() || !inverse.matrix.allFinite() || !error_rate.allFinite()) {
-    out.status = ControlStatus::non_finite_input;
-    return out;
-  }
+  out.status = detail::input_status(config, error, inverse.matrix, error_rate);
+  if (out.status != ControlStatus::ok) return out;
   return detail::velocity_from_inverse(error, inverse, config, error_rate);
 }
 

@@ -166,8 +166,9 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
 }
 
 // The same decomposition started from a guess of V, e.g. the previous control step's for an L̂
-// that changes little between steps: W = A V₀ is then nearly orthogonal already and one or two
-// sweeps finish it, where a start from the identity takes five to seven. The guess is first made
+// that changes little between steps: W = A V₀ is then nearly orthogonal already, and the sweeps
+// fall from five to seven to about four in floating point (the last one a sweep without rotation
+// at ε) and to about two in fixed point (jacobi_svd_test, fixed_core_test). The guess is first made
 // orthonormal (Gram–Schmidt), so that rounding carried from step to step never accumulates in V;
 // a guess of lower rank falls back to the identity. Same result as jacobi_svd(a) to the rounding of
 // the rotations, and the same sweep limit.
