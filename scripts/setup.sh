@@ -13,8 +13,9 @@ packages=(
   # the bus's AES-128-CMAC: Mbed TLS's AES (the host links libmbedcrypto; the cross builds compile
   # the same library's source, fetched below) and dpkg-source to unpack that source
   libmbedtls-dev dpkg-dev
-  # the command-line tool tests are Python scripts (standard library only)
-  python3
+  # the command-line tool tests are Python scripts (standard library only), and the HIL captures'
+  # analysis checks the bus's MACs with Python's own AES-CMAC (tests/hil/sample_authentication.py)
+  python3 python3-cryptography
   # the fuzzers (scripts/fuzz.sh): clang with its libFuzzer and sanitizer runtimes
   clang libclang-rt-14-dev
   # cross builds (toolchains/): bare-metal Cortex-M with newlib and its libstdc++, QEMU's MPS2

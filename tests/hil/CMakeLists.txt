@@ -48,6 +48,12 @@ endif()
 add_test(NAME capture_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/capture_check_test.py
   ${PROJECT_SOURCE_DIR}/docs/vservo.dbc)
 set_tests_properties(capture_check PROPERTIES LABELS tools)
+# And checks a sample's MAC as the controller does: every sample of a stream the controller's code
+# authenticated checks out, a forgery does not and changes nothing.
+add_test(NAME capture_authentication COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sample_authentication_test.py
+  ${PROJECT_SOURCE_DIR}/docs/vservo.dbc ${PROJECT_SOURCE_DIR}/tests/data/replay/lockstep_paper_2_2_1.log
+  ${PROJECT_SOURCE_DIR}/tests/data/keys/test.key)
+set_tests_properties(capture_authentication PROPERTIES LABELS tools)
 
 # The runner itself: a cansend/candump exchange reaches the host, and exit status, streams, working
 # directory and variables come back.

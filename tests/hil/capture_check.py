@@ -70,7 +70,7 @@ class Decoded:
                 if can_id in last_counter and counter != (last_counter[can_id] + 1) % 16:
                     self.counter_errors.append((t, can_id, f"counter {last_counter[can_id]} -> {counter}"))
                 last_counter[can_id] = counter
-                sample = {"t": t, "counter": counter, "frames": set(), "values": {}}
+                sample = {"t": t, "counter": counter, "frames": set(), "values": {}, "payloads": {}}
                 open_sample[can_id] = sample
                 self.samples.setdefault(spec["name"], []).append(sample)
             if mux and frame_index in sample["frames"]:
@@ -78,12 +78,13 @@ class Decoded:
                 if len(sample["frames"]) == frames_per_sample and not sample.get("twice"):
                     # The sample was complete, so a receiver has taken it; the frame starts another
                     # with the same counter (which, if it completes, is refused as a repeat).
-                    sample = {"t": t, "counter": counter, "frames": set(), "values": {}}
+                    sample = {"t": t, "counter": counter, "frames": set(), "values": {}, "payloads": {}}
                     open_sample[can_id] = sample
                     self.samples.setdefault(spec["name"], []).append(sample)
                 else:
                     sample["twice"] = True  # a receiver discards the sample
             sample["frames"].add(frame_index)
+            sample["payloads"][frame_index] = data  # for its authenticator (sample_authentication.py)
             sample["values"].update(values)
             sample["t_end"] = t
 

@@ -10,6 +10,7 @@ writes OUT/<case>/ (capture, logs) and OUT/campaign.json, one record per case, w
 fault_campaign_test.py checks and tabulates.
 
 usage: fault_campaign.py BIN_DIR SOURCE_DIR OUT [CASE...]"""
+import collections
 import json
 import os
 import random
@@ -31,6 +32,7 @@ import capture_check  # noqa: E402
 from fault_relay import FRAME, MOMENT_FRAMES, forged_copy  # noqa: E402
 from hil_case import stop as stop_process, wait_for_line as wait_for_text  # noqa: E402
 from dbc_check import crc8_sae_j1850  # noqa: E402
+import sample_authentication  # noqa: E402
 
 PERIOD_MS = 20
 # The measurement watchdog as users run it (vs-sim's default, W = 3): a measurement is stale W + ½
@@ -40,6 +42,7 @@ PERIOD_MS = 20
 # another job on the machine: hil_tracker_killed uses it on purpose.)
 WATCHDOG_PERIODS = 3
 STOP_CODE, COMMAND_ID, MOMENT_ID = 3, 0x010, 0x100
+ANNOUNCE_FRAMES = 3  # SessionAnnounce's
 
 # name: (relay fault or None, action after the servo started, what it shows)
 CASES = {
@@ -57,7 +60,8 @@ CASES = {
     "flood_listened": (None, "flood_listened", "MomentSample's identifier flooded with bad-CRC frames for 2 s"),
     "forged": ("forge", None, "a forged MomentSample (valid CRC and next counter, wrong MAC) after each real one"),
     "forged_interleaved": (None, "forged_interleaved",
-                           "forged MomentSample frames sent while the real ones arrive (a sender that jams)"),
+                           "half a forged MomentSample (the next counter) after each real one: the next real "
+                           "sample repeats its frame indices (a sender that jams)"),
     "stop_second_sender": (None, "stop", "a one-frame stop from another node"),
     "stop_under_load": (None, "stop_under_flood",
                         "the same stop during a flood of bad-CRC frames on MomentSample's identifier at 1000/s"),
@@ -187,14 +191,18 @@ class Run:
         self.flood(stop, MOMENT_ID, bad_crc=True, then=self.send_stop, rate_hz=1000)
 
     def forged_interleaved(self, stop):
-        """After each complete real MomentSample as the injector sees it, its forged copy (the relay's
-        `forge`: one value byte changed, the next counter, CRCs re-stamped); under the VM's load the
-        injector lags, so its frames arrive among the next real sample's: a sender that jams the
-        measurements."""
+        """After each complete real MomentSample as the injector sees it, the first half of its
+        forged copy (the relay's `forge`: one value byte changed, the next counter, CRCs re-stamped):
+        the next real sample's frames then repeat indices of a sample in progress, and the receiver
+        discards it. A sender that jams the measurements with a frame for each of theirs, whatever
+        its lag within a period; it changes no state a real sample would not (no MAC is involved: no
+        forged sample is ever complete). Its own frames come back to its listening socket (the bus's
+        loopback to every other socket, before the next real sample's); it skips each once (a real
+        frame may have the same bytes as one of them), so it answers real samples only."""
         listen = raw_socket(filters=[MOMENT_ID])
         listen.settimeout(0.2)
         s = raw_socket(filters=[])
-        sample, count = [], 0
+        sample, count, sent = [], 0, collections.Counter()
         self.events["cause"] = time.time()
         end = time.monotonic() + 3.0
         while time.monotonic() < end and not stop.is_set():
@@ -202,13 +210,19 @@ class Run:
                 frame = listen.recv(FRAME.size)
             except socket.timeout:
                 continue
-            sample = [frame] if FRAME.unpack(frame)[2][1] >> 4 == 0 else sample + [frame]
+            can_id, length, data = FRAME.unpack(frame)
+            if sent[(can_id, data[:length])] > 0:
+                sent[(can_id, data[:length])] -= 1
+                continue
+            sample = [frame] if data[1] >> 4 == 0 else sample + [frame]
             if len(sample) == MOMENT_FRAMES:
-                for forged in forged_copy(sample):
-                    s.send(forged)
+                for forged in forged_copy(sample)[:MOMENT_FRAMES // 2]:
+                    forged_id, forged_length, forged_data = FRAME.unpack(forged)
+                    if send_quietly(s, forged):
+                        sent[(forged_id, forged_data[:forged_length])] += 1
                 count += 1
                 sample = []
-        self.injected["forged_samples"] = count
+        self.injected["jamming_half_samples"] = count
 
     def sigstop(self, stop):
         time.sleep(0.5)
@@ -304,15 +318,33 @@ def controller_counters(path):
     return {k.strip(): int(v) for k, v in re.findall(r"([a-zA-Z ]+) (\d+)", lines[-1]) if k.strip()}
 
 
-def accepted_measurements(samples, max_counter_delta=2):
-    """The complete MomentSamples the controller's E2E check takes (sitl.yaml's MaxDeltaCounter 2):
-    a counter step of 1 or 2 from the previous complete sample; a larger step is refused (and
-    becomes the reference of the next one). Every frame on the controller's side of the relay is
-    authentic, so the MAC refuses none there (the forged cases' forgeries excepted)."""
-    out, last = [], None
+def sessions(announces):
+    """(time, session value) of each complete SessionAnnounce: the session in force from then on."""
+    return [(s["t_end"], int(s["values"]["SessionLow"]) | int(s["values"]["SessionHigh"]) << 16)
+            for s in announces if len(s["frames"]) == ANNOUNCE_FRAMES and not s.get("twice")]
+
+
+def accepted_measurements(samples, announced, key, max_counter_delta=2):
+    """The complete MomentSamples the controller's assembler takes (sample_assembler.hpp): its MAC
+    checked against the freshness window of the session in force (a forgery is refused and changes
+    nothing), then its counter against the previous sample taken (sitl.yaml's MaxDeltaCounter 2: a
+    step of 1 or 2; a larger step is refused and becomes the reference of the next one). A new
+    session starts both afresh."""
+    out, last, window, session = [], None, sample_authentication.FreshnessWindow(), None
     for s in samples:
         if len(s["frames"]) != MOMENT_FRAMES or s.get("twice"):
             continue
+        in_force = [value for t, value in announced if t <= s["t"]]
+        if not in_force:
+            continue
+        if in_force[-1] != session:
+            session, last = in_force[-1], None
+            window.reset()
+        payloads = [s["payloads"][k] for k in range(MOMENT_FRAMES)]
+        freshness = sample_authentication.verified_freshness(key, MOMENT_ID, session, payloads, window)
+        if freshness is None:
+            continue
+        window.accept(freshness)
         delta = None if last is None else (s["counter"] - last) % 16
         last = s["counter"]
         if delta is None or 1 <= delta <= max_counter_delta:
@@ -349,7 +381,7 @@ def arm_node_outcome(out, arm_joints, velocities, events):
     return result
 
 
-def analyse(out, dbc, events, started):
+def analyse(out, dbc, key, events, started):
     """The outcome of a case from its capture, the tracker's summary and the controller's counters."""
     frames, decoded = capture_check.decode(os.path.join(out, "capture.log"), dbc)
     result = dict(started)
@@ -367,7 +399,8 @@ def analyse(out, dbc, events, started):
     if fault is not None:
         # The reference of the reaction: the last complete measurement the controller received
         # before the fault (a stop: the stop frame, when it was later).
-        before = [s for s in accepted_measurements(measurements) if s["t_end"] < fault["t"]]
+        taken = accepted_measurements(measurements, sessions(decoded.samples.get("SessionAnnounce", [])), key)
+        before = [s for s in taken if s["t_end"] < fault["t"]]
         # None since the enable: the first measurement's grace ran out.
         reference = before[-1]["t_end"] if before else events["servoing"]
         result["reference"] = "the last measurement" if before else "the enable (no measurement since)"
@@ -424,7 +457,7 @@ def main():
         run = Run(bin_dir, src, case_out, name)
         try:
             started = run.run(fault, action)
-            result = analyse(case_out, dbc, run.events, started)
+            result = analyse(case_out, dbc, sample_authentication.read_key(run.key), run.events, started)
         except Exception as error:  # noqa: BLE001 - a case that cannot run is reported, the others go on
             result = {"error": f"{type(error).__name__}: {error}"}
         result.update({"what": what, "injected": run.injected, "seconds": round(time.monotonic() - t0, 1)})

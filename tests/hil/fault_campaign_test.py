@@ -130,11 +130,19 @@ def main():
             check(c["measurements"] <= r["iterations"],
                   f"{name}: the controller took {c['measurements']} measurements, no more than the {r['iterations']} "
                   f"images the tracker sent")
-        if name.startswith("forged"):
-            forged = r.get("injected", {}).get("forged_samples", 0) or r.get("relay", {}).get("forged_samples", 0)
+        if name == "forged":
+            forged = r.get("relay", {}).get("forged_samples", 0)
             failures_counted = c.get("authentication failures", 0)
             check(forged > 0 and 0 < failures_counted <= forged,
                   f"{name}: {forged} forged samples sent, {failures_counted} counted as authentication failures")
+        if name == "forged_interleaved":
+            # Each jam discards the real sample after it: no measurement from the first on, the
+            # watchdog's stop.
+            jams = r.get("injected", {}).get("jamming_half_samples", 0)
+            partial = c.get("partial samples", 0)
+            check(jams > 0 and 0 < partial and r.get("fault_code") == STALE,
+                  f"{name}: {jams} half samples sent, {partial} real samples discarded as partial, "
+                  f"the watchdog's stop (fault {r.get('fault_code')})")
         rows.append(f"| `{name}` | {r.get('what', '')} | {text} | {reaction or '-'} | {counted(r)} |")
     with open(os.path.join(out, "campaign.md"), "w") as f:
         f.write("\n".join(rows) + "\n")
