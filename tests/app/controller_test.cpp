@@ -545,14 +545,25 @@ TEST_CASE("controller_step_never_allocates") {
 }
 
 TEST_CASE("controller_with_an_invalid_configuration_stays_in_fault") {
+  // A period of none, under a millisecond or over a second (a flash section programmed wrong).
+  const std::uint32_t period_us = GENERATE(0U, app::kMinPeriodUs - 1U, app::kMaxPeriodUs + 1U);
+  CAPTURE(period_us);
   app::ControllerConfig<double> config = test::with_test_key<double>();
-  config.period_us = 0;
+  config.period_us = period_us;
   Rig<double> rig(kStart, config);
   rig.period(false);
   CHECK(rig.controller.fault() == FaultCode::not_configured);
   rig.host.command(CommandCode::clear_fault);
   rig.period(false);
   CHECK(rig.controller.state() == protocol::SupervisorState::fault);
+}
+
+TEST_CASE("controller_configuration_takes_the_period_bounds_themselves") {
+  app::ControllerConfig<double> config = test::with_test_key<double>();
+  for (const std::uint32_t period_us : {app::kMinPeriodUs, app::kMaxPeriodUs}) {
+    config.period_us = period_us;
+    CHECK(config.valid());
+  }
 }
 
 #include <cstdio>

@@ -48,13 +48,16 @@ SECTIONS
     __init_array_end = .;
   } > FLASH
 
-  /* The installation's bus key (docs/protocol.md, "Authentication"): 16 bytes in a flash page of
-   * its own, the last 4 KiB of the region, so that an installer programs it without rebuilding or
-   * reflashing the image. An all-zero key is no key: the controller then stays in its
-   * configuration fault and never moves. */
-  .bus_key ORIGIN(FLASH) + LENGTH(FLASH) - 4K : ALIGN(4)
+  /* The installation page: a flash page of its own, the last 4 KiB of the region, so that an
+   * installer programs it without rebuilding or reflashing the image.
+   *   offset 0: the bus key (docs/protocol.md, "Authentication"), 16 bytes. An all-zero key is no
+   *             key: the controller then stays in its configuration fault and never moves.
+   *   offset 16: the control period in microseconds, 32 bits little-endian (docs/target.md). */
+  .installation ORIGIN(FLASH) + LENGTH(FLASH) - 4K : ALIGN(4)
   {
     KEEP(*(.bus_key))
+    . = 16;
+    KEEP(*(.control_period))
   } > FLASH
 
   .data : ALIGN(4)

@@ -1,5 +1,5 @@
 // The lockstep controller image: controller_image.cpp's controller, bus and arm, stepping not on
-// SysTick but once per tracker image, when the frame that completes the measurement has arrived
+// its clock's period but once per tracker image, when the frame that completes the measurement has arrived
 // (protocol/step_trigger.hpp, the rule of vs-controller --mode lockstep), and at once on a
 // command. Its clock is simulated and moves one control period per measurement, so a closed loop
 // with a simulated camera and a simulated arm (vs-sim --can and vs-arm in lockstep) is the same
@@ -13,10 +13,10 @@
 #include "vservo/hal/simulated_clock.hpp"
 #include "vservo/hal/slcan_bus.hpp"
 #include "vservo/port/bus_key.hpp"
+#include "vservo/port/cmsdk_timer_clock.hpp"
 #include "vservo/port/cmsdk_uart.hpp"
 #include "vservo/port/image_scalar.hpp"
 #include "vservo/port/mps2_board.hpp"
-#include "vservo/port/systick_clock.hpp"
 
 namespace {
 // Frames for the controller between two triggers: a tracker image brings about 19 (the moment
@@ -27,7 +27,7 @@ constexpr std::size_t kQueueFrames = 128;
 
 int main() {
   using namespace vservo;
-  static port::SysTickClock clock(port::kCoreHz);
+  static port::CmsdkTimerClock clock(port::kTimer0Base, port::kApbHz, port::kCoreHz);
   static port::CmsdkUart uart(port::kCoreHz, port::kSlcanBaud);
   static hal::SlcanBus line(uart, clock);
   static hal::LockstepQueueBus<kQueueFrames> bus(line);

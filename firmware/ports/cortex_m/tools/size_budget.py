@@ -11,7 +11,7 @@ import argparse
 import subprocess
 import sys
 
-FLASH_SECTIONS = (".vectors", ".text", ".ARM.exidx", ".init_array", ".bus_key", ".data")
+FLASH_SECTIONS = (".vectors", ".text", ".ARM.exidx", ".init_array", ".installation", ".data")
 RAM_SECTIONS = (".data", ".bss", ".stack")
 
 

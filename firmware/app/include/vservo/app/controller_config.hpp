@@ -32,6 +32,12 @@ struct InstallationLimits {
   }
 };
 
+// The control periods a controller runs at, 1 ms … 1 s (the linux port's --period-ms, the Cortex-M
+// image's .control_period section): beyond a second the watchdog's W + ½ periods leave a stopped
+// tracker unnoticed for seconds.
+inline constexpr std::uint32_t kMinPeriodUs = 1000U;
+inline constexpr std::uint32_t kMaxPeriodUs = 1000000U;
+
 template <typename S>
 struct ControllerConfig {
   // The bus key of the installation (docs/protocol.md, "Authentication"): from a key file on a
@@ -84,7 +90,7 @@ struct ControllerConfig {
   bool valid() const {
     using std::isfinite;
     return has_key() && installation.valid() && installation.allow(law.gain) && installation.allow(law.limits) &&
-           standstill_joint_speed > 0.0F && standstill_timeout_us > 0 && period_us > 0 && watchdog_periods > 0 && max_frames_per_step > 0 &&
+           standstill_joint_speed > 0.0F && standstill_timeout_us > 0 && period_us >= kMinPeriodUs && period_us <= kMaxPeriodUs && watchdog_periods > 0 && max_frames_per_step > 0 &&
            isfinite(desired_depth) && desired_depth > S(0) && isfinite(convergence_threshold) &&
            convergence_threshold >= S(0) && convergence_steps > 0 && law.gain.valid() && law.limits.valid() &&
            law.max_condition_number >= S(1) && error_rate.valid() &&

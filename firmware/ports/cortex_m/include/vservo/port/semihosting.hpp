@@ -12,6 +12,9 @@ namespace vservo::port {
 void semihost_write(const char* text);
 // Writes one character (SYS_WRITEC).
 void semihost_put(char c);
+// The host's time since the program started, in nanoseconds (SYS_ELAPSED over SYS_TICKFREQ):
+// under QEMU the host's monotonic clock, whatever the emulated timers do — the tests' reference.
+std::uint64_t semihost_elapsed_ns();
 // Ends the program; QEMU exits with `status` (SYS_EXIT_EXTENDED, ADP_Stopped_ApplicationExit).
 [[noreturn]] void semihost_exit(int status);
 
