@@ -8,8 +8,8 @@
 # firmware: the Cortex-M7, Cortex-M4F and Cortex-M3 images and their target tests run in QEMU (all
 # of them: the core's unit tests on each core's FPU or soft float, the fixed-point servo on the M3
 # among them, heap, stack, size and replay checks), the M7's float and the M3's fixed-point image each
-# as the controller of the §2.2.1 closed loop over slcand in the HIL VM (label hil_target, about a
-# minute each on a quiet machine, docs/hil.md), the Cortex-M0+ image built and held to the same
+# as the controller of the §2.2.1 closed loop over slcand in the HIL VM, in lockstep and
+# free-running at 250 ms (label hil_target, about 1.5 minutes each on a quiet machine, docs/hil.md), the Cortex-M0+ image built and held to the same
 # stack and size budgets (its target tests, 6 min more, are `ctest --preset cortex-m0plus`:
 # docs/target.md), the aarch64 Linux port compiled
 # and its vs-controller run in qemu-aarch64-static (--help and a replay). A missing cross compiler
@@ -32,7 +32,7 @@ echo "== Cortex-M7 image and target tests (QEMU mps2-an500)"
 cmake --preset cortex-m7
 cmake --build --preset cortex-m7
 ctest --preset cortex-m7
-echo "== Cortex-M7 image as the controller in the closed loop over slcand in the HIL VM (lockstep, float)"
+echo "== Cortex-M7 image as the controller in the closed loop over slcand in the HIL VM (lockstep and free-running, float)"
 ctest --test-dir build-m7 -L hil_target --no-tests=error --output-on-failure
 for target in cortex-m4f cortex-m3; do
   echo "== ${target} image and target tests (QEMU): the core's unit tests, heap ban, stack, size, SLCAN replay"
@@ -40,7 +40,7 @@ for target in cortex-m4f cortex-m3; do
   cmake --build --preset "${target}"
   ctest --preset "${target}"
 done
-echo "== Cortex-M3 image as the controller in the closed loop over slcand in the HIL VM (lockstep, fixed point)"
+echo "== Cortex-M3 image as the controller in the closed loop over slcand in the HIL VM (lockstep and free-running, fixed point)"
 ctest --test-dir build-m3 -L hil_target --no-tests=error --output-on-failure
 echo "== Cortex-M0+ image (ARMv6-M, fixed point): its stack and size budgets, its catalogue without prose"
 cmake --preset cortex-m0plus

@@ -43,6 +43,10 @@ options:
                           lockstep: each command moves it one --period-ms and is answered at once
   --period-ms N           lockstep: the controller's period, 1..1000 ms (default 20)
   --step-ms N             free: how often the arm integrates and looks at the bus, 1..100 (default 2)
+  --telemetry-ms N        free: how often it publishes its joints, 1..1000 (default 20); a slow line
+                          (slcand on a serial port) carries fewer frames
+  --rejoin-ms N           free: with no authentic command for this long it asks to join again,
+                          1..10000 (default 500); longer than the controller's period
   --arm-parameters FILE   the arm (default: the built-in Viper 850, hal/simulated_arm/viper850.yaml)
   --home-deg Q1,...,Q6    where the arm starts, degrees (default: the parameters' home)
   --quiet                 no log lines on stderr
@@ -57,6 +61,8 @@ struct Options {
   bool lockstep = false;
   int period_ms = 20;
   int step_ms = 2;
+  int telemetry_ms = 20;
+  int rejoin_ms = 500;
   std::string parameters_path;
   bool has_home = false;
   vservo::hal::Vector6d home_deg = vservo::hal::Vector6d::Zero();
@@ -106,6 +112,10 @@ Options parse(int argc, char** argv) {
       o.period_ms = static_cast<int>(args.integer(arg, 1, 1000));
     } else if (arg == "--step-ms") {
       o.step_ms = static_cast<int>(args.integer(arg, 1, 100));
+    } else if (arg == "--telemetry-ms") {
+      o.telemetry_ms = static_cast<int>(args.integer(arg, 1, 1000));
+    } else if (arg == "--rejoin-ms") {
+      o.rejoin_ms = static_cast<int>(args.integer(arg, 1, 10000));
     } else if (arg == "--arm-parameters") {
       o.parameters_path = args.value(arg);
     } else if (arg == "--home-deg") {
@@ -146,6 +156,8 @@ int run(const Options& o) {
   vservo::arm_node::ArmNodeConfig config;
   config.key = vservo::hal::read_key_file(o.key_path);
   config.lockstep_period_s = o.lockstep ? o.period_ms * 1e-3 : 0.0;
+  config.telemetry_period_us = static_cast<std::uint32_t>(o.telemetry_ms) * 1000U;
+  config.rejoin_after_us = static_cast<std::uint32_t>(o.rejoin_ms) * 1000U;
   vservo::hal::SocketCanBus bus;
   if (!bus.open(o.interface)) throw std::runtime_error("cannot open CAN interface " + o.interface + ": " + bus.error());
   vservo::hal::SystemRandomSource random;

@@ -2,11 +2,17 @@
 """The Cortex-M image's closed loop, the part inside the HIL VM (tests/hil/with_vcan.sh --vm
 --serial-socket): the image's UART is the guest's /dev/ttyS3; the kernel's slcan driver and
 can-utils' slcand make it the CAN interface slcan0, as a USB-CAN adapter would be; vs-arm (the
-simulated arm as a bus node, in lockstep) and vs-sim --can slcan0 (the simulated camera, rendered
-at vs-arm's joints) run against the image as the controller, with a candump -L capture of slcan0.
+simulated arm as a bus node) and vs-sim --can slcan0 (the simulated camera, rendered at vs-arm's
+joints) run against the image as the controller, with a candump -L capture of slcan0.
 Writes everything into OUT; target_loop_test.py checks it on the host.
 
-Usage: target_loop_case.py BIN_DIR SCENARIO OUT
+Lockstep (the lockstep image, one step per tracker image): vs-arm and vs-sim in lockstep at the
+catalogue's 20 ms. Free-running (--free PERIOD_MS, the free-running image at that period on its
+SysTick): vs-sim images at the same rate on the real clock, vs-arm integrates on it and publishes
+its joints every TELEMETRY_MS; its command watchdog (ARM_COMMAND_PERIODS periods) and rejoin delay
+scaled to the period, as an installation on that line would set them.
+
+Usage: target_loop_case.py BIN_DIR SCENARIO OUT [--free PERIOD_MS TELEMETRY_MS]
 """
 import os
 import shutil
@@ -25,6 +31,11 @@ PERIOD_MS = 20  # the image's control period (protocol::kControlPeriodMs): vs-ar
 # bytes at its own pace whatever is set (docs/hil.md measures it); the setting only has to be one
 # the UART accepts.
 BAUD = "115200"
+# Free-running: the arm stops by its own watchdog after this many of the controller's periods
+# without a command, and asks to join again after twice that (the Viper 850's 0.25 s is 12½ of the
+# catalogue's 20 ms periods; on a line whose frames come up to a period late, 4 still tolerate a
+# lost CameraVelocity and its successor's lateness).
+ARM_COMMAND_PERIODS = 4
 
 
 def wait_for(predicate, timeout_s):
@@ -68,8 +79,35 @@ def candump_listening(pid):
     return has_socket
 
 
+def arm_parameters_with_timeout(out, timeout_s):
+    """The built-in arm's parameters (the source tree's hal/simulated_arm/viper850.yaml) with
+    another command timeout."""
+    source = os.path.join(HERE, "..", "..", "hal", "simulated_arm", "viper850.yaml")
+    path = os.path.join(out, "arm_parameters.yaml")
+    with open(path, "w") as f:
+        f.write(open(source).read().rstrip("\n") + f"\ncommand_timeout: {timeout_s}\n")
+    return path
+
+
+def node_commands(bin_dir, scenario, out, free):
+    """vs-arm's and vs-sim's command lines, lockstep or free-running (free: (period, telemetry) ms)."""
+    arm = [f"{bin_dir}/vs-arm", "--can", IFACE, "--key", TEST_KEY]
+    tracker = [f"{bin_dir}/vs-sim", scenario, "--can", IFACE, "--no-plots", "--out", f"{out}/tracker",
+               "--timeout", "60", "--key", TEST_KEY]
+    if free is None:
+        return arm + ["--mode", "lockstep", "--period-ms", str(PERIOD_MS)], tracker + ["--mode", "lockstep"]
+    period_ms, telemetry_ms = free
+    timeout_s = ARM_COMMAND_PERIODS * period_ms / 1000
+    arm += ["--mode", "free", "--telemetry-ms", str(telemetry_ms), "--rejoin-ms", str(2 * ARM_COMMAND_PERIODS * period_ms),
+            "--arm-parameters", arm_parameters_with_timeout(out, timeout_s)]
+    return arm, tracker + ["--mode", "free", "--rate", f"{1000 / period_ms:g}"]
+
+
 def main():
     bin_dir, scenario, out = sys.argv[1:4]
+    free = None
+    if sys.argv[4:5] == ["--free"]:
+        free = int(sys.argv[5]), int(sys.argv[6])
     os.makedirs(out, exist_ok=True)
     # slcand sends C, S6 and O down the line and attaches the slcan line discipline; the image
     # answers them as an adapter does. Its streams go to /dev/null: left running on the job's
@@ -96,13 +134,12 @@ def main():
     status = 1
     arm = tracker = None
     try:
-        arm, arm_err = start([f"{bin_dir}/vs-arm", "--can", IFACE, "--key", TEST_KEY, "--mode", "lockstep",
-                              "--period-ms", str(PERIOD_MS)], out, "arm")
+        arm_command, tracker_command = node_commands(bin_dir, scenario, out, free)
+        arm, arm_err = start(arm_command, out, "arm")
         if not wait_for(text_in(arm_err.name, f"on {IFACE}"), 60):
             print("target_loop_case: the arm node did not start", file=sys.stderr)
             return 1
-        tracker, terr = start([f"{bin_dir}/vs-sim", scenario, "--can", IFACE, "--mode", "lockstep", "--no-plots",
-                               "--out", f"{out}/tracker", "--timeout", "60", "--key", TEST_KEY], out, "tracker")
+        tracker, terr = start(tracker_command, out, "tracker")
         try:
             status = tracker.wait(1800)
         except subprocess.TimeoutExpired:

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "vservo/common/se3.hpp"
+#include "vservo/sil/scenario_arm.hpp"
 #include "vservo/sil/scenario_file.hpp"
 
 using namespace vservo;
@@ -135,6 +136,21 @@ TEST_CASE("scenario_errors_name_the_file_and_the_field") {
              Contains("desired_pose") && Contains("in front of the camera"));
   CHECK_THAT(error_of("", "%YAML:1.0\n---\ndesired_pose: [0, 0, 0.5, 0, 0]\ninitial_pose: [0, 0, 0.5, 0, 0, 0]\n"),
              Contains("desired_pose: must hold 6 numbers, got 5"));
+}
+
+TEST_CASE("a_period_the_arms_command_watchdog_would_cut_is_refused") {
+  using Catch::Matchers::Contains;
+  const std::string path = write_file("slow_period.yaml", std::string(kMinimal) + "controller: { period_ms: 250 }\n");
+  const sil::Scenario slow = load_scenario(path);
+  std::string error = "(no error)";
+  try {
+    sil::scenario_arm(slow);
+  } catch (const ScenarioError& e) {
+    error = e.what();
+  }
+  CHECK_THAT(error, Contains("slow_period.yaml") && Contains("controller.period_ms: 250") && Contains("command_timeout"));
+  const std::string fast = write_file("fast_period.yaml", std::string(kMinimal) + "controller: { period_ms: 240 }\n");
+  CHECK_NOTHROW(sil::scenario_arm(load_scenario(fast)));
 }
 
 TEST_CASE("unreadable_scenario_files_are_refused") {

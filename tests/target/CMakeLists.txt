@@ -190,6 +190,12 @@ if(vservo_vm_check EQUAL 0)
     --scalar ${loop_scalar} ${VSERVO_HOST_BIN_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slcan_closed_loop 900
     ${VSERVO_QEMU_COMMAND} -kernel $<TARGET_FILE:vservo_controller_lockstep>)
   set_tests_properties(target:slcan_closed_loop PROPERTIES LABELS hil_target RUN_SERIAL ON TIMEOUT 1000)
+  # The free-running image in the same loop, its installation page programmed with a period the
+  # line carries (docs/hil.md, "Free-running over slcand"): 250 ms, vs-arm's joints every 100 ms.
+  add_test(NAME target:slcan_free_running COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/hil/target_loop_test.py
+    --scalar ${loop_scalar} --free 250 100 ${VSERVO_HOST_BIN_DIR} ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/slcan_free_running 900 ${VSERVO_QEMU_COMMAND} -kernel $<TARGET_FILE:vservo_controller>)
+  set_tests_properties(target:slcan_free_running PROPERTIES LABELS hil_target RUN_SERIAL ON TIMEOUT 1000)
 endif()
 
 # Instructions per controller step (docs/benchmarks.md): QEMU counting instructions (-icount
@@ -203,6 +209,9 @@ set_tests_properties(target:fixed_step_bench PROPERTIES LABELS "target;bench")
 # The port's SysTick clock read across its millisecond reloads, counting instructions (-icount
 # shift=0) so that each run reads the same instants.
 vservo_add_target_test(systick_clock_target ${CMAKE_CURRENT_SOURCE_DIR}/systick_clock_test.cpp QEMU_OPTIONS -icount shift=0)
+# The images' clock, an APB timer left free-running, against the host's (no -icount: the emulated
+# timers then run on the host's time).
+vservo_add_target_test(cmsdk_timer_clock_target ${CMAKE_CURRENT_SOURCE_DIR}/cmsdk_timer_clock_test.cpp)
 # The feature path from the wire's normalised moments, in double and fixed point, on the target.
 vservo_add_target_test(normalised_features_target ${unit}/normalised_features_test.cpp)
 

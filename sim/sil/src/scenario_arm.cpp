@@ -1,8 +1,10 @@
 #include "vservo/sil/scenario_arm.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "vservo/host/file_next_to.hpp"
+#include "vservo/sil/scenario_file.hpp"
 
 namespace vservo::sil {
 
@@ -12,6 +14,15 @@ ScenarioArm scenario_arm(const Scenario& scenario) {
     arm.parameters = hal::viper850_parameters();
   } else {
     arm.parameters = hal::read_arm_parameters(file_next_to(scenario.arm.parameters, scenario.source));
+  }
+  // The arm stops by its own watchdog once no command came for command_timeout: with a period as
+  // long it would stop between every two commands and the run would never converge.
+  const double period_s = scenario.controller.period_ms * 1e-3;
+  if (period_s >= arm.parameters.command_timeout) {
+    throw ScenarioError(scenario.source + ": controller.period_ms: " + std::to_string(scenario.controller.period_ms) +
+                        " ms is not shorter than the arm's command_timeout (" +
+                        std::to_string(arm.parameters.command_timeout) +
+                        " s): the arm would stop by its own watchdog between two commands");
   }
   arm.home = scenario.arm.has_home ? Eigen::Matrix<double, 6, 1>(scenario.arm.home_deg * (M_PI / 180.0))
                                    : arm.parameters.home;

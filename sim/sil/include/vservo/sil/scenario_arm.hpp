@@ -16,7 +16,8 @@ struct ScenarioArm {
 };
 
 // Reads arm.parameters ("viper850" or a YAML file, relative to the scenario's folder when it is not
-// found as given); throws hal::ArmParameterError naming the file and field.
+// found as given); throws hal::ArmParameterError naming the file and field, and ScenarioError when
+// the controller's period is not shorter than the arm's command timeout.
 ScenarioArm scenario_arm(const Scenario& scenario);
 
 // The controller's own configuration for the scenario: its period and the arm's joint limits.
