@@ -77,9 +77,12 @@ Problem first_line_problem(const std::string& text, LineCheck check) {
 }
 
 // A document whose first line of content (past the %YAML directive, "---" and comments) is
-// indented: every settings file starts its keys at column 0, and OpenCV 4.6's parser loops forever
-// on some indented starts (" -x\na\n-\n": a plain scalar at column 1, one at column 0, a sequence
-// item), a hang where an error was due.
+// indented, or starts with a tag: every settings file starts with a key at column 0, and OpenCV
+// 4.6's parser loops forever on some indented starts (" -x\na\n-\n": a plain scalar at column 1,
+// one at column 0, a sequence item), a hang where an error was due; a tag first ("!, -}\n,\n")
+// leaves the rest of its line as such a start (tests/fuzz/regressions/scenario/
+// opencv_hang_document_starting_with_a_tag.yaml). Values may carry tags (OpenCV's
+// "!!opencv-matrix").
 Problem indented_start(const std::string& text) {
   bool decided = false;  // the first line of content was seen
   return first_line_problem(text, [&decided](std::string_view content, int line) -> Problem {
@@ -89,8 +92,9 @@ Problem indented_start(const std::string& text) {
       return {};
     }
     decided = true;
-    if (first == 0) return {};
-    return {line, "the document starts indented; settings files start their keys at column 0"};
+    if (first != 0) return {line, "the document starts indented; settings files start their keys at column 0"};
+    if (content[0] == '!') return {line, "the document starts with a tag (!); settings files start with a key"};
+    return {};
   });
 }
 

@@ -82,6 +82,22 @@ TEST_CASE("yaml_check_refuses_a_document_that_starts_indented_naming_the_line", 
         std::string::npos);
 }
 
+TEST_CASE("yaml_check_refuses_a_document_that_starts_with_a_tag_and_keeps_tagged_values", "[yaml_check]") {
+  // cv::FileStorage loops forever on the fuzzers' reproducer (OpenCV 4.6): the tag, then what is
+  // left of its line, an indented start in effect.
+  const std::string reproducer =
+      std::string(VSERVO_FUZZ_REGRESSION_DIR) + "/scenario/opencv_hang_document_starting_with_a_tag.yaml";
+  const YamlFileCheck hang = check_yaml_file(reproducer);
+  CHECK_FALSE(hang.ok);
+  CHECK(hang.error.find("opencv_hang_document_starting_with_a_tag.yaml:3: the document starts with a tag") !=
+        std::string::npos);
+  CHECK(check_yaml_file(written("tag.yaml", "%YAML:1.0\n# c\n!x\na: 1\n")).error.find("tag.yaml:3:") !=
+        std::string::npos);
+  CHECK(check_yaml_file(written("tag.yaml",
+                                "%YAML:1.0\n---\nK: !!opencv-matrix\n  rows: 1\n  cols: 1\n  dt: d\n  data: [1.]\n"))
+            .ok);
+}
+
 TEST_CASE("yaml_check_refuses_control_characters_naming_the_line_and_keeps_tabs_and_crlf", "[yaml_check]") {
   // cv::FileStorage loops forever on a file with NUL bytes after "%" lines (OpenCV 4.6: the
   // fuzzers' reproducer, read whole here); a settings file is text.
