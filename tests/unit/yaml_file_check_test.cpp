@@ -155,8 +155,10 @@ TEST_CASE("yaml_check_refuses_more_than_one_document_naming_the_line", "[yaml_ch
 TEST_CASE("yaml_check_bounds_the_parse_in_a_child_that_must_finish_in_time", "[yaml_check]") {
   // The bound behind the rules: a parser that loops or crashes on a text the rules let through
   // refuses the file, and the caller goes on.
+  // Unsigned: a signed counter overflows within the second on a fast core, and under UBSan the
+  // child then exits instead of looping.
   const auto loops = [](const std::string&) {
-    for (volatile int spin = 0;; spin = spin + 1) {
+    for (volatile unsigned spin = 0;; spin = spin + 1U) {
     }
   };
   const auto crashes = [](const std::string&) {
