@@ -135,21 +135,29 @@ def noise_floor_ratio(gain, sil_period_s, free_period_s):
     return math.sqrt(share(gain * free_period_s) / share(gain * sil_period_s))
 
 
-def sil_worst_over_seeds(bin_dir, scenario, out, sil_scalar):
-    """The in-process SIL's largest final (translation mm, rotation deg) over NOISE_SEEDS."""
+def run_sil(bin_dir, scenario, out, sil_scalar):
+    """The in-process SIL run of a scenario file: its summary."""
+    subprocess.run([f"{bin_dir}/vs-sim", scenario, "--out", out, "--no-plots", "--quiet"] + sil_scalar, check=False)
+    with open(f"{out}/summary.json") as f:
+        return json.load(f)
+
+
+def sil_worst_over_seeds(bin_dir, scenario, out, sil_scalar, own):
+    """The in-process SIL's largest final (translation mm, rotation deg) over NOISE_SEEDS; `own`
+    is the run at the scenario's own seed, not run again."""
     text = open(scenario).read()
+    own_seed = int(scenario_number(text, "seed"))
     worst = (0.0, 0.0)
     for seed in NOISE_SEEDS:
-        seeded, count = re.subn(r"(?m)^(\s+seed:)\s*\d+", rf"\g<1> {seed}", text)
-        if count != 1:
-            raise SystemExit(f"target_loop_test: {scenario}: no run.seed to change")
-        path = os.path.join(out, f"scenario_seed_{seed}.yaml")
-        with open(path, "w") as f:
-            f.write(seeded)
-        sil_out = os.path.join(out, f"sil_seed_{seed}")
-        subprocess.run([f"{bin_dir}/vs-sim", path, "--out", sil_out, "--no-plots", "--quiet"] + sil_scalar, check=False)
-        with open(f"{sil_out}/summary.json") as f:
-            sil = json.load(f)
+        sil = own
+        if seed != own_seed:
+            seeded, count = re.subn(r"(?m)^(\s+seed:)\s*\d+", rf"\g<1> {seed}", text)
+            if count != 1:
+                raise SystemExit(f"target_loop_test: {scenario}: no run.seed to change")
+            path = os.path.join(out, f"scenario_seed_{seed}.yaml")
+            with open(path, "w") as f:
+                f.write(seeded)
+            sil = run_sil(bin_dir, path, os.path.join(out, f"sil_seed_{seed}"), sil_scalar)
         worst = (max(worst[0], sil["final_translation_error_mm"]), max(worst[1], sil["final_rotation_error_deg"]))
     return worst
 
@@ -188,7 +196,6 @@ def main():
     sil_out = os.path.join(out, "sil")
     sil_scalar = ["--scalar", "fixed"] if fixed else []
     sil_name = "fixed" if fixed else "double"
-    subprocess.run([f"{bin_dir}/vs-sim", scenario, "--out", sil_out, "--no-plots", "--quiet"] + sil_scalar, check=False)
 
     run, image_alive = run_loop(qemu_command + [image], bin_dir, scenario, out, timeout_s, case_options)
     check(image_alive, "the image ran throughout (no fault handler, no semihosting exit)")
@@ -196,8 +203,7 @@ def main():
     if run.returncode != 0 or not os.path.exists(f"{out}/tracker/summary.json"):
         return 1
 
-    with open(f"{sil_out}/summary.json") as f:
-        sil = json.load(f)
+    sil = run_sil(bin_dir, scenario, sil_out, sil_scalar)
     with open(f"{out}/tracker/summary.json") as f:
         hil = json.load(f)
     errors = (f"final error {hil['final_translation_error_mm']:.4f} mm {hil['final_rotation_error_deg']:.4f} deg, "
@@ -210,7 +216,7 @@ def main():
         text = open(scenario).read()
         ratio = noise_floor_ratio(scenario_number(text, "gain"), scenario_number(text, "period_ms") / 1000,
                                   free[0] / 1000)
-        worst_mm, worst_deg = sil_worst_over_seeds(bin_dir, scenario, out, sil_scalar)
+        worst_mm, worst_deg = sil_worst_over_seeds(bin_dir, scenario, out, sil_scalar, sil)
         check(hil["converged"] and hil["final_translation_error_mm"] <= ratio * worst_mm and
               hil["final_rotation_error_deg"] <= ratio * worst_deg,
               f"converged after {hil['iterations']} images (SIL, {sil_name}, at the scenario's period: "
