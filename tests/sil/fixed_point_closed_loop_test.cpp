@@ -67,9 +67,13 @@ VSERVO_SCENARIO_CASE("paper_2_2_2_calibration_errors")
 VSERVO_SCENARIO_CASE("paper_2_3_points_klt")
 VSERVO_SCENARIO_CASE("paper_2_3_points_occlusion")
 // Known to fail, and pinned so (should-fail: this case fails the run the day it passes, and the
-// tag comes off): in Q11.20 the desired c3 of the SSD point set is 0.57 % off double's (the same
-// pair is chosen, no saturation; its numerator cancels, docs/math.md), a steady offset of the
-// features, and the arm stops 8.7 mm from the desired pose against double's 1.2 mm.
+// tag comes off). The SSD point set's final error at one seed is not a measure of the arithmetic:
+// its integer block matcher snaps each of 30 points to whole pixels, and a difference in the
+// last bits of a velocity sends the tracked points, and where the arm settles, elsewhere. Over
+// the run seeds 1 … 12, double ends 0.98–6.5 mm from the goal, and float, whose rounding is the
+// only difference, ends 5.8× and 6.6× double's at seeds 6 and 8. The shipped seed (5) is double's
+// second-luckiest (1.16 mm) and the fixed-point controller's unluckiest (11.7 mm).
+// ssd_seed_distribution_test compares the distributions instead.
 TEST_CASE("fixed_point_controller_within_twice_double_paper_2_3_points_ssd", "[!shouldfail]") {
   check_within_twice_double("paper_2_3_points_ssd.yaml");
 }

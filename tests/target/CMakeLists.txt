@@ -214,6 +214,9 @@ vservo_add_target_test(systick_clock_target ${CMAKE_CURRENT_SOURCE_DIR}/systick_
 vservo_add_target_test(cmsdk_timer_clock_target ${CMAKE_CURRENT_SOURCE_DIR}/cmsdk_timer_clock_test.cpp)
 # The feature path from the wire's normalised moments, in double and fixed point, on the target.
 vservo_add_target_test(normalised_features_target ${unit}/normalised_features_test.cpp)
+# The invariants' exact values on a 32-bit core: WideInteger's partial products without a 64-bit
+# multiply's high word.
+vservo_add_target_test(exact_invariant_target ${unit}/exact_invariant_test.cpp)
 
 # ARMv6-M on a Cortex-M0 model: QEMU's only one is the micro:bit (nRF51822: 256 KiB of flash at 0,
 # 16 KiB of RAM at 0x20000000, SysTick on the 16 MHz HCLK). The images run above execute on

@@ -188,8 +188,10 @@ namespace {
 struct LoopResult {
   int steps = 0;            // servo steps run (all ok)
   double error_norm = 0;    // ‖s − s*‖ at the end
-  double translation = 0;   // m, from the desired pose
+  double translation = 0;   // m, from the desired pose, at the end
   double rotation = 0;      // rad
+  double settled_translation = 0;  // the largest over the settled periods (run_loop's settle_from on)
+  double settled_rotation = 0;
 };
 
 // The moment servo of the decoupled law in closed loop on exact image moments: each period the
@@ -197,7 +199,7 @@ struct LoopResult {
 // twist moves the camera for dt (test::move_camera). Saturations are cleared before each step, as
 // the controller does.
 template <typename S>
-LoopResult run_loop(InteractionModel model, int periods) {
+LoopResult run_loop(InteractionModel model, int periods, int settle_from = 0) {
   const auto shape = test::complex_shape();
   const Pose<double> desired = test::camera_pose(0.5);
   Pose<double> cMo = test::camera_pose(0.56, {0.12, -0.1, 0.35}, 0.03, -0.02);
@@ -222,34 +224,43 @@ LoopResult run_loop(InteractionModel model, int periods) {
     ++out.steps;
     out.error_norm = static_cast<double>(step.error_norm);
     cMo = test::move_camera(cMo, step.command.velocity.template cast<double>() * dt);
+    const Pose<double> error = desired * cMo.inverse();
+    out.translation = error.translation().norm();
+    out.rotation = Eigen::AngleAxisd(error.rotation()).angle();
+    if (k >= settle_from) {
+      out.settled_translation = std::max(out.settled_translation, out.translation);
+      out.settled_rotation = std::max(out.settled_rotation, out.rotation);
+    }
   }
-  const Pose<double> error = desired * cMo.inverse();
-  out.translation = error.translation().norm();
-  out.rotation = Eigen::AngleAxisd(error.rotation()).angle();
   return out;
 }
 
 }  // namespace
 
 // The fixed-point servo converges where the double one does, from the controller bench's start
-// (12 cm, 22° with tilt), with L̂ = L* and L̂ = L. Where it settles is set by the resolution of the
-// invariants: in Q15.16 the η of order 3 keep 16 of the wire's 22 fraction bits, the invariants
-// are good to ~3e-4 (above) and the loop dithers 1.6 mm and 0.18° from the pose; in Q11.20 (four
-// bits more, range ±2048: this object's L̂, its SVD and L̂⁺ fit) it settles within 2.6× the double
-// servo's residual after the same 400 periods. Measured figures in docs/math.md; all printed.
-TEST_CASE("fixed_moment_servo_converges_in_closed_loop_from_the_wire", "[normalised][fixed]") {
+// (12 cm, 22° with tilt), with L̂ = L* and L̂ = L, and settles as close. With gain 1 and a 20 ms
+// period the transient is e^(−0.02 k): after 1200 periods (e^(−24) of the start) every servo is at
+// its floor, and the largest error over periods 1200 … 1600 is that floor's band. Double's is set
+// by the wire's codes (22 fraction bits on each η); in Q11.20 the η keep 20 of them and the
+// invariants' values are exact (exact_invariant.hpp), so the band is within twice double's; in
+// Q15.16 (16 bits) the loop dithers about a millimetre and a tenth of a degree from the pose.
+// Measured figures in docs/math.md; all printed.
+TEST_CASE("fixed_moment_servo_settles_within_twice_double_in_closed_loop_from_the_wire", "[normalised][fixed]") {
+  constexpr int kPeriods = 1600;
+  constexpr int kSettled = 1200;
   for (InteractionModel model : {InteractionModel::desired, InteractionModel::current}) {
-    const LoopResult d = run_loop<double>(model, 400);
-    const LoopResult q16 = run_loop<Q16>(model, 400);
-    const LoopResult q20 = run_loop<fixed::Fixed<20>>(model, 400);
-    REPORT("closed loop, L̂ %s: double %.3g mm, %.3g deg; Q15.16 %.3g mm, %.3g deg; Q11.20 %.3g mm, %.3g deg\n",
-                to_string(model), 1e3 * d.translation, d.rotation * 180 / M_PI, 1e3 * q16.translation,
-                q16.rotation * 180 / M_PI, 1e3 * q20.translation, q20.rotation * 180 / M_PI);
-    CHECK(d.translation < 1e-4);
-    CHECK(q16.translation < 2.5e-3);
-    CHECK(q16.rotation < 0.25 * M_PI / 180);
-    CHECK(q20.translation < 3 * d.translation);
-    CHECK(q20.rotation < 1.5 * d.rotation);
+    const LoopResult d = run_loop<double>(model, kPeriods, kSettled);
+    const LoopResult q16 = run_loop<Q16>(model, kPeriods, kSettled);
+    const LoopResult q20 = run_loop<fixed::Fixed<20>>(model, kPeriods, kSettled);
+    REPORT("settled band, L̂ %s: double %.3g mm, %.3g deg; Q15.16 %.3g mm, %.3g deg; Q11.20 %.3g mm, %.3g deg\n",
+           to_string(model), 1e3 * d.settled_translation, d.settled_rotation * 180 / M_PI,
+           1e3 * q16.settled_translation, q16.settled_rotation * 180 / M_PI, 1e3 * q20.settled_translation,
+           q20.settled_rotation * 180 / M_PI);
+    CHECK(d.settled_translation < 2e-5);
+    CHECK(q16.settled_translation < 2.5e-3);
+    CHECK(q16.settled_rotation < 0.25 * M_PI / 180);
+    CHECK(q20.settled_translation < 2 * d.settled_translation);
+    CHECK(q20.settled_rotation < 2 * d.settled_rotation);
   }
 }
 
@@ -281,22 +292,20 @@ NormalisedMoments<S> ssd_desired_moments() {
 
 }  // namespace
 
-// Q11.20 against double on the same codes, at the desired pose of the SSD point set: the pair the
-// controller selects (c3, c9) and their L* rows. c3 = I5/I6 cancels: I5 = (|A|⁴ − 3|B|⁴ − 6|A|²|B|²
-// + 8 Re(A B̄³))/64 with A = μ30 − 3μ12 + i(3μ21 − μ03), B = μ30 + μ12 + i(μ21 + μ03) is 9.95e-6 in the
-// unit frame against terms of 1.2e-3. Order 3 scaled by 2 (largest |η3| = 0.28 brought below 1,
-// moment_features.hpp) makes I5 168 ulp of Q11.20, so the ½ ulp rounding of each of its ~12
-// products leaves c3 5.7e-3 of itself off (0.0334 against 0.0332) and its row 5.2e-3 of its size:
-// the steady offset of s* that stops the arm 8.7 mm from the goal in paper_2_3_points_ssd. The
-// bounds: I5 scaled by 4 (largest |μ3| below 2) is 2670 ulp, a few ulp of rounding are ≤ 1e-3 of
-// it (measured with that scaling: c3 8.8e-5, its row 2.4e-4), and the decode's ½ ulp on each η
-// (Q11.20 keeps 20 of the wire's 22 fraction bits) moves c3 by Σ|∂c3/∂η| · 2⁻²¹ ≤ 5e-4 of itself.
-// c9 (order 5, sums of squares, no cancellation) is within 1e-4. Expected to fail until order 3
-// is scaled that far: the scaling alone makes paper_2_3_points_occlusion lose its tracker in
-// closed loop (docs/math.md, "The controller in fixed point").
 // On the host only: the target images' test runner does not honour should-fail.
 #if !defined(__arm__)
-TEST_CASE("q11_20_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fixed][!shouldfail]") {
+// Q11.20 against double on the same codes, at the desired pose of the SSD point set: the pair the
+// controller selects (c3, c9), their values and their L* rows. c3 = I5/I6 cancels: I5 = (|A|⁴ −
+// 3|B|⁴ − 6|A|²|B|² + 8 Re(A B̄³))/64 with A = μ30 − 3μ12 + i(3μ21 − μ03), B = μ30 + μ12 + i(μ21 +
+// μ03) is 9.95e-6 in the unit frame against terms of 1.2e-3; order 3 scaled by 2 (moment_features.hpp)
+// makes I5 168 ulp of Q11.20. In Fixed arithmetic the ½ ulp rounding of each of its ~12 products
+// leaves c3 5.7e-3 of itself off (0.0334 against 0.0332); the value comes from the exact
+// polynomials instead (exact_invariant.hpp): what is left is the decode's ½ ulp on each η (Q11.20
+// keeps 20 of the wire's 22 fraction bits), Σ|∂c3/∂η| · 2⁻²¹ ≤ 5e-4 of c3 at most, measured 5.5e-5,
+// within 1e-4. c9 (order 5, sums of squares, no cancellation) within 1e-4 too. The rows are the
+// Jets' rounded arithmetic still: c3's is 5.2e-3 of its size off, pinned as should-fail below.
+template <typename Check>
+void compare_ssd_pair(Check check) {
   const auto d = ssd_desired_moments<double>();
   const auto q = ssd_desired_moments<Q20>();
   const auto plane_d = Plane<double>::fronto_parallel(0.5);
@@ -327,8 +336,15 @@ TEST_CASE("q11_20_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fi
     REPORT("ssd %s: double %.9g, Q11.20 %.9g: ds %.3g, dL %.3g (of the size)\n",
            invariant_name(k == kR1 ? choice_d.config.first : choice_d.config.second), star_d.s(k),
            star_q.s(k).to_double(), ds, dl);
-    CHECK(ds <= (k == kR1 ? 1e-3 : 1e-4));
-    CHECK(dl <= 1e-3);
+    check(ds, dl);
   }
+}
+
+TEST_CASE("q11_20_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fixed]") {
+  compare_ssd_pair([](double ds, double) { CHECK(ds <= 1e-4); });
+}
+
+TEST_CASE("q11_20_rows_of_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fixed][!shouldfail]") {
+  compare_ssd_pair([](double, double dl) { CHECK(dl <= 1e-3); });
 }
 #endif  // !defined(__arm__)

@@ -68,15 +68,21 @@ Ratio<T> invariant_ratio(Invariant kind, const MomentArray<T>& mu_all, const T& 
   const T& u20 = u(2, 0); const T& u11 = u(1, 1); const T& u02 = u(0, 2);
   const T& u30 = u(3, 0); const T& u21 = u(2, 1); const T& u12 = u(1, 2); const T& u03 = u(0, 3);
 
-  // Orders 2 and 3 of the T-RO 2005 family, as complex-like pairs (c, s).
-  const T c1 = u20 - u02;
-  const T s1 = T(2) * u11;
-  const T c2 = u03 - T(3) * u21;
-  const T s2 = u30 - T(3) * u12;
-  const T c3 = sq(c1) - sq(s1);
-  const T s3 = T(2) * s1 * c1;
-  const T second_power = sq(c1) + sq(s1);  // |μ20 − μ02 + 2iμ11|²
-  const T spread = u20 + u02;
+  // Orders 2 and 3 of the T-RO 2005 family, as complex-like pairs (c, s), computed in the cases
+  // that read them only: in fixed point and on Jets every product is work the compiler may not drop
+  // (a saturation is counted), and most calls are for the c family.
+  struct SecondAndThirdOrder {
+    T c1, s1, c2, s2, c3, s3;
+    T second_power;  // |μ20 − μ02 + 2iμ11|²
+    T spread;        // μ20 + μ02
+  };
+  auto t_ro = [&] {
+    SecondAndThirdOrder o{u20 - u02, T(2) * u11, u03 - T(3) * u21, u30 - T(3) * u12, T(0), T(0), T(0), u20 + u02};
+    o.c3 = sq(o.c1) - sq(o.s1);
+    o.s3 = T(2) * o.s1 * o.c1;
+    o.second_power = sq(o.c1) + sq(o.s1);
+    return o;
+  };
 
   // Fourth- and fifth-order polynomial invariants (ICRA 2003).
   auto i10 = [&] { return u(4, 0) * u(0, 4) - T(4) * u(3, 1) * u(1, 3) + T(3) * sq(u(2, 2)); };
@@ -92,7 +98,7 @@ Ratio<T> invariant_ratio(Invariant kind, const MomentArray<T>& mu_all, const T& 
 
   switch (kind) {
     case Invariant::c1:
-      return {sq(u11) - u20 * u02, sq(c1) + T(4) * sq(u11)};
+      return {sq(u11) - u20 * u02, sq(u20 - u02) + T(4) * sq(u11)};
     case Invariant::c2:
       return {sq(u30 - T(3) * u12) + sq(u03 - T(3) * u21), sq(u30 + u12) + sq(u21 + u03)};
     case Invariant::c3:
@@ -127,14 +133,22 @@ Ratio<T> invariant_ratio(Invariant kind, const MomentArray<T>& mu_all, const T& 
       return {sq(u(5, 0) - T(2) * u(3, 2) - T(3) * u(1, 4)) + sq(u(0, 5) - T(2) * u(2, 3) - T(3) * u(4, 1)),
               i15()};
     // K = I1 · I3^(3/2) / sqrt(a), with I1 = c1² + s1², I3 = μ20 + μ02.
-    case Invariant::sx:
-      return {(c2 * c3 + s2 * s3) * sqrt(m00), second_power * spread * sqrt(spread)};
-    case Invariant::sy:
-      return {(s2 * c3 - c2 * s3) * sqrt(m00), second_power * spread * sqrt(spread)};
-    case Invariant::px:
-      return {second_power, sq(spread)};
-    case Invariant::py:
-      return {m00 * (sq(c2) + sq(s2)), sq(spread) * spread};
+    case Invariant::sx: {
+      const SecondAndThirdOrder o = t_ro();
+      return {(o.c2 * o.c3 + o.s2 * o.s3) * sqrt(m00), o.second_power * o.spread * sqrt(o.spread)};
+    }
+    case Invariant::sy: {
+      const SecondAndThirdOrder o = t_ro();
+      return {(o.s2 * o.c3 - o.c2 * o.s3) * sqrt(m00), o.second_power * o.spread * sqrt(o.spread)};
+    }
+    case Invariant::px: {
+      const SecondAndThirdOrder o = t_ro();
+      return {o.second_power, sq(o.spread)};
+    }
+    case Invariant::py: {
+      const SecondAndThirdOrder o = t_ro();
+      return {m00 * (sq(o.c2) + sq(o.s2)), sq(o.spread) * o.spread};
+    }
   }
   return {T(0), T(0)};
 }

@@ -12,6 +12,7 @@
 #include "vservo/common/jet.hpp"
 #include "vservo/common/moment_set.hpp"
 #include "vservo/core/centred_moments_at_origin.hpp"
+#include "vservo/core/exact_invariant.hpp"
 #include "vservo/core/feature_set.hpp"
 #include "vservo/core/flatten.hpp"
 
@@ -128,7 +129,14 @@ VSERVO_FLATTEN FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKi
   for (int k = 0; k < 2; ++k) {
     const Ratio<T> r = invariant_ratio(chosen[k], is_homogeneous_per_order(chosen[k]) ? mu_scaled : mu_all, m00);
     if (value_of(r.denominator) == S(0)) return FeatureStatus::vanishing_invariant;
-    s[static_cast<std::size_t>(kR1 + k)] = r.numerator / r.denominator;
+    T& feature = s[static_cast<std::size_t>(kR1 + k)];
+    feature = r.numerator / r.denominator;
+    if constexpr (std::numeric_limits<S>::is_exact) {
+      // Fixed point: the value from the exact polynomials (exact_invariant.hpp), the derivatives
+      // (the interaction row) as the rounded arithmetic gives them.
+      const ExactInvariant<S> exact = exact_invariant(chosen[k], values_of(mu_scaled), value_of(m00));
+      if (exact.ok) set_value(feature, exact.value);
+    }
   }
 
   // The branches below look at values only: they choose, they are not differentiated.
