@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -88,6 +89,11 @@ options:
                               principal point shifts (+-20, +-20), (+-20, 0), (0, +-20) px, with
                               Z* told --desired-depth (default 0.8 m); the picture is per focal
                               scale over the shift
+  --scalar S                  the in-process controller computes in double, float or fixed (Q11.20,
+                              the image of cores without an FPU); overrides the scenario's
+                              run.controller_scalar (default double). The fixed-point controller
+                              serves the decoupled law only: not with a plane-pose scenario nor
+                              with --defaults, whose law that is
   --quiet                     no progress line
   -h, --help                  this text
 
@@ -111,6 +117,7 @@ struct Options {
   bool has_principal_offset = false;
   double offset_u = 0.0, offset_v = 0.0;
   double desired_depth = 0.0;  // 0: the scenario's
+  std::optional<sil::ControllerScalar> scalar;  // none: the scenario's
   bool sweep = false;
   bool quiet = false;
 };
@@ -191,6 +198,10 @@ bool read_run_option(hal::ArgumentReader& args, const std::string& arg, Options&
     o.tolerance.translation_m = args.number(arg, 0.0, 1000.0) * 1e-3;
   } else if (arg == "--rotation-tolerance") {
     o.tolerance.rotation_deg = args.number(arg, 0.0, 180.0);
+  } else if (arg == "--scalar") {
+    const std::string name = args.value(arg);
+    o.scalar = sil::controller_scalar_named(name);
+    if (!o.scalar) throw UsageError{"--scalar: '" + name + "' is none of double, float, fixed"};
   } else if (arg == "--quiet") {
     o.quiet = true;
   } else {
@@ -303,6 +314,14 @@ sil::Scenario base_scenario(const Options& o) {
   }
   if (o.has_principal_offset) set_tracker_camera(s, s.tracker_camera.px / s.camera.px, o.offset_u, o.offset_v);
   if (o.desired_depth > 0.0) s.controller.desired_depth = o.desired_depth;
+  if (o.scalar) s.controller_scalar = *o.scalar;
+  // Refused here, once, rather than by every worker's closed loop.
+  if (s.controller_scalar == sil::ControllerScalar::fixed_point &&
+      s.controller.moment_law == runner::MomentLawChoice::plane_pose) {
+    throw DataError{o.scenario + ": the fixed-point controller does not implement the plane-pose moment law" +
+                    std::string(o.defaults ? " (the defaults' law, --defaults)" : " (controller.moment_law)") +
+                    ": give a decoupled scenario, or --scalar double or float"};
+  }
   return s;
 }
 
@@ -398,6 +417,7 @@ void write_settings(JsonWriter& json, const Options& o, const sil::Scenario& bas
                                 : base.measurement == sil::MeasurementKind::points ? "points"
                                                                                    : "tracked_points");
   json.key("controller").value(o.defaults ? "defaults" : "scenario");
+  json.key("controller_scalar").value(sil::to_string(base.controller_scalar));
   json.key("mode").value(o.sweep ? "calibration_sweep" : "random_starts");
   json.key("arm_home").value(base.arm.home_at == sil::ArmHome::at_desired ? "desired" : "start");
   json.key("max_iterations").value(base.run.max_iterations);

@@ -1,5 +1,6 @@
 """vs-basin as a user runs it: --help, usage errors naming the option (exit 2), bad input (exit 1),
-and short runs: the JSON's shape (settings, distribution, one entry per start, the summary), the
+the fixed-point controller refused where it cannot serve (the plane-pose law), and short runs
+(one in fixed point): the JSON's shape (settings, distribution, one entry per start, the summary), the
 picture, the same draws and outcomes for the same seed whatever the number of workers, other draws
 for another seed, and the 16 runs of the calibration sweep."""
 import json
@@ -31,6 +32,12 @@ r = c.run(os.path.join(scenario_dir, "missing.yaml"))
 c.check(r.returncode == 1 and "missing.yaml" in r.stderr, "missing scenario file: exit 1 naming it")
 r = c.run(os.path.join(scenario_dir, "paper_3_pose_positioning.yaml"))
 c.check(r.returncode == 1 and "measurement" in r.stderr, "a pose scenario: exit 1 naming the measurement")
+r = c.run(complex_object, "--scalar", "half")
+c.check(r.returncode == 2 and "--scalar" in r.stderr, "unknown --scalar: exit 2 naming it")
+r = c.run(os.path.join(scenario_dir, "paper_2_2_1_plane_pose.yaml"), "--scalar", "fixed")
+c.check(r.returncode == 1 and "plane-pose" in r.stderr, "fixed point with a plane-pose scenario: exit 1 naming the law")
+r = c.run(complex_object, "--scalar", "fixed", "--defaults")
+c.check(r.returncode == 1 and "--defaults" in r.stderr, "fixed point with --defaults (the plane-pose law): exit 1 naming it")
 r = c.run(complex_object, "--distance-min", "0.1", "--distance-max", "0.11", "--starts", "1")
 c.check(r.returncode == 1 and "narrow" in r.stderr, "a distribution that never shows the object: exit 1")
 
@@ -68,6 +75,13 @@ with tempfile.TemporaryDirectory() as tmp:
     again = json.loads(r.stdout) if r.returncode == 0 else {}
     c.check(runs_without_timing(again) == runs_without_timing(report),
             "the same seed: the same starts and outcomes with 1 worker as with 2")
+    c.check(report.get("controller_scalar") == "double", "the scenario's controller scalar (double) is reported")
+    r = c.run(complex_object, *short, "--scalar", "fixed", "--quiet")
+    fixed = json.loads(r.stdout) if r.returncode == 0 else {}
+    c.check(fixed.get("controller_scalar") == "fixed" and len(fixed.get("runs", [])) == 3,
+            "--scalar fixed: the fixed-point controller's runs, reported as such")
+    c.check([run["initial_pose"] for run in fixed.get("runs", [])] == [run["initial_pose"] for run in runs],
+            "--scalar changes the controller, not the starts")
     r = c.run(complex_object, "--starts", "3", "--max-iterations", "1", "--seed", "6", "--quiet")
     other = json.loads(r.stdout) if r.returncode == 0 else {}
     c.check([run["initial_pose"] for run in other.get("runs", [])] != [run["initial_pose"] for run in runs],

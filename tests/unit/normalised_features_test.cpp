@@ -198,13 +198,21 @@ struct LoopResult {
 // object's moments go through the wire's frames, are decoded into S from their codes, and the
 // twist moves the camera for dt (test::move_camera). Saturations are cleared before each step, as
 // the controller does.
+// The servo's task: an object, where the camera starts, and the invariants (c6, c7, or the
+// controller's automatic choice).
+struct LoopTask {
+  std::vector<Eigen::Vector2d> shape = test::complex_shape();
+  Pose<double> start = test::camera_pose(0.56, {0.12, -0.1, 0.35}, 0.03, -0.02);
+  bool automatic_invariants = false;
+};
+
 template <typename S>
-LoopResult run_loop(InteractionModel model, int periods, int settle_from = 0) {
-  const auto shape = test::complex_shape();
+LoopResult run_loop(InteractionModel model, int periods, int settle_from = 0, const LoopTask& task = {}) {
+  const auto& shape = task.shape;
   const Pose<double> desired = test::camera_pose(0.5);
-  Pose<double> cMo = test::camera_pose(0.56, {0.12, -0.1, 0.35}, 0.03, -0.02);
+  Pose<double> cMo = task.start;
   MomentServoSettings settings;
-  settings.automatic_invariants = false;
+  settings.automatic_invariants = task.automatic_invariants;
   settings.first = Invariant::c6;
   settings.second = Invariant::c7;
   settings.model = model;
@@ -219,7 +227,9 @@ LoopResult run_loop(InteractionModel model, int periods, int settle_from = 0) {
   for (int k = 0; k < periods; ++k) {
     fixed::clear_saturation();
     const MomentServoStep<S> step = servo.step(from_wire<S>(test::image_polygon_moments(cMo, shape)), law);
-    INFO("step " << k << ": " << to_string(step.feature_status) << ", " << to_string(step.command.status));
+    INFO((std::numeric_limits<S>::is_exact ? "fixed" : "floating") << " step " << k << ": "
+                                                                  << to_string(step.feature_status) << ", "
+                                                                  << to_string(step.command.status));
     REQUIRE(step.ok());
     ++out.steps;
     out.error_norm = static_cast<double>(step.error_norm);
@@ -263,6 +273,62 @@ TEST_CASE("fixed_moment_servo_settles_within_twice_double_in_closed_loop_from_th
     CHECK(q20.settled_rotation < 2 * d.settled_rotation);
   }
 }
+
+// On tasks nobody tuned: eight random star-shaped polygons (8 vertices within 6–9 cm), each from a
+// random start (depth 0.45–0.6 m, tilt uniform in direction and up to 20°, image-plane offset up
+// to 4 cm), the invariants chosen automatically as the controller does (std::mt19937 seeded
+// 20261224; every draw printed). Both scalars choose the same pair, and where the shape allows an
+// oriented α both settle, L̂ = L*, within 0.1 mm and 0.01°, below the least final error that the
+// shipped moment scenarios' measurements leave (0.17 mm, docs/math.md). Not within twice
+// double's band, as on the complex shape above: Q11.20's floor is its own resolution's, double's
+// the wire's, and double's is as small as 0.002 mm on some shapes (measured 0.2–7× it, printed).
+// On the host only: the target runs the fixed case above.
+#if !defined(__arm__)
+TEST_CASE("fixed_moment_servo_settles_on_random_shapes_and_starts_as_double_does", "[normalised][fixed]") {
+  constexpr double kSettledMetres = 1e-4;
+  constexpr double kSettledRadians = 0.01 * M_PI / 180;
+  std::mt19937 random(20261224);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gaussian(0.0, 1.0);
+  int servoed = 0;
+  for (int draw = 0; draw < 8; ++draw) {
+    LoopTask task;
+    task.shape = test::random_polygon(random, 8, 0.06 + 0.03 * unit(random));
+    Eigen::Vector3d axis(gaussian(random), gaussian(random), gaussian(random));
+    axis.normalize();
+    const double tilt = 20.0 * M_PI / 180 * unit(random);
+    task.start = test::camera_pose(0.45 + 0.15 * unit(random), tilt * axis, 0.04 * (2 * unit(random) - 1),
+                                   0.04 * (2 * unit(random) - 1));
+    task.automatic_invariants = true;
+    INFO("random task " << draw);
+    // A shape too symmetric for the oriented α is refused by both alike: nothing to servo.
+    const auto wire = test::image_polygon_moments(test::camera_pose(0.5), task.shape);
+    const auto choice_d = select_invariants(from_wire<double>(wire), Plane<double>::fronto_parallel(0.5), 0.5,
+                                            ObjectSymmetry::non_symmetric);
+    const auto choice_q = select_invariants(from_wire<fixed::Fixed<20>>(wire), plane_of<fixed::Fixed<20>>(Plane<double>::fronto_parallel(0.5)),
+                                            fixed::Fixed<20>(0.5), ObjectSymmetry::non_symmetric);
+    CHECK(choice_q.status == choice_d.status);
+    if (choice_d.status != FeatureStatus::ok) {
+      REPORT("random task %d: refused by both, %s\n", draw, to_string(choice_d.status));
+      continue;
+    }
+    // The same pair: a saturated candidate is not chosen (invariant_selection.hpp).
+    CHECK(choice_q.config.first == choice_d.config.first);
+    CHECK(choice_q.config.second == choice_d.config.second);
+    const LoopResult d = run_loop<double>(InteractionModel::desired, 1600, 1200, task);
+    const LoopResult q20 = run_loop<fixed::Fixed<20>>(InteractionModel::desired, 1600, 1200, task);
+    REPORT("random task %d (tilt %.1f deg): settled band double %.3g mm, %.3g deg; Q11.20 %.3g mm, %.3g deg\n", draw,
+           tilt * 180 / M_PI, 1e3 * d.settled_translation, d.settled_rotation * 180 / M_PI,
+           1e3 * q20.settled_translation, q20.settled_rotation * 180 / M_PI);
+    ++servoed;
+    CHECK(d.settled_translation < kSettledMetres);
+    CHECK(d.settled_rotation < kSettledRadians);
+    CHECK(q20.settled_translation < kSettledMetres);
+    CHECK(q20.settled_rotation < kSettledRadians);
+  }
+  CHECK(servoed >= 6);
+}
+#endif  // !defined(__arm__)
 
 namespace {
 

@@ -6,6 +6,10 @@
 // has the smallest condition number. Centro-symmetric objects have one sensible choice, s_x, s_y.
 #pragma once
 
+#include <cstdint>
+#include <limits>
+
+#include "vservo/fixed/fixed_point.hpp"
 #include "vservo/core/feature_interaction.hpp"
 #include "vservo/core/normalised_features.hpp"
 #include "vservo/core/pseudo_inverse.hpp"
@@ -19,6 +23,23 @@ struct InvariantSelection {
   S condition_number = S(0);  // of L* with that pair
 };
 
+// The fixed-point saturation counter, or 0 for a floating-point S.
+template <typename S>
+std::uint32_t saturations_so_far() {
+  if constexpr (std::numeric_limits<S>::is_exact) {
+    return fixed::saturation_count();
+  } else {
+    return 0;
+  }
+}
+
+// Whether a saturation was counted since `before`; at the counter's ceiling a new one would not
+// show, so then every evaluation counts as saturated.
+template <typename S>
+bool saturated_since(std::uint32_t before) {
+  return saturations_so_far<S>() != before || before == std::numeric_limits<std::uint32_t>::max();
+}
+
 // Rotation-invariant candidates (s_x, s_y turn with the image and would couple ω_z back in).
 inline constexpr Invariant kRotationInvariants[] = {Invariant::c1, Invariant::c2, Invariant::c3, Invariant::c4,
                                                    Invariant::c5, Invariant::c6, Invariant::c7, Invariant::c8,
@@ -26,12 +47,22 @@ inline constexpr Invariant kRotationInvariants[] = {Invariant::c1, Invariant::c2
 
 // cond(L*) of one feature choice, or the reason it has none. `Moments` is MomentSet (raw moments)
 // or NormalisedMoments (the wire's, normalised_features.hpp): the same features either way.
+// A pair whose L* cannot be decomposed has no condition number to compare: its SVD did not
+// converge, or, in fixed point, a saturation was counted on the way (fixed_point.hpp: the
+// saturation stands for the NaN or infinity floating point would give, and a saturated σ makes
+// the ratio meaningless: a pair whose row reached the format's range once came out with six equal
+// σ and was chosen). Such a pair is refused as non-finite.
 template <typename S, template <typename> class Moments>
 InvariantSelection<S> desired_conditioning(const Moments<S>& desired, const Plane<S>& desired_plane,
                                            const FeatureConfig& config, const FeatureReference<S>& reference) {
+  const std::uint32_t saturations_before = saturations_so_far<S>();
   const auto sample = compute_features_and_interaction(desired, desired_plane, config, reference);
   if (sample.status != FeatureStatus::ok) return {sample.status, config, S(0)};
-  return {FeatureStatus::ok, config, pseudo_inverse(sample.interaction).condition_number};
+  const PseudoInverse<S, kFeatureCount, 6> inverse = pseudo_inverse(sample.interaction);
+  if (!inverse.converged || saturated_since<S>(saturations_before)) {
+    return {FeatureStatus::non_finite_features, config, S(0)};
+  }
+  return {FeatureStatus::ok, config, inverse.condition_number};
 }
 
 // L* is evaluated at the desired moments for the desired plane (the true one if known, else the
