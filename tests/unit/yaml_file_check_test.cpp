@@ -24,6 +24,15 @@ std::string nested(int depth) {
   return std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']');
 }
 
+// A fuzzers' reproducer of an OpenCV hang (tests/fuzz/regressions/scenario/, read whole) is
+// refused, the error naming the file, the line and the rule: "NAME:LINE: MESSAGE".
+void check_reproducer_refused(const std::string& name, const std::string& line_and_message) {
+  const YamlFileCheck hang = check_yaml_file(std::string(VSERVO_FUZZ_REGRESSION_DIR) + "/scenario/" + name);
+  INFO(hang.error);
+  CHECK_FALSE(hang.ok);
+  CHECK(hang.error.find(name + ":" + line_and_message) != std::string::npos);
+}
+
 }  // namespace
 
 TEST_CASE("yaml_check_accepts_settings_files_and_brackets_that_are_not_nesting", "[yaml_check]") {
@@ -85,12 +94,7 @@ TEST_CASE("yaml_check_refuses_a_document_that_starts_indented_naming_the_line", 
 TEST_CASE("yaml_check_refuses_a_document_that_starts_with_a_tag_and_keeps_tagged_values", "[yaml_check]") {
   // cv::FileStorage loops forever on the fuzzers' reproducer (OpenCV 4.6): the tag, then what is
   // left of its line, an indented start in effect.
-  const std::string reproducer =
-      std::string(VSERVO_FUZZ_REGRESSION_DIR) + "/scenario/opencv_hang_document_starting_with_a_tag.yaml";
-  const YamlFileCheck hang = check_yaml_file(reproducer);
-  CHECK_FALSE(hang.ok);
-  CHECK(hang.error.find("opencv_hang_document_starting_with_a_tag.yaml:3: the document starts with a tag") !=
-        std::string::npos);
+  check_reproducer_refused("opencv_hang_document_starting_with_a_tag.yaml", "3: the document starts with a tag");
   CHECK(check_yaml_file(written("tag.yaml", "%YAML:1.0\n# c\n!x\na: 1\n")).error.find("tag.yaml:3:") !=
         std::string::npos);
   CHECK(check_yaml_file(written("tag.yaml",
@@ -101,11 +105,7 @@ TEST_CASE("yaml_check_refuses_a_document_that_starts_with_a_tag_and_keeps_tagged
 TEST_CASE("yaml_check_refuses_control_characters_naming_the_line_and_keeps_tabs_and_crlf", "[yaml_check]") {
   // cv::FileStorage loops forever on a file with NUL bytes after "%" lines (OpenCV 4.6: the
   // fuzzers' reproducer, read whole here); a settings file is text.
-  const std::string reproducer =
-      std::string(VSERVO_FUZZ_REGRESSION_DIR) + "/scenario/opencv_hang_after_directives.yaml";
-  const YamlFileCheck hang = check_yaml_file(reproducer);
-  CHECK_FALSE(hang.ok);
-  CHECK(hang.error.find("opencv_hang_after_directives.yaml:3: a control character (0x00)") != std::string::npos);
+  check_reproducer_refused("opencv_hang_after_directives.yaml", "3: a control character (0x00)");
   for (const char control : {'\x01', '\x1B', '\x7F', '\f', '\v'}) {
     const YamlFileCheck check =
         check_yaml_file(written("control.yaml", std::string("%YAML:1.0\n---\na: 1\nb: x") + control + "\n"));
@@ -123,12 +123,7 @@ TEST_CASE("yaml_check_refuses_control_characters_naming_the_line_and_keeps_tabs_
 TEST_CASE("yaml_check_refuses_more_than_one_document_naming_the_line", "[yaml_check]") {
   // cv::FileStorage loops forever on the first (OpenCV 4.6; the long fuzz run's reproducer is read
   // whole too); a settings file is one document, its directives before it.
-  const std::string reproducer =
-      std::string(VSERVO_FUZZ_REGRESSION_DIR) + "/scenario/opencv_hang_directive_after_document_start.yaml";
-  const YamlFileCheck hang = check_yaml_file(reproducer);
-  CHECK_FALSE(hang.ok);
-  CHECK(hang.error.find("opencv_hang_directive_after_document_start.yaml:2: content after the document start") !=
-        std::string::npos);
+  check_reproducer_refused("opencv_hang_directive_after_document_start.yaml", "2: content after the document start");
   const struct {
     const char* text;
     const char* error;

@@ -7,12 +7,11 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
 
-#include "vservo/fixed/fixed_point.hpp"
 #include "vservo/core/feature_interaction.hpp"
 #include "vservo/core/normalised_features.hpp"
 #include "vservo/core/pseudo_inverse.hpp"
+#include "vservo/core/saturation_watch.hpp"
 
 namespace vservo {
 
@@ -22,23 +21,6 @@ struct InvariantSelection {
   FeatureConfig config{};
   S condition_number = S(0);  // of L* with that pair
 };
-
-// The fixed-point saturation counter, or 0 for a floating-point S.
-template <typename S>
-std::uint32_t saturations_so_far() {
-  if constexpr (std::numeric_limits<S>::is_exact) {
-    return fixed::saturation_count();
-  } else {
-    return 0;
-  }
-}
-
-// Whether a saturation was counted since `before`; at the counter's ceiling a new one would not
-// show, so then every evaluation counts as saturated.
-template <typename S>
-bool saturated_since(std::uint32_t before) {
-  return saturations_so_far<S>() != before || before == std::numeric_limits<std::uint32_t>::max();
-}
 
 // Rotation-invariant candidates (s_x, s_y turn with the image and would couple ω_z back in).
 inline constexpr Invariant kRotationInvariants[] = {Invariant::c1, Invariant::c2, Invariant::c3, Invariant::c4,

@@ -129,13 +129,15 @@ VSERVO_FLATTEN FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKi
   for (int k = 0; k < 2; ++k) {
     const Ratio<T> r = invariant_ratio(chosen[k], is_homogeneous_per_order(chosen[k]) ? mu_scaled : mu_all, m00);
     if (value_of(r.denominator) == S(0)) return FeatureStatus::vanishing_invariant;
-    T& feature = s[static_cast<std::size_t>(kR1 + k)];
-    feature = r.numerator / r.denominator;
-    if constexpr (std::numeric_limits<S>::is_exact) {
-      // Fixed point: the value from the exact polynomials (exact_invariant.hpp), the derivatives
-      // (the interaction row) as the rounded arithmetic gives them.
-      const ExactInvariant<S> exact = exact_invariant(chosen[k], values_of(mu_scaled), value_of(m00));
-      if (exact.ok) set_value(feature, exact.value);
+    s[static_cast<std::size_t>(kR1 + k)] = r.numerator / r.denominator;
+  }
+  if constexpr (std::numeric_limits<S>::is_exact) {
+    // Fixed point: the values from the exact polynomials (exact_invariant.hpp), the derivatives
+    // (the interaction rows) as the rounded arithmetic gives them.
+    const MomentArray<S> scaled_values = values_of(mu_scaled);
+    for (int k = 0; k < 2; ++k) {
+      const ExactInvariant<S> exact = exact_invariant(chosen[k], scaled_values, value_of(m00));
+      if (exact.ok) set_value(s[static_cast<std::size_t>(kR1 + k)], exact.value);
     }
   }
 

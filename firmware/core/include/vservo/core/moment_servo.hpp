@@ -22,6 +22,7 @@
 #include "vservo/core/normalised_features.hpp"
 #include "vservo/core/plane_pose_from_moments.hpp"
 #include "vservo/core/pose_servo.hpp"
+#include "vservo/core/saturation_watch.hpp"
 
 namespace vservo {
 
@@ -157,10 +158,9 @@ class MomentServo {
   void cache_desired_inverse() {
     desired_inverse_cached_ = false;
     if (!desired_interaction_.allFinite()) return;
-    const std::uint32_t before = saturation_count();
-    if (before == std::numeric_limits<std::uint32_t>::max()) return;  // a new saturation would not show
+    const std::uint32_t before = saturations_so_far<S>();
     desired_inverse_ = pseudo_inverse(desired_interaction_);
-    desired_inverse_cached_ = saturation_count() == before;
+    desired_inverse_cached_ = !saturated_since<S>(before);
   }
 
   // L̂ = L* from its cached inverse; an L̂ that moves with the pose (L, ½(L + L*)) by an SVD
@@ -174,21 +174,8 @@ class MomentServo {
     return compute_velocity(error, interaction, law, svd_start_);
   }
 
-  static std::uint32_t saturation_count() {
-    if constexpr (std::numeric_limits<S>::is_exact) {
-      return fixed::saturation_count();
-    } else {
-      return 0;
-    }
-  }
-
-  static bool saturated() {
-    if constexpr (std::numeric_limits<S>::is_exact) {
-      return fixed::saturation_count() != 0;
-    } else {
-      return false;
-    }
-  }
+  // Since the caller cleared the counter, before the step.
+  static bool saturated() { return saturations_so_far<S>() != 0; }
 
   template <typename Moments>
   MomentServoStep<S> step_decoupled(const Moments& current, const ControlLawConfig<S>& law) {
