@@ -38,12 +38,14 @@ option(VSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 # A TU whose command line holds an absolute path of the tree (the VSERVO_*_DIR test definitions)
 # misses, as it must: its object embeds that path. Depend mode: ccache takes the headers from the
 # compiler's own -MD list instead of running the preprocessor once more on a miss, which makes a
-# cold build no slower than without ccache. The aarch64 cross build goes through it too, not the
-# Cortex-M ones: ccache 4.7 does not store the .ci call graphs of -fcallgraph-info, which their
-# stack check reads, so a hit would leave none (they build in about a minute each).
+# cold build no slower than without ccache. The aarch64 cross build goes through it too. In a
+# Cortex-M build only the target tests do (VSERVO_TARGET_TEST_LAUNCHER, tests/target): ccache 4.7
+# does not store the .ci call graphs of -fcallgraph-info, and a hit would leave none for the stack
+# check, which reads those of the images' objects (firmware/), never the tests'.
 option(VSERVO_CCACHE "Compile through ccache when it is installed" ON)
 find_program(VSERVO_CCACHE_PROGRAM ccache)
-if(VSERVO_CCACHE AND VSERVO_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER AND NOT VSERVO_CORTEX_M)
+set(VSERVO_TARGET_TEST_LAUNCHER "")
+if(VSERVO_CCACHE AND VSERVO_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(vservo_ccache_env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_DEPEND=1)
   # ccache fails the compile when it cannot write its cache: a directory it cannot write is none.
   function(vservo_writable_dir dir out)
@@ -71,9 +73,13 @@ if(VSERVO_CCACHE AND VSERVO_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER A
     message(STATUS "ccache: cannot write ${vservo_ccache_dir}, compiling without it")
   else()
     set(vservo_launcher ${CMAKE_COMMAND} -E env ${vservo_ccache_env} ${VSERVO_CCACHE_PROGRAM})
-    set(CMAKE_C_COMPILER_LAUNCHER ${vservo_launcher})
-    set(CMAKE_CXX_COMPILER_LAUNCHER ${vservo_launcher})
-    add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
+    if(VSERVO_CORTEX_M)
+      set(VSERVO_TARGET_TEST_LAUNCHER ${vservo_launcher})
+    else()
+      set(CMAKE_C_COMPILER_LAUNCHER ${vservo_launcher})
+      set(CMAKE_CXX_COMPILER_LAUNCHER ${vservo_launcher})
+      add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
+    endif()
   endif()
 endif()
 

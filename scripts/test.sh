@@ -5,7 +5,9 @@
 # (timings mean nothing there), the fuzzers (they have their own sanitizers), the static analysis
 # (already run on the same sources) and the distributions over draws (label basin: the basin
 # rates' 36 closed-loop runs and the SSD point set's 12 seeds in three scalars, whose code the
-# shorter closed-loop tests run under the sanitizers) under it; then cross-compile the
+# shorter closed-loop tests run under the sanitizers) under it, nor the fixed-point scenario
+# matrix's cases whose code paths its other cases run (Catch tag [release_only], which the sanitizer
+# build does not register: tests/CMakeLists.txt); then cross-compile the
 # firmware: the Cortex-M7, Cortex-M4F and Cortex-M3 images and their target tests run in QEMU (all
 # of them: the core's unit tests on each core's FPU or soft float, the fixed-point servo on the M3
 # among them, heap, stack, size and replay checks), the M7's float and the M3's fixed-point image each

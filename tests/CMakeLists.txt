@@ -12,13 +12,23 @@ target_include_directories(vservo_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
   ${PROJECT_SOURCE_DIR}/sim/include)
 target_link_libraries(vservo_test_support INTERFACE vservo::core vservo::app Catch2::Catch2)
 
+# The sanitizer build registers neither the cases tagged [release_only] (the scenario matrix's
+# cases whose every code path another case of the same file runs: under the sanitizers they find
+# nothing more, at half a minute to a minute and a half each) nor the benchmarks' and the
+# distributions' executables, whose labels (bench, basin) its test stage leaves out.
+if(VSERVO_SANITIZE)
+  set(vservo_test_spec TEST_SPEC "~[release_only]")
+else()
+  set(vservo_test_spec)
+endif()
+
 # vservo_add_test(NAME source.cpp LABEL label [LIBS lib...])
 function(vservo_add_test name source)
   cmake_parse_arguments(arg "" "LABEL" "LIBS" ${ARGN})
   add_executable(${name} ${source} $<TARGET_OBJECTS:vservo_catch_main>)
   target_link_libraries(${name} PRIVATE vservo_test_support Catch2::Catch2 ${arg_LIBS})
   vservo_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${arg_LABEL})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" ${vservo_test_spec} PROPERTIES LABELS ${arg_LABEL})
 endfunction()
 
 add_subdirectory(unit)
@@ -27,7 +37,9 @@ add_subdirectory(app)
 add_subdirectory(tracker)
 add_subdirectory(points)
 add_subdirectory(fuzz)
-add_subdirectory(bench)
+if(NOT VSERVO_SANITIZE)
+  add_subdirectory(bench)
+endif()
 add_subdirectory(scene)
 add_subdirectory(plot)
 add_subdirectory(sim/planar)

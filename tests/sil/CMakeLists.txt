@@ -36,10 +36,13 @@ vservo_add_test(tracked_points_closed_loop_test tracked_points_closed_loop_test.
 target_compile_definitions(tracked_points_closed_loop_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
   VSERVO_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 
-# Every shipped scenario with the controller in double and in fixed point (30 closed-loop runs).
+# Every shipped scenario with the controller in double and in fixed point (30 closed-loop runs; the
+# sanitizer build runs the cases of the laws' and trackers' distinct paths, not the [release_only] ones).
 vservo_add_test(fixed_point_closed_loop_test fixed_point_closed_loop_test.cpp LABEL sil LIBS vservo::sil)
 target_compile_definitions(fixed_point_closed_loop_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 # The SSD point set over twelve run seeds in the three scalars (36 closed-loop runs, 40 s): label
-# basin, as the other distributions over draws, out of the sanitizer build.
-vservo_add_test(ssd_seed_distribution_test ssd_seed_distribution_test.cpp LABEL basin LIBS vservo::sil)
-target_compile_definitions(ssd_seed_distribution_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+# basin, as the other distributions over draws, not built with the sanitizers.
+if(NOT VSERVO_SANITIZE)
+  vservo_add_test(ssd_seed_distribution_test ssd_seed_distribution_test.cpp LABEL basin LIBS vservo::sil)
+  target_compile_definitions(ssd_seed_distribution_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+endif()

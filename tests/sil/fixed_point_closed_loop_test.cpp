@@ -58,14 +58,21 @@ void check_plane_pose_refused(const std::string& file) {
 
 #define VSERVO_SCENARIO_CASE(file) \
   TEST_CASE("fixed_point_controller_within_twice_double_" file) { check_within_twice_double(file ".yaml"); }
+// [release_only]: a case whose every code path another case here runs in the fixed-point controller,
+// and the double controller's in its own closed-loop test; the sanitizer build leaves it out
+// (tests/CMakeLists.txt).
+#define VSERVO_SCENARIO_CASE_RELEASE_ONLY(file) \
+  TEST_CASE("fixed_point_controller_within_twice_double_" file, "[release_only]") { \
+    check_within_twice_double(file ".yaml");                                          \
+  }
 #define VSERVO_PLANE_POSE_CASE(file) \
   TEST_CASE("fixed_point_controller_refuses_the_plane_pose_law_" file) { check_plane_pose_refused(file ".yaml"); }
 
 VSERVO_SCENARIO_CASE("paper_2_2_1_complex_object")
 VSERVO_PLANE_POSE_CASE("paper_2_2_1_plane_pose")
-VSERVO_SCENARIO_CASE("paper_2_2_2_calibration_errors")
+VSERVO_SCENARIO_CASE_RELEASE_ONLY("paper_2_2_2_calibration_errors")  // the law of paper_2_2_1_complex_object
 VSERVO_SCENARIO_CASE("paper_2_3_points_klt")
-VSERVO_SCENARIO_CASE("paper_2_3_points_occlusion")
+VSERVO_SCENARIO_CASE_RELEASE_ONLY("paper_2_3_points_occlusion")  // the law of paper_2_3_points_klt
 // Known to fail, and pinned so (should-fail: this case fails the run the day it passes, and the
 // tag comes off). The SSD point set's final error at one seed is not a measure of the arithmetic:
 // its integer block matcher snaps each of 30 points to whole pixels, and a difference in the
@@ -74,12 +81,12 @@ VSERVO_SCENARIO_CASE("paper_2_3_points_occlusion")
 // only difference, ends 5.8× and 6.6× double's at seeds 6 and 8. The shipped seed (5) is double's
 // second-luckiest (1.16 mm) and the fixed-point controller's unluckiest (11.7 mm).
 // ssd_seed_distribution_test compares the distributions instead.
-TEST_CASE("fixed_point_controller_within_twice_double_paper_2_3_points_ssd", "[!shouldfail]") {
+TEST_CASE("fixed_point_controller_within_twice_double_paper_2_3_points_ssd", "[!shouldfail][release_only]") {
   check_within_twice_double("paper_2_3_points_ssd.yaml");
 }
 VSERVO_SCENARIO_CASE("paper_3_pose_conveyor")
-VSERVO_SCENARIO_CASE("paper_3_pose_hand_motion")
-VSERVO_SCENARIO_CASE("paper_3_pose_occlusion_lighting")
+VSERVO_SCENARIO_CASE_RELEASE_ONLY("paper_3_pose_hand_motion")  // the feed-forward of paper_3_pose_conveyor
+VSERVO_SCENARIO_CASE_RELEASE_ONLY("paper_3_pose_occlusion_lighting")  // the law of paper_3_pose_positioning
 VSERVO_SCENARIO_CASE("paper_3_pose_positioning")
 VSERVO_SCENARIO_CASE("paper_3_pose_tracking_lost")
 VSERVO_PLANE_POSE_CASE("plate_with_holes")

@@ -7,6 +7,12 @@
 # 3. The controller image: budgets of stack and size, and its replies to a recorded stream.
 # 4. Instructions per controller step (step_bench, label bench too).
 find_program(VSERVO_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+# The tests' own objects through the compiler cache (CMakeLists.txt): every target defined from here
+# on, none of the images' or libraries' objects whose call graphs the stack check reads.
+if(VSERVO_TARGET_TEST_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${VSERVO_TARGET_TEST_LAUNCHER})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${VSERVO_TARGET_TEST_LAUNCHER})
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # One command line for every image: no display, semihosting on (console and exit status), the
