@@ -73,6 +73,7 @@ class ScriptedController final : public runner::ControllerConnection {
   int converge_at = -1;
   int fault_at = -1;
   int silent_at = -1;
+  protocol::FaultCode fault = protocol::FaultCode::none;  // the fault raised at `fault_at`
   int moment_frames = 0;
   std::vector<protocol::TrackingState> statuses;
   bool finished = false;
@@ -89,6 +90,7 @@ class ScriptedController final : public runner::ControllerConnection {
     r.state = k == fault_at                            ? SupervisorState::fault
               : (converge_at >= 0 && k >= converge_at) ? SupervisorState::converged
                                                        : SupervisorState::servoing;
+    if (k == fault_at) r.fault = fault;
   }
   void finish() override { finished = true; }
 
@@ -136,6 +138,21 @@ TEST_CASE("run_loop_stops_after_convergence_and_the_extra_iterations") {
   CHECK(loop.records().size() == 16);  // images 0..10, then 5 more
   CHECK(loop.summary("x").converged);
   CHECK(controller.finished);  // the controller is left disabled
+}
+
+// A controller without the selected moment law (one computing in fixed point): the stop reason
+// names the setting that gives it one it has.
+TEST_CASE("run_loop_stop_reason_names_the_setting_when_the_law_is_not_offered") {
+  CountedFrames frames(100);
+  ScriptedMeasurement measurement;
+  ScriptedController controller;
+  controller.fault_at = 0;
+  controller.fault = protocol::FaultCode::law_not_offered;
+  runner::RunLoop loop(frames, measurement, controller, settings(100));
+  loop.run();
+  CHECK(loop.stop_reason() ==
+        "fault: moment law not offered (this controller has no plane-pose law: set controller.moment_law: decoupled)");
+  CHECK(loop.records().size() == 1);
 }
 
 TEST_CASE("run_loop_stops_at_a_fault_and_does_not_call_it_converged") {

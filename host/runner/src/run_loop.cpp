@@ -19,6 +19,16 @@ double realtime_s() {
 
 double rotation_angle(const Pose<double>& pose) { return theta_u(Eigen::Matrix3d(pose.linear())).norm(); }
 
+// The stop reason of a fault, with what to change where the fault is the settings' (a controller
+// computing in fixed point has the decoupled moment law only).
+std::string fault_reason(protocol::FaultCode fault) {
+  std::string reason = std::string("fault: ") + protocol::to_string(fault);
+  if (fault == protocol::FaultCode::law_not_offered) {
+    reason += " (this controller has no plane-pose law: set controller.moment_law: decoupled)";
+  }
+  return reason;
+}
+
 }  // namespace
 
 RunLoop::RunLoop(source::ImageSource& source, measurement::Measurement& measurement, ControllerConnection& controller,
@@ -97,7 +107,7 @@ bool RunLoop::step() {
 void RunLoop::finish(const IterationRecord& r) {
   if (r.state == SupervisorState::converged && converged_at_ < 0) converged_at_ = r.iteration;
   if (r.state == SupervisorState::fault) {
-    stop(std::string("fault: ") + protocol::to_string(r.fault));
+    stop(fault_reason(r.fault));
   } else if (converged_at_ >= 0 && settings_.run.stop_when_converged &&
              iteration_ > converged_at_ + settings_.run.extra_iterations) {
     stop("converged");

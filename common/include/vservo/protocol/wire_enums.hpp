@@ -40,8 +40,10 @@ enum class FaultCode : std::uint8_t {
   emergency_stop = 7,       // ControllerCommand stop
   not_configured = 8,       // enable without a reference (desired features or pose)
   tracking_lost = 9,        // the tracker reported that it lost the object
+  law_not_offered = 10,     // enable with a moment law this controller does not compute (the
+                            // fixed-point one has the decoupled law only)
 };
-inline constexpr int kMaxFaultCode = 9;
+inline constexpr int kMaxFaultCode = 10;
 
 // TrackingStatus.TrackingState
 enum class TrackingState : std::uint8_t { initialising = 0, tracking = 1, lost = 2 };
@@ -102,6 +104,7 @@ constexpr const char* to_string(FaultCode fault) {
     case FaultCode::emergency_stop: return "emergency stop";
     case FaultCode::not_configured: return "no reference set";
     case FaultCode::tracking_lost: return "tracking lost";
+    case FaultCode::law_not_offered: return "moment law not offered";
   }
   return "unknown";
 }

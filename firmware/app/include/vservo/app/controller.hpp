@@ -245,6 +245,10 @@ class Controller {
       refuse();
       return;
     }
+    if (!law_offered()) {
+      supervisor_.raise(protocol::FaultCode::law_not_offered);
+      return;
+    }
     if (!prepare_reference()) {
       supervisor_.raise(protocol::FaultCode::not_configured);
       return;
@@ -264,6 +268,16 @@ class Controller {
     measured_since_enable_ = false;
     velocity_.setZero();
     error_rate_.reset();
+  }
+
+  // The selected moment law is one this controller computes: a fixed-point S takes the moments in
+  // their normalised form, on which the plane-pose law is not offered (moment_servo.hpp).
+  bool law_offered() const {
+    if constexpr (kExact) {
+      return mode_ != ServoMode::moments || MomentServo<S>::offered_on_normalised_moments(config_.moments.law);
+    } else {
+      return true;
+    }
   }
 
   // The reference of the selected mode, computed once per enable (select_invariants runs 66 SVDs:

@@ -67,15 +67,20 @@ class MomentServo {
     return set_desired_decoupled(desired, desired_depth);
   }
 
+  // The laws offered on the wire's normalised moments (the overloads below): the decoupled one. The
+  // plane-pose law fits raw moments through its warped-moment series, which the fixed-point
+  // scalar cannot hold (docs/math.md, "The controller in fixed point").
+  static constexpr bool offered_on_normalised_moments(MomentLaw law) { return law == MomentLaw::decoupled_features; }
+
   // The decoupled law on the wire's normalised moments (normalised_features.hpp): the path of the
   // fixed-point scalar, whose raw moments of orders 3 … 6 underflow (docs/math.md, "Fixed point").
-  // The plane-pose law fits raw moments through its warped-moment series and is not offered here:
-  // asked for, the reference is refused (non_finite_input, as for an unusable Z*).
+  // Asked for another law, the reference is refused (non_finite_input, as for an unusable Z*; the
+  // controller tells the two apart by offered_on_normalised_moments).
   FeatureStatus set_desired(const NormalisedMoments<S>& desired, S desired_depth, const MomentServoSettings& settings) {
     ready_ = false;
     using std::isfinite;
     if (!isfinite(desired_depth) || !(desired_depth > S(0))) return FeatureStatus::non_finite_input;
-    if (settings.law == MomentLaw::plane_pose) return FeatureStatus::non_finite_input;
+    if (!offered_on_normalised_moments(settings.law)) return FeatureStatus::non_finite_input;
     plane_ = Plane<S>::fronto_parallel(desired_depth);
     settings_ = settings;
     return set_desired_decoupled(desired, desired_depth);
@@ -106,7 +111,7 @@ class MomentServo {
   // the control law the command is (non_finite_input).
   MomentServoStep<S> step(const NormalisedMoments<S>& current, const ControlLawConfig<S>& law) {
     MomentServoStep<S> out;
-    if (!ready_ || current.kind != kind_ || settings_.law == MomentLaw::plane_pose) {
+    if (!ready_ || current.kind != kind_ || !offered_on_normalised_moments(settings_.law)) {
       out.feature_status = FeatureStatus::non_finite_input;
       return out;
     }
