@@ -4,7 +4,7 @@
 # with AddressSanitizer + UndefinedBehaviorSanitizer and run every test but the benchmark smoke run
 # (timings mean nothing there), the fuzzers (they have their own sanitizers), the static analysis
 # (already run on the same sources) and the distributions over draws (label basin: the basin
-# rates' 36 closed-loop runs and the SSD point set's 12 seeds in three scalars, whose code the
+# rates' 36 closed-loop runs and the SSD point set's 36 seeds in three scalars, whose code the
 # shorter closed-loop tests run under the sanitizers) under it, nor the fixed-point scenario
 # matrix's cases whose code paths its other cases run (Catch tag [release_only], which the sanitizer
 # build does not register: tests/CMakeLists.txt); then cross-compile the

@@ -40,7 +40,7 @@ target_compile_definitions(tracked_points_closed_loop_test PRIVATE VSERVO_SCENAR
 # sanitizer build runs the cases of the laws' and trackers' distinct paths, not the [release_only] ones).
 vservo_add_test(fixed_point_closed_loop_test fixed_point_closed_loop_test.cpp LABEL sil LIBS vservo::sil)
 target_compile_definitions(fixed_point_closed_loop_test PRIVATE VSERVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-# The SSD point set over twelve run seeds in the three scalars (36 closed-loop runs, 40 s): label
+# The SSD point set over 36 run seeds in the three scalars (108 closed-loop runs, 110 s): label
 # basin, as the other distributions over draws, not built with the sanitizers.
 if(NOT VSERVO_SANITIZE)
   vservo_add_test(ssd_seed_distribution_test ssd_seed_distribution_test.cpp LABEL basin LIBS vservo::sil)

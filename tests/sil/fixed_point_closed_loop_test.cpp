@@ -77,9 +77,9 @@ VSERVO_SCENARIO_CASE_RELEASE_ONLY("paper_2_3_points_occlusion")  // the law of p
 // tag comes off). The SSD point set's final error at one seed is not a measure of the arithmetic:
 // its integer block matcher snaps each of 30 points to whole pixels, and a difference in the
 // last bits of a velocity sends the tracked points, and where the arm settles, elsewhere. Over
-// the run seeds 1 … 12, double ends 0.98–6.5 mm from the goal, and float, whose rounding is the
-// only difference, ends 5.8× and 6.6× double's at seeds 6 and 8. The shipped seed (5) is double's
-// second-luckiest (1.16 mm) and the fixed-point controller's unluckiest (11.7 mm).
+// the run seeds 1 … 36, double ends 0.47–10.4 mm from the goal, and float, whose rounding is the
+// only difference, ends 5.8×, 6.6× and 5.7× double's at seeds 6, 8 and 35. The shipped seed (5) is
+// double's sixth-luckiest (1.16 mm) and the fixed-point controller's unluckiest (14.3 mm).
 // ssd_seed_distribution_test compares the distributions instead.
 TEST_CASE("fixed_point_controller_within_twice_double_paper_2_3_points_ssd", "[!shouldfail][release_only]") {
   check_within_twice_double("paper_2_3_points_ssd.yaml");

@@ -1,10 +1,12 @@
-// The SSD point set's closed loop (scenarios/paper_2_3_points_ssd.yaml) over the run seeds 1 … 12
+// The SSD point set's closed loop (scenarios/paper_2_3_points_ssd.yaml) over the run seeds 1 … 36
 // in double, float and the fixed-point format of cores without an FPU: its integer block matcher
 // snaps each point to whole pixels, so the final error at one seed is a draw (float, whose
-// rounding is its only difference from double, ends 6.6× double's at seed 8), and the scalars are
-// compared by their distributions (docs/math.md, "The controller in fixed point"). 36 closed-loop
-// runs: label basin, with the other distributions over draws, out of the sanitizer build, where
-// fixed_point_closed_loop_test runs the same code at the shipped seed.
+// rounding is its only difference from double, ends 5.8×, 6.6× and 5.7× double's at seeds 6, 8 and
+// 35), and the scalars are compared by their distributions (docs/math.md, "The controller in fixed
+// point"). Thirty-six seeds, because the worst of twelve is itself a draw: over seeds 1 … 12
+// double's worst was 6.5 mm, over 1 … 36 it is 10.4 mm (seed 25), and float's 14.4 mm (seed 35).
+// 108 closed-loop runs: label basin, with the other distributions over draws, out of the sanitizer
+// build, where fixed_point_closed_loop_test runs the same code at the shipped seed.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -41,12 +43,12 @@ struct FinalErrors {
 
 }  // namespace
 
-// Over the run seeds 1 … 12 (the image noise and the tracker's draws), every run converges in each
+// Over the run seeds 1 … 36 (the image noise and the tracker's draws), every run converges in each
 // scalar, and the median and the worst final error of the fixed-point and of the float controller
 // are within twice double's, translation and rotation (docs/math.md, "The controller in fixed point": the
 // per-seed table it prints).
 TEST_CASE("fixed_point_and_float_controllers_within_twice_double_over_the_ssd_point_sets_seeds") {
-  constexpr std::uint64_t kSeeds = 12;
+  constexpr std::uint64_t kSeeds = 36;
   const sil::ControllerScalar scalars[] = {sil::ControllerScalar::double_precision, sil::ControllerScalar::single_precision,
                                            sil::ControllerScalar::fixed_point};
   FinalErrors errors[3];

@@ -223,6 +223,7 @@ vservo_add_target_test(normalised_features_target ${unit}/normalised_features_te
 # The invariants' exact values on a 32-bit core: WideInteger's partial products without a 64-bit
 # multiply's high word.
 vservo_add_target_test(exact_invariant_target ${unit}/exact_invariant_test.cpp)
+vservo_add_target_test(exact_invariant_row_target ${unit}/exact_invariant_row_test.cpp)
 
 # ARMv6-M on a Cortex-M0 model: QEMU's only one is the micro:bit (nRF51822: 256 KiB of flash at 0,
 # 16 KiB of RAM at 0x20000000, SysTick on the 16 MHz HCLK). The images run above execute on

@@ -14,6 +14,7 @@
 
 #include "planar_scene.hpp"
 #include "vservo/fixed/fixed_point.hpp"
+#include "vservo/core/exact_invariant_row.hpp"
 #include "vservo/core/invariant_selection.hpp"
 #include "vservo/core/moment_servo.hpp"
 #include "vservo/core/normalised_features.hpp"
@@ -368,10 +369,12 @@ NormalisedMoments<S> ssd_desired_moments() {
 // leaves c3 5.7e-3 of itself off (0.0334 against 0.0332); the value comes from the exact
 // polynomials instead (exact_invariant.hpp): what is left is the decode's ½ ulp on each η (Q11.20
 // keeps 20 of the wire's 22 fraction bits), Σ|∂c3/∂η| · 2⁻²¹ ≤ 5e-4 of c3 at most, measured 5.5e-5,
-// within 1e-4. c9 (order 5, sums of squares, no cancellation) within 1e-4 too. The rows are the
-// Jets' rounded arithmetic still: c3's is 5.2e-3 of its size off, pinned as should-fail below.
+// within 1e-4. c9 (order 5, sums of squares, no cancellation) within 1e-4 too. The L* rows the
+// servo uses are exact in the same way (exact_invariant_row.hpp): both 1.5e-5 of their size off,
+// within the values' 1e-4. The Jets' rounded rows, which every step's L uses, leave c3's 5.2e-3 of
+// its size off: pinned as should-fail below.
 template <typename Check>
-void compare_ssd_pair(Check check) {
+void compare_ssd_pair(Check check, bool exact_rows = true) {
   const auto d = ssd_desired_moments<double>();
   const auto q = ssd_desired_moments<Q20>();
   const auto plane_d = Plane<double>::fronto_parallel(0.5);
@@ -389,7 +392,8 @@ void compare_ssd_pair(Check check) {
   fixed::clear_saturation();
   const auto ref_q = make_feature_reference(q, Q20(0.5), choice_d.config);
   const auto star_d = compute_features_and_interaction(d, plane_d, choice_d.config, ref_d.reference);
-  const auto star_q = compute_features_and_interaction(q, plane_q, choice_d.config, ref_q.reference);
+  auto star_q = compute_features_and_interaction(q, plane_q, choice_d.config, ref_q.reference);
+  if (exact_rows) take_exact_invariant_rows(normalised_moment_jets(q, plane_q), choice_d.config, star_q);
   REQUIRE(star_d.status == FeatureStatus::ok);
   REQUIRE(star_q.status == FeatureStatus::ok);
   CHECK(fixed::saturation_count() == 0);
@@ -410,7 +414,11 @@ TEST_CASE("q11_20_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fi
   compare_ssd_pair([](double ds, double) { CHECK(ds <= 1e-4); });
 }
 
-TEST_CASE("q11_20_rows_of_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fixed][!shouldfail]") {
-  compare_ssd_pair([](double, double dl) { CHECK(dl <= 1e-3); });
+TEST_CASE("q11_20_exact_rows_of_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fixed]") {
+  compare_ssd_pair([](double, double dl) { CHECK(dl <= 1e-4); });
+}
+
+TEST_CASE("q11_20_rounded_rows_of_c3_and_c9_of_the_ssd_point_set_match_double", "[normalised][fixed][!shouldfail]") {
+  compare_ssd_pair([](double, double dl) { CHECK(dl <= 1e-3); }, false);
 }
 #endif  // !defined(__arm__)

@@ -14,6 +14,7 @@
 
 #include "vservo/fixed/fixed_point.hpp"
 #include "vservo/core/control_law.hpp"
+#include "vservo/core/exact_invariant_row.hpp"
 #include "vservo/core/feature_error.hpp"
 #include "vservo/core/feature_interaction.hpp"
 #include "vservo/core/interaction_model.hpp"
@@ -134,8 +135,10 @@ class MomentServo {
     const ReferenceResult<S> reference = make_feature_reference(desired, desired_depth, config_);
     if (reference.status != FeatureStatus::ok) return reference.status;
     reference_ = reference.reference;
-    const FeatureSample<S> star = compute_features_and_interaction(desired, plane_, config_, reference_);
+    FeatureSample<S> star = compute_features_and_interaction(desired, plane_, config_, reference_);
     if (star.status != FeatureStatus::ok) return star.status;
+    // L* is computed once: in fixed point its invariants' rows exactly (exact_invariant_row.hpp).
+    if constexpr (std::numeric_limits<S>::is_exact) take_exact_invariant_rows(jets_of(desired), config_, star);
     desired_features_ = star.s;
     desired_interaction_ = star.interaction;
     cache_desired_inverse();
@@ -144,6 +147,10 @@ class MomentServo {
     ready_ = true;
     return FeatureStatus::ok;
   }
+
+  // The moments' Jets, each seeded with its interaction row at the desired plane.
+  MomentArray<MomentJet<S>> jets_of(const MomentSet<S>& moments) const { return moment_jets(moments, plane_); }
+  MomentArray<MomentJet<S>> jets_of(const NormalisedMoments<S>& n) const { return normalised_moment_jets(n, plane_); }
 
   // ‖e‖. In fixed point the squares of errors below √ulp (0.004 in Q15.16) round to zero, and so
   // would a converged norm: the vector is first scaled by its largest entry.
