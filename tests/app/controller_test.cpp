@@ -321,21 +321,26 @@ TEST_CASE("controller_enable_without_reference_is_a_fault") {
 // The fixed-point controller has no plane-pose law (moment_servo.hpp): enabled with it, it says so
 // (law_not_offered, not the missing reference's fault) and commands zero in that step, where the
 // double controller servos the same selection; cleared, and given the decoupled law, it servos.
-TEST_CASE("fixed_point_controller_enabled_with_the_plane_pose_law_faults_with_law_not_offered") {
-  Rig<double> floating;
-  floating.configure_moments();
-  floating.host.select_plane_pose_law();
-  floating.period();
-  floating.host.command(CommandCode::enable);
-  floating.period();
-  CHECK(floating.controller.state() == protocol::SupervisorState::servoing);
+namespace {
 
-  Rig<app::FixedScalar> rig;
+template <typename S>
+void enable_with_the_plane_pose_law(Rig<S>& rig) {
   rig.configure_moments();
   rig.host.select_plane_pose_law();
   rig.period();
   rig.host.command(CommandCode::enable);
   rig.period();
+}
+
+}  // namespace
+
+TEST_CASE("fixed_point_controller_enabled_with_the_plane_pose_law_faults_with_law_not_offered") {
+  Rig<double> floating;
+  enable_with_the_plane_pose_law(floating);
+  CHECK(floating.controller.state() == protocol::SupervisorState::servoing);
+
+  Rig<app::FixedScalar> rig;
+  enable_with_the_plane_pose_law(rig);
   CHECK(rig.controller.state() == protocol::SupervisorState::fault);
   check_stopped_in_this_step(rig, FaultCode::law_not_offered);
 
