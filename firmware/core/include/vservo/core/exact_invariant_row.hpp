@@ -103,7 +103,7 @@ bool exact_row_component(Invariant kind, const MomentArray<Jet<fixed::Fixed<F>, 
 
 template <typename S, int N>
 struct ExactInvariantRow {
-  // cppcheck-suppress unusedStructMember ; read by evaluate_features (moment_features.hpp)
+  // cppcheck-suppress unusedStructMember ; read by take_exact_invariant_rows (below)
   bool ok;  // false: not a per-order homogeneous invariant, a vanishing denominator, or out of range
   Eigen::Matrix<S, N, 1> row;
 };
