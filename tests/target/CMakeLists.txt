@@ -224,6 +224,9 @@ vservo_add_target_test(normalised_features_target ${unit}/normalised_features_te
 # multiply's high word.
 vservo_add_target_test(exact_invariant_target ${unit}/exact_invariant_test.cpp)
 vservo_add_target_test(exact_invariant_row_target ${unit}/exact_invariant_row_test.cpp)
+# The fixed-point kernels as each core's compiler builds them (-Os and flattened on the M3, the M0+'s
+# library multiplies): the Eigen expressions' results, bit for bit.
+vservo_add_target_test(fixed_point_kernels_target ${unit}/fixed_point_kernels_test.cpp)
 
 # ARMv6-M on a Cortex-M0 model: QEMU's only one is the micro:bit (nRF51822: 256 KiB of flash at 0,
 # 16 KiB of RAM at 0x20000000, SysTick on the 16 MHz HCLK). The images run above execute on

@@ -8,9 +8,12 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include <Eigen/Core>
+
+#include "vservo/common/kernel.hpp"
 
 namespace vservo {
 
@@ -40,14 +43,74 @@ constexpr S value_of(S x) { return x; }
 template <typename S, int N>
 S value_of(const Jet<S, N>& x) { return x.a; }
 
+namespace detail {
+
+// The operations made of products and sums, for an exact (fixed-point) scalar, as loops over the N
+// derivatives (kernel.hpp): at -Os each would otherwise be 2N + 1 calls of the scalar's operators
+// and a call per coefficient of the vector expression. Each derivative is the expression the
+// vector form computes for that coefficient, of the same operands: the same result, bit for bit.
+// Floating-point scalars keep the vector expressions, which their compilers inline and vectorise.
+template <typename S>
+inline constexpr bool kJetKernels = std::numeric_limits<S>::is_exact;
+
+template <typename S, int N>
+Jet<S, N> jet_with_value(const S& value) {
+  Jet<S, N> out;
+  out.a = value;
+  return out;
+}
+
+template <typename S, int N>
+VSERVO_KERNEL Jet<S, N> jet_sum(const Jet<S, N>& x, const Jet<S, N>& y) {
+  Jet<S, N> out = jet_with_value<S, N>(x.a + y.a);
+  for (int k = 0; k < N; ++k) out.v[k] = x.v[k] + y.v[k];
+  return out;
+}
+template <typename S, int N>
+VSERVO_KERNEL Jet<S, N> jet_difference(const Jet<S, N>& x, const Jet<S, N>& y) {
+  Jet<S, N> out = jet_with_value<S, N>(x.a - y.a);
+  for (int k = 0; k < N; ++k) out.v[k] = x.v[k] - y.v[k];
+  return out;
+}
+// d(xy) = y dx + x dy
+template <typename S, int N>
+VSERVO_KERNEL Jet<S, N> jet_product(const Jet<S, N>& x, const Jet<S, N>& y) {
+  Jet<S, N> out = jet_with_value<S, N>(x.a * y.a);
+  for (int k = 0; k < N; ++k) out.v[k] = y.a * x.v[k] + x.a * y.v[k];
+  return out;
+}
+template <typename S, int N>
+VSERVO_KERNEL Jet<S, N> jet_scaled(const S& x, const Jet<S, N>& y) {
+  Jet<S, N> out = jet_with_value<S, N>(x * y.a);
+  for (int k = 0; k < N; ++k) out.v[k] = x * y.v[k];
+  return out;
+}
+template <typename S, int N>
+VSERVO_KERNEL Jet<S, N> jet_scaled(const Jet<S, N>& x, const S& y) {
+  Jet<S, N> out = jet_with_value<S, N>(x.a * y);
+  for (int k = 0; k < N; ++k) out.v[k] = x.v[k] * y;
+  return out;
+}
+
+}  // namespace detail
+
 template <typename S, int N>
 Jet<S, N> operator-(const Jet<S, N>& x) { return {-x.a, -x.v}; }
 template <typename S, int N>
-Jet<S, N> operator+(const Jet<S, N>& x, const Jet<S, N>& y) { return {x.a + y.a, x.v + y.v}; }
+Jet<S, N> operator+(const Jet<S, N>& x, const Jet<S, N>& y) {
+  if constexpr (detail::kJetKernels<S>) return detail::jet_sum(x, y);
+  else return {x.a + y.a, x.v + y.v};
+}
 template <typename S, int N>
-Jet<S, N> operator-(const Jet<S, N>& x, const Jet<S, N>& y) { return {x.a - y.a, x.v - y.v}; }
+Jet<S, N> operator-(const Jet<S, N>& x, const Jet<S, N>& y) {
+  if constexpr (detail::kJetKernels<S>) return detail::jet_difference(x, y);
+  else return {x.a - y.a, x.v - y.v};
+}
 template <typename S, int N>
-Jet<S, N> operator*(const Jet<S, N>& x, const Jet<S, N>& y) { return {x.a * y.a, y.a * x.v + x.a * y.v}; }
+Jet<S, N> operator*(const Jet<S, N>& x, const Jet<S, N>& y) {
+  if constexpr (detail::kJetKernels<S>) return detail::jet_product(x, y);
+  else return {x.a * y.a, y.a * x.v + x.a * y.v};
+}
 template <typename S, int N>
 Jet<S, N> operator/(const Jet<S, N>& x, const Jet<S, N>& y) {
   const S q = x.a / y.a;
@@ -63,9 +126,15 @@ Jet<S, N> operator-(const Jet<S, N>& x, S y) { return {x.a - y, x.v}; }
 template <typename S, int N>
 Jet<S, N> operator-(S x, const Jet<S, N>& y) { return {x - y.a, -y.v}; }
 template <typename S, int N>
-Jet<S, N> operator*(const Jet<S, N>& x, S y) { return {x.a * y, x.v * y}; }
+Jet<S, N> operator*(const Jet<S, N>& x, S y) {
+  if constexpr (detail::kJetKernels<S>) return detail::jet_scaled(x, y);
+  else return {x.a * y, x.v * y};
+}
 template <typename S, int N>
-Jet<S, N> operator*(S x, const Jet<S, N>& y) { return {x * y.a, x * y.v}; }
+Jet<S, N> operator*(S x, const Jet<S, N>& y) {
+  if constexpr (detail::kJetKernels<S>) return detail::jet_scaled(x, y);
+  else return {x * y.a, x * y.v};
+}
 template <typename S, int N>
 Jet<S, N> operator/(const Jet<S, N>& x, S y) { return {x.a / y, x.v / y}; }
 template <typename S, int N>

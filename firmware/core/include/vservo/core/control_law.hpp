@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdint>
 
+#include "vservo/common/all_finite.hpp"
 #include "vservo/core/adaptive_gain.hpp"
+#include "vservo/core/column_kernels.hpp"
 #include "vservo/core/feature_set.hpp"
 #include "vservo/core/pseudo_inverse.hpp"
 #include "vservo/core/velocity_saturation.hpp"
@@ -76,8 +78,10 @@ ControlCommand<S> velocity_from_inverse(const FeatureVector<S>& error, const Pse
 
   out.gain = config.gain.value(error.cwiseAbs().maxCoeff());
   // The feedback term alone first, so that ê_t = 0 gives the plain law's velocity to the bit.
-  const Twist<S> feedback = -out.gain * (inverse.matrix * error);
-  const Twist<S> raw = feedback - inverse.matrix * error_rate;
+  const Twist<S> feedback = kernel::scaled_product(S(-out.gain), inverse.matrix, error);
+  // Without a rate (every law but the feed-forward one) the second term is L̂⁺ · 0 = 0 exactly.
+  const bool without_rate = (error_rate.array() == S(0)).all();
+  const Twist<S> raw = without_rate ? feedback : Twist<S>(feedback - kernel::product(inverse.matrix, error_rate));
   const SaturatedTwist<S> limited = saturate_velocity(raw, config.limits);
   out.velocity = limited.velocity;
   out.saturation_scale = limited.scale;
@@ -94,7 +98,7 @@ bool valid_config(const ControlLawConfig<S>& config) {
 template <typename S, typename... Inputs>
 ControlStatus input_status(const ControlLawConfig<S>& config, const Inputs&... inputs) {
   if (!valid_config(config)) return ControlStatus::invalid_config;
-  if (!(inputs.allFinite() && ...)) return ControlStatus::non_finite_input;
+  if (!(all_finite(inputs) && ...)) return ControlStatus::non_finite_input;
   return ControlStatus::ok;
 }
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <limits>
 
+#include "vservo/common/all_finite.hpp"
 #include "vservo/common/jet.hpp"
 #include "vservo/core/moment_features.hpp"
 #include "vservo/core/moment_interaction.hpp"
@@ -55,7 +56,7 @@ void take_feature_jets(const std::array<MomentJet<S>, kFeatureCount>& f, Feature
     out.s(k) = jet.a;
     out.interaction.row(k) = jet.v.transpose();
   }
-  if (!out.interaction.allFinite()) out.status = FeatureStatus::non_finite_features;
+  if (!all_finite(out.interaction)) out.status = FeatureStatus::non_finite_features;
 }
 
 // Features and their interaction matrix at the given moments, for the object plane `plane`

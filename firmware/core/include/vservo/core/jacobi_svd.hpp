@@ -13,6 +13,8 @@
 #include <utility>
 
 #include <Eigen/Core>
+#include "vservo/common/all_finite.hpp"
+#include "vservo/core/column_kernels.hpp"
 #include "vservo/core/flatten.hpp"
 
 namespace vservo {
@@ -89,9 +91,9 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
     bool rotated = false;
     for (int p = 0; p < Cols - 1; ++p) {
       for (int q = p + 1; q < Cols; ++q) {
-        const S alpha = w.col(p).squaredNorm();
-        const S beta = w.col(q).squaredNorm();
-        const S gamma = w.col(p).dot(w.col(q));
+        const S alpha = kernel::column_squared_norm(w, p);
+        const S beta = kernel::column_squared_norm(w, q);
+        const S gamma = kernel::column_dot(w, p, w, q);
         if (!(alpha > negligible && beta > negligible)) continue;
         // Orthogonal to working precision. The tolerance is Rows·ε (LAPACK's dgesvj uses
         // sqrt(Rows)·ε): a rotation leaves a residue of a few ε in the cosine, and a bound of one ε
@@ -102,18 +104,8 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
         const S t = jacobi_tangent(alpha, beta, gamma);
         const S c = S(1) / sqrt(S(1) + t * t);
         const S s = c * t;
-        for (int r = 0; r < Rows; ++r) {
-          const S wp = w(r, p);
-          const S wq = w(r, q);
-          w(r, p) = c * wp - s * wq;
-          w(r, q) = s * wp + c * wq;
-        }
-        for (int r = 0; r < Cols; ++r) {
-          const S vp = v(r, p);
-          const S vq = v(r, q);
-          v(r, p) = c * vp - s * vq;
-          v(r, q) = s * vp + c * vq;
-        }
+        kernel::rotate_columns(w, p, q, c, s);
+        kernel::rotate_columns(v, p, q, c, s);
       }
     }
     out.sweeps = sweep + 1;
@@ -122,7 +114,7 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
 
   // Column norms are the singular values; order them by selection sort (Cols is tiny).
   Eigen::Matrix<S, Cols, 1> sigma;
-  for (int k = 0; k < Cols; ++k) sigma(k) = w.col(k).norm();
+  for (int k = 0; k < Cols; ++k) sigma(k) = kernel::column_norm(w, k);
   for (int k = 0; k < Cols; ++k) {
     int largest = k;
     for (int j = k + 1; j < Cols; ++j) {
@@ -137,7 +129,11 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
   out.sigma = sigma;
   out.v = v;
   for (int k = 0; k < Cols; ++k) {
-    out.u.col(k) = sigma(k) > S(0) ? Eigen::Matrix<S, Rows, 1>(w.col(k) / sigma(k)) : Eigen::Matrix<S, Rows, 1>::Zero();
+    if (sigma(k) > S(0)) {
+      kernel::divide_column(out.u, k, w, sigma(k));
+    } else {
+      out.u.col(k).setZero();
+    }
   }
   return out;
 }
@@ -149,11 +145,11 @@ bool orthonormalise_columns(Eigen::Matrix<S, N, N>& m) {
   using std::sqrt;
   const S floor = Eigen::NumTraits<S>::epsilon();
   for (int k = 0; k < N; ++k) {
-    const S original = m.col(k).squaredNorm();
-    for (int j = 0; j < k; ++j) m.col(k) -= m.col(j).dot(m.col(k)) * m.col(j);
-    const S remaining = m.col(k).squaredNorm();
+    const S original = kernel::column_squared_norm(m, k);
+    for (int j = 0; j < k; ++j) kernel::subtract_scaled_column(m, k, kernel::column_dot(m, j, m, k), j);
+    const S remaining = kernel::column_squared_norm(m, k);
     if (!(original > S(0)) || !(remaining > floor * original)) return false;
-    m.col(k) /= sqrt(remaining);
+    kernel::divide_column(m, k, m, sqrt(remaining));
   }
   return true;
 }
@@ -174,8 +170,8 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
 // the rotations, and the same sweep limit.
 template <typename S, int Rows, int Cols>
 SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
-  if (!start.allFinite() || !detail::orthonormalise_columns(start)) return jacobi_svd(a);
-  return detail::jacobi_sweeps<S, Rows, Cols>(a * start, start, a.squaredNorm());
+  if (!all_finite(start) || !detail::orthonormalise_columns(start)) return jacobi_svd(a);
+  return detail::jacobi_sweeps<S, Rows, Cols>(kernel::product(a, start), start, a.squaredNorm());
 }
 
 }  // namespace vservo

@@ -21,13 +21,15 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include <Eigen/Core>
 
 #include "vservo/common/jet.hpp"
+#include "vservo/common/kernel.hpp"
 #include "vservo/common/normalised_moments.hpp"
-#include "vservo/core/plane.hpp"
 #include "vservo/core/flatten.hpp"
+#include "vservo/core/plane.hpp"
 
 namespace vservo {
 
@@ -105,6 +107,31 @@ ScaledMotionField<S> scaled_motion_field(const NormalisedMoments<S>& n, const Pl
 
 }  // namespace detail
 
+namespace detail {
+
+// row += c · field. In fixed point over the field's non-zero coefficients only, as a kernel
+// (kernel.hpp): the motion field is sparse (17 of the 36 coefficients of u̇, 17 of v̇; the
+// divergence 9 of 18), and c · 0 = 0 and x + 0 = x exactly, so skipping them leaves every sum the
+// same, bit for bit, for a third of the products. (The divergence's three terms are then added one
+// by one rather than summed first: exact sums, the same result unless a partial sum saturates.)
+template <typename S>
+VSERVO_KERNEL void add_scaled_nonzero_coefficients(TwistRow<S>& row, const S& c, const TwistRow<S>& field) {
+  for (int k = 0; k < 6; ++k) {
+    if (!(field[k] == S(0))) row[k] += c * field[k];
+  }
+}
+
+template <typename S>
+void add_scaled(TwistRow<S>& row, const S& c, const TwistRow<S>& field) {
+  if constexpr (std::numeric_limits<S>::is_exact) {
+    add_scaled_nonzero_coefficients(row, c, field);
+  } else {
+    row += c * field;
+  }
+}
+
+}  // namespace detail
+
 // The normalised moments as Jets carrying their interaction rows. Order 6 has no row (it would
 // read order 7): its gradient is left zero, and no feature reads it (kMaxInteractionOrder).
 template <typename S>
@@ -127,11 +154,17 @@ VSERVO_FLATTEN MomentArray<Jet<S, 6>> normalised_moment_jets(const NormalisedMom
     for (std::size_t t = 0; t < 6; ++t) {
       const int p = detail::kMonomialU[t];
       const int q = detail::kMonomialV[t];
-      if (i > 0) jet.v += (S(i) * nu(i - 1 + p, j + q)) * f.u[t];
-      if (j > 0) jet.v += (S(j) * nu(i + p, j - 1 + q)) * f.v[t];
+      if (i > 0) detail::add_scaled(jet.v, S(i) * nu(i - 1 + p, j + q), f.u[t]);
+      if (j > 0) detail::add_scaled(jet.v, S(j) * nu(i + p, j - 1 + q), f.v[t]);
     }
     if (n.kind == MomentKind::dense) {  // δ = 1
-      jet.v += nu(i, j) * d0 + nu(i + 1, j) * du + nu(i, j + 1) * dv;
+      if constexpr (std::numeric_limits<S>::is_exact) {
+        detail::add_scaled_nonzero_coefficients(jet.v, nu(i, j), d0);
+        detail::add_scaled_nonzero_coefficients(jet.v, nu(i + 1, j), du);
+        detail::add_scaled_nonzero_coefficients(jet.v, nu(i, j + 1), dv);
+      } else {
+        jet.v += nu(i, j) * d0 + nu(i + 1, j) * du + nu(i, j + 1) * dv;
+      }
     }
   });
   return jets;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "vservo/core/column_kernels.hpp"
 #include "vservo/core/jacobi_svd.hpp"
 
 namespace vservo {
@@ -40,7 +41,7 @@ PseudoInverse<S, Rows, Cols> pseudo_inverse_of(const SvdResult<S, Rows, Cols>& s
   if (smallest > S(0)) out.condition_number = largest / smallest;
   for (int k = 0; k < Cols; ++k) {
     if (!(svd.sigma(k) > relative_tolerance * largest)) break;  // descending: the rest are smaller
-    out.matrix += (svd.v.col(k) / svd.sigma(k)) * svd.u.col(k).transpose();
+    kernel::add_scaled_outer_product(out.matrix, svd.v, svd.u, k, svd.sigma(k));
     ++out.rank;
   }
   return out;

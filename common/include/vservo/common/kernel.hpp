@@ -1,0 +1,9 @@
+// VSERVO_KERNEL marks a small loop kernel of the fixed-point scalar (a Jet product, a rotation of
+// two columns, a dot product) whose every call is inlined into it ([[gnu::flatten]]). At -Os the fixed-point scalar's
+// operators are calls, each costing more than its arithmetic (fixed_point.hpp); inside a kernel
+// they are inlined into one loop body, once, so the flash cost is a loop's and not a function's
+// worth of unrolled calls (docs/benchmarks.md, "The fixed-point moment servo on the Cortex-M3").
+// Inlining changes no result: the kernel runs the same operations on the same operands.
+#pragma once
+
+#define VSERVO_KERNEL [[gnu::flatten]]
