@@ -115,16 +115,8 @@ S column_norm(const Eigen::Matrix<S, Rows, Cols>& a, int p) {
 // (p, q) ← (c p − s q, s p + c q): a plane rotation of two columns.
 template <typename S, int Rows, int Cols>
 void rotate_columns(Eigen::Matrix<S, Rows, Cols>& m, int p, int q, const S& c, const S& s) {
-  if constexpr (kExact<S>) {
-    detail::rotate_columns(m, p, q, c, s);
-  } else {
-    for (int r = 0; r < Rows; ++r) {
-      const S mp = m(r, p);
-      const S mq = m(r, q);
-      m(r, p) = c * mp - s * mq;
-      m(r, q) = s * mp + c * mq;
-    }
-  }
+  // The same loop for every scalar: in floating point the kernel has nothing to inline.
+  detail::rotate_columns(m, p, q, c, s);
 }
 
 // column k ← column k − factor · column j.
