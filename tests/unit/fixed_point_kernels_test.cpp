@@ -83,37 +83,37 @@ TEST_CASE("column_kernels_give_the_eigen_expressions_results_bit_for_bit") {
     const Q20 s = random_entry(rng);
     const Q20 d = Q20(1.5) + abs(random_entry(rng));  // a divisor away from 0
     for (int p = 0; p < 6; ++p) {
-      for (int q = 0; q < 6; ++q) CHECK(kernel::column_dot(a, p, b, q) == a.col(p).dot(b.col(q)));
-      CHECK(kernel::column_squared_norm(a, p) == a.col(p).squaredNorm());
-      CHECK(kernel::column_norm(a, p) == a.col(p).norm());
+      for (int q = 0; q < 6; ++q) CHECK(column_dot(a, p, b, q) == a.col(p).dot(b.col(q)));
+      CHECK(column_squared_norm(a, p) == a.col(p).squaredNorm());
+      CHECK(column_norm(a, p) == a.col(p).norm());
     }
     M6 rotated = a;
-    kernel::rotate_columns(rotated, 1, 4, c, s);
+    rotate_columns(rotated, 1, 4, c, s);
     M6 expected = a;
     expected.col(1) = c * a.col(1) - s * a.col(4);
     expected.col(4) = s * a.col(1) + c * a.col(4);
     CHECK(same_bits(rotated, expected));
 
     M6 reduced = a;
-    kernel::subtract_scaled_column(reduced, 2, c, 0);
+    subtract_scaled_column(reduced, 2, c, 0);
     expected = a;
     expected.col(2) -= c * a.col(0);
     CHECK(same_bits(reduced, expected));
 
     M6 divided = a;
-    kernel::divide_column(divided, 3, a, d);
+    divide_column(divided, 3, a, d);
     expected = a;
     expected.col(3) = a.col(3) / d;
     CHECK(same_bits(divided, expected));
 
     M6 outer = M6::Zero();
-    kernel::add_scaled_outer_product(outer, a, b, 5, d);
+    add_scaled_outer_product(outer, a, b, 5, d);
     const M6 eigen_outer = (a.col(5) / d) * b.col(5).transpose();
     CHECK(same_bits(outer, eigen_outer));
 
-    CHECK(same_bits(kernel::product(a, b), M6(a * b)));
-    CHECK(same_bits(kernel::product(a, x), V6(a * x)));
-    CHECK(same_bits(kernel::scaled_product(c, a, x), V6(c * (a * x))));
+    CHECK(same_bits(matrix_product(a, b), M6(a * b)));
+    CHECK(same_bits(matrix_product(a, x), V6(a * x)));
+    CHECK(same_bits(scaled_matrix_product(c, a, x), V6(c * (a * x))));
   }
   CHECK(fixed::saturation_count() == 0);
 }
@@ -128,7 +128,7 @@ TEST_CASE("a_dot_product_whose_partial_sum_leaves_the_range_is_exact_when_its_su
   M6 b = M6::Zero();
   for (int r = 0; r < 4; ++r) b(r, 0) = Q20(40);
   fixed::clear_saturation();
-  CHECK(kernel::column_dot(a, 0, b, 0) == Q20(0));
+  CHECK(column_dot(a, 0, b, 0) == Q20(0));
   CHECK(fixed::saturation_count() == 0);
   // The chain of the scalar's operators clamps the partial sum and counts it.
   Q20 chained = a(0, 0) * b(0, 0);
@@ -140,11 +140,11 @@ TEST_CASE("a_dot_product_out_of_range_is_clamped_and_counted") {
   M6 a = M6::Zero();
   for (int r = 0; r < 6; ++r) a(r, 0) = Q20(40);
   fixed::clear_saturation();
-  CHECK(kernel::column_dot(a, 0, a, 0) == Q20::max());
+  CHECK(column_dot(a, 0, a, 0) == Q20::max());
   CHECK(fixed::saturation_count() == 1);
   for (int r = 0; r < 6; ++r) a(r, 1) = Q20(-40);
   fixed::clear_saturation();
-  CHECK(kernel::column_dot(a, 0, a, 1) == Q20::lowest());
+  CHECK(column_dot(a, 0, a, 1) == Q20::lowest());
   CHECK(fixed::saturation_count() == 1);
 }
 
@@ -159,9 +159,9 @@ TEST_CASE("floating_point_takes_the_eigen_expressions") {
       b(i, j) = entry(rng);
     }
   }
-  CHECK(kernel::column_dot(a, 2, b, 3) == a.col(2).dot(b.col(3)));
-  CHECK(kernel::column_norm(a, 1) == a.col(1).norm());
-  CHECK(kernel::product(a, b) == Eigen::Matrix<double, 6, 6>(a * b));
+  CHECK(column_dot(a, 2, b, 3) == a.col(2).dot(b.col(3)));
+  CHECK(column_norm(a, 1) == a.col(1).norm());
+  CHECK(matrix_product(a, b) == Eigen::Matrix<double, 6, 6>(a * b));
 }
 
 TEST_CASE("all_finite_is_eigens_for_floating_point_and_true_for_fixed_point") {

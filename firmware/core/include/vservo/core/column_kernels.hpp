@@ -22,10 +22,10 @@
 #include "vservo/common/kernel.hpp"
 #include "vservo/fixed/fixed_point.hpp"
 
-namespace vservo::kernel {
+namespace vservo {
 
 template <typename S>
-inline constexpr bool kExact = std::numeric_limits<S>::is_exact;
+inline constexpr bool kColumnKernels = std::numeric_limits<S>::is_exact;
 
 namespace detail {
 
@@ -38,7 +38,7 @@ std::int64_t rounded_raw_product(const S& a, const S& b) {
 }
 
 template <typename S, int Rows, int ColsA, int ColsB>
-VSERVO_KERNEL S column_dot(const Eigen::Matrix<S, Rows, ColsA>& a, int p, const Eigen::Matrix<S, Rows, ColsB>& b,
+VSERVO_KERNEL S column_dot_kernel(const Eigen::Matrix<S, Rows, ColsA>& a, int p, const Eigen::Matrix<S, Rows, ColsB>& b,
                            int q) {
   static_assert(Rows <= 6, "the 64-bit sum holds six rounded products");
   std::int64_t sum = 0;
@@ -47,7 +47,7 @@ VSERVO_KERNEL S column_dot(const Eigen::Matrix<S, Rows, ColsA>& a, int p, const 
 }
 
 template <typename S, int Rows, int Inner, int Cols>
-VSERVO_KERNEL S row_column_dot(const Eigen::Matrix<S, Rows, Inner>& a, int i, const Eigen::Matrix<S, Inner, Cols>& b,
+VSERVO_KERNEL S row_column_dot_kernel(const Eigen::Matrix<S, Rows, Inner>& a, int i, const Eigen::Matrix<S, Inner, Cols>& b,
                                int j) {
   static_assert(Inner <= 6, "the 64-bit sum holds six rounded products");
   std::int64_t sum = 0;
@@ -56,7 +56,7 @@ VSERVO_KERNEL S row_column_dot(const Eigen::Matrix<S, Rows, Inner>& a, int i, co
 }
 
 template <typename S, int Rows, int Cols>
-VSERVO_KERNEL void rotate_columns(Eigen::Matrix<S, Rows, Cols>& m, int p, int q, const S& c, const S& s) {
+VSERVO_KERNEL void rotate_columns_kernel(Eigen::Matrix<S, Rows, Cols>& m, int p, int q, const S& c, const S& s) {
   for (int r = 0; r < Rows; ++r) {
     const S mp = m(r, p);
     const S mq = m(r, q);
@@ -66,18 +66,18 @@ VSERVO_KERNEL void rotate_columns(Eigen::Matrix<S, Rows, Cols>& m, int p, int q,
 }
 
 template <typename S, int Rows, int Cols>
-VSERVO_KERNEL void subtract_scaled_column(Eigen::Matrix<S, Rows, Cols>& m, int k, const S& factor, int j) {
+VSERVO_KERNEL void subtract_scaled_column_kernel(Eigen::Matrix<S, Rows, Cols>& m, int k, const S& factor, int j) {
   for (int r = 0; r < Rows; ++r) m(r, k) -= factor * m(r, j);
 }
 
 // The division is a call in any case, and costs many times its call: a plain loop.
 template <typename S, int Rows, int Cols>
-void divide_column(Eigen::Matrix<S, Rows, Cols>& out, int k, const Eigen::Matrix<S, Rows, Cols>& m, const S& d) {
+void divide_column_loop(Eigen::Matrix<S, Rows, Cols>& out, int k, const Eigen::Matrix<S, Rows, Cols>& m, const S& d) {
   for (int r = 0; r < Rows; ++r) out(r, k) = m(r, k) / d;
 }
 
 template <typename S, int Rows, int Cols>
-VSERVO_KERNEL void add_scaled_outer_product(Eigen::Matrix<S, Cols, Rows>& out, const Eigen::Matrix<S, Cols, Cols>& v,
+VSERVO_KERNEL void add_scaled_outer_product_kernel(Eigen::Matrix<S, Cols, Rows>& out, const Eigen::Matrix<S, Cols, Cols>& v,
                                             const Eigen::Matrix<S, Rows, Cols>& u, int k, const S& d) {
   Eigen::Matrix<S, Cols, 1> scaled;
   for (int i = 0; i < Cols; ++i) scaled(i) = v(i, k) / d;
@@ -91,16 +91,16 @@ VSERVO_KERNEL void add_scaled_outer_product(Eigen::Matrix<S, Cols, Rows>& out, c
 // Σ_r a(r, p) · b(r, q).
 template <typename S, int Rows, int ColsA, int ColsB>
 S column_dot(const Eigen::Matrix<S, Rows, ColsA>& a, int p, const Eigen::Matrix<S, Rows, ColsB>& b, int q) {
-  if constexpr (kExact<S>)
-    return detail::column_dot(a, p, b, q);
+  if constexpr (kColumnKernels<S>)
+    return detail::column_dot_kernel(a, p, b, q);
   else
     return a.col(p).dot(b.col(q));
 }
 
 template <typename S, int Rows, int Cols>
 S column_squared_norm(const Eigen::Matrix<S, Rows, Cols>& a, int p) {
-  if constexpr (kExact<S>)
-    return detail::column_dot(a, p, a, p);
+  if constexpr (kColumnKernels<S>)
+    return detail::column_dot_kernel(a, p, a, p);
   else
     return a.col(p).squaredNorm();
 }
@@ -108,7 +108,7 @@ S column_squared_norm(const Eigen::Matrix<S, Rows, Cols>& a, int p) {
 template <typename S, int Rows, int Cols>
 S column_norm(const Eigen::Matrix<S, Rows, Cols>& a, int p) {
   using std::sqrt;
-  if constexpr (kExact<S>) return sqrt(detail::column_dot(a, p, a, p));
+  if constexpr (kColumnKernels<S>) return sqrt(detail::column_dot_kernel(a, p, a, p));
   else return a.col(p).norm();
 }
 
@@ -116,14 +116,14 @@ S column_norm(const Eigen::Matrix<S, Rows, Cols>& a, int p) {
 template <typename S, int Rows, int Cols>
 void rotate_columns(Eigen::Matrix<S, Rows, Cols>& m, int p, int q, const S& c, const S& s) {
   // The same loop for every scalar: in floating point the kernel has nothing to inline.
-  detail::rotate_columns(m, p, q, c, s);
+  detail::rotate_columns_kernel(m, p, q, c, s);
 }
 
 // column k ← column k − factor · column j.
 template <typename S, int Rows, int Cols>
 void subtract_scaled_column(Eigen::Matrix<S, Rows, Cols>& m, int k, const S& factor, int j) {
-  if constexpr (kExact<S>)
-    detail::subtract_scaled_column(m, k, factor, j);
+  if constexpr (kColumnKernels<S>)
+    detail::subtract_scaled_column_kernel(m, k, factor, j);
   else
     m.col(k) -= factor * m.col(j);
 }
@@ -131,8 +131,8 @@ void subtract_scaled_column(Eigen::Matrix<S, Rows, Cols>& m, int k, const S& fac
 // column k of out ← column k of m / d (out may be m).
 template <typename S, int Rows, int Cols>
 void divide_column(Eigen::Matrix<S, Rows, Cols>& out, int k, const Eigen::Matrix<S, Rows, Cols>& m, const S& d) {
-  if constexpr (kExact<S>)
-    detail::divide_column(out, k, m, d);
+  if constexpr (kColumnKernels<S>)
+    detail::divide_column_loop(out, k, m, d);
   else
     out.col(k) = m.col(k) / d;
 }
@@ -141,19 +141,19 @@ void divide_column(Eigen::Matrix<S, Rows, Cols>& out, int k, const Eigen::Matrix
 template <typename S, int Rows, int Cols>
 void add_scaled_outer_product(Eigen::Matrix<S, Cols, Rows>& out, const Eigen::Matrix<S, Cols, Cols>& v,
                               const Eigen::Matrix<S, Rows, Cols>& u, int k, const S& d) {
-  if constexpr (kExact<S>)
-    detail::add_scaled_outer_product(out, v, u, k, d);
+  if constexpr (kColumnKernels<S>)
+    detail::add_scaled_outer_product_kernel(out, v, u, k, d);
   else
     out += (v.col(k) / d) * u.col(k).transpose();
 }
 
 // a · b.
 template <typename S, int Rows, int Inner, int Cols>
-Eigen::Matrix<S, Rows, Cols> product(const Eigen::Matrix<S, Rows, Inner>& a, const Eigen::Matrix<S, Inner, Cols>& b) {
-  if constexpr (kExact<S>) {
+Eigen::Matrix<S, Rows, Cols> matrix_product(const Eigen::Matrix<S, Rows, Inner>& a, const Eigen::Matrix<S, Inner, Cols>& b) {
+  if constexpr (kColumnKernels<S>) {
     Eigen::Matrix<S, Rows, Cols> out;
     for (int j = 0; j < Cols; ++j) {
-      for (int i = 0; i < Rows; ++i) out(i, j) = detail::row_column_dot(a, i, b, j);
+      for (int i = 0; i < Rows; ++i) out(i, j) = detail::row_column_dot_kernel(a, i, b, j);
     }
     return out;
   } else {
@@ -165,14 +165,14 @@ Eigen::Matrix<S, Rows, Cols> product(const Eigen::Matrix<S, Rows, Inner>& a, con
 // matrix, Σ_k (α a(i, k)) · x(k), one rounding per scaled coefficient and per term; the exact
 // scalar's loop does the same.
 template <typename S, int Rows, int Inner>
-Eigen::Matrix<S, Rows, 1> scaled_product(const S& alpha, const Eigen::Matrix<S, Rows, Inner>& a,
+Eigen::Matrix<S, Rows, 1> scaled_matrix_product(const S& alpha, const Eigen::Matrix<S, Rows, Inner>& a,
                                          const Eigen::Matrix<S, Inner, 1>& x) {
-  if constexpr (kExact<S>) {
+  if constexpr (kColumnKernels<S>) {
     const Eigen::Matrix<S, Rows, Inner> scaled = alpha * a;
-    return product(scaled, x);
+    return matrix_product(scaled, x);
   } else {
     return alpha * (a * x);
   }
 }
 
-}  // namespace vservo::kernel
+}  // namespace vservo

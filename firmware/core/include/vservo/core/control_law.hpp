@@ -78,10 +78,10 @@ ControlCommand<S> velocity_from_inverse(const FeatureVector<S>& error, const Pse
 
   out.gain = config.gain.value(error.cwiseAbs().maxCoeff());
   // The feedback term alone first, so that ê_t = 0 gives the plain law's velocity to the bit.
-  const Twist<S> feedback = kernel::scaled_product(S(-out.gain), inverse.matrix, error);
+  const Twist<S> feedback = scaled_matrix_product(S(-out.gain), inverse.matrix, error);
   // Without a rate (every law but the feed-forward one) the second term is L̂⁺ · 0 = 0 exactly.
   const bool without_rate = (error_rate.array() == S(0)).all();
-  const Twist<S> raw = without_rate ? feedback : Twist<S>(feedback - kernel::product(inverse.matrix, error_rate));
+  const Twist<S> raw = without_rate ? feedback : Twist<S>(feedback - matrix_product(inverse.matrix, error_rate));
   const SaturatedTwist<S> limited = saturate_velocity(raw, config.limits);
   out.velocity = limited.velocity;
   out.saturation_scale = limited.scale;

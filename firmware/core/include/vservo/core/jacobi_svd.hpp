@@ -91,9 +91,9 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
     bool rotated = false;
     for (int p = 0; p < Cols - 1; ++p) {
       for (int q = p + 1; q < Cols; ++q) {
-        const S alpha = kernel::column_squared_norm(w, p);
-        const S beta = kernel::column_squared_norm(w, q);
-        const S gamma = kernel::column_dot(w, p, w, q);
+        const S alpha = column_squared_norm(w, p);
+        const S beta = column_squared_norm(w, q);
+        const S gamma = column_dot(w, p, w, q);
         if (!(alpha > negligible && beta > negligible)) continue;
         // Orthogonal to working precision. The tolerance is Rows·ε (LAPACK's dgesvj uses
         // sqrt(Rows)·ε): a rotation leaves a residue of a few ε in the cosine, and a bound of one ε
@@ -104,8 +104,8 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
         const S t = jacobi_tangent(alpha, beta, gamma);
         const S c = S(1) / sqrt(S(1) + t * t);
         const S s = c * t;
-        kernel::rotate_columns(w, p, q, c, s);
-        kernel::rotate_columns(v, p, q, c, s);
+        rotate_columns(w, p, q, c, s);
+        rotate_columns(v, p, q, c, s);
       }
     }
     out.sweeps = sweep + 1;
@@ -114,7 +114,7 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
 
   // Column norms are the singular values; order them by selection sort (Cols is tiny).
   Eigen::Matrix<S, Cols, 1> sigma;
-  for (int k = 0; k < Cols; ++k) sigma(k) = kernel::column_norm(w, k);
+  for (int k = 0; k < Cols; ++k) sigma(k) = column_norm(w, k);
   for (int k = 0; k < Cols; ++k) {
     int largest = k;
     for (int j = k + 1; j < Cols; ++j) {
@@ -130,7 +130,7 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
   out.v = v;
   for (int k = 0; k < Cols; ++k) {
     if (sigma(k) > S(0)) {
-      kernel::divide_column(out.u, k, w, sigma(k));
+      divide_column(out.u, k, w, sigma(k));
     } else {
       out.u.col(k).setZero();
     }
@@ -145,11 +145,11 @@ bool orthonormalise_columns(Eigen::Matrix<S, N, N>& m) {
   using std::sqrt;
   const S floor = Eigen::NumTraits<S>::epsilon();
   for (int k = 0; k < N; ++k) {
-    const S original = kernel::column_squared_norm(m, k);
-    for (int j = 0; j < k; ++j) kernel::subtract_scaled_column(m, k, kernel::column_dot(m, j, m, k), j);
-    const S remaining = kernel::column_squared_norm(m, k);
+    const S original = column_squared_norm(m, k);
+    for (int j = 0; j < k; ++j) subtract_scaled_column(m, k, column_dot(m, j, m, k), j);
+    const S remaining = column_squared_norm(m, k);
     if (!(original > S(0)) || !(remaining > floor * original)) return false;
-    kernel::divide_column(m, k, m, sqrt(remaining));
+    divide_column(m, k, m, sqrt(remaining));
   }
   return true;
 }
@@ -171,7 +171,7 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
 template <typename S, int Rows, int Cols>
 SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
   if (!all_finite(start) || !detail::orthonormalise_columns(start)) return jacobi_svd(a);
-  return detail::jacobi_sweeps<S, Rows, Cols>(kernel::product(a, start), start, a.squaredNorm());
+  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, start), start, a.squaredNorm());
 }
 
 }  // namespace vservo

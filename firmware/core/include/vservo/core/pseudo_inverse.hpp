@@ -41,7 +41,7 @@ PseudoInverse<S, Rows, Cols> pseudo_inverse_of(const SvdResult<S, Rows, Cols>& s
   if (smallest > S(0)) out.condition_number = largest / smallest;
   for (int k = 0; k < Cols; ++k) {
     if (!(svd.sigma(k) > relative_tolerance * largest)) break;  // descending: the rest are smaller
-    kernel::add_scaled_outer_product(out.matrix, svd.v, svd.u, k, svd.sigma(k));
+    add_scaled_outer_product(out.matrix, svd.v, svd.u, k, svd.sigma(k));
     ++out.rank;
   }
   return out;
