@@ -115,6 +115,107 @@ TEST_CASE("fixed_control_law_matches_double_on_the_test_poses", "[fixed]") {
   }
 }
 
+// The warm-started law (L̂ = L every step: L̂⁺ e through the SVD's factors, e scaled to unit size
+// first) in Q15.16 against the double law on the same quantised L̂ and e, as the error shrinks the
+// way it does near convergence, beside the law through L̂⁺ on the same inputs. Both round to a few
+// ulp · cond(L̂) · ‖v‖ (measured: at most 25 through the factors, 27 through L̂⁺, over these poses
+// and shrinks); the bound is 32 for both. Without the scaling the dot products Wᵀe round by an
+// absolute ½ ulp that the divisions by σ² amplify: 1300 at a hundredth of the error.
+TEST_CASE("fixed_warm_started_law_keeps_its_relative_accuracy_as_the_error_shrinks", "[fixed]") {
+  ControlLawConfig<double> law_d;
+  law_d.limits = {1e3, 1e3};
+  ControlLawConfig<Q16> law_q;
+  law_q.limits = {Q16(1e3), Q16(1e3)};
+  const double ulp = std::ldexp(1.0, -16);
+  double worst_factors = 0, worst_inverse = 0;
+  for (const Scene& scene : scenes()) {
+    const DoublePipeline d = run_double(scene, law_d);
+    for (const double shrink : {1.0, 1e-1, 1e-2}) {
+      const Eigen::Matrix<Q16, 6, 6> lq = quantise<Q16>(d.interaction);
+      const FeatureVector<Q16> eq = quantise<Q16>(FeatureVector<double>(shrink * d.error));
+      const auto reference = compute_velocity(FeatureVector<double>(eq.cast<double>()),
+                                              InteractionMatrix<double>(lq.cast<double>()), law_d);
+      REQUIRE(reference.status == ControlStatus::ok);
+      const double unit = ulp * reference.condition_number * reference.velocity.norm();
+      fixed::clear_saturation();
+      Eigen::Matrix<Q16, 6, 6> start = Eigen::Matrix<Q16, 6, 6>::Identity();
+      const auto warm = compute_velocity(eq, lq, law_q, start);
+      const auto through_inverse = compute_velocity(eq, lq, law_q);
+      REQUIRE(warm.status == ControlStatus::ok);
+      REQUIRE(through_inverse.status == ControlStatus::ok);
+      CHECK(fixed::saturation_count() == 0);
+      const double factors = (warm.velocity.cast<double>() - reference.velocity).norm() / unit;
+      const double inverse = (through_inverse.velocity.cast<double>() - reference.velocity).norm() / unit;
+      worst_factors = std::max(worst_factors, factors);
+      worst_inverse = std::max(worst_inverse, inverse);
+      INFO(scene.name << " at " << shrink << " of the error: ‖Δv‖ " << factors << " through the factors, " << inverse
+                      << " through L̂⁺ (ulp · cond · ‖v‖)");
+      CHECK(factors <= 32);
+      CHECK(inverse <= 32);
+    }
+  }
+  std::cout << "fixed law against double on its inputs: worst ‖Δv‖ " << worst_factors << " through the factors, "
+            << worst_inverse << " through L̂⁺ (ulp · cond · ‖v‖)\n";
+}
+
+// The Jacobi test of orthogonality in fixed point, decided on the squares in integers, against the
+// tolerance Rows·ε·√max(αβ, α + β) + ½ ε in exact integer arithmetic: the same decision on random
+// columns, and on γ one ulp either side of the threshold.
+TEST_CASE("fixed_orthogonality_test_is_the_tolerance_to_the_nearest_ulp_on_the_squares", "[fixed]") {
+  std::mt19937 rng(71);
+  std::uniform_real_distribution<double> norm(0.0, 4.0);
+  int orthogonal = 0, not_orthogonal = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Q16 alpha(norm(rng));
+    const Q16 beta(norm(rng));
+    const Q16 product = alpha * beta;
+    const Q16 sum = alpha + beta;
+    const std::int64_t m = (product > sum ? product : sum).raw();
+    // γ near the tolerance 6 ε √(m ε), in raw units 6 √(m / 2¹⁶).
+    const auto threshold = static_cast<std::int32_t>(6.0 * std::sqrt(static_cast<double>(m) / 65536.0));
+    for (const std::int32_t g : {threshold - 1, threshold, threshold + 1, threshold + 2}) {
+      for (const std::int32_t sign : {1, -1}) {
+        const Q16 gamma = Q16::from_raw(sign * g);
+        // (g − ½)² ε² ≤ 36 ε² m ε; g < 2²⁰, so in 64 bits.
+        const bool exact = g == 0 || std::int64_t{2 * g - 1} * (2 * g - 1) * 65536 <= 4 * 36 * m;
+        CHECK(orthogonal_to_working_precision<6>(alpha, beta, gamma) == exact);
+        (exact ? orthogonal : not_orthogonal) += 1;
+      }
+    }
+  }
+  CHECK(orthogonal > 1000);
+  CHECK(not_orthogonal > 1000);
+}
+
+// An L (Q15.16) and the start its servo carried from the step before, at a step of the complex
+// shape's closed loop (normalised_features_test, L̂ = L): with the tolerance compared to the
+// nearest ulp the warm-started sweeps converge in two; compared half an ulp tighter, one pair's
+// residue stayed just above it and all 30 sweeps rotated it.
+TEST_CASE("fixed_jacobi_svd_converges_from_a_start_carried_in_the_closed_loop", "[fixed]") {
+  constexpr std::int32_t l[36] = {-68230, 0,      0,      38,    -35337, -739,  0,  -68230, 0,     34623, -38,   -1469,
+                                  0,      0,      -68229, 1108,  2204,   0,     0,  0,      -53,   15545, -6514, 0,
+                                  0,      0,      -4,     12613, -724,   -18,   0,  0,      0,     4005,  10031, -65533};
+  constexpr std::int32_t v[36] = {39369,  40727,  4100, 12783, 8525,  28869,  -39627, 40620,  -2284,
+                                  -9755,  30287,  -7565, -3867, -1137, 65369,  -1090,  527,    -2079,
+                                  22008,  -22400, -1,    1289,  55421, -15349, 22252,  21978,  4,
+                                  -3167,  -15237, -55450, -13430, -427, -53,    63432,  1060,   -9472};
+  Eigen::Matrix<Q16, 6, 6> a, start;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      a(i, j) = Q16::from_raw(l[6 * i + j]);
+      start(i, j) = Q16::from_raw(v[6 * i + j]);
+    }
+  }
+  fixed::clear_saturation();
+  const auto warm = jacobi_svd(a, start);
+  const auto cold = jacobi_svd(a);
+  CHECK(warm.converged);
+  CHECK(warm.sweeps <= 3);
+  REQUIRE(cold.converged);
+  for (int k = 0; k < 6; ++k) CHECK(std::abs(warm.sigma(k).raw() - cold.sigma(k).raw()) <= 64);
+  CHECK(fixed::saturation_count() == 0);
+}
+
 // The SVD on random 6×6 matrices with entries in ±1 (jacobi_svd_test's, in Q15.16): it converges in
 // as many sweeps as in floating point, and U Σ Vᵀ rebuilds A within a few ulp · σ_max: each of the
 // ≈ 15 rotations a sweep rounds every entry by ~1 ulp, and the sweeps' errors add (measured: 28 ulp · σ_max

@@ -1,9 +1,10 @@
 // The fixed-point kernels (common/kernel.hpp) compute what the Eigen expressions they replace
-// compute: a Jet's sum, difference and products (jet.hpp) and the column kernels of the SVD, the
+// compute: a Jet's sum, difference and scalings (jet.hpp) and the column kernels of the SVD, the
 // pseudo-inverse and the law (core/column_kernels.hpp), bit for bit in Q11.20 on random operands
 // whose products and sums stay in range, with no saturation counted. A dot product whose partial
 // sum leaves the range but whose sum does not is exact where the chain of operators counted a
-// saturation; a sum out of range is clamped and counted. Floating point takes Eigen's expressions.
+// saturation; a sum out of range is clamped and counted. A Jet product's derivatives are its two
+// products summed exactly and rounded once. Floating point takes Eigen's expressions.
 #include <catch2/catch.hpp>
 
 #include <limits>
@@ -54,9 +55,25 @@ bool same_bits(const A& a, const B& b) {
 
 bool same_bits(const J6& a, const J6& b) { return a.a == b.a && same_bits(a.v, b.v); }
 
+// y.a dx + x.a dy rounded once to nearest, ties away from zero, from the exact 64-bit sum of the
+// raw products: the remainder against half an ulp decides (an oracle written apart from
+// round_shift, fixed_point.hpp).
+V6 correctly_rounded_product_derivative(const J6& x, const J6& y) {
+  constexpr std::int64_t one = std::int64_t{1} << 20;
+  V6 out;
+  for (int k = 0; k < 6; ++k) {
+    const std::int64_t exact = std::int64_t{y.a.raw()} * x.v[k].raw() + std::int64_t{x.a.raw()} * y.v[k].raw();
+    const std::int64_t magnitude = exact < 0 ? -exact : exact;
+    std::int64_t quotient = magnitude / one;
+    if (2 * (magnitude % one) >= one) ++quotient;
+    out[k] = Q20::from_raw(exact < 0 ? -quotient : quotient);
+  }
+  return out;
+}
+
 }  // namespace
 
-TEST_CASE("jet_kernels_give_the_vector_expressions_results_bit_for_bit") {
+TEST_CASE("jet_kernels_give_the_vector_expressions_results_and_the_products_derivatives_rounded_once") {
   std::mt19937 rng(7);
   fixed::clear_saturation();
   for (int trial = 0; trial < 200; ++trial) {
@@ -65,7 +82,8 @@ TEST_CASE("jet_kernels_give_the_vector_expressions_results_bit_for_bit") {
     const Q20 c = random_entry(rng);
     CHECK(same_bits(x + y, J6(x.a + y.a, V6(x.v + y.v))));
     CHECK(same_bits(x - y, J6(x.a - y.a, V6(x.v - y.v))));
-    CHECK(same_bits(x * y, J6(x.a * y.a, V6(y.a * x.v + x.a * y.v))));
+    CHECK((x * y).a == x.a * y.a);
+    CHECK(same_bits(V6((x * y).v), correctly_rounded_product_derivative(x, y)));
     CHECK(same_bits(c * y, J6(c * y.a, V6(c * y.v))));
     CHECK(same_bits(x * c, J6(x.a * c, V6(x.v * c))));
   }
@@ -99,6 +117,12 @@ TEST_CASE("column_kernels_give_the_eigen_expressions_results_bit_for_bit") {
     expected = a;
     expected.col(2) -= c * a.col(0);
     CHECK(same_bits(reduced, expected));
+
+    M6 scaled = a;
+    scale_column(scaled, 1, c);
+    expected = a;
+    expected.col(1) *= c;
+    CHECK(same_bits(scaled, expected));
 
     M6 divided = a;
     divide_column(divided, 3, a, d);
@@ -173,4 +197,19 @@ TEST_CASE("all_finite_is_eigens_for_floating_point_and_true_for_fixed_point") {
   CHECK_FALSE(all_finite(v));
   // Fixed point has no NaN or infinity: its overflows are counted instead.
   CHECK(all_finite(M6::Constant(Q20::max())));
+}
+
+TEST_CASE("a_default_jet_is_zero_with_a_zero_gradient_in_fixed_and_floating_point") {
+  // The fixed-point Jet leaves its gradient to Fixed's zero default; float's sets it.
+  const J6 fixed_jet;
+  CHECK(fixed_jet.a == Q20(0));
+  CHECK(same_bits(fixed_jet.v, V6::Zero()));
+  const J6 from_integer(3);
+  CHECK(from_integer.a == Q20(3));
+  CHECK(same_bits(from_integer.v, V6::Zero()));
+  const Jet<float, 6> float_jet;
+  CHECK(float_jet.a == 0.0F);
+  CHECK(float_jet.v.isZero(0.0F));
+  CHECK(static_cast<bool>(kZeroWhenDefaultConstructed<Q20>));
+  CHECK_FALSE(static_cast<bool>(kZeroWhenDefaultConstructed<float>));
 }

@@ -422,3 +422,61 @@ TEST_CASE("q11_20_rounded_rows_of_c3_and_c9_of_the_ssd_point_set_match_double", 
   compare_ssd_pair([](double, double dl) { CHECK(dl <= 1e-3); }, false);
 }
 #endif  // !defined(__arm__)
+
+// The motion field's support masks (normalised_moment_interaction.hpp), which the fixed-point rows
+// sum over, against the field itself on random planes and frames in double: every coefficient
+// outside its mask is exactly zero, and every one inside is non-zero on some draw (a mask neither
+// too small nor too large).
+TEST_CASE("the_scaled_motion_field_is_zero_exactly_outside_its_declared_support", "[normalised]") {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uint8_t seen_u[6] = {}, seen_v[6] = {};
+  for (int trial = 0; trial < 50; ++trial) {
+    NormalisedMoments<double> n;
+    n.xg = 0.3 * u(rng);
+    n.yg = 0.3 * u(rng);
+    n.r = 0.05 + 0.1 * std::abs(u(rng));
+    n.inverse_r = 1.0 / n.r;
+    const Plane<double> plane{0.5 * u(rng), 0.5 * u(rng), 2.0 + u(rng)};
+    const detail::ScaledMotionField<double> f = detail::scaled_motion_field(n, plane);
+    for (std::size_t t = 0; t < 6; ++t) {
+      for (int k = 0; k < 6; ++k) {
+        const auto bit = static_cast<std::uint8_t>(1U << static_cast<unsigned>(k));
+        INFO("monomial " << t << ", component " << k);
+        if ((detail::kFieldSupportU[t] & bit) == 0) CHECK(f.u[t](k) == 0.0);
+        if ((detail::kFieldSupportV[t] & bit) == 0) CHECK(f.v[t](k) == 0.0);
+        if (f.u[t](k) != 0.0) seen_u[t] = static_cast<std::uint8_t>(seen_u[t] | bit);
+        if (f.v[t](k) != 0.0) seen_v[t] = static_cast<std::uint8_t>(seen_v[t] | bit);
+      }
+    }
+  }
+  for (std::size_t t = 0; t < 6; ++t) {
+    CHECK(seen_u[t] == detail::kFieldSupportU[t]);
+    CHECK(seen_v[t] == detail::kFieldSupportV[t]);
+  }
+}
+
+// The fixed-point rows as straight-line code (the cores with a 64-bit multiply) and as loops (the
+// Cortex-M0+'s, kernel.hpp): the same exact sums, so the same rows bit for bit, on the test scenes
+// at their current planes, dense and point objects alike.
+TEST_CASE("the_unrolled_and_looped_fixed_point_moment_rows_agree_bit_for_bit", "[normalised][fixed]") {
+  using Q20 = fixed::Fixed<20>;
+  int rows = 0;
+  for (const Scene& scene : scenes()) {
+    const NormalisedMoments<Q20> n = from_wire<Q20>(scene.current);
+    const Plane<Q20> plane{Q20(scene.plane.a), Q20(scene.plane.b), Q20(scene.plane.c)};
+    fixed::clear_saturation();
+    const MomentArray<Jet<Q20, 6>> unrolled = normalised_moment_jets<Q20, true>(n, plane);
+    const MomentArray<Jet<Q20, 6>> looped = normalised_moment_jets<Q20, false>(n, plane);
+    CHECK(fixed::saturation_count() == 0);
+    for (std::size_t m = 0; m < unrolled.size(); ++m) {
+      bool moving = false;
+      for (int k = 0; k < 6; ++k) {
+        CHECK(unrolled[m].v(k) == looped[m].v(k));
+        moving = moving || !(unrolled[m].v(k) == Q20(0));
+      }
+      if (moving) ++rows;
+    }
+  }
+  CHECK(rows > 0);
+}

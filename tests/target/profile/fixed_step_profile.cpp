@@ -1,4 +1,5 @@
-// The fixed-point moment servo's step (fixed_step_bench.cpp's Q15.16 run) repeated on one sample,
+// The fixed-point moment servo's step (fixed_step_bench.cpp's Q11.20 run, the controller's scalar;
+// Q15.16 with VSERVO_PROFILE_FRACTION_BITS=16) repeated on one sample,
 // for a per-function instruction profile (profile_functions.py): the sample is encoded once, then
 // decoded and stepped VSERVO_PROFILE_STEPS times. An image with 0 steps is the baseline the
 // profiler subtracts (set-up, encoding, start and exit), so the difference is the steps' alone.
@@ -9,6 +10,9 @@
 #include "vservo/fixed/fixed_point.hpp"
 #include "vservo/protocol/normalised_moment_codec.hpp"
 
+#ifndef VSERVO_PROFILE_FRACTION_BITS
+#define VSERVO_PROFILE_FRACTION_BITS 20
+#endif
 #ifndef VSERVO_PROFILE_STEPS
 #define VSERVO_PROFILE_STEPS 20
 #endif
@@ -17,7 +21,7 @@ using namespace vservo;
 
 namespace {
 
-using Q16 = fixed::Fixed<16>;
+using Scalar = fixed::Fixed<VSERVO_PROFILE_FRACTION_BITS>;
 
 std::array<protocol::Payload, protocol::kMaxFramesPerMessage> frames_of(const MomentSet<double>& m) {
   const protocol::EncodedSample sample = protocol::encode_moments(protocol::message(protocol::kMomentSample), m, 0);
@@ -44,13 +48,13 @@ TEST_CASE("fixed_moment_servo_step_profile") {
   settings.first = Invariant::c6;
   settings.second = Invariant::c7;
   settings.model = profiled_model();
-  NormalisedMoments<Q16> moments;
+  NormalisedMoments<Scalar> moments;
   const auto desired = frames_of(test::image_polygon_moments(test::camera_pose(0.5), shape));
   REQUIRE(protocol::normalised_moments_from_frames(spec, desired.data(), moments));
-  MomentServo<Q16> servo;
-  REQUIRE(servo.set_desired(moments, Q16(0.5), settings) == FeatureStatus::ok);
-  ControlLawConfig<Q16> law;
-  law.gain = {Q16(1.0), Q16(1.0), Q16(0)};
+  MomentServo<Scalar> servo;
+  REQUIRE(servo.set_desired(moments, Scalar(0.5), settings) == FeatureStatus::ok);
+  ControlLawConfig<Scalar> law;
+  law.gain = {Scalar(1.0), Scalar(1.0), Scalar(0)};
   const auto current =
       frames_of(test::image_polygon_moments(test::camera_pose(0.56, {0.12, -0.1, 0.35}, 0.03, -0.02), shape));
   int ok = 0;

@@ -14,8 +14,14 @@
 #include <Eigen/Core>
 
 #include "vservo/common/kernel.hpp"
+#include "vservo/fixed/product_sum.hpp"
 
 namespace vservo {
+
+// Whether a default-constructed S is zero: the fixed-point scalar (an exact class type) is; the
+// built-in arithmetic types are left indeterminate by Eigen's storage.
+template <typename S>
+inline constexpr bool kZeroWhenDefaultConstructed = std::numeric_limits<S>::is_exact && !std::is_arithmetic_v<S>;
 
 template <typename S, int N>
 struct Jet {
@@ -23,12 +29,21 @@ struct Jet {
   S a;         // value
   Gradient v;  // ∂value/∂parameter_k
 
-  Jet() : a(S(0)), v(Gradient::Zero()) {}
+  // A zero gradient. A fixed-point scalar is zero when default-constructed (fixed_point.hpp), and so
+  // then is the gradient's storage: setting it again would cost a Jet six more stores.
+  Jet() : a(S(0)) { zero_gradient(); }
   template <typename A, typename = std::enable_if_t<std::is_arithmetic_v<A>>>
-  explicit Jet(A value) : a(static_cast<S>(value)), v(Gradient::Zero()) {}
+  explicit Jet(A value) : a(static_cast<S>(value)) {
+    zero_gradient();
+  }
   Jet(S value, const Gradient& gradient) : a(value), v(gradient) {}
 
   EIGEN_MAKE_ALIGNED_OPERATOR_NEW
+
+ private:
+  void zero_gradient() {
+    if constexpr (!kZeroWhenDefaultConstructed<S>) v.setZero();
+  }
 };
 
 template <typename T>
@@ -48,7 +63,8 @@ namespace detail {
 // The operations made of products and sums, for an exact (fixed-point) scalar, as loops over the N
 // derivatives (kernel.hpp): at -Os each would otherwise be 2N + 1 calls of the scalar's operators
 // and a call per coefficient of the vector expression. Each derivative is the expression the
-// vector form computes for that coefficient, of the same operands: the same result, bit for bit.
+// vector form computes for that coefficient, of the same operands: the same result, bit for bit,
+// except the product's, whose two terms are rounded once rather than twice.
 // Floating-point scalars keep the vector expressions, which their compilers inline and vectorise.
 template <typename S>
 inline constexpr bool kJetKernels = std::numeric_limits<S>::is_exact;
@@ -72,11 +88,17 @@ VSERVO_KERNEL Jet<S, N> jet_difference(const Jet<S, N>& x, const Jet<S, N>& y) {
   for (int k = 0; k < N; ++k) out.v[k] = x.v[k] - y.v[k];
   return out;
 }
-// d(xy) = y dx + x dy
+// d(xy) = y dx + x dy, each derivative's two products summed exactly and rounded once
+// (product_sum.hpp): ≤ ½ ulp, where rounding each product and then adding is off by up to 1 ulp.
 template <typename S, int N>
 VSERVO_KERNEL Jet<S, N> jet_product(const Jet<S, N>& x, const Jet<S, N>& y) {
   Jet<S, N> out = jet_with_value<S, N>(x.a * y.a);
-  for (int k = 0; k < N; ++k) out.v[k] = y.a * x.v[k] + x.a * y.v[k];
+  for (int k = 0; k < N; ++k) {
+    fixed::ProductSum<S> derivative;
+    derivative.add(y.a, x.v[k]);
+    derivative.add(x.a, y.v[k]);
+    out.v[k] = derivative.value();
+  }
   return out;
 }
 template <typename S, int N>

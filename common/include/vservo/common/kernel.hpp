@@ -7,3 +7,16 @@
 #pragma once
 
 #define VSERVO_KERNEL [[gnu::flatten]]
+
+namespace vservo {
+
+// Whether a kernel may unroll its sums of products into straight-line code. Not on ARMv6-M (the
+// Cortex-M0+): without a 32 × 32 → 64-bit multiply each product is a library call, so unrolling
+// saves little time for much flash. Either form computes the same exact sums (product_sum.hpp).
+#if defined(__ARM_ARCH_6M__)
+inline constexpr bool kUnrolledKernels = false;
+#else
+inline constexpr bool kUnrolledKernels = true;
+#endif
+
+}  // namespace vservo

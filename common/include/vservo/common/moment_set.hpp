@@ -28,7 +28,7 @@ static_assert(kMomentCount == 28, "order 6 has 28 moments");
 
 // Flat index of m_ij, grouped by order: m00 | m10 m01 | m20 m11 m02 | m30 ... so that the moments
 // of order <= n are the first moment_count(n) entries.
-constexpr int moment_index(int i, int j) {
+[[gnu::always_inline]] constexpr int moment_index(int i, int j) {
   const int n = i + j;
   return n * (n + 1) / 2 + j;
 }

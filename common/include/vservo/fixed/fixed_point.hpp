@@ -410,6 +410,21 @@ class Fixed {
   Raw raw_ = 0;
 };
 
+// n · x for an integer n, exact (an integer times the raw value) and range-checked: Fixed<F>(n) · x
+// bit for bit wherever n itself is in range, without the multiply's rounding.
+template <int F>
+constexpr Fixed<F> integer_multiple(int n, Fixed<F> x) noexcept {
+  return Fixed<F>::from_raw(std::int64_t{n} * std::int64_t{x.raw()});
+}
+
+// x · 2^k, as std::ldexp: exact for k ≥ 0 (range-checked), rounded to nearest for k < 0.
+template <int F>
+constexpr Fixed<F> ldexp(Fixed<F> x, int k) noexcept {
+  if (k >= 0) return Fixed<F>::from_raw(detail::scale_up(x.raw(), k < 31 ? k : 31));  // 2³¹ · raw < 2⁶³
+  if (k < -62) return Fixed<F>(0);
+  return Fixed<F>::from_raw(detail::round_shift(x.raw(), -k));
+}
+
 template <int F>
 constexpr Fixed<F> abs(Fixed<F> x) noexcept {
   return x.raw() < 0 ? -x : x;

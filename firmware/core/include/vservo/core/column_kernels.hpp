@@ -70,6 +70,11 @@ VSERVO_KERNEL void subtract_scaled_column_kernel(Eigen::Matrix<S, Rows, Cols>& m
   for (int r = 0; r < Rows; ++r) m(r, k) -= factor * m(r, j);
 }
 
+template <typename S, int Rows, int Cols>
+VSERVO_KERNEL void scale_column_kernel(Eigen::Matrix<S, Rows, Cols>& m, int k, const S& factor) {
+  for (int r = 0; r < Rows; ++r) m(r, k) *= factor;
+}
+
 // The division is a call in any case, and costs many times its call: a plain loop.
 template <typename S, int Rows, int Cols>
 void divide_column_loop(Eigen::Matrix<S, Rows, Cols>& out, int k, const Eigen::Matrix<S, Rows, Cols>& m, const S& d) {
@@ -126,6 +131,15 @@ void subtract_scaled_column(Eigen::Matrix<S, Rows, Cols>& m, int k, const S& fac
     detail::subtract_scaled_column_kernel(m, k, factor, j);
   else
     m.col(k) -= factor * m.col(j);
+}
+
+// column k ← factor · column k.
+template <typename S, int Rows, int Cols>
+void scale_column(Eigen::Matrix<S, Rows, Cols>& m, int k, const S& factor) {
+  if constexpr (kColumnKernels<S>)
+    detail::scale_column_kernel(m, k, factor);
+  else
+    m.col(k) *= factor;
 }
 
 // column k of out ← column k of m / d (out may be m).

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "vservo/common/all_finite.hpp"
 #include "vservo/core/adaptive_gain.hpp"
@@ -60,6 +61,16 @@ struct ControlCommand {
 
 namespace detail {
 
+// The refusals of L̂ from its decomposition (convergence, rank, condition), ok when none.
+template <typename S>
+ControlStatus decomposition_status(bool converged, int rank, const S& condition_number,
+                                   const ControlLawConfig<S>& config) {
+  if (!converged) return ControlStatus::svd_not_converged;
+  if (rank < 6) return ControlStatus::rank_deficient;
+  if (!(condition_number <= config.max_condition_number)) return ControlStatus::ill_conditioned;
+  return ControlStatus::ok;
+}
+
 // The refusals of L̂ from its pseudo-inverse (rank, condition, convergence), else the velocity.
 template <typename S>
 ControlCommand<S> velocity_from_inverse(const FeatureVector<S>& error, const PseudoInverse<S, kFeatureCount, 6>& inverse,
@@ -67,21 +78,60 @@ ControlCommand<S> velocity_from_inverse(const FeatureVector<S>& error, const Pse
   ControlCommand<S> out;
   out.condition_number = inverse.condition_number;
   out.rank = inverse.rank;
-  if (!inverse.converged) {
-    out.status = ControlStatus::svd_not_converged;
-  } else if (inverse.rank < 6) {
-    out.status = ControlStatus::rank_deficient;
-  } else if (!(inverse.condition_number <= config.max_condition_number)) {
-    out.status = ControlStatus::ill_conditioned;
-  }
+  out.status = decomposition_status(inverse.converged, inverse.rank, inverse.condition_number, config);
   if (out.status != ControlStatus::ok) return out;
-
   out.gain = config.gain.value(error.cwiseAbs().maxCoeff());
   // The feedback term alone first, so that ê_t = 0 gives the plain law's velocity to the bit.
   const Twist<S> feedback = scaled_matrix_product(S(-out.gain), inverse.matrix, error);
   // Without a rate (every law but the feed-forward one) the second term is L̂⁺ · 0 = 0 exactly.
   const bool without_rate = (error_rate.array() == S(0)).all();
   const Twist<S> raw = without_rate ? feedback : Twist<S>(feedback - matrix_product(inverse.matrix, error_rate));
+  const SaturatedTwist<S> limited = saturate_velocity(raw, config.limits);
+  out.velocity = limited.velocity;
+  out.saturation_scale = limited.scale;
+  return out;
+}
+
+// The largest k that keeps 2^k · largest below 1 and 2^k within an eighth of the scalar's range
+// (Q11.20: k ≤ 8, Q15.16: 12; 0 for largest = 0), as the moments' per-order scaling does
+// (moment_features.hpp): the exponent that brings a small vector of that largest entry towards unit
+// size, by ldexp (exact), and keeps 2^k L̂⁺ e inside the range wherever L̂⁺ e is inside 2^−k of it.
+template <typename S>
+int unit_exponent(const S& largest) {
+  const S largest_factor = std::numeric_limits<S>::max() / S(8);
+  int k = 0;
+  S scaled = largest;
+  for (S factor = S(1); k < 30 && scaled > S(0) && scaled * S(2) < S(1) && factor < largest_factor; ++k) {
+    scaled = scaled * S(2);
+    factor = factor * S(2);
+  }
+  return k;
+}
+
+// The same refusals and the plain law from L̂'s factors W = U Σ, σ, V, without L̂⁺:
+// L̂⁺ e = V Σ⁻¹ Uᵀ e = V z with z_k = W_kᵀ e / σ_k² (rank 6, every σ_k > 0): a dot product and two
+// divisions per singular value where L̂⁺ costs 36 divisions for U and 216 products: the fixed-point
+// law's. There rounding is absolute, so e is first scaled by a power of two towards unit size
+// (exact, undone at the end): the dot products and divisions then keep their resolution however
+// small the error has become.
+template <typename S>
+ControlCommand<S> velocity_from_factors(const FeatureVector<S>& error,
+                                        const JacobiFactors<S, kFeatureCount, 6>& factors,
+                                        const ControlLawConfig<S>& config) {
+  ControlCommand<S> out;
+  out.condition_number = condition_number(factors.sigma);
+  out.rank = numerical_rank(factors.sigma, default_pseudo_inverse_tolerance<S, kFeatureCount, 6>());
+  out.status = decomposition_status(factors.converged, out.rank, out.condition_number, config);
+  if (out.status != ControlStatus::ok) return out;
+  const S largest = error.cwiseAbs().maxCoeff();
+  out.gain = config.gain.value(largest);
+  using std::ldexp;
+  const int exponent = unit_exponent(largest);
+  const FeatureVector<S> scaled_error = error.unaryExpr([exponent](const S& x) { return ldexp(x, exponent); });
+  Twist<S> z;
+  for (int k = 0; k < 6; ++k) z(k) = column_dot(factors.w, k, scaled_error, 0) / factors.sigma(k) / factors.sigma(k);
+  const Twist<S> scaled_step = matrix_product(factors.v, z) * S(-out.gain);  // −λ 2^k L̂⁺ e
+  const Twist<S> raw = scaled_step.unaryExpr([exponent](const S& x) { return ldexp(x, -exponent); });
   const SaturatedTwist<S> limited = saturate_velocity(raw, config.limits);
   out.velocity = limited.velocity;
   out.saturation_scale = limited.scale;
@@ -113,20 +163,27 @@ ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const Interact
   return detail::velocity_from_inverse(error, pseudo_inverse(interaction), config, error_rate);
 }
 
-// The plain law with L̂'s SVD started from `svd_start` (jacobi_svd's warm start), for an L̂ that
+// The plain law with L̂'s SVD started from `svd_start` (jacobi_factors' warm start), for an L̂ that
 // changes a little every step (L at the current pose): the refusals and, to the rounding of the
-// rotations, the velocity of compute_velocity(error, interaction, config) in a fraction of its
-// sweeps. `svd_start` becomes this L̂'s right singular vectors, the next step's start (the
-// identity again after an SVD that did not converge).
+// rotations (and in fixed point of L̂⁺ e taken through the factors), the velocity of
+// compute_velocity(error, interaction, config) in a fraction of its sweeps. `svd_start` becomes
+// this L̂'s right singular vectors, the next step's start (the identity again after an SVD that
+// did not converge).
 template <typename S>
 ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
                                    const ControlLawConfig<S>& config, Eigen::Matrix<S, 6, 6>& svd_start) {
   ControlCommand<S> out;
   out.status = detail::input_status(config, error, interaction);
   if (out.status != ControlStatus::ok) return out;
-  const SvdResult<S, kFeatureCount, 6> svd = jacobi_svd(interaction, svd_start);
-  svd_start = svd.converged ? svd.v : Eigen::Matrix<S, 6, 6>::Identity();
-  return detail::velocity_from_inverse(error, pseudo_inverse_of(svd), config, FeatureVector<S>::Zero().eval());
+  const JacobiFactors<S, kFeatureCount, 6> factors = jacobi_factors(interaction, svd_start);
+  svd_start = factors.converged ? factors.v : Eigen::Matrix<S, 6, 6>::Identity();
+  if constexpr (std::numeric_limits<S>::is_exact) {
+    return detail::velocity_from_factors(error, factors, config);
+  } else {
+    // Floating point keeps L̂⁺ and its vectorised products (the FPU cores have the time).
+    const PseudoInverse<S, kFeatureCount, 6> inverse = pseudo_inverse_of(detail::with_left_singular_vectors(factors));
+    return detail::velocity_from_inverse(error, inverse, config, FeatureVector<S>::Zero().eval());
+  }
 }
 
 // The law on a pseudo-inverse computed once, for a constant L̂ (L*): the refusals and the velocity

@@ -11,6 +11,7 @@
 // constants (a*, Z*, the desired orientation signature) that the features need.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -48,6 +49,12 @@ struct FeatureConfig {
   //  - non-symmetric point sets: c8, c10 — the best median cond(L*) (7.0) over ten point sets;
   //  - centro-symmetric objects: s_x, s_y (the only choice whose ω_x, ω_y rows do not vanish at
   //    the desired pose) with α mod π.
+  // The highest moment order the features read: the invariants' (invariant.hpp), at least α's
+  // (order 2, and order 3 for its oriented signature). Moments above it need no interaction row.
+  constexpr int highest_order() const {
+    return std::max({alpha == AlphaMode::oriented ? 3 : 2, invariant_order(first), invariant_order(second)});
+  }
+
   static constexpr FeatureConfig for_object(ObjectSymmetry symmetry, MomentKind kind = MomentKind::dense) {
     if (symmetry == ObjectSymmetry::centro_symmetric) {
       return FeatureConfig{Invariant::sx, Invariant::sy, AlphaMode::principal_axis};

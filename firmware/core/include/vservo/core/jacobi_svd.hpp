@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
@@ -18,6 +19,18 @@
 #include "vservo/core/flatten.hpp"
 
 namespace vservo {
+
+// What the sweeps leave: W = A V with orthogonal columns, its column norms σ (descending) and V.
+// W = U diag(σ): the left singular vectors are W's columns divided by their norms, which a caller
+// that needs only Uᵀ x (the control law: U_kᵀ e = W_kᵀ e / σ_k) never forms.
+template <typename S, int Rows, int Cols>
+struct JacobiFactors {
+  Eigen::Matrix<S, Rows, Cols> w;   // A V
+  Eigen::Matrix<S, Cols, 1> sigma;  // W's column norms, the singular values, descending
+  Eigen::Matrix<S, Cols, Cols> v;   // right singular vectors (columns)
+  int sweeps = 0;
+  bool converged = false;
+};
 
 template <typename S, int Rows, int Cols>
 struct SvdResult {
@@ -30,23 +43,36 @@ struct SvdResult {
 
 inline constexpr int kMaxJacobiSweeps = 30;
 
-// The residue below which two columns p, q (squared norms α, β) count as orthogonal: Rows·ε·‖p‖‖q‖
-// in floating point, where rounding is relative. In an exact (fixed-point) type each product of the
-// dot product rounds by an absolute ½ ε whatever the magnitudes, so the residue left by a rotation
-// is about ½ ε (‖p‖₁ + ‖q‖₁) ≤ ½ ε √Rows (‖p‖ + ‖q‖) ≤ ε √(Rows (α + β)) even between columns whose
-// relative tolerance has fallen below one ulp; without that floor the sweeps never end.
+// Whether columns p, q (squared norms α, β, dot product γ) are orthogonal to working precision:
+// |γ| ≤ Rows·ε·‖p‖‖q‖ in floating point, where rounding is relative. In an exact (fixed-point)
+// type each product of the dot product rounds by an absolute ½ ε whatever the magnitudes, so the
+// residue left by a rotation is about ½ ε (‖p‖₁ + ‖q‖₁) ≤ ½ ε √Rows (‖p‖ + ‖q‖) ≤ ε √(Rows (α + β))
+// even between columns whose relative tolerance has fallen below one ulp; without that floor the
+// sweeps never end. There the test is |γ| ≤ τ + ½ ε with τ = Rows·ε·√max(αβ, α + β): the tolerance
+// to the nearest ulp, as comparing with τ rounded would be (half an ulp less, and a pair whose
+// rotations leave a residue just above τ is rotated for ever: seen in the closed loop,
+// fixed_core_test). It is decided exactly on the squares in integers, without a square root: with
+// γ = g ε (g ≥ 1) and max(αβ, α + β) = m ε, (g − ½)² ε² ≤ Rows² ε² m ε, i.e.
+// (2g − 1)² ≤ ⌊4 Rows² m / 2^F⌋ for the integer (2g − 1)².
 template <int Rows, typename S>
-S orthogonality_tolerance(const S& alpha, const S& beta) {
+bool orthogonal_to_working_precision(const S& alpha, const S& beta, const S& gamma) {
+  using std::abs;
   using std::sqrt;
-  const S eps = Eigen::NumTraits<S>::epsilon();
   if constexpr (std::numeric_limits<S>::is_exact) {
-    // max(Rows·ε·√(αβ), Rows·ε·√(α + β)) with one square root: a rounded square root and a rounded
-    // product by a constant are non-decreasing, so the larger argument gives the larger tolerance.
+    static_assert(Rows <= 8, "4 Rows² m stays within 63 bits");
     const S product = alpha * beta;
     const S sum = alpha + beta;
-    return S(Rows) * eps * sqrt(product > sum ? product : sum);
+    const std::int64_t m = (product > sum ? product : sum).raw();  // ≥ 0: α, β are squared norms
+    const std::int64_t g = abs(gamma).raw();
+    if (g == 0) return true;
+    // 4 Rows² m < 2⁴⁰: beyond it for any g ≥ 2²⁰, whose (2g − 1)² would not fit the comparison.
+    if (g >= std::int64_t{1048576}) return false;
+    constexpr auto kFourRowsSquared = static_cast<std::int64_t>(4) * Rows * Rows;
+    const auto bound = static_cast<std::int64_t>(static_cast<std::uint64_t>(kFourRowsSquared * m) >>
+                                                 static_cast<unsigned>(S::kFractionBits));
+    return (2 * g - 1) * (2 * g - 1) <= bound;
   } else {
-    return S(Rows) * eps * sqrt(alpha * beta);
+    return !(abs(gamma) > S(Rows) * Eigen::NumTraits<S>::epsilon() * sqrt(alpha * beta));
   }
 }
 
@@ -75,8 +101,8 @@ namespace detail {
 // The sweeps on W = A V from a start V with orthonormal columns: each rotation R keeps A V R = W R,
 // so at the end W = U Σ and A = U Σ Vᵀ with V the start's product with every rotation.
 template <typename S, int Rows, int Cols>
-VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Cols> w, Eigen::Matrix<S, Cols, Cols> v,
-                                                      const S& a_squared_norm) {
+VSERVO_FLATTEN JacobiFactors<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Cols> w,
+                                                          Eigen::Matrix<S, Cols, Cols> v, const S& a_squared_norm) {
   static_assert(Rows >= Cols, "one-sided Jacobi orthogonalises columns: needs rows >= cols");
   using std::abs;
   using std::sqrt;
@@ -86,7 +112,7 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
   // against others only stirs rounding noise (and would never stop).
   const S negligible = eps * eps * a_squared_norm;
 
-  SvdResult<S, Rows, Cols> out;
+  JacobiFactors<S, Rows, Cols> out;
   for (int sweep = 0; sweep < kMaxJacobiSweeps && !out.converged; ++sweep) {
     bool rotated = false;
     for (int p = 0; p < Cols - 1; ++p) {
@@ -99,7 +125,7 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
         // sqrt(Rows)·ε): a rotation leaves a residue of a few ε in the cosine, and a bound of one ε
         // keeps re-rotating it for ever when singular values are close (seen on a real L near
         // convergence, where four of them are within 2e-1 of 1; jacobi_svd_test).
-        if (!(abs(gamma) > orthogonality_tolerance<Rows>(alpha, beta))) continue;
+        if (orthogonal_to_working_precision<Rows>(alpha, beta, gamma)) continue;
         rotated = true;
         const S t = jacobi_tangent(alpha, beta, gamma);
         const S c = S(1) / sqrt(S(1) + t * t);
@@ -126,20 +152,34 @@ VSERVO_FLATTEN SvdResult<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Col
       v.col(k).swap(v.col(largest));
     }
   }
+  out.w = w;
   out.sigma = sigma;
   out.v = v;
+  return out;
+}
+
+// U = W diag(σ)⁻¹, zero columns for σ = 0.
+template <typename S, int Rows, int Cols>
+SvdResult<S, Rows, Cols> with_left_singular_vectors(const JacobiFactors<S, Rows, Cols>& factors) {
+  SvdResult<S, Rows, Cols> out;
   for (int k = 0; k < Cols; ++k) {
-    if (sigma(k) > S(0)) {
-      divide_column(out.u, k, w, sigma(k));
+    if (factors.sigma(k) > S(0)) {
+      divide_column(out.u, k, factors.w, factors.sigma(k));
     } else {
       out.u.col(k).setZero();
     }
   }
+  out.sigma = factors.sigma;
+  out.v = factors.v;
+  out.sweeps = factors.sweeps;
+  out.converged = factors.converged;
   return out;
 }
 
 // Modified Gram–Schmidt on the columns of m, in place; false (m unusable) when a column is not
-// independent of the ones before it to within √ε of its norm.
+// independent of the ones before it to within √ε of its norm. In fixed point each column is scaled
+// by its norm's reciprocal: one division a column rather than one an entry (a column of a start
+// that is orthonormal already has a norm near 1, its reciprocal as well resolved as the norm).
 template <typename S, int N>
 bool orthonormalise_columns(Eigen::Matrix<S, N, N>& m) {
   using std::sqrt;
@@ -149,7 +189,11 @@ bool orthonormalise_columns(Eigen::Matrix<S, N, N>& m) {
     for (int j = 0; j < k; ++j) subtract_scaled_column(m, k, column_dot(m, j, m, k), j);
     const S remaining = column_squared_norm(m, k);
     if (!(original > S(0)) || !(remaining > floor * original)) return false;
-    divide_column(m, k, m, sqrt(remaining));
+    if constexpr (std::numeric_limits<S>::is_exact) {
+      scale_column(m, k, S(1) / sqrt(remaining));
+    } else {
+      divide_column(m, k, m, sqrt(remaining));
+    }
   }
   return true;
 }
@@ -157,8 +201,13 @@ bool orthonormalise_columns(Eigen::Matrix<S, N, N>& m) {
 }  // namespace detail
 
 template <typename S, int Rows, int Cols>
-SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
+JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& a) {
   return detail::jacobi_sweeps<S, Rows, Cols>(a, Eigen::Matrix<S, Cols, Cols>::Identity(), a.squaredNorm());
+}
+
+template <typename S, int Rows, int Cols>
+SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
+  return detail::with_left_singular_vectors(jacobi_factors(a));
 }
 
 // The same decomposition started from a guess of V, e.g. the previous control step's for an L̂
@@ -169,9 +218,14 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
 // a guess of lower rank falls back to the identity. Same result as jacobi_svd(a) to the rounding of
 // the rotations, and the same sweep limit.
 template <typename S, int Rows, int Cols>
-SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
-  if (!all_finite(start) || !detail::orthonormalise_columns(start)) return jacobi_svd(a);
+JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
+  if (!all_finite(start) || !detail::orthonormalise_columns(start)) return jacobi_factors(a);
   return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, start), start, a.squaredNorm());
+}
+
+template <typename S, int Rows, int Cols>
+SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a, const Eigen::Matrix<S, Cols, Cols>& start) {
+  return detail::with_left_singular_vectors(jacobi_factors(a, start));
 }
 
 }  // namespace vservo

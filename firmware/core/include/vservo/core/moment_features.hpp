@@ -73,11 +73,11 @@ struct FeatureFrame {
 // keeps the order's largest |μ| below 1 and 2^k_n within an eighth of the format's range: exact (a
 // shift), and it brings the invariants' factors from a few ulp to full resolution in fixed point.
 template <typename T>
-MomentArray<T> scaled_to_unit_per_order(const MomentArray<T>& mu_all) {
+MomentArray<T> scaled_to_unit_per_order(const MomentArray<T>& mu_all, int order = kMaxInteractionOrder) {
   using S = decltype(value_of(mu_all[0]));
   using std::abs;
   MomentArray<T> out = mu_all;
-  for (int n = 3; n <= kMaxInteractionOrder; ++n) {
+  for (int n = 3; n <= order; ++n) {
     S largest = S(0);
     for (int j = 0; j <= n; ++j) {
       const S v = abs(value_of(mu(mu_all, n - j, j)));
@@ -110,7 +110,8 @@ VSERVO_FLATTEN FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKi
   using std::isfinite;
   using std::sqrt;
   const T& m00 = m[0];
-  const MomentArray<T> mu_all = centred_moments_at_origin(m, kMaxInteractionOrder);
+  const int order = config.highest_order();
+  const MomentArray<T> mu_all = centred_moments_at_origin(m, order);
   const T spread = mu(mu_all, 2, 0) + mu(mu_all, 0, 2);
   if (!has_spread(m, spread)) return FeatureStatus::degenerate_spread;
 
@@ -125,7 +126,7 @@ VSERVO_FLATTEN FeatureStatus evaluate_features(const MomentArray<T>& m, MomentKi
   // In fixed point the invariants of orders 3 … 5 are products of up to four small moments, a few
   // ulp: each of those orders is first scaled by a power of two towards unit size, which leaves
   // every per-order homogeneous ratio unchanged (and is exact in floating point, where it is skipped).
-  const MomentArray<T> mu_scaled = std::numeric_limits<S>::is_exact ? scaled_to_unit_per_order(mu_all) : mu_all;
+  const MomentArray<T> mu_scaled = std::numeric_limits<S>::is_exact ? scaled_to_unit_per_order(mu_all, order) : mu_all;
   for (int k = 0; k < 2; ++k) {
     const Ratio<T> r = invariant_ratio(chosen[k], is_homogeneous_per_order(chosen[k]) ? mu_scaled : mu_all, m00);
     if (value_of(r.denominator) == S(0)) return FeatureStatus::vanishing_invariant;

@@ -72,7 +72,7 @@ FeatureSample<S> compute_features_and_interaction(const NormalisedMoments<S>& n,
   if (out.status == FeatureStatus::ok && !plane_is_finite(plane)) out.status = FeatureStatus::non_finite_input;
   if (out.status != FeatureStatus::ok) return out;
   std::array<MomentJet<S>, kFeatureCount> f{};
-  out.status = evaluate_features(normalised_moment_jets(n, plane), n.kind, config, reference,
+  out.status = evaluate_features(normalised_moment_jets(n, plane, config.highest_order()), n.kind, config, reference,
                                  normalised_frame(n, reference), f);
   if (out.status != FeatureStatus::ok) return out;
   take_feature_jets(f, out);

@@ -21,7 +21,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <limits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -30,6 +32,7 @@
 #include "vservo/common/normalised_moments.hpp"
 #include "vservo/core/flatten.hpp"
 #include "vservo/core/plane.hpp"
+#include "vservo/fixed/product_sum.hpp"
 
 namespace vservo {
 
@@ -47,6 +50,11 @@ struct ScaledMotionField {
   std::array<TwistRow<S>, 6> u;  // u̇ = Σ u[t] · monomial t
   std::array<TwistRow<S>, 6> v;  // v̇
 };
+
+// The twist components each coefficient of the field below can be non-zero in (bit k: component k
+// of (v, ω)); the others are zero for every plane and frame (the test pins them to the formulas).
+inline constexpr std::uint8_t kFieldSupportU[6] = {0x3D, 0x1D, 0x2D, 0x14, 0x0C, 0x00};
+inline constexpr std::uint8_t kFieldSupportV[6] = {0x3E, 0x36, 0x1E, 0x00, 0x14, 0x0C};
 
 template <typename S>
 ScaledMotionField<S> scaled_motion_field(const NormalisedMoments<S>& n, const Plane<S>& plane) {
@@ -109,61 +117,146 @@ ScaledMotionField<S> scaled_motion_field(const NormalisedMoments<S>& n, const Pl
 
 namespace detail {
 
-// row += c · field. In fixed point over the field's non-zero coefficients only, as a kernel
-// (kernel.hpp): the motion field is sparse (17 of the 36 coefficients of u̇, 17 of v̇; the
-// divergence 9 of 18), and c · 0 = 0 and x + 0 = x exactly, so skipping them leaves every sum the
-// same, bit for bit, for a third of the products. (The divergence's three terms are then added one
-// by one rather than summed first: exact sums, the same result unless a partial sum saturates.)
-template <typename S>
-VSERVO_KERNEL void add_scaled_nonzero_coefficients(TwistRow<S>& row, const S& c, const TwistRow<S>& field) {
-  for (int k = 0; k < 6; ++k) {
-    if (!(field[k] == S(0))) row[k] += c * field[k];
+// The fifteen fields of a moment's row: u̇'s six coefficients (weights i ν(i−1+p, j+q)), v̇'s six
+// (weights j ν(i+p, j−1+q)) and the divergence's three (weights ν(i, j), ν(i+1, j), ν(i, j+1)).
+inline constexpr int kRowTerms = 15;
+
+// For each twist component, the terms whose field can be non-zero there: 43 of the 90 products.
+struct ComponentTerms {
+  int count = 0;
+  std::array<std::uint8_t, kRowTerms> terms{};
+};
+
+constexpr std::array<ComponentTerms, 6> component_terms() {
+  std::array<std::uint8_t, kRowTerms> support{};
+  for (int t = 0; t < 6; ++t) {
+    support[static_cast<std::size_t>(t)] = kFieldSupportU[t];
+    support[static_cast<std::size_t>(6 + t)] = kFieldSupportV[t];
   }
+  support[12] = kFieldSupportU[1] | kFieldSupportV[2];  // D's 1: ∂u̇/∂u + ∂v̇/∂v
+  support[13] = kFieldSupportU[3] | kFieldSupportV[4];  // D's u
+  support[14] = kFieldSupportU[4] | kFieldSupportV[5];  // D's v
+  std::array<ComponentTerms, 6> out{};
+  for (int k = 0; k < 6; ++k) {
+    for (int t = 0; t < kRowTerms; ++t) {
+      if (((static_cast<unsigned>(support[static_cast<std::size_t>(t)]) >> static_cast<unsigned>(k)) & 1U) != 0U) {
+        auto& c = out[static_cast<std::size_t>(k)];
+        c.terms[static_cast<std::size_t>(c.count++)] = static_cast<std::uint8_t>(t);
+      }
+    }
+  }
+  return out;
 }
 
+inline constexpr std::array<ComponentTerms, 6> kComponentTerms = component_terms();
+
+// Component K of a row: the sum over the terms whose field can be non-zero there, unrolled at
+// compile time (every weight and coefficient at a fixed offset).
+template <int K, typename S, std::size_t... N>
+[[gnu::always_inline]] inline S exact_row_component(const std::array<S, kRowTerms>& weights,
+                                                    const std::array<TwistRow<S>, kRowTerms>& fields,
+                                                    std::index_sequence<N...> /*terms*/) {
+  constexpr const ComponentTerms& component = kComponentTerms[static_cast<std::size_t>(K)];
+  fixed::ProductSum<S> sum;
+  (sum.add(weights[component.terms[N]], fields[component.terms[N]][static_cast<int>(K)]), ...);
+  return sum.value();
+}
+
+template <typename S, int... K>
+[[gnu::always_inline]] inline TwistRow<S> exact_row_components(const std::array<S, kRowTerms>& weights,
+                                                               const std::array<TwistRow<S>, kRowTerms>& fields,
+                                                               std::integer_sequence<int, K...> /*components*/) {
+  TwistRow<S> row;
+  constexpr auto terms = [](int k) {
+    return static_cast<std::size_t>(kComponentTerms[static_cast<std::size_t>(k)].count);
+  };
+  ((row[K] = exact_row_component<K>(weights, fields, std::make_index_sequence<terms(K)>())), ...);
+  return row;
+}
+
+// The same components as a loop over each component's terms: the same exact sums, for a core where
+// unrolling costs more flash than it saves time (kernel.hpp).
 template <typename S>
-void add_scaled(TwistRow<S>& row, const S& c, const TwistRow<S>& field) {
-  if constexpr (std::numeric_limits<S>::is_exact) {
-    add_scaled_nonzero_coefficients(row, c, field);
+TwistRow<S> exact_row_components_looped(const std::array<S, kRowTerms>& weights,
+                                        const std::array<TwistRow<S>, kRowTerms>& fields) {
+  TwistRow<S> row;
+  for (int k = 0; k < 6; ++k) {
+    const ComponentTerms& component = kComponentTerms[static_cast<std::size_t>(k)];
+    fixed::ProductSum<S> sum;
+    for (int n = 0; n < component.count; ++n) {
+      const std::size_t t = component.terms[static_cast<std::size_t>(n)];
+      sum.add(weights[t], fields[t][k]);
+    }
+    row[k] = sum.value();
+  }
+  return row;
+}
+
+// The twist row of ν̇_ij for an exact (fixed-point) scalar: each component's products of a weight
+// and a field coefficient summed exactly and rounded once (product_sum.hpp), rather than rounded
+// and range-checked term by term (≤ ½ ulp where the term-by-term sum was off by up to 6 ulp), over
+// the coefficients that can be non-zero only, at a product and two 64-bit adds a term.
+template <typename S, typename Moment, bool Unrolled = kUnrolledKernels>
+VSERVO_KERNEL TwistRow<S> exact_moment_row(int i, int j, const std::array<TwistRow<S>, kRowTerms>& fields, bool dense,
+                                           const Moment& nu) {
+  std::array<S, kRowTerms> weights{};
+  for (std::size_t t = 0; t < 6; ++t) {
+    const int p = kMonomialU[t];
+    const int q = kMonomialV[t];
+    if (i > 0) weights[t] = integer_multiple(i, nu(i - 1 + p, j + q));
+    if (j > 0) weights[6 + t] = integer_multiple(j, nu(i + p, j - 1 + q));
+  }
+  if (dense) {  // δ = 1
+    weights[12] = nu(i, j);
+    weights[13] = nu(i + 1, j);
+    weights[14] = nu(i, j + 1);
+  }
+  if constexpr (Unrolled) {
+    return exact_row_components(weights, fields, std::make_integer_sequence<int, 6>());
   } else {
-    row += c * field;
+    return exact_row_components_looped(weights, fields);
   }
 }
 
 }  // namespace detail
 
-// The normalised moments as Jets carrying their interaction rows. Order 6 has no row (it would
-// read order 7): its gradient is left zero, and no feature reads it (kMaxInteractionOrder).
-template <typename S>
-VSERVO_FLATTEN MomentArray<Jet<S, 6>> normalised_moment_jets(const NormalisedMoments<S>& n, const Plane<S>& plane) {
+// The normalised moments as Jets carrying their interaction rows, up to the given order (at most
+// kMaxInteractionOrder: a row of order n reads the moments of order n + 1). Above it, and at order
+// 6 always, the gradient is left zero: no feature of that order is read (FeatureConfig's
+// highest_order).
+template <typename S, bool Unrolled = kUnrolledKernels>
+VSERVO_FLATTEN MomentArray<Jet<S, 6>> normalised_moment_jets(const NormalisedMoments<S>& n, const Plane<S>& plane,
+                                                             int order = kMaxInteractionOrder) {
   using Row = detail::TwistRow<S>;
   const detail::ScaledMotionField<S> f = detail::scaled_motion_field(n, plane);
   // D = ∂u̇/∂u + ∂v̇/∂v: coefficients of 1, u, v.
-  const Row d0 = f.u[1] + f.v[2];
-  const Row du = S(2) * f.u[3] + f.v[4];
-  const Row dv = f.u[4] + S(2) * f.v[5];
+  const Row divergence[3] = {f.u[1] + f.v[2], S(2) * f.u[3] + f.v[4], f.u[4] + S(2) * f.v[5]};
   auto nu = [&](int i, int j) {
     return i < 0 || j < 0 ? S(0) : n.eta[static_cast<std::size_t>(moment_index(i, j))];
   };
+  const int row_order = order < kMaxInteractionOrder ? order : kMaxInteractionOrder;
+  std::array<Row, detail::kRowTerms> fields;
+  for (std::size_t t = 0; t < 6; ++t) {
+    fields[t] = f.u[t];
+    fields[6 + t] = f.v[t];
+  }
+  for (std::size_t t = 0; t < 3; ++t) fields[12 + t] = divergence[t];
   MomentArray<Jet<S, 6>> jets{};
   for_each_moment(kMaxMomentOrder, [&](int i, int j, int index) {
     auto& jet = jets[static_cast<std::size_t>(index)];
     jet.a = n.eta[static_cast<std::size_t>(index)];
-    jet.v.setZero();
-    if (i + j > kMaxInteractionOrder) return;
-    for (std::size_t t = 0; t < 6; ++t) {
-      const int p = detail::kMonomialU[t];
-      const int q = detail::kMonomialV[t];
-      if (i > 0) detail::add_scaled(jet.v, S(i) * nu(i - 1 + p, j + q), f.u[t]);
-      if (j > 0) detail::add_scaled(jet.v, S(j) * nu(i + p, j - 1 + q), f.v[t]);
-    }
-    if (n.kind == MomentKind::dense) {  // δ = 1
-      if constexpr (std::numeric_limits<S>::is_exact) {
-        detail::add_scaled_nonzero_coefficients(jet.v, nu(i, j), d0);
-        detail::add_scaled_nonzero_coefficients(jet.v, nu(i + 1, j), du);
-        detail::add_scaled_nonzero_coefficients(jet.v, nu(i, j + 1), dv);
-      } else {
-        jet.v += nu(i, j) * d0 + nu(i + 1, j) * du + nu(i, j + 1) * dv;
+    if (i + j > row_order) return;
+    if constexpr (std::numeric_limits<S>::is_exact) {
+      jet.v = detail::exact_moment_row<S, decltype(nu), Unrolled>(i, j, fields, n.kind == MomentKind::dense, nu);
+    } else {
+      for (std::size_t t = 0; t < 6; ++t) {
+        const int p = detail::kMonomialU[t];
+        const int q = detail::kMonomialV[t];
+        if (i > 0) jet.v += S(i) * nu(i - 1 + p, j + q) * f.u[t];
+        if (j > 0) jet.v += S(j) * nu(i + p, j - 1 + q) * f.v[t];
+      }
+      if (n.kind == MomentKind::dense) {  // δ = 1
+        jet.v += nu(i, j) * divergence[0] + nu(i + 1, j) * divergence[1] + nu(i, j + 1) * divergence[2];
       }
     }
   });

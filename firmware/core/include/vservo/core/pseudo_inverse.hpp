@@ -30,20 +30,31 @@ S default_pseudo_inverse_tolerance() {
   return S(std::max(Rows, Cols)) * Eigen::NumTraits<S>::epsilon();
 }
 
+// σ_max/σ_min of descending singular values, infinite (the scalar's largest) when σ_min = 0.
+template <typename S, int Cols>
+S condition_number(const Eigen::Matrix<S, Cols, 1>& sigma) {
+  const S smallest = sigma(Cols - 1);
+  return smallest > S(0) ? sigma(0) / smallest : std::numeric_limits<S>::infinity();
+}
+
+// The number of descending singular values above relative_tolerance · σ_max.
+template <typename S, int Cols>
+int numerical_rank(const Eigen::Matrix<S, Cols, 1>& sigma, const S& relative_tolerance) {
+  const S threshold = relative_tolerance * sigma(0);
+  int rank = 0;
+  while (rank < Cols && sigma(rank) > threshold) ++rank;
+  return rank;
+}
+
 // The pseudo-inverse from A's decomposition.
 template <typename S, int Rows, int Cols>
 PseudoInverse<S, Rows, Cols> pseudo_inverse_of(const SvdResult<S, Rows, Cols>& svd,
                                                S relative_tolerance = default_pseudo_inverse_tolerance<S, Rows, Cols>()) {
   PseudoInverse<S, Rows, Cols> out;
   out.converged = svd.converged;
-  const S largest = svd.sigma(0);
-  const S smallest = svd.sigma(Cols - 1);
-  if (smallest > S(0)) out.condition_number = largest / smallest;
-  for (int k = 0; k < Cols; ++k) {
-    if (!(svd.sigma(k) > relative_tolerance * largest)) break;  // descending: the rest are smaller
-    add_scaled_outer_product(out.matrix, svd.v, svd.u, k, svd.sigma(k));
-    ++out.rank;
-  }
+  out.condition_number = condition_number(svd.sigma);
+  out.rank = numerical_rank(svd.sigma, relative_tolerance);
+  for (int k = 0; k < out.rank; ++k) add_scaled_outer_product(out.matrix, svd.v, svd.u, k, svd.sigma(k));
   return out;
 }
 
