@@ -11,7 +11,6 @@
 // constants (a*, Z*, the desired orientation signature) that the features need.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -52,7 +51,10 @@ struct FeatureConfig {
   // The highest moment order the features read: the invariants' (invariant.hpp), at least α's
   // (order 2, and order 3 for its oriented signature). Moments above it need no interaction row.
   constexpr int highest_order() const {
-    return std::max({alpha == AlphaMode::oriented ? 3 : 2, invariant_order(first), invariant_order(second)});
+    const int invariants = invariant_order(first) > invariant_order(second) ? invariant_order(first)
+                                                                            : invariant_order(second);
+    const int orientation = alpha == AlphaMode::oriented ? 3 : 2;
+    return invariants > orientation ? invariants : orientation;
   }
 
   static constexpr FeatureConfig for_object(ObjectSymmetry symmetry, MomentKind kind = MomentKind::dense) {
