@@ -1,10 +1,9 @@
 // The fixed-point kernels (common/kernel.hpp) compute what the Eigen expressions they replace
-// compute: a Jet's sum, difference and scalings (jet.hpp) and the column kernels of the SVD, the
+// compute: a Jet's sum, difference and products (jet.hpp) and the column kernels of the SVD, the
 // pseudo-inverse and the law (core/column_kernels.hpp), bit for bit in Q11.20 on random operands
 // whose products and sums stay in range, with no saturation counted. A dot product whose partial
 // sum leaves the range but whose sum does not is exact where the chain of operators counted a
-// saturation; a sum out of range is clamped and counted. A Jet product's derivatives are its two
-// products summed exactly and rounded once. Floating point takes Eigen's expressions.
+// saturation; a sum out of range is clamped and counted. Floating point takes Eigen's expressions.
 #include <catch2/catch.hpp>
 
 #include <limits>
@@ -55,25 +54,9 @@ bool same_bits(const A& a, const B& b) {
 
 bool same_bits(const J6& a, const J6& b) { return a.a == b.a && same_bits(a.v, b.v); }
 
-// y.a dx + x.a dy rounded once to nearest, ties away from zero, from the exact 64-bit sum of the
-// raw products: the remainder against half an ulp decides (an oracle written apart from
-// round_shift, fixed_point.hpp).
-V6 correctly_rounded_product_derivative(const J6& x, const J6& y) {
-  constexpr std::int64_t one = std::int64_t{1} << 20;
-  V6 out;
-  for (int k = 0; k < 6; ++k) {
-    const std::int64_t exact = std::int64_t{y.a.raw()} * x.v[k].raw() + std::int64_t{x.a.raw()} * y.v[k].raw();
-    const std::int64_t magnitude = exact < 0 ? -exact : exact;
-    std::int64_t quotient = magnitude / one;
-    if (2 * (magnitude % one) >= one) ++quotient;
-    out[k] = Q20::from_raw(exact < 0 ? -quotient : quotient);
-  }
-  return out;
-}
-
 }  // namespace
 
-TEST_CASE("jet_kernels_give_the_vector_expressions_results_and_the_products_derivatives_rounded_once") {
+TEST_CASE("jet_kernels_give_the_vector_expressions_results_bit_for_bit") {
   std::mt19937 rng(7);
   fixed::clear_saturation();
   for (int trial = 0; trial < 200; ++trial) {
@@ -82,8 +65,7 @@ TEST_CASE("jet_kernels_give_the_vector_expressions_results_and_the_products_deri
     const Q20 c = random_entry(rng);
     CHECK(same_bits(x + y, J6(x.a + y.a, V6(x.v + y.v))));
     CHECK(same_bits(x - y, J6(x.a - y.a, V6(x.v - y.v))));
-    CHECK((x * y).a == x.a * y.a);
-    CHECK(same_bits(V6((x * y).v), correctly_rounded_product_derivative(x, y)));
+    CHECK(same_bits(x * y, J6(x.a * y.a, V6(y.a * x.v + x.a * y.v))));
     CHECK(same_bits(c * y, J6(c * y.a, V6(c * y.v))));
     CHECK(same_bits(x * c, J6(x.a * c, V6(x.v * c))));
   }

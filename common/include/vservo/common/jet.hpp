@@ -14,7 +14,6 @@
 #include <Eigen/Core>
 
 #include "vservo/common/kernel.hpp"
-#include "vservo/fixed/product_sum.hpp"
 
 namespace vservo {
 
@@ -63,8 +62,7 @@ namespace detail {
 // The operations made of products and sums, for an exact (fixed-point) scalar, as loops over the N
 // derivatives (kernel.hpp): at -Os each would otherwise be 2N + 1 calls of the scalar's operators
 // and a call per coefficient of the vector expression. Each derivative is the expression the
-// vector form computes for that coefficient, of the same operands: the same result, bit for bit,
-// except the product's, whose two terms are rounded once rather than twice.
+// vector form computes for that coefficient, of the same operands: the same result, bit for bit.
 // Floating-point scalars keep the vector expressions, which their compilers inline and vectorise.
 template <typename S>
 inline constexpr bool kJetKernels = std::numeric_limits<S>::is_exact;
@@ -88,17 +86,11 @@ VSERVO_KERNEL Jet<S, N> jet_difference(const Jet<S, N>& x, const Jet<S, N>& y) {
   for (int k = 0; k < N; ++k) out.v[k] = x.v[k] - y.v[k];
   return out;
 }
-// d(xy) = y dx + x dy, each derivative's two products summed exactly and rounded once
-// (product_sum.hpp): ≤ ½ ulp, where rounding each product and then adding is off by up to 1 ulp.
+// d(xy) = y dx + x dy
 template <typename S, int N>
 VSERVO_KERNEL Jet<S, N> jet_product(const Jet<S, N>& x, const Jet<S, N>& y) {
   Jet<S, N> out = jet_with_value<S, N>(x.a * y.a);
-  for (int k = 0; k < N; ++k) {
-    fixed::ProductSum<S> derivative;
-    derivative.add(y.a, x.v[k]);
-    derivative.add(x.a, y.v[k]);
-    out.v[k] = derivative.value();
-  }
+  for (int k = 0; k < N; ++k) out.v[k] = y.a * x.v[k] + x.a * y.v[k];
   return out;
 }
 template <typename S, int N>
