@@ -182,7 +182,6 @@ TEST_CASE("all_finite_is_eigens_for_floating_point_and_true_for_fixed_point") {
 }
 
 TEST_CASE("a_default_jet_is_zero_with_a_zero_gradient_in_fixed_and_floating_point") {
-  // The fixed-point Jet leaves its gradient to Fixed's zero default; float's sets it.
   const J6 fixed_jet;
   CHECK(fixed_jet.a == Q20(0));
   CHECK(same_bits(fixed_jet.v, V6::Zero()));
@@ -192,6 +191,4 @@ TEST_CASE("a_default_jet_is_zero_with_a_zero_gradient_in_fixed_and_floating_poin
   const Jet<float, 6> float_jet;
   CHECK(float_jet.a == 0.0F);
   CHECK(float_jet.v.isZero(0.0F));
-  CHECK(static_cast<bool>(kZeroWhenDefaultConstructed<Q20>));
-  CHECK_FALSE(static_cast<bool>(kZeroWhenDefaultConstructed<float>));
 }

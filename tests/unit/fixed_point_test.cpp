@@ -10,6 +10,7 @@
 #include <limits>
 #include <ostream>
 #include <random>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -59,6 +60,17 @@ struct SaturationProbe {
 };
 
 }  // namespace
+
+// As int and float: default-initialised storage (Eigen's, a Jet's) costs no stores, and value
+// initialisation, Fixed{}, is zero.
+TEMPLATE_TEST_CASE("fixed_is_trivially_default_constructible_and_value_initialised_to_zero", "[fixed]", Q16, Q24) {
+  STATIC_REQUIRE(std::is_trivially_default_constructible_v<TestType>);
+  STATIC_REQUIRE(std::is_trivially_copyable_v<TestType>);
+  const TestType value_initialised{};
+  CHECK(value_initialised.raw() == 0);
+  const Eigen::Matrix<TestType, 6, 1> zero = Eigen::Matrix<TestType, 6, 1>::Zero();
+  for (int k = 0; k < 6; ++k) CHECK(zero(k).raw() == 0);
+}
 
 TEMPLATE_TEST_CASE("conversion_from_double_rounds_to_nearest_within_half_ulp", "[fixed]", Q16, Q24) {
   using T = TestType;
@@ -260,6 +272,39 @@ TEST_CASE("integer_sqrt_is_the_floor_of_the_root_at_every_bit_length", "[fixed]"
       REQUIRE(is_floor_root(u));
       const std::uint64_t r = isqrt(u);
       if (r < 0xFFFFFFFFu) REQUIRE(is_floor_root(r * r));
+    }
+  }
+}
+
+// The 64-by-32 division in two 32-bit ones against the 64-bit division, quotient and remainder: at
+// every divisor bit length and every quotient bit length (the estimated digits' corrections happen
+// most with a divisor whose high half is small against its low half), and at the edges of its
+// domain n < 2³² d.
+TEST_CASE("narrow_division_is_the_exact_quotient_and_remainder_wherever_the_quotient_fits_a_word", "[fixed]") {
+  using vservo::fixed::detail::divide_narrow;
+  const auto is_exact = [](std::uint64_t n, std::uint32_t d) {
+    const auto r = divide_narrow(n, d);
+    return r.quotient == n / d && r.remainder == n % d;
+  };
+  for (const std::uint32_t d :
+       {1U, 2U, 3U, 0xFFFFU, 0x10000U, 0x10001U, 0x7FFFFFFFU, 0x80000000U, 0x80008000U, 0xFFFF0001U, 0xFFFFFFFFU}) {
+    const std::uint64_t top = (std::uint64_t{d} << 32U) - 1;  // the largest n: quotient 2³² − 1
+    for (const std::uint64_t n : {std::uint64_t{0}, std::uint64_t{d} - 1, std::uint64_t{d}, top, top - d, top / 2}) {
+      INFO("n " << n << " d " << d);
+      REQUIRE(is_exact(n, d));
+    }
+  }
+  std::mt19937_64 rng(13);
+  for (unsigned divisor_bits = 1; divisor_bits <= 32; ++divisor_bits) {
+    for (unsigned quotient_bits = 1; quotient_bits <= 32; ++quotient_bits) {
+      for (int k = 0; k < 300; ++k) {
+        const auto d =
+            static_cast<std::uint32_t>((rng() >> (64 - divisor_bits)) | (std::uint64_t{1} << (divisor_bits - 1)));
+        const std::uint64_t q = rng() >> (64 - quotient_bits);
+        const std::uint64_t n = q * d + rng() % d;  // q < 2³², remainder < d: n < 2³² d
+        INFO("n " << n << " d " << d);
+        REQUIRE(is_exact(n, d));
+      }
     }
   }
 }

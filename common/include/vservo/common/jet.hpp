@@ -17,38 +17,46 @@
 
 namespace vservo {
 
-// Whether a default-constructed S is zero: the fixed-point scalar (an exact class type) is; the
-// built-in arithmetic types are left indeterminate by Eigen's storage.
-template <typename S>
-inline constexpr bool kZeroWhenDefaultConstructed = std::numeric_limits<S>::is_exact && !std::is_arithmetic_v<S>;
-
 template <typename S, int N>
 struct Jet {
   using Gradient = Eigen::Matrix<S, N, 1>;
   S a;         // value
   Gradient v;  // ∂value/∂parameter_k
 
-  // A zero gradient. A fixed-point scalar is zero when default-constructed (fixed_point.hpp), and so
-  // then is the gradient's storage: setting it again would cost a Jet six more stores.
-  Jet() : a(S(0)) { zero_gradient(); }
+  // The constant 0 (a zero gradient).
+  Jet() : a(S(0)) { v.setZero(); }
   template <typename A, typename = std::enable_if_t<std::is_arithmetic_v<A>>>
   explicit Jet(A value) : a(static_cast<S>(value)) {
-    zero_gradient();
+    v.setZero();
   }
   Jet(S value, const Gradient& gradient) : a(value), v(gradient) {}
 
-  EIGEN_MAKE_ALIGNED_OPERATOR_NEW
+  // The value, and a gradient its caller sets, coefficient by coefficient, before reading any: for
+  // the kernels below, which would otherwise store every derivative twice.
+  struct GradientToBeSet {};
+  Jet(S value, GradientToBeSet /*tag*/) : a(value) {}
 
- private:
-  void zero_gradient() {
-    if constexpr (!kZeroWhenDefaultConstructed<S>) v.setZero();
-  }
+  EIGEN_MAKE_ALIGNED_OPERATOR_NEW
 };
 
 template <typename T>
 struct IsJet : std::false_type {};
 template <typename S, int N>
 struct IsJet<Jet<S, N>> : std::true_type {};
+
+// The type a constant factor of a T is best held in: the scalar S for a Jet<S, N>, whose product
+// by a Jet is N + 1 scalar products (a constant Jet's would be 2N + 1, half of them by its zero
+// gradient, for the same value and derivatives), T itself for any other type.
+template <typename T>
+struct ConstantFactor {
+  using type = T;
+};
+template <typename S, int N>
+struct ConstantFactor<Jet<S, N>> {
+  using type = S;
+};
+template <typename T>
+using ConstantFactorOf = typename ConstantFactor<T>::type;
 
 // The value part, whatever the type: lets generic code branch on values (α disambiguation) without
 // the branch itself being differentiated.
@@ -69,9 +77,7 @@ inline constexpr bool kJetKernels = std::numeric_limits<S>::is_exact;
 
 template <typename S, int N>
 Jet<S, N> jet_with_value(const S& value) {
-  Jet<S, N> out;
-  out.a = value;
-  return out;
+  return Jet<S, N>(value, typename Jet<S, N>::GradientToBeSet{});
 }
 
 template <typename S, int N>

@@ -32,8 +32,8 @@ Eigen::Matrix<S, 3, 3> rotation_exp(const Eigen::Matrix<S, 3, 1>& theta_u) {
   using std::sqrt;
   const S theta2 = theta_u.squaredNorm();
   const Eigen::Matrix<S, 3, 3> k = skew(theta_u);
-  S sinc;  // sinθ/θ
-  S cosc;  // (1 − cosθ)/θ²
+  S sinc{};  // sinθ/θ
+  S cosc{};  // (1 − cosθ)/θ²
   if (theta2 < Eigen::NumTraits<S>::epsilon()) {
     sinc = S(1) - theta2 / S(6);
     cosc = S(0.5) - theta2 / S(24);

@@ -73,11 +73,43 @@ constexpr std::int64_t round_shift_product(std::int64_t v, int s) noexcept {
   return static_cast<std::int64_t>(shifted - (offset >> static_cast<unsigned>(s)));
 }
 
-// ⌊n / d⌋, d < 2³²: in one 32-bit division (ARMv7-M's UDIV) when n fits a word, as it does for a
-// quotient |a / b| of |a| < 1 in Q15.16, rather than the library's 64-bit one.
-constexpr std::uint64_t divide(std::uint64_t n, std::uint64_t d) noexcept {
-  if (n <= std::numeric_limits<std::uint32_t>::max()) return static_cast<std::uint32_t>(n) / static_cast<std::uint32_t>(d);
-  return n / d;
+// ⌊n / d⌋ and n mod d for d ≠ 0 and n < 2³² d (the quotient fits a word), in two 32-bit divisions
+// (ARMv7-M's UDIV) rather than the library's 64-bit long division: Knuth's algorithm D with two
+// 16-bit digits (Hacker's Delight, divlu). With d normalised to v = d · 2^s (top bit set), each
+// digit is estimated from v's high half and is then at most 2 too large, which the comparison with
+// v's low half corrects.
+struct QuotientAndRemainder {
+  std::uint32_t quotient;
+  std::uint32_t remainder;
+};
+
+constexpr std::uint32_t corrected_digit(std::uint32_t estimate, std::uint32_t rhat, std::uint32_t next,
+                                        std::uint32_t vn1, std::uint32_t vn0) noexcept {
+  constexpr std::uint32_t kBase = 65536;
+  // estimate < kBase before the product estimate · vn0, so that it stays within a word.
+  while (estimate >= kBase || estimate * vn0 > kBase * rhat + next) {
+    --estimate;
+    rhat += vn1;
+    if (rhat >= kBase) break;
+  }
+  return estimate;
+}
+
+constexpr QuotientAndRemainder divide_narrow(std::uint64_t n, std::uint32_t d) noexcept {
+  constexpr std::uint32_t kBase = 65536;
+  const auto s = static_cast<unsigned>(__builtin_clz(d));
+  const std::uint32_t v = d << s;
+  const std::uint32_t vn1 = v >> 16U;
+  const std::uint32_t vn0 = v & 0xFFFFU;
+  const std::uint64_t shifted = n << s;  // < 2³² v: no bit lost
+  const auto un32 = static_cast<std::uint32_t>(shifted >> 32U);
+  const auto un10 = static_cast<std::uint32_t>(shifted);
+  const std::uint32_t un1 = un10 >> 16U;
+  const std::uint32_t un0 = un10 & 0xFFFFU;
+  const std::uint32_t q1 = corrected_digit(un32 / vn1, un32 % vn1, un1, vn1, vn0);
+  const std::uint32_t un21 = un32 * kBase + un1 - q1 * v;  // the partial remainder, < v (words wrap)
+  const std::uint32_t q0 = corrected_digit(un21 / vn1, un21 % vn1, un0, vn1, vn0);
+  return {q1 * kBase + q0, (un21 * kBase + un0 - q0 * v) >> s};
 }
 
 // ⌊v / 2^s⌋ for any sign of v (s in 0…62): the arithmetic shift, written without shifting a
@@ -278,7 +310,10 @@ class Fixed {
   static constexpr Raw kRawMin = -kRawMax;
   static constexpr auto kOne = static_cast<std::int64_t>(std::uint64_t{1} << static_cast<unsigned>(FractionBits));
 
-  constexpr Fixed() noexcept = default;
+  // Default-initialised, indeterminate, as int and float are: Eigen's fixed-size storage and the
+  // Jets then cost no stores they overwrite. Fixed{} (value-initialised) is zero.
+  // cppcheck-suppress uninitMemberVar ; indeterminate by design, as a built-in arithmetic type is
+  Fixed() noexcept = default;
 
   template <typename A, std::enable_if_t<std::is_integral_v<A>, int> = 0>
   constexpr explicit Fixed(A value) noexcept : raw_(raw_from_integer(value)) {}
@@ -331,13 +366,18 @@ class Fixed {
       return a.raw_ == 0 ? Fixed() : (a.raw_ > 0 ? max() : lowest());
     }
     const std::uint64_t n = detail::magnitude(detail::scale_up(a.raw_, FractionBits));
-    const std::uint64_t d = detail::magnitude(b.raw_);
-    const std::uint64_t q = detail::divide(n + d / 2, d);
+    const auto d = static_cast<std::uint32_t>(detail::magnitude(b.raw_));
+    const std::uint64_t rounded = n + d / 2;
     const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
-    if (q > static_cast<std::uint64_t>(kRawMax)) {
+    // The quotient is beyond the range exactly when it is 2³¹ or more.
+    if (rounded >= (std::uint64_t{d} << 31U)) {
       detail::note_saturation();
       return negative ? lowest() : max();
     }
+    // One 32-bit division when the dividend fits a word (a quotient of a small |a|).
+    const std::uint32_t q = rounded <= std::numeric_limits<std::uint32_t>::max()
+                                ? static_cast<std::uint32_t>(rounded) / d
+                                : detail::divide_narrow(rounded, d).quotient;
     return Fixed(Tag{}, static_cast<Raw>(detail::with_sign(q, negative)));
   }
 
@@ -407,7 +447,7 @@ class Fixed {
     return static_cast<Raw>(scaled >= 0.0 ? rounded : -rounded);
   }
 
-  Raw raw_ = 0;
+  Raw raw_;
 };
 
 // n · x for an integer n, exact (an integer times the raw value) and range-checked: Fixed<F>(n) · x

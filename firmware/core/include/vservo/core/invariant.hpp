@@ -23,6 +23,7 @@
 #include <cstdint>
 
 #include "vservo/common/centred_moments.hpp"
+#include "vservo/common/jet.hpp"
 
 namespace vservo {
 
@@ -65,6 +66,9 @@ Ratio<T> invariant_ratio(Invariant kind, const MomentArray<T>& mu_all, const T& 
   using std::sqrt;
   auto u = [&](int i, int j) -> const T& { return mu(mu_all, i, j); };
   auto sq = [](const T& x) { return x * x; };
+  // An integer coefficient as the factor it is: on Jets a scaling (jet.hpp), the same result as the
+  // product by a constant Jet, whose zero gradient would be multiplied too.
+  auto k = [](int n) { return ConstantFactorOf<T>(n); };
   const T& u20 = u(2, 0); const T& u11 = u(1, 1); const T& u02 = u(0, 2);
   const T& u30 = u(3, 0); const T& u21 = u(2, 1); const T& u12 = u(1, 2); const T& u03 = u(0, 3);
 
@@ -77,60 +81,60 @@ Ratio<T> invariant_ratio(Invariant kind, const MomentArray<T>& mu_all, const T& 
     T spread;        // μ20 + μ02
   };
   auto t_ro = [&] {
-    SecondAndThirdOrder o{u20 - u02, T(2) * u11, u03 - T(3) * u21, u30 - T(3) * u12, T(0), T(0), T(0), u20 + u02};
+    SecondAndThirdOrder o{u20 - u02, k(2) * u11, u03 - k(3) * u21, u30 - k(3) * u12, T(0), T(0), T(0), u20 + u02};
     o.c3 = sq(o.c1) - sq(o.s1);
-    o.s3 = T(2) * o.s1 * o.c1;
+    o.s3 = k(2) * o.s1 * o.c1;
     o.second_power = sq(o.c1) + sq(o.s1);
     return o;
   };
 
   // Fourth- and fifth-order polynomial invariants (ICRA 2003).
-  auto i10 = [&] { return u(4, 0) * u(0, 4) - T(4) * u(3, 1) * u(1, 3) + T(3) * sq(u(2, 2)); };
+  auto i10 = [&] { return u(4, 0) * u(0, 4) - k(4) * u(3, 1) * u(1, 3) + k(3) * sq(u(2, 2)); };
   auto i15 = [&] {
-    return sq(u(5, 0) - T(10) * u(3, 2) + T(5) * u(1, 4)) + sq(u(0, 5) - T(10) * u(2, 3) + T(5) * u(4, 1));
+    return sq(u(5, 0) - k(10) * u(3, 2) + k(5) * u(1, 4)) + sq(u(0, 5) - k(10) * u(2, 3) + k(5) * u(4, 1));
   };
   // Third-order invariants of degree 4: the common denominator of c3 … c6.
   auto i6 = [&] {
-    return T(3) * sq(sq(u12)) + T(2) * u30 * u12 * sq(u12) + (T(3) * sq(u30) - T(6) * u03 * u21) * sq(u12) -
-           T(6) * u30 * u21 * (u21 + u03) * u12 + T(2) * sq(u30) * sq(u03) + T(2) * u21 * sq(u21) * u03 +
-           T(3) * sq(u21) * sq(u03) + T(3) * sq(sq(u21));
+    return k(3) * sq(sq(u12)) + k(2) * u30 * u12 * sq(u12) + (k(3) * sq(u30) - k(6) * u03 * u21) * sq(u12) -
+           k(6) * u30 * u21 * (u21 + u03) * u12 + k(2) * sq(u30) * sq(u03) + k(2) * u21 * sq(u21) * u03 +
+           k(3) * sq(u21) * sq(u03) + k(3) * sq(sq(u21));
   };
 
   switch (kind) {
     case Invariant::c1:
-      return {sq(u11) - u20 * u02, sq(u20 - u02) + T(4) * sq(u11)};
+      return {sq(u11) - u20 * u02, sq(u20 - u02) + k(4) * sq(u11)};
     case Invariant::c2:
-      return {sq(u30 - T(3) * u12) + sq(u03 - T(3) * u21), sq(u30 + u12) + sq(u21 + u03)};
+      return {sq(u30 - k(3) * u12) + sq(u03 - k(3) * u21), sq(u30 + u12) + sq(u21 + u03)};
     case Invariant::c3:
-      return {-sq(u30) * sq(u03) + (T(-4) * u12 * sq(u12) + T(6) * u21 * u12 * u03) * u30 -
-                  T(4) * u21 * sq(u21) * u03 + T(3) * sq(u21) * sq(u12),
+      return {-sq(u30) * sq(u03) + (k(-4) * u12 * sq(u12) + k(6) * u21 * u12 * u03) * u30 -
+                  k(4) * u21 * sq(u21) * u03 + k(3) * sq(u21) * sq(u12),
               i6()};
     case Invariant::c4:
-      return {(T(3) * u21 + T(2) * u03) * u12 * sq(u12) + T(3) * u30 * (u03 + T(2) * u21) * sq(u12) -
-                  T(3) * u21 * (u30 + u03 + u21) * (u03 + u21 - u30) * u12 +
-                  u30 * (-sq(u30) * u03 - T(2) * u21 * sq(u21) - T(3) * u03 * sq(u21) + u03 * sq(u03)),
+      return {(k(3) * u21 + k(2) * u03) * u12 * sq(u12) + k(3) * u30 * (u03 + k(2) * u21) * sq(u12) -
+                  k(3) * u21 * (u30 + u03 + u21) * (u03 + u21 - u30) * u12 +
+                  u30 * (-sq(u30) * u03 - k(2) * u21 * sq(u21) - k(3) * u03 * sq(u21) + u03 * sq(u03)),
               i6()};
     case Invariant::c5:
-      return {T(3) * u03 * u21 * sq(u21) - T(2) * sq(u03) * sq(u21) + sq(u21) * sq(u30) +
-                  T(3) * sq(u12) * u03 * u21 - u03 * u21 * sq(u30) - u03 * sq(u03) * u21 +
-                  T(3) * u12 * sq(u12) * u30 - T(2) * sq(u12) * sq(u30) + sq(u12) * sq(u03) -
-                  u12 * u30 * sq(u30) - u12 * u30 * sq(u03) + T(3) * u12 * u30 * sq(u21) -
-                  T(6) * u12 * u30 * u03 * u21,
+      return {k(3) * u03 * u21 * sq(u21) - k(2) * sq(u03) * sq(u21) + sq(u21) * sq(u30) +
+                  k(3) * sq(u12) * u03 * u21 - u03 * u21 * sq(u30) - u03 * sq(u03) * u21 +
+                  k(3) * u12 * sq(u12) * u30 - k(2) * sq(u12) * sq(u30) + sq(u12) * sq(u03) -
+                  u12 * u30 * sq(u30) - u12 * u30 * sq(u03) + k(3) * u12 * u30 * sq(u21) -
+                  k(6) * u12 * u30 * u03 * u21,
               i6()};
     case Invariant::c6:
-      return {sq(sq(u03) + T(3) * u03 * u21 + u30 * (u30 + T(3) * u12)), i6()};
+      return {sq(sq(u03) + k(3) * u03 * u21 + u30 * (u30 + k(3) * u12)), i6()};
     case Invariant::c7:
-      return {T(3) * sq(u(1, 3)) + T(2) * u(3, 1) * u(1, 3) - T(3) * (u(4, 0) + u(0, 4)) * u(2, 2) -
-                  T(2) * u(4, 0) * u(0, 4) + T(3) * sq(u(3, 1)),
+      return {k(3) * sq(u(1, 3)) + k(2) * u(3, 1) * u(1, 3) - k(3) * (u(4, 0) + u(0, 4)) * u(2, 2) -
+                  k(2) * u(4, 0) * u(0, 4) + k(3) * sq(u(3, 1)),
               i10()};
     case Invariant::c8:
-      return {T(3) * sq(u(0, 4)) + (T(2) * u(4, 0) + T(12) * u(2, 2)) * u(0, 4) + T(3) * sq(u(4, 0)) +
-                  T(12) * u(4, 0) * u(2, 2) + T(16) * u(3, 1) * u(1, 3),
+      return {k(3) * sq(u(0, 4)) + (k(2) * u(4, 0) + k(12) * u(2, 2)) * u(0, 4) + k(3) * sq(u(4, 0)) +
+                  k(12) * u(4, 0) * u(2, 2) + k(16) * u(3, 1) * u(1, 3),
               i10()};
     case Invariant::c9:
-      return {sq(u(5, 0) + T(2) * u(3, 2) + u(1, 4)) + sq(u(0, 5) + T(2) * u(2, 3) + u(4, 1)), i15()};
+      return {sq(u(5, 0) + k(2) * u(3, 2) + u(1, 4)) + sq(u(0, 5) + k(2) * u(2, 3) + u(4, 1)), i15()};
     case Invariant::c10:
-      return {sq(u(5, 0) - T(2) * u(3, 2) - T(3) * u(1, 4)) + sq(u(0, 5) - T(2) * u(2, 3) - T(3) * u(4, 1)),
+      return {sq(u(5, 0) - k(2) * u(3, 2) - k(3) * u(1, 4)) + sq(u(0, 5) - k(2) * u(2, 3) - k(3) * u(4, 1)),
               i15()};
     // K = I1 · I3^(3/2) / sqrt(a), with I1 = c1² + s1², I3 = μ20 + μ02.
     case Invariant::sx: {

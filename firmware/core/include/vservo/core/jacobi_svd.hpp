@@ -113,12 +113,17 @@ VSERVO_FLATTEN JacobiFactors<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows,
   const S negligible = eps * eps * a_squared_norm;
 
   JacobiFactors<S, Rows, Cols> out;
+  // The columns' squared norms, each computed again only when a rotation changes its column: the
+  // same values as computing them for every pair, at a third of the products of a sweep. Held in
+  // the storage the singular values take at the end.
+  Eigen::Matrix<S, Cols, 1> sigma;
+  for (int k = 0; k < Cols; ++k) sigma(k) = column_squared_norm(w, k);
   for (int sweep = 0; sweep < kMaxJacobiSweeps && !out.converged; ++sweep) {
     bool rotated = false;
     for (int p = 0; p < Cols - 1; ++p) {
       for (int q = p + 1; q < Cols; ++q) {
-        const S alpha = column_squared_norm(w, p);
-        const S beta = column_squared_norm(w, q);
+        const S alpha = sigma(p);
+        const S beta = sigma(q);
         const S gamma = column_dot(w, p, w, q);
         if (!(alpha > negligible && beta > negligible)) continue;
         // Orthogonal to working precision. The tolerance is Rows·ε (LAPACK's dgesvj uses
@@ -132,6 +137,8 @@ VSERVO_FLATTEN JacobiFactors<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows,
         const S s = c * t;
         rotate_columns(w, p, q, c, s);
         rotate_columns(v, p, q, c, s);
+        sigma(p) = column_squared_norm(w, p);
+        sigma(q) = column_squared_norm(w, q);
       }
     }
     out.sweeps = sweep + 1;
@@ -139,8 +146,7 @@ VSERVO_FLATTEN JacobiFactors<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows,
   }
 
   // Column norms are the singular values; order them by selection sort (Cols is tiny).
-  Eigen::Matrix<S, Cols, 1> sigma;
-  for (int k = 0; k < Cols; ++k) sigma(k) = column_norm(w, k);
+  for (int k = 0; k < Cols; ++k) sigma(k) = sqrt(sigma(k));
   for (int k = 0; k < Cols; ++k) {
     int largest = k;
     for (int j = k + 1; j < Cols; ++j) {
