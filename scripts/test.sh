@@ -22,34 +22,57 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
+# Each stage's heading, and when the next begins (and at the end) how long it took: the table at
+# the end is what docs/benchmarks.md's CI figures are read from.
+stage_name=
+stage_start=${start}
+stage_times=()
+stage() {
+  local now
+  now=$(date +%s)
+  if [ -n "${stage_name}" ]; then
+    stage_times+=("$(printf '%6d s  %s' $((now - stage_start)) "${stage_name}")")
+  fi
+  stage_name=$1
+  stage_start=${now}
+  [ -z "${stage_name}" ] || echo "== ${stage_name}"
+}
+print_stage_times() {
+  stage ""
+  echo "== stage times"
+  [ "${#stage_times[@]}" -eq 0 ] || printf '%s\n' "${stage_times[@]}"
+}
+# A failing stage ends the run: its time, and those before it, are printed on the way out.
+trap 'exit_status=$?; [ "${exit_status}" -eq 0 ] || print_stage_times' EXIT
+stage "setup (scripts/setup.sh)"
 ./scripts/setup.sh
-echo "== release build"
+stage "release build"
 ./scripts/build.sh release
-echo "== release tests"
+stage "release tests"
 ctest --preset release
-echo "== debug build (ASan + UBSan)"
+stage "debug build (ASan + UBSan)"
 ./scripts/build.sh debug
-echo "== debug tests (ASan + UBSan)"
+stage "debug tests (ASan + UBSan)"
 ctest --preset debug -LE "bench|fuzz|lint|basin|^hil_processes$"
-echo "== Cortex-M7 image and target tests (QEMU mps2-an500)"
+stage "Cortex-M7 image and target tests (QEMU mps2-an500)"
 cmake --preset cortex-m7
 cmake --build --preset cortex-m7
 ctest --preset cortex-m7
-echo "== Cortex-M7 image as the controller in the closed loop over slcand in the HIL VM (lockstep and free-running, float)"
+stage "Cortex-M7 image as the controller in the closed loop over slcand in the HIL VM (lockstep and free-running, float)"
 ctest --test-dir build-m7 -L hil_target --no-tests=error --output-on-failure
 for target in cortex-m4f cortex-m3; do
-  echo "== ${target} image and target tests (QEMU): the core's unit tests, heap ban, stack, size, SLCAN replay"
+  stage "${target} image and target tests (QEMU): the core's unit tests, heap ban, stack, size, SLCAN replay"
   cmake --preset "${target}"
   cmake --build --preset "${target}"
   ctest --preset "${target}"
 done
-echo "== Cortex-M3 image as the controller in the closed loop over slcand in the HIL VM (lockstep and free-running, fixed point)"
+stage "Cortex-M3 image as the controller in the closed loop over slcand in the HIL VM (lockstep and free-running, fixed point)"
 ctest --test-dir build-m3 -L hil_target --no-tests=error --output-on-failure
-echo "== Cortex-M0+ image (ARMv6-M, fixed point): its stack and size budgets, its catalogue without prose"
+stage "Cortex-M0+ image (ARMv6-M, fixed point): its stack and size budgets, its catalogue without prose"
 cmake --preset cortex-m0plus
 cmake --build --preset cortex-m0plus --target vservo_controller vservo_controller_lockstep
 ctest --preset cortex-m0plus -R "budget|catalogue_prose"
-echo "== aarch64 Linux port: cross-compiled, vs-controller run in qemu-aarch64-static"
+stage "aarch64 Linux port: cross-compiled, vs-controller run in qemu-aarch64-static"
 cmake --preset aarch64
 cmake --build --preset aarch64
 # The board's vs-controller under QEMU's user-mode emulator: its usage, and a replay of a lockstep
@@ -66,4 +89,5 @@ status=0
   --quiet 2>/dev/null || status=$?
 rm -f "${altered}"
 [ "${status}" -eq 3 ] || { echo "aarch64 vs-controller: an altered capture replayed with exit ${status}, not 3" >&2; exit 1; }
+print_stage_times
 echo "== all tests passed in $(( $(date +%s) - start )) s"

@@ -12,9 +12,9 @@ target_include_directories(vservo_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
   ${PROJECT_SOURCE_DIR}/sim/include)
 target_link_libraries(vservo_test_support INTERFACE vservo::core vservo::app Catch2::Catch2)
 
-# The sanitizer build registers neither the cases tagged [release_only] (the scenario matrix's
-# cases whose every code path another case of the same file runs: under the sanitizers they find
-# nothing more, at half a minute to a minute and a half each) nor the benchmarks' and the
+# The sanitizer build registers neither the cases tagged [release_only] (closed loops whose every
+# code path another case of the same file runs: under the sanitizers they find nothing more, at
+# half a minute to a minute and a half each) nor the benchmarks' and the
 # distributions' executables, whose labels (bench, basin) its test stage leaves out.
 if(VSERVO_SANITIZE)
   set(vservo_test_spec TEST_SPEC "~[release_only]")

@@ -105,7 +105,9 @@ TEST_CASE("paper_2_2_1_complex_object_converges_from_a_large_displacement", "[si
   check_run({"paper_2_2_1_complex_object.yaml", 600, 1.0, 0.1, true});  // measured 454, 0.24 mm, 0.028°
 }
 
-TEST_CASE("paper_2_2_1_start_converges_with_the_default_plane_pose_law", "[sil]") {
+// [release_only]: the law of the plate below and the object of the case above; the sanitizer build
+// leaves it out (tests/CMakeLists.txt).
+TEST_CASE("paper_2_2_1_start_converges_with_the_default_plane_pose_law", "[sil][release_only]") {
   check_run({"paper_2_2_1_plane_pose.yaml", 550, 1.0, 0.1, true});  // measured 420, 0.15 mm, 0.016°
 }
 

@@ -86,11 +86,11 @@ TEST_CASE("fixed_point_controller_within_twice_double_paper_2_3_points_ssd", "[!
 }
 VSERVO_SCENARIO_CASE("paper_3_pose_conveyor")
 VSERVO_SCENARIO_CASE_RELEASE_ONLY("paper_3_pose_hand_motion")  // the feed-forward of paper_3_pose_conveyor
-VSERVO_SCENARIO_CASE_RELEASE_ONLY("paper_3_pose_occlusion_lighting")  // the law of paper_3_pose_positioning
-VSERVO_SCENARIO_CASE("paper_3_pose_positioning")
+VSERVO_SCENARIO_CASE_RELEASE_ONLY("paper_3_pose_occlusion_lighting")  // the law of paper_3_pose_conveyor
+VSERVO_SCENARIO_CASE_RELEASE_ONLY("paper_3_pose_positioning")         // the law of paper_3_pose_conveyor
 VSERVO_SCENARIO_CASE("paper_3_pose_tracking_lost")
 VSERVO_PLANE_POSE_CASE("plate_with_holes")
-VSERVO_SCENARIO_CASE("point_set")
+VSERVO_SCENARIO_CASE_RELEASE_ONLY("point_set")  // the discrete moments' law of paper_2_3_points_klt
 VSERVO_SCENARIO_CASE("symmetric_rectangle")
 VSERVO_PLANE_POSE_CASE("symmetric_rectangle_plane_pose")
 

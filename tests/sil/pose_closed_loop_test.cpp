@@ -172,7 +172,9 @@ TEST_CASE("the_motion_compensation_cuts_the_steady_lag_behind_a_conveyor_at_leas
 // Carried by hand (up to 3 cm and 10° per axis): the camera stays rigidly linked, the plain law
 // within about 1 cm and 2° (measured worst 10 mm, 2.0°), the compensated one within a quarter of
 // that (measured 2.4 mm, 0.5°): the motion's changing velocity is estimated with a lag.
-TEST_CASE("the_pose_servo_keeps_the_rigid_link_to_an_object_carried_by_hand") {
+// [release_only]: the law, the tracker and the feed-forward of the conveyor case above, with another
+// motion; the sanitizer build leaves it out (tests/CMakeLists.txt).
+TEST_CASE("the_pose_servo_keeps_the_rigid_link_to_an_object_carried_by_hand", "[release_only]") {
   for (const bool feed_forward : {false, true}) {
     const auto loop = run_with_feed_forward("paper_3_pose_hand_motion.yaml", feed_forward);
     const auto& records = loop->records();
