@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <random>
+#include <type_traits>
 
 #include "vservo/common/all_finite.hpp"
 #include "vservo/common/jet.hpp"
@@ -70,6 +71,34 @@ TEST_CASE("jet_kernels_give_the_vector_expressions_results_bit_for_bit") {
     CHECK(same_bits(x * c, J6(x.a * c, V6(x.v * c))));
   }
   CHECK(fixed::saturation_count() == 0);
+}
+
+// An integer coefficient of a Jet polynomial as its scalar (invariant.hpp's k(n)): the same value
+// and derivatives as the product by the constant Jet n, bit for bit (its zero gradient's products
+// are exact zeros, and n times a fixed-point value is exact), at any n the invariants use and at
+// large ones, where both saturate alike.
+TEST_CASE("an_integer_coefficient_scales_a_jet_as_the_constant_jet_multiplies_it") {
+  STATIC_REQUIRE(std::is_same_v<ConstantFactorOf<J6>, Q20>);
+  STATIC_REQUIRE(std::is_same_v<ConstantFactorOf<Jet<float, 6>>, float>);
+  STATIC_REQUIRE(std::is_same_v<ConstantFactorOf<double>, double>);
+  std::mt19937 rng(17);
+  std::uint32_t saturated = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const J6 x = random_jet(rng);
+    // Entries below 2: 4000 and −4000 take most products past Q11.20's ±2048.
+    for (const int n : {-4000, -6, -4, -1, 0, 1, 2, 3, 5, 10, 12, 16, 1000, 4000}) {
+      INFO("n " << n);
+      fixed::clear_saturation();
+      const J6 as_jet = J6(n) * x;
+      const std::uint32_t saturated_as_jet = fixed::saturation_count();
+      fixed::clear_saturation();
+      const J6 as_scalar = ConstantFactorOf<J6>(n) * x;
+      CHECK(same_bits(as_scalar, as_jet));
+      CHECK(fixed::saturation_count() == saturated_as_jet);
+      saturated += saturated_as_jet;
+    }
+  }
+  CHECK(saturated > 0);
 }
 
 TEST_CASE("column_kernels_give_the_eigen_expressions_results_bit_for_bit") {
