@@ -97,7 +97,9 @@ class Keys:
         found, header_filter = self.configs(source)
         for c in found:
             add("config", self.norm(c), self.content(c))
-        for f in sorted(files):
+        # In the order of the paths as keyed (<root>/…): sorting the absolute paths would put the
+        # project's files before or after the system's as the checkout's path sorts.
+        for f in sorted(files, key=self.norm):
             selected = bool(header_filter and header_filter.search(f))
             add("file", self.norm(f), self.content(f), str(selected))
         return h.hexdigest()

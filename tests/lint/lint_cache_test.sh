@@ -3,12 +3,15 @@
 # tree with its own compile_commands.json and cache, a clean source is analysed and recorded, then
 # reused; a finding put into its header, then into the source, must fail the run although the
 # clean state is cached; a changed command line is analysed again; the clean state restored is
-# reused again. A finding is never recorded.
+# reused again; a copy of the tree at another path (on the other side of /usr/include, whose
+# headers the source reads, in sorted order) has the same key: it does not depend on where the
+# checkout is. A finding is never recorded.
 # Usage: lint_cache_test.sh SOURCE_DIR
 set -uo pipefail
 src=$1
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+moved=$(mktemp -d -p /var/tmp)
+trap 'rm -rf "$work" "$moved"' EXIT
 # clang-tidy reads the nearest .clang-tidy above a source: the project's, as in the tree. The
 # header lives under common/, which the configuration's header filter selects.
 cp "$src/.clang-tidy" "$work/"
@@ -21,14 +24,17 @@ finding_header='#pragma once
 namespace probe {
 inline double half(int value) { return value / 2 + 0.0; }
 }  // namespace probe'
-clean_source='#include "probe.hpp"
-double probe_value() { return probe::half(3); }'
-finding_source='#include "probe.hpp"
+clean_source='#include <cstddef>
+#include "probe.hpp"
+double probe_value() { return probe::half(static_cast<int>(sizeof(std::size_t))); }'
+finding_source='#include <cstddef>
+#include "probe.hpp"
 double probe_value() { const int three = 3; return three / 2 + probe::half(3); }'
-database() {  # database EXTRA_FLAG: the scratch compile_commands.json
-  cat >"$work/build/compile_commands.json" <<JSON
-[{"directory": "$work/build", "file": "$work/common/probe.cpp",
-  "command": "c++ -std=c++17 $1 -I$work/common/include -o probe.o -c $work/common/probe.cpp"}]
+database() {  # database EXTRA_FLAG [TREE]: the scratch compile_commands.json
+  local tree=${2:-$work}
+  cat >"$tree/build/compile_commands.json" <<JSON
+[{"directory": "$tree/build", "file": "$tree/common/probe.cpp",
+  "command": "c++ -std=c++17 $1 -I$tree/common/include -o probe.o -c $tree/common/probe.cpp"}]
 JSON
 }
 fail=0
@@ -63,6 +69,14 @@ echo "$clean_source" >"$work/common/probe.cpp"
 run 0 1                                  # 5: the clean state again: the recorded result
 database "-DPROBE=1"
 run 0 0                                  # 6: another command line: analysed again
+# 7: the same tree at another path, each key taken with its tree as the root: the same key.
+cp -r "$work/.clang-tidy" "$work/common" "$work/build" "$moved/"
+database "-DPROBE=1" "$moved"
+key_of() { python3 "$src/scripts/lint_sources.py" --keys salt "$1/build/compile_commands.json" "$1" "$1/common/probe.cpp" | cut -f1; }
+here=$(key_of "$work")
+there=$(key_of "$moved")
+echo "-- step 7: key $here at $work, $there at $moved"
+[ -n "$here" ] && [ "$here" = "$there" ] || { echo "lint_cache step 7: the key changed with the tree's path"; fail=1; }
 entries=$(find "$work/cache" -type f | wc -l)
 [ "$entries" -eq 2 ] || { echo "lint_cache: expected 2 clean results recorded, found $entries"; fail=1; }
 exit $fail
