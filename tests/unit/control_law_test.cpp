@@ -219,7 +219,7 @@ TEST_CASE("the_warm_started_law_gives_the_cold_laws_velocity_along_a_servo", "[c
   const Servo servo = make_servo(test::complex_shape(), true, ObjectSymmetry::non_symmetric);
   const auto config = unsaturated(1.0);
   Pose<double> cMo = test::camera_pose(0.6, Eigen::Vector3d(0.2, -0.15, 0.5), 0.05, -0.03);
-  Eigen::Matrix<double, 6, 6> start = Eigen::Matrix<double, 6, 6>::Identity();
+  SvdWarmStart<double> start;
   double worst = 0;
   for (int k = 0; k < 300; ++k) {
     const auto sample = compute_features_and_interaction(servo.moments_of(cMo, servo.object), test::object_plane(cMo),
@@ -234,7 +234,7 @@ TEST_CASE("the_warm_started_law_gives_the_cold_laws_velocity_along_a_servo", "[c
     CHECK(warm.condition_number == Approx(cold.condition_number).epsilon(1e-12));
     worst = std::max(worst, (warm.velocity - cold.velocity).norm() / cold.velocity.norm());
     // The start carried is this L̂'s V: L̂ V has orthogonal columns (VᵀL̂ᵀL̂V = Σ², diagonal).
-    const Eigen::Matrix<double, 6, 6> gram = (sample.interaction * start).transpose() * (sample.interaction * start);
+    const Eigen::Matrix<double, 6, 6> gram = (sample.interaction * start.v).transpose() * (sample.interaction * start.v);
     CHECK((gram - Eigen::Matrix<double, 6, 6>(gram.diagonal().asDiagonal())).cwiseAbs().maxCoeff() < 1e-12);
     cMo = test::move_camera(cMo, 0.01 * warm.velocity);
   }

@@ -138,7 +138,7 @@ TEST_CASE("fixed_warm_started_law_keeps_its_relative_accuracy_as_the_error_shrin
       REQUIRE(reference.status == ControlStatus::ok);
       const double unit = ulp * reference.condition_number * reference.velocity.norm();
       fixed::clear_saturation();
-      Eigen::Matrix<Q16, 6, 6> start = Eigen::Matrix<Q16, 6, 6>::Identity();
+      SvdWarmStart<Q16> start;
       const auto warm = compute_velocity(eq, lq, law_q, start);
       const auto through_inverse = compute_velocity(eq, lq, law_q);
       REQUIRE(warm.status == ControlStatus::ok);
@@ -344,4 +344,66 @@ TEST_CASE("fixed_jacobi_svd_from_the_previous_v_keeps_its_bounds_in_fewer_sweeps
   CHECK(worst_rebuild <= 64);
   CHECK(worst_orthogonality <= 64);
   CHECK(2 * warm_sweeps < cold_sweeps);
+}
+
+// The law's warm start carried between its orthonormalisations (control_law.hpp), along the servo of
+// the complex shape with L̂ = L, in Q11.20 from each step's double error and L: the velocity is the
+// cold fixed-point law's on the same inputs to their rounding (within 32 ulp · cond · ‖v‖, the bound
+// of the law against double), the condition number within 10⁻³ of the cold one, the carried V
+// orthonormal within 256 ulp however many steps it carries, and the start made orthonormal again
+// every kWarmStartOrthonormalisePeriod steps.
+TEST_CASE("fixed_warm_start_carried_between_orthonormalisations_keeps_the_cold_laws_velocity", "[fixed]") {
+  using Q20 = fixed::Fixed<20>;
+  const double ulp = std::ldexp(1.0, -20);
+  const auto shape = test::complex_shape();
+  const auto plane_star = Plane<double>::fronto_parallel(0.5);
+  const MomentSet<double> desired = test::image_polygon_moments(test::camera_pose(0.5), shape);
+  const auto choice = select_invariants(desired, plane_star, 0.5, ObjectSymmetry::non_symmetric);
+  REQUIRE(choice.status == FeatureStatus::ok);
+  const auto reference = make_feature_reference(desired, 0.5, choice.config).reference;
+  const FeatureVector<double> s_star = compute_features(desired, choice.config, reference).s;
+  ControlLawConfig<double> law_d;
+  law_d.gain = AdaptiveGain<double>::constant(1.0);
+  ControlLawConfig<Q20> law_q;
+  law_q.gain = AdaptiveGain<Q20>::constant(Q20(1.0));
+  Pose<double> cMo = test::camera_pose(0.6, Eigen::Vector3d(0.2, -0.15, 0.5), 0.05, -0.03);
+  SvdWarmStart<Q20> start;
+  double worst_velocity = 0, worst_condition = 0, worst_orthogonality = 0;
+  int orthonormalisations = 0;
+  fixed::clear_saturation();
+  for (int k = 0; k < 200; ++k) {
+    const auto sample = compute_features_and_interaction(test::image_polygon_moments(cMo, shape),
+                                                         test::object_plane(cMo), choice.config, reference);
+    REQUIRE(sample.status == FeatureStatus::ok);
+    const FeatureVector<double> e = feature_error(sample.s, s_star, choice.config.alpha);
+    const InteractionMatrix<Q20> lq = quantise<Q20>(sample.interaction);
+    const FeatureVector<Q20> eq = quantise<Q20>(e);
+    const int carried_before = start.steps_carried;
+    const auto cold = compute_velocity(eq, lq, law_q);
+    const auto warm = compute_velocity(eq, lq, law_q, start);
+    REQUIRE(cold.status == ControlStatus::ok);
+    REQUIRE(warm.status == ControlStatus::ok);
+    if (carried_before >= kWarmStartOrthonormalisePeriod) {
+      ++orthonormalisations;
+      CHECK(start.steps_carried == 1);
+    } else {
+      CHECK(start.steps_carried == carried_before + 1);
+    }
+    const double cond = cold.condition_number.to_double();
+    const double unit = ulp * cond * cold.velocity.cast<double>().norm();
+    worst_velocity = std::max(worst_velocity, (warm.velocity.cast<double>() - cold.velocity.cast<double>()).norm() / unit);
+    worst_condition = std::max(worst_condition, std::abs(warm.condition_number.to_double() / cond - 1));
+    const Eigen::Matrix<double, 6, 6> v = start.v.cast<double>();
+    worst_orthogonality =
+        std::max(worst_orthogonality, (v.transpose() * v - Eigen::Matrix<double, 6, 6>::Identity()).cwiseAbs().maxCoeff() / ulp);
+    cMo = test::move_camera(cMo, 0.02 * compute_velocity(e, sample.interaction, law_d).velocity);
+  }
+  CHECK(fixed::saturation_count() == 0);
+  std::cout << "fixed warm start carried, Q11.20 over 200 steps: worst ‖Δv‖ " << worst_velocity
+            << " ulp · cond · ‖v‖ against the cold law, condition number " << worst_condition << " relative, |VᵀV − I| "
+            << worst_orthogonality << " ulp\n";
+  CHECK(orthonormalisations == 200 / kWarmStartOrthonormalisePeriod);
+  CHECK(worst_velocity <= 32);
+  CHECK(worst_condition <= 1e-3);
+  CHECK(worst_orthogonality <= 256);
 }

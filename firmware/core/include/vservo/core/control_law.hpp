@@ -163,20 +163,43 @@ ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const Interact
   return detail::velocity_from_inverse(error, pseudo_inverse(interaction), config, error_rate);
 }
 
-// The plain law with L̂'s SVD started from `svd_start` (jacobi_factors' warm start), for an L̂ that
-// changes a little every step (L at the current pose): the refusals and, to the rounding of the
-// rotations (and in fixed point of L̂⁺ e taken through the factors), the velocity of
-// compute_velocity(error, interaction, config) in a fraction of its sweeps. `svd_start` becomes
-// this L̂'s right singular vectors, the next step's start (the identity again after an SVD that
-// did not converge).
+// What one step of the warm-started law leaves for the next: the last L̂'s right singular vectors
+// and the steps whose rotations they carry since they were last made orthonormal.
+template <typename S>
+struct SvdWarmStart {
+  Eigen::Matrix<S, 6, 6> v = Eigen::Matrix<S, 6, 6>::Identity();
+  int steps_carried = 0;
+};
+
+// Every this many steps the warm start is made orthonormal (Gram–Schmidt) before it is used; the
+// steps between take it as it is (jacobi_factors_carried): their velocities do not see its drift,
+// and their singular values see only the rounding of the rotations since (in Q11.20 along a servo
+// VᵀV − I within 75 ulp and the condition number within 4 · 10⁻⁵ of the cold law's, fixed_core_test),
+// where the condition bound it is compared with is of the order of 10³. In fixed point the
+// Gram–Schmidt was a third of the law's step.
+inline constexpr int kWarmStartOrthonormalisePeriod = 16;
+
+// The plain law with L̂'s SVD started from the last step's (jacobi_factors' warm start), for an L̂
+// that changes a little every step (L at the current pose): the refusals and, to the rounding of
+// the rotations (and in fixed point of L̂⁺ e taken through the factors), the velocity of
+// compute_velocity(error, interaction, config) in a fraction of its sweeps. `start` becomes this
+// L̂'s right singular vectors, the next step's start (the identity again after an SVD that did not
+// converge).
 template <typename S>
 ControlCommand<S> compute_velocity(const FeatureVector<S>& error, const InteractionMatrix<S>& interaction,
-                                   const ControlLawConfig<S>& config, Eigen::Matrix<S, 6, 6>& svd_start) {
+                                   const ControlLawConfig<S>& config, SvdWarmStart<S>& start) {
   ControlCommand<S> out;
   out.status = detail::input_status(config, error, interaction);
   if (out.status != ControlStatus::ok) return out;
-  const JacobiFactors<S, kFeatureCount, 6> factors = jacobi_factors(interaction, svd_start);
-  svd_start = factors.converged ? factors.v : Eigen::Matrix<S, 6, 6>::Identity();
+  const bool orthonormalise = start.steps_carried >= kWarmStartOrthonormalisePeriod;
+  const JacobiFactors<S, kFeatureCount, 6> factors =
+      orthonormalise ? jacobi_factors(interaction, start.v) : jacobi_factors_carried(interaction, start.v);
+  if (factors.converged) {
+    start.v = factors.v;
+    start.steps_carried = orthonormalise ? 1 : start.steps_carried + 1;
+  } else {
+    start = SvdWarmStart<S>{};
+  }
   if constexpr (std::numeric_limits<S>::is_exact) {
     return detail::velocity_from_factors(error, factors, config);
   } else {

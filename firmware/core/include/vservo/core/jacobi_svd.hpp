@@ -76,10 +76,30 @@ bool orthogonal_to_working_precision(const S& alpha, const S& beta, const S& gam
   }
 }
 
-// tan θ of the rotation that makes columns p, q orthogonal: with ζ = cot 2θ = (β − α)/(2γ),
-// t = sign(ζ)/(|ζ| + √(1 + ζ²)), the smaller root (|θ| ≤ π/4). In an exact type ζ and ζ² overflow
-// when γ is small, so for |ζ| > 1 it uses τ = tan 2θ = 2γ/(β − α) instead, t = τ/(1 + √(1 + τ²)):
-// the same root, every intermediate bounded by 2.
+// The rotation (c, s) = (cos θ, sin θ) that makes columns p, q (squared norms α, β, dot product γ)
+// orthogonal.
+template <typename S>
+struct PlaneRotation {
+  S c;
+  S s;
+};
+
+// tan θ of that rotation: with ζ = cot 2θ = (β − α)/(2γ), t = sign(ζ)/(|ζ| + √(1 + ζ²)), the
+// smaller root (|θ| ≤ π/4); c = 1/√(1 + t²), s = c t. In an exact type ζ and ζ² overflow when γ is
+// small, so for |ζ| > 1 it uses τ = tan 2θ = 2γ/(β − α) instead, t = τ/(1 + √(1 + τ²)): the same
+// root, every intermediate bounded by 2.
+//
+// Near convergence — the warm-started sweeps of a control step, whose rotations are mostly small —
+// an exact type takes the series instead of the two square roots and two divisions: with h = τ/2,
+// t = tan(½ atan 2h) = h − h³ + 2h⁵ − … and c = (1 + t²)^(−½) = 1 − t²/2 + 3t⁴/8 − …, both
+// alternating with decreasing terms. For |h| ≤ 2^−b, b = ⌈(F + 1)/4⌉ (Q11.20: 2⁻⁶), the first terms
+// left out are below 2h⁵ ≤ 2^(1−5b) and 3t⁴/8 < 2^(−4b−1), both under a quarter of an ulp 2^−F: the
+// rotation is the closed form's to its rounding (jacobi_svd_test).
+template <typename S>
+int small_rotation_bits() {
+  return (S::kFractionBits + 4) / 4;
+}
+
 template <typename S>
 S jacobi_tangent(const S& alpha, const S& beta, const S& gamma) {
   using std::abs;
@@ -94,6 +114,29 @@ S jacobi_tangent(const S& alpha, const S& beta, const S& gamma) {
   }
   const S zeta = (beta - alpha) / (S(2) * gamma);
   return (zeta >= S(0) ? S(1) : S(-1)) / (abs(zeta) + sqrt(S(1) + zeta * zeta));
+}
+
+template <typename S>
+PlaneRotation<S> jacobi_rotation(const S& alpha, const S& beta, const S& gamma) {
+  using std::abs;
+  using std::ldexp;
+  using std::sqrt;
+  if constexpr (std::numeric_limits<S>::is_exact) {
+    const S difference = beta - alpha;
+    const S twice_gamma = S(2) * gamma;
+    if (abs(difference) > abs(twice_gamma)) {
+      const S tau = twice_gamma / difference;
+      if (abs(tau) <= ldexp(S(1), 1 - small_rotation_bits<S>())) {
+        const S h = ldexp(tau, -1);
+        const S t = h - h * h * h;
+        const S c = S(1) - ldexp(t * t, -1);
+        return {c, c * t};
+      }
+    }
+  }
+  const S t = jacobi_tangent(alpha, beta, gamma);
+  const S c = S(1) / sqrt(S(1) + t * t);
+  return {c, c * t};
 }
 
 namespace detail {
@@ -132,11 +175,9 @@ VSERVO_FLATTEN JacobiFactors<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows,
         // convergence, where four of them are within 2e-1 of 1; jacobi_svd_test).
         if (orthogonal_to_working_precision<Rows>(alpha, beta, gamma)) continue;
         rotated = true;
-        const S t = jacobi_tangent(alpha, beta, gamma);
-        const S c = S(1) / sqrt(S(1) + t * t);
-        const S s = c * t;
-        rotate_columns(w, p, q, c, s);
-        rotate_columns(v, p, q, c, s);
+        const PlaneRotation<S> rotation = jacobi_rotation(alpha, beta, gamma);
+        rotate_columns(w, p, q, rotation.c, rotation.s);
+        rotate_columns(v, p, q, rotation.c, rotation.s);
         sigma(p) = column_squared_norm(w, p);
         sigma(q) = column_squared_norm(w, q);
       }
@@ -227,6 +268,19 @@ template <typename S, int Rows, int Cols>
 JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
   if (!all_finite(start) || !detail::orthonormalise_columns(start)) return jacobi_factors(a);
   return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, start), start, a.squaredNorm());
+}
+
+// The sweeps from a start taken as it is, without Gram–Schmidt: for a V carried from the last
+// decomposition, orthonormal but for the rounding of the rotations it has taken since it last was.
+// The sweeps keep W = A V for any invertible V, and then A⁺ = (AᵀA)⁻¹Aᵀ = V (WᵀW)⁻¹ Wᵀ = V Σ⁻² Wᵀ
+// once W's columns are orthogonal: L̂⁺ e through the factors does not see V's drift. The singular
+// values σ_k = ‖A v_k‖ see it to first order, relatively by at most the columns' departure from
+// orthonormality, which the caller bounds by orthonormalising the start every few steps
+// (control_law.hpp: the law's warm start).
+template <typename S, int Rows, int Cols>
+JacobiFactors<S, Rows, Cols> jacobi_factors_carried(const Eigen::Matrix<S, Rows, Cols>& a,
+                                                    const Eigen::Matrix<S, Cols, Cols>& carried) {
+  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, carried), carried, a.squaredNorm());
 }
 
 template <typename S, int Rows, int Cols>

@@ -142,7 +142,7 @@ class MomentServo {
     desired_features_ = star.s;
     desired_interaction_ = star.interaction;
     cache_desired_inverse();
-    svd_start_ = Eigen::Matrix<S, 6, 6>::Identity();
+    svd_start_ = SvdWarmStart<S>{};
     kind_ = desired.kind;
     ready_ = true;
     return FeatureStatus::ok;
@@ -297,7 +297,7 @@ class MomentServo {
   InteractionMatrix<S> desired_interaction_ = InteractionMatrix<S>::Zero();
   PseudoInverse<S, kFeatureCount, 6> desired_inverse_{};
   bool desired_inverse_cached_ = false;
-  Eigen::Matrix<S, 6, 6> svd_start_ = Eigen::Matrix<S, 6, 6>::Identity();  // the last L̂'s V (command())
+  SvdWarmStart<S> svd_start_{};  // the last L̂'s V (command())
   MomentKind kind_ = MomentKind::dense;
   bool ready_ = false;
 };
