@@ -267,14 +267,15 @@ endif()
 # The per-function profile of the fixed-point step (profile/): images built on request only
 # (`--target fixed_step_profile fixed_step_profile_baseline`), read by profile_functions.py;
 # docs/benchmarks.md has the command and the breakdown.
-foreach(variant IN ITEMS current desired)
+foreach(variant IN ITEMS current desired closed_loop)
   foreach(steps IN ITEMS 20 0)
     set(name fixed_step_profile_${variant}_${steps})
     vservo_add_image(${name} SOURCES profile/fixed_step_profile.cpp LIBS vservo_target_check)
     vservo_warnings(${name})
     target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti)
     target_compile_definitions(${name} PRIVATE VSERVO_PROFILE_STEPS=${steps}
-      $<$<STREQUAL:${variant},desired>:VSERVO_PROFILE_DESIRED>)
+      $<$<STREQUAL:${variant},desired>:VSERVO_PROFILE_DESIRED>
+      $<$<STREQUAL:${variant},closed_loop>:VSERVO_PROFILE_CLOSED_LOOP>)
     target_link_options(${name} PRIVATE "LINKER:--defsym=vservo_stack_size=0x10000")
     set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
   endforeach()

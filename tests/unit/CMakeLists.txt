@@ -30,6 +30,7 @@ vservo_add_test(wire_value_test wire_value_test.cpp LABEL unit LIBS vservo::app)
 vservo_add_test(centred_moments_at_origin_test centred_moments_at_origin_test.cpp LABEL unit)
 vservo_add_test(fixed_point_kernels_test fixed_point_kernels_test.cpp LABEL unit)
 vservo_add_test(product_sum_test product_sum_test.cpp LABEL unit)
+vservo_add_test(fine_rotation_test fine_rotation_test.cpp LABEL unit)
 
 # ... and of host/ (OpenCV).
 vservo_add_test(dense_moments_test dense_moments_test.cpp LABEL unit LIBS vservo::host)

@@ -6,6 +6,7 @@
 // saturation; a sum out of range is clamped and counted. Floating point takes Eigen's expressions.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -13,7 +14,9 @@
 #include "vservo/common/all_finite.hpp"
 #include "vservo/common/jet.hpp"
 #include "vservo/core/column_kernels.hpp"
+#include "vservo/core/fine_rotation.hpp"
 #include "vservo/fixed/fixed_point.hpp"
+#include "vservo/fixed/product_sum.hpp"
 
 using namespace vservo;
 
@@ -122,6 +125,28 @@ TEST_CASE("column_kernels_give_the_eigen_expressions_results_bit_for_bit") {
     expected.col(1) = c * a.col(1) - s * a.col(4);
     expected.col(4) = s * a.col(1) + c * a.col(4);
     CHECK(same_bits(rotated, expected));
+
+    // The SVD's rotation at 30 bits (fine_rotation.hpp): with c, s of the scalar shifted up, each
+    // coefficient is the two-term dot product rounded once (product_sum.hpp's sum), within an ulp
+    // of the expression that rounds both products.
+    // A rotation's c, s are within ±1: a word at 30 bits.
+    const Q20 cf = c * Q20(0.5);
+    const Q20 sf = s * Q20(0.5);
+    M6 finely = a;
+    rotate_columns_fine(finely, 1, 4, FineRotation{cf.raw() * 1024, sf.raw() * 1024});
+    M6 coarsely = a;
+    rotate_columns(coarsely, 1, 4, cf, sf);
+    for (int r = 0; r < 6; ++r) {
+      fixed::ProductSum<Q20> new_p, new_q;
+      new_p.add(cf, a(r, 1));
+      new_p.subtract(sf, a(r, 4));
+      new_q.add(sf, a(r, 1));
+      new_q.add(cf, a(r, 4));
+      expected(r, 1) = new_p.value();
+      expected(r, 4) = new_q.value();
+    }
+    CHECK(same_bits(finely, expected));
+    for (int k = 0; k < 36; ++k) CHECK(std::abs(finely(k).raw() - coarsely(k).raw()) <= 1);
 
     M6 reduced = a;
     subtract_scaled_column(reduced, 2, c, 0);

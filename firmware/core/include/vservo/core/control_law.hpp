@@ -174,7 +174,7 @@ struct SvdWarmStart {
 // Every this many steps the warm start is made orthonormal (Gram–Schmidt) before it is used; the
 // steps between take it as it is (jacobi_factors_carried): their velocities do not see its drift,
 // and their singular values see only the rounding of the rotations since (in Q11.20 along a servo
-// VᵀV − I within 75 ulp and the condition number within 4 · 10⁻⁵ of the cold law's, fixed_core_test),
+// VᵀV − I within 17 ulp and the condition number within 4 · 10⁻⁵ of the cold law's, fixed_core_test),
 // where the condition bound it is compared with is of the order of 10³. In fixed point the
 // Gram–Schmidt was a third of the law's step.
 inline constexpr int kWarmStartOrthonormalisePeriod = 16;

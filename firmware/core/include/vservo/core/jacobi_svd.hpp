@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include "vservo/common/all_finite.hpp"
 #include "vservo/core/column_kernels.hpp"
+#include "vservo/core/fine_rotation.hpp"
 #include "vservo/core/flatten.hpp"
 
 namespace vservo {
@@ -85,21 +86,9 @@ struct PlaneRotation {
 };
 
 // tan θ of that rotation: with ζ = cot 2θ = (β − α)/(2γ), t = sign(ζ)/(|ζ| + √(1 + ζ²)), the
-// smaller root (|θ| ≤ π/4); c = 1/√(1 + t²), s = c t. In an exact type ζ and ζ² overflow when γ is
-// small, so for |ζ| > 1 it uses τ = tan 2θ = 2γ/(β − α) instead, t = τ/(1 + √(1 + τ²)): the same
-// root, every intermediate bounded by 2.
-//
-// Near convergence — the warm-started sweeps of a control step, whose rotations are mostly small —
-// an exact type takes the series instead of the two square roots and two divisions: with h = τ/2,
-// t = tan(½ atan 2h) = h − h³ + 2h⁵ − … and c = (1 + t²)^(−½) = 1 − t²/2 + 3t⁴/8 − …, both
-// alternating with decreasing terms. For |h| ≤ 2^−b, b = ⌈(F + 1)/4⌉ (Q11.20: 2⁻⁶), the first terms
-// left out are below 2h⁵ ≤ 2^(1−5b) and 3t⁴/8 < 2^(−4b−1), both under a quarter of an ulp 2^−F: the
-// rotation is the closed form's to its rounding (jacobi_svd_test).
-template <typename S>
-int small_rotation_bits() {
-  return (S::kFractionBits + 4) / 4;
-}
-
+// smaller root (|θ| ≤ π/4). In an exact type ζ and ζ² overflow when γ is small, so for |ζ| > 1 it
+// uses τ = tan 2θ = 2γ/(β − α) instead, t = τ/(1 + √(1 + τ²)): the same root, every intermediate
+// bounded by 2.
 template <typename S>
 S jacobi_tangent(const S& alpha, const S& beta, const S& gamma) {
   using std::abs;
@@ -116,24 +105,10 @@ S jacobi_tangent(const S& alpha, const S& beta, const S& gamma) {
   return (zeta >= S(0) ? S(1) : S(-1)) / (abs(zeta) + sqrt(S(1) + zeta * zeta));
 }
 
+// c = 1/√(1 + t²), s = c t.
 template <typename S>
 PlaneRotation<S> jacobi_rotation(const S& alpha, const S& beta, const S& gamma) {
-  using std::abs;
-  using std::ldexp;
   using std::sqrt;
-  if constexpr (std::numeric_limits<S>::is_exact) {
-    const S difference = beta - alpha;
-    const S twice_gamma = S(2) * gamma;
-    if (abs(difference) > abs(twice_gamma)) {
-      const S tau = twice_gamma / difference;
-      if (abs(tau) <= ldexp(S(1), 1 - small_rotation_bits<S>())) {
-        const S h = ldexp(tau, -1);
-        const S t = h - h * h * h;
-        const S c = S(1) - ldexp(t * t, -1);
-        return {c, c * t};
-      }
-    }
-  }
   const S t = jacobi_tangent(alpha, beta, gamma);
   const S c = S(1) / sqrt(S(1) + t * t);
   return {c, c * t};
@@ -175,9 +150,15 @@ VSERVO_FLATTEN JacobiFactors<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows,
         // convergence, where four of them are within 2e-1 of 1; jacobi_svd_test).
         if (orthogonal_to_working_precision<Rows>(alpha, beta, gamma)) continue;
         rotated = true;
-        const PlaneRotation<S> rotation = jacobi_rotation(alpha, beta, gamma);
-        rotate_columns(w, p, q, rotation.c, rotation.s);
-        rotate_columns(v, p, q, rotation.c, rotation.s);
+        if constexpr (std::numeric_limits<S>::is_exact) {
+          const FineRotation rotation = fine_jacobi_rotation(alpha, beta, gamma, jacobi_rotation<S>);
+          rotate_columns_fine(w, p, q, rotation);
+          rotate_columns_fine(v, p, q, rotation);
+        } else {
+          const PlaneRotation<S> rotation = jacobi_rotation(alpha, beta, gamma);
+          rotate_columns(w, p, q, rotation.c, rotation.s);
+          rotate_columns(v, p, q, rotation.c, rotation.s);
+        }
         sigma(p) = column_squared_norm(w, p);
         sigma(q) = column_squared_norm(w, q);
       }
