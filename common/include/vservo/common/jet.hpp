@@ -8,8 +8,10 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -24,10 +26,10 @@ struct Jet {
   Gradient v;  // ∂value/∂parameter_k
 
   // The constant 0 (a zero gradient).
-  Jet() : a(S(0)) { v.setZero(); }
+  Jet() : a(S(0)) { zero_gradient(); }
   template <typename A, typename = std::enable_if_t<std::is_arithmetic_v<A>>>
   explicit Jet(A value) : a(static_cast<S>(value)) {
-    v.setZero();
+    zero_gradient();
   }
   Jet(S value, const Gradient& gradient) : a(value), v(gradient) {}
 
@@ -35,6 +37,17 @@ struct Jet {
   // the kernels below, which would otherwise store every derivative twice.
   struct GradientToBeSet {};
   Jet(S value, GradientToBeSet /*tag*/) : a(value) {}
+
+ private:
+  // Coefficient by coefficient, unrolled: at -Os Eigen's setZero is an out-of-line call to memset
+  // for the few bytes of a gradient, several times the cost of its stores.
+  template <std::size_t... K>
+  [[gnu::always_inline]] void zero_coefficients(std::index_sequence<K...> /*indices*/) {
+    ((v.coeffRef(static_cast<Eigen::Index>(K)) = S(0)), ...);
+  }
+  [[gnu::always_inline]] void zero_gradient() { zero_coefficients(std::make_index_sequence<static_cast<std::size_t>(N)>()); }
+
+ public:
 
   EIGEN_MAKE_ALIGNED_OPERATOR_NEW
 };

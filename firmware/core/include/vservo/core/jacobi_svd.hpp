@@ -120,16 +120,9 @@ namespace detail {
 // so at the end W = U Σ and A = U Σ Vᵀ with V the start's product with every rotation.
 template <typename S, int Rows, int Cols>
 VSERVO_FLATTEN JacobiFactors<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows, Cols> w,
-                                                          Eigen::Matrix<S, Cols, Cols> v, const S& a_squared_norm) {
+                                                          Eigen::Matrix<S, Cols, Cols> v, const S& negligible) {
   static_assert(Rows >= Cols, "one-sided Jacobi orthogonalises columns: needs rows >= cols");
-  using std::abs;
   using std::sqrt;
-  const S eps = Eigen::NumTraits<S>::epsilon();
-
-  // Columns whose norm has fallen below ε·‖A‖ are zero to working precision: rotating them
-  // against others only stirs rounding noise (and would never stop).
-  const S negligible = eps * eps * a_squared_norm;
-
   JacobiFactors<S, Rows, Cols> out;
   // The columns' squared norms, each computed again only when a rotation changes its column: the
   // same values as computing them for every pair, at a third of the products of a sweep. Held in
@@ -186,6 +179,21 @@ VSERVO_FLATTEN JacobiFactors<S, Rows, Cols> jacobi_sweeps(Eigen::Matrix<S, Rows,
   return out;
 }
 
+// The squared column norm at or below which the sweeps take a column for zero: columns whose norm
+// has fallen below ε·‖A‖ are zero to working precision, and rotating them against others only stirs
+// rounding noise (and would never stop). In an exact type ε² is below half an ulp, so the bound
+// ε² ‖A‖² is 0, as the scalar's own products would round it, without forming ‖A‖².
+template <typename S, int Rows, int Cols>
+S negligible_squared_norm(const Eigen::Matrix<S, Rows, Cols>& a) {
+  if constexpr (std::numeric_limits<S>::is_exact) {
+    static_assert(S::kFractionBits > 1, "ε² = 2^−2F rounds to zero at 2^−F");
+    return S(0);
+  } else {
+    const S eps = Eigen::NumTraits<S>::epsilon();
+    return eps * eps * a.squaredNorm();
+  }
+}
+
 // U = W diag(σ)⁻¹, zero columns for σ = 0.
 template <typename S, int Rows, int Cols>
 SvdResult<S, Rows, Cols> with_left_singular_vectors(const JacobiFactors<S, Rows, Cols>& factors) {
@@ -230,7 +238,8 @@ bool orthonormalise_columns(Eigen::Matrix<S, N, N>& m) {
 
 template <typename S, int Rows, int Cols>
 JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& a) {
-  return detail::jacobi_sweeps<S, Rows, Cols>(a, Eigen::Matrix<S, Cols, Cols>::Identity(), a.squaredNorm());
+  return detail::jacobi_sweeps<S, Rows, Cols>(a, Eigen::Matrix<S, Cols, Cols>::Identity(),
+                                               detail::negligible_squared_norm(a));
 }
 
 template <typename S, int Rows, int Cols>
@@ -248,7 +257,8 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
 template <typename S, int Rows, int Cols>
 JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
   if (!all_finite(start) || !detail::orthonormalise_columns(start)) return jacobi_factors(a);
-  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, start), start, a.squaredNorm());
+  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, start), start,
+                                               detail::negligible_squared_norm(a));
 }
 
 // The sweeps from a start taken as it is, without Gram–Schmidt: for a V carried from the last
@@ -261,7 +271,8 @@ JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& 
 template <typename S, int Rows, int Cols>
 JacobiFactors<S, Rows, Cols> jacobi_factors_carried(const Eigen::Matrix<S, Rows, Cols>& a,
                                                     const Eigen::Matrix<S, Cols, Cols>& carried) {
-  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, carried), carried, a.squaredNorm());
+  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, carried), carried,
+                                               detail::negligible_squared_norm(a));
 }
 
 template <typename S, int Rows, int Cols>
