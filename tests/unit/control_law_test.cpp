@@ -234,7 +234,8 @@ TEST_CASE("the_warm_started_law_gives_the_cold_laws_velocity_along_a_servo", "[c
     CHECK(warm.condition_number == Approx(cold.condition_number).epsilon(1e-12));
     worst = std::max(worst, (warm.velocity - cold.velocity).norm() / cold.velocity.norm());
     // The start carried is this L̂'s V: L̂ V has orthogonal columns (VᵀL̂ᵀL̂V = Σ², diagonal).
-    const Eigen::Matrix<double, 6, 6> gram = (sample.interaction * start.v).transpose() * (sample.interaction * start.v);
+    const Eigen::Matrix<double, 6, 6> gram =
+        (sample.interaction * start.v).transpose() * (sample.interaction * start.v);
     CHECK((gram - Eigen::Matrix<double, 6, 6>(gram.diagonal().asDiagonal())).cwiseAbs().maxCoeff() < 1e-12);
     cMo = test::move_camera(cMo, 0.01 * warm.velocity);
   }

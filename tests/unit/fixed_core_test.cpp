@@ -391,11 +391,12 @@ TEST_CASE("fixed_warm_start_carried_between_orthonormalisations_keeps_the_cold_l
     }
     const double cond = cold.condition_number.to_double();
     const double unit = ulp * cond * cold.velocity.cast<double>().norm();
-    worst_velocity = std::max(worst_velocity, (warm.velocity.cast<double>() - cold.velocity.cast<double>()).norm() / unit);
+    worst_velocity =
+        std::max(worst_velocity, (warm.velocity.cast<double>() - cold.velocity.cast<double>()).norm() / unit);
     worst_condition = std::max(worst_condition, std::abs(warm.condition_number.to_double() / cond - 1));
     const Eigen::Matrix<double, 6, 6> v = start.v.cast<double>();
-    worst_orthogonality =
-        std::max(worst_orthogonality, (v.transpose() * v - Eigen::Matrix<double, 6, 6>::Identity()).cwiseAbs().maxCoeff() / ulp);
+    worst_orthogonality = std::max(
+        worst_orthogonality, (v.transpose() * v - Eigen::Matrix<double, 6, 6>::Identity()).cwiseAbs().maxCoeff() / ulp);
     cMo = test::move_camera(cMo, 0.02 * compute_velocity(e, sample.interaction, law_d).velocity);
   }
   CHECK(fixed::saturation_count() == 0);

@@ -45,10 +45,11 @@ struct Jet {
   [[gnu::always_inline]] void zero_coefficients(std::index_sequence<K...> /*indices*/) {
     ((v.coeffRef(static_cast<Eigen::Index>(K)) = S(0)), ...);
   }
-  [[gnu::always_inline]] void zero_gradient() { zero_coefficients(std::make_index_sequence<static_cast<std::size_t>(N)>()); }
+  [[gnu::always_inline]] void zero_gradient() {
+    zero_coefficients(std::make_index_sequence<static_cast<std::size_t>(N)>());
+  }
 
  public:
-
   EIGEN_MAKE_ALIGNED_OPERATOR_NEW
 };
 

@@ -239,7 +239,7 @@ bool orthonormalise_columns(Eigen::Matrix<S, N, N>& m) {
 template <typename S, int Rows, int Cols>
 JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& a) {
   return detail::jacobi_sweeps<S, Rows, Cols>(a, Eigen::Matrix<S, Cols, Cols>::Identity(),
-                                               detail::negligible_squared_norm(a));
+                                              detail::negligible_squared_norm(a));
 }
 
 template <typename S, int Rows, int Cols>
@@ -257,8 +257,7 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
 template <typename S, int Rows, int Cols>
 JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
   if (!all_finite(start) || !detail::orthonormalise_columns(start)) return jacobi_factors(a);
-  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, start), start,
-                                               detail::negligible_squared_norm(a));
+  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, start), start, detail::negligible_squared_norm(a));
 }
 
 // The sweeps from a start taken as it is, without Gram–Schmidt: for a V carried from the last
@@ -271,8 +270,7 @@ JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& 
 template <typename S, int Rows, int Cols>
 JacobiFactors<S, Rows, Cols> jacobi_factors_carried(const Eigen::Matrix<S, Rows, Cols>& a,
                                                     const Eigen::Matrix<S, Cols, Cols>& carried) {
-  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, carried), carried,
-                                               detail::negligible_squared_norm(a));
+  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, carried), carried, detail::negligible_squared_norm(a));
 }
 
 template <typename S, int Rows, int Cols>
