@@ -22,6 +22,7 @@
 namespace vservo {
 
 inline constexpr int kFineRotationBits = 30;
+inline constexpr std::int64_t kFineOne = std::int64_t{1073741824};  // 1 = 2³⁰ units of 2⁻³⁰
 
 // c = cos θ, s = sin θ in units of 2⁻³⁰: words, so that each product with a coefficient is one
 // 32 × 32 → 64-bit multiply.
@@ -49,8 +50,7 @@ constexpr FineRotation small_fine_rotation(std::int64_t h) noexcept {
   const std::int64_t t = h - h3 + 2 * h5;
   const std::int64_t t2 = fine_product(t, t);
   const std::int64_t t4 = fine_product(t2, t2);
-  const std::int64_t c = (std::int64_t{1} << kFineRotationBits) - fixed::detail::round_shift(t2, 1) +
-                         fixed::detail::round_shift(3 * t4, 3);
+  const std::int64_t c = kFineOne - fixed::detail::round_shift(t2, 1) + fixed::detail::round_shift(3 * t4, 3);
   // c ≤ 2³⁰ and |s| < 2²⁶ (|θ| < 2⁻⁴): both words.
   return {static_cast<std::int32_t>(c), static_cast<std::int32_t>(fine_product(c, t))};
 }
