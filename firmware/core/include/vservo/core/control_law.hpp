@@ -176,7 +176,7 @@ struct SvdWarmStart {
 // and their singular values see only the rounding of the rotations since (in Q11.20 along a servo
 // VᵀV − I within 17 ulp and the condition number within 4 · 10⁻⁵ of the cold law's, fixed_core_test),
 // where the condition bound it is compared with is of the order of 10³. In fixed point the
-// Gram–Schmidt was a third of the law's step.
+// Gram–Schmidt is 10.8 k instructions of the M3's step (docs/benchmarks.md, "Where a step goes").
 inline constexpr int kWarmStartOrthonormalisePeriod = 16;
 
 // The plain law with L̂'s SVD started from the last step's (jacobi_factors' warm start), for an L̂

@@ -42,7 +42,7 @@ constexpr std::int64_t fine_product(std::int64_t a, std::int64_t b) noexcept {
 // t = tan(½ atan 2h) = h − h³ + 2h⁵ − 5h⁷ + … and c = (1 + t²)^(−½) = 1 − t²/2 + 3t⁴/8 − 5t⁶/16 + …,
 // both alternating with decreasing terms, so the first term left out bounds the error:
 // 5h⁷ ≤ 2^−32.7 and 5t⁶/16 ≤ 2^−31.7, beside the products' roundings (½ · 2⁻³⁰ each): c and s within
-// 2⁻²⁸ of cos θ and sin θ (jacobi_svd_test).
+// 2⁻²⁸ of cos θ and sin θ (fine_rotation_test).
 constexpr FineRotation small_fine_rotation(std::int64_t h) noexcept {
   const std::int64_t h2 = fine_product(h, h);
   const std::int64_t h3 = fine_product(h2, h);

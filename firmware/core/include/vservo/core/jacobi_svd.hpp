@@ -247,19 +247,6 @@ SvdResult<S, Rows, Cols> jacobi_svd(const Eigen::Matrix<S, Rows, Cols>& a) {
   return detail::with_left_singular_vectors(jacobi_factors(a));
 }
 
-// The same decomposition started from a guess of V, e.g. the previous control step's for an L̂
-// that changes little between steps: W = A V₀ is then nearly orthogonal already, and the sweeps
-// fall from five to seven to about four in floating point (the last one a sweep without rotation
-// at ε) and to about two in fixed point (jacobi_svd_test, fixed_core_test). The guess is first made
-// orthonormal (Gram–Schmidt), so that rounding carried from step to step never accumulates in V;
-// a guess of lower rank falls back to the identity. Same result as jacobi_svd(a) to the rounding of
-// the rotations, and the same sweep limit.
-template <typename S, int Rows, int Cols>
-JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
-  if (!all_finite(start) || !detail::orthonormalise_columns(start)) return jacobi_factors(a);
-  return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, start), start, detail::negligible_squared_norm(a));
-}
-
 // The sweeps from a start taken as it is, without Gram–Schmidt: for a V carried from the last
 // decomposition, orthonormal but for the rounding of the rotations it has taken since it last was.
 // The sweeps keep W = A V for any invertible V, and then A⁺ = (AᵀA)⁻¹Aᵀ = V (WᵀW)⁻¹ Wᵀ = V Σ⁻² Wᵀ
@@ -271,6 +258,19 @@ template <typename S, int Rows, int Cols>
 JacobiFactors<S, Rows, Cols> jacobi_factors_carried(const Eigen::Matrix<S, Rows, Cols>& a,
                                                     const Eigen::Matrix<S, Cols, Cols>& carried) {
   return detail::jacobi_sweeps<S, Rows, Cols>(matrix_product(a, carried), carried, detail::negligible_squared_norm(a));
+}
+
+// The same decomposition started from a guess of V, e.g. the previous control step's for an L̂
+// that changes little between steps: W = A V₀ is then nearly orthogonal already, and the sweeps
+// fall from five to seven to about four in floating point (the last one a sweep without rotation
+// at ε) and to about two in fixed point (jacobi_svd_test, fixed_core_test). The guess is first made
+// orthonormal (Gram–Schmidt), so that rounding carried from step to step never accumulates in V;
+// a guess of lower rank falls back to the identity. Same result as jacobi_svd(a) to the rounding of
+// the rotations, and the same sweep limit.
+template <typename S, int Rows, int Cols>
+JacobiFactors<S, Rows, Cols> jacobi_factors(const Eigen::Matrix<S, Rows, Cols>& a, Eigen::Matrix<S, Cols, Cols> start) {
+  if (!all_finite(start) || !detail::orthonormalise_columns(start)) return jacobi_factors(a);
+  return jacobi_factors_carried(a, start);
 }
 
 template <typename S, int Rows, int Cols>
